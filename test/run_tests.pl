@@ -1,0 +1,68 @@
+/*  QGolog test runner.
+
+    swipl test/run_tests.pl [FILE ...]
+
+    Loads every test/test_*.pl (or the files given), runs all plunit
+    units and ends with the line "N passed, N failed".  Exits 0 only
+    when nothing failed.
+*/
+
+:- initialization(main, main).
+
+:- prolog_load_context(directory, Dir),
+   directory_file_path(Dir, '..', Top0),
+   absolute_file_name(Top0, Top),
+   directory_file_path(Top, prolog, Lib),
+   asserta(user:file_search_path(library, Lib)),
+   asserta(user:file_search_path(qgolog, Top)).
+
+:- use_module(library(plunit)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+
+:- dynamic totals/2.
+
+%   plunit prints its overall summary as plunit(Dict) at level silent;
+%   we catch it to print the one line CI reads.
+:- multifile user:message_hook/3.
+user:message_hook(plunit(Summary), _, _) :-
+    is_dict(Summary),
+    get_dict(passed, Summary, Passed),
+    retractall(totals(_, _)),
+    Failed is Summary.failed + Summary.failed_assertions + Summary.sto,
+    assertz(totals(Passed, Failed)),
+    fail.
+
+main(Argv) :-
+    test_files(Argv, Files),
+    maplist(load_test_file, Files),
+    (   catch(run_tests, E, (print_message(error, E), fail))
+    ->  Ok = true
+    ;   Ok = false
+    ),
+    (   totals(Passed, Failed)
+    ->  true
+    ;   Passed = 0, Failed = 1
+    ),
+    (   Ok == false, Failed =:= 0
+    ->  Failed1 = 1
+    ;   Failed1 = Failed
+    ),
+    format("~D passed, ~D failed~n", [Passed, Failed1]),
+    (   Failed1 =:= 0
+    ->  halt(0)
+    ;   halt(1)
+    ).
+
+test_files([], Files) :-
+    !,
+    absolute_file_name(qgolog(test), Dir, [file_type(directory)]),
+    directory_files(Dir, Entries),
+    include([E]>>(sub_atom(E, 0, _, _, test_), file_name_extension(_, pl, E)),
+            Entries, Names0),
+    msort(Names0, Names),
+    maplist([N, F]>>directory_file_path(Dir, N, F), Names, Files).
+test_files(Files, Files).
+
+load_test_file(File) :-
+    load_files(File, [if(not_loaded)]).
