@@ -1,0 +1,156 @@
+:- module(blocks_search_planner,
+          [ search_plan/7,              % +Scale, +Observed, +Goal, +Options, -Plan, -Reached, -Stats
+            blocks_domain/5,            % +Scale, +Observed, +Goal, -Domain, -Columns
+            goal_condition/3,           % +Columns, +Goal, -Condition
+            remaining_moves/5           % +Scale, +Columns, +Goal, +State, -Lower
+          ]).
+
+/** <module> The paper-faithful planner: the engine's search over the domain
+
+The moving-blocks action theory is generated for the scale
+(qbelief_laws:paper_laws/3), the initial situation is the observed
+qualities, and the engine searches the program
+
+    [star(pi(X, pi(Y, move(X, Y)))), ?(GoalReached)]
+
+breadth-first, trying move(1,2), move(1,3), ..., move(2,1), ... in that
+order.  The first execution found is the shortest plan that comes first in
+lexical order, which is the plan that reproduces the paper's Tables 3-5.
+The search is guided by an admissible lower bound on the moves still
+needed (remaining_moves/5), which the engine uses for iterative deepening
+without changing the answer.
+
+When the believed goal cannot be reached, the engine explores every
+reachable situation and the planner returns the closest one (DESIGN.md):
+most columns whose goal test holds, then the smallest sum of distances
+between main belief and goal, then the fewest moves.
+*/
+
+:- use_module(library(error)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(option)).
+:- use_module(library(golog/domain)).
+:- use_module(library(golog/state)).
+:- use_module(library(golog/search)).
+:- use_module(library(qbelief/scale)).
+:- use_module(library(qbelief/paper)).
+:- use_module(library(qbelief/laws)).
+
+:- multifile prolog:message//1.
+
+%!  search_plan(+Scale, +Observed, +Goal, +Options, -Plan, -Reached, -Stats) is det.
+%
+%   Plan with the engine's search.  Options are passed to the engine
+%   (max_depth(N), max_nodes(N)); heuristic(false) switches the lower
+%   bound off (plain breadth-first, same answer, slower).
+%
+%   @error qgolog(search_bound(Stats)) if a bound stops the search.
+
+search_plan(Scale, Observed, Goal, Options, Plan, Reached, Stats) :-
+    blocks_domain(Scale, Observed, Goal, Domain, Columns),
+    goal_condition(Columns, Goal, Condition),
+    Program = [star(pi(X, pi(Y, move(X, Y)))), ?(Condition)],
+    (   option(heuristic(false), Options)
+    ->  SearchOptions = Options
+    ;   SearchOptions = [heuristic(blocks_search_planner:remaining_moves(Scale, Columns, Goal))
+                        |Options]
+    ),
+    search_program(Domain, Program, SearchOptions, Result),
+    (   Result = found(Plan, _, Stats)
+    ->  Reached = true
+    ;   Result = no_execution(_)
+    ->  Reached = false,
+        closest_plan(Domain, Scale, Columns, Goal, Options, Plan, Stats)
+    ;   Result = bound_reached(Stats)
+    ->  throw(error(qgolog(search_bound(Stats)), _))
+    ).
+
+closest_plan(Domain, Scale, Columns, Goal, Options, Plan, Stats) :-
+    Program = star(pi(X, pi(Y, move(X, Y)))),
+    search_best(Domain, Program, closeness(Scale, Columns, Goal), Options,
+                Result),
+    (   Result = found(Plan, _, Stats)
+    ->  true
+    ;   Result = bound_reached(Stats)
+    ->  throw(error(qgolog(search_bound(Stats)), _))
+    ).
+
+%!  blocks_domain(+Scale, +Observed, +Goal, -Domain, -Columns) is det.
+%
+%   The engine domain of the moving-blocks problem with the columns
+%   1..N seen as Observed and the goal Goal.
+
+blocks_domain(Scale, Observed, Goal, Domain, Columns) :-
+    length(Observed, N),
+    numlist(1, N, Columns),
+    paper_laws(Scale, Columns, Laws),
+    paper_initially(Scale, Columns, Observed, Goal, Initially),
+    append(Laws, Initially, Clauses),
+    domain_from_clauses(moving_blocks, Clauses, Domain).
+
+%!  goal_condition(+Columns, +Goal, -Condition) is det.
+%
+%   The strict goal test as a condition of the engine: for every column
+%   the degree of its goal quality is greater than 1/2.
+
+goal_condition(Columns, Goal, Condition) :-
+    maplist([C, Q, Fluent > 1r2]>>(Fluent =.. [Q, C]), Columns, Goal, Tests),
+    conjunction(Tests, Condition).
+
+conjunction([], true).
+conjunction([T], T) :-
+    !.
+conjunction([T|Ts], and(T, C)) :-
+    conjunction(Ts, C).
+
+%   The belief of column C in an engine state, as a qbelief_paper term.
+state_belief(Scale, State, C, pb(P, Main)) :-
+    scale_granularity(Scale, G),
+    scale_quality_names(Scale, Names),
+    foldl(weighted_position(State, C, G), Names, 0-0, P0-_),
+    P is integer(P0),
+    state_value(State, believe(C), Main).
+
+weighted_position(State, C, G, Q, P0-K, P-K1) :-
+    F =.. [Q, C],
+    state_value(State, F, D),
+    P is P0 + G*K*D,
+    K1 is K + 1.
+
+%!  remaining_moves(+Scale, +Columns, +Goal, +State, -Lower) is det.
+%
+%   An admissible lower bound on the moves still needed: each move takes
+%   one block from one column and puts one on another, so at least as
+%   many moves as the blocks that columns above their goal must lose,
+%   and as the blocks that columns below it must gain.
+
+remaining_moves(Scale, Columns, Goal, State, Lower) :-
+    foldl(column_need(Scale, State), Columns, Goal, 0-0, Takes-Puts),
+    Lower is max(Takes, Puts).
+
+column_need(Scale, State, C, Q, T0-P0, T-P) :-
+    state_belief(Scale, State, C, pb(Pos, _)),
+    goal_positions(Scale, Q, Low, High),
+    T is T0 + max(0, Pos - High),
+    P is P0 + max(0, Low - Pos).
+
+%   Score of a situation for the closest-situation search: smaller is
+%   closer.
+closeness(Scale, Columns, Goal, State, Missed-Distance) :-
+    foldl(column_closeness(Scale, State), Columns, Goal, 0-0,
+          Missed-Distance).
+
+column_closeness(Scale, State, C, Q, M0-D0, M-D) :-
+    state_belief(Scale, State, C, B),
+    (   goal_holds(Scale, B, Q)
+    ->  M = M0
+    ;   M is M0 + 1
+    ),
+    B = pb(_, Main),
+    scale_quality_index(Scale, Main, I),
+    scale_quality_index(Scale, Q, J),
+    D is D0 + abs(I - J).
+
+prolog:message(error(qgolog(search_bound(Stats)), _)) -->
+    [ 'The search stopped at its bound after ~w nodes; try the optimal planner or raise --max-nodes.'-[Stats.nodes] ].

@@ -1,0 +1,177 @@
+:- module(cli_solve,
+          [ cmd_solve/1,                % +Argv
+            parse_count_list/3,         % +Flag, +Text, -Items
+            scale_option/2              % +Options, -Scale
+          ]).
+
+/** <module> qgolog solve: plan one scenario and run it in the world
+
+    qgolog solve --initial 7,2,0,11,6 --goal S,S,M,M,S
+    qgolog solve --initial 7,2,0,11,6 --goal-counts 4,3,8,8,3
+    qgolog solve --scenario scenarios/table3.json --planner optimal --format json --trace
+    qgolog solve --initial 3,9,0,6 --goal M,S,S,M --scale scales/width3.json
+*/
+
+:- use_module(library(main)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(http/json)).
+:- use_module(library(qbelief/scale)).
+:- use_module(library(blocks/scenario)).
+:- use_module(library(blocks/solve)).
+:- use_module(library(blocks/tables)).
+:- use_module(library(cli/render)).
+:- use_module(library(cli/qgolog)).
+
+opt_type(initial,     initial,     atom).
+opt_type(goal,        goal,        atom).
+opt_type('goal-counts', goal_counts, atom).
+opt_type(scenario,    scenario,    file(read)).
+opt_type(planner,     planner,     oneof([search, optimal, robust])).
+opt_type(model,       model,       oneof([paper, interval, probability])).
+opt_type(scale,       scale,       file(read)).
+opt_type(format,      format,      oneof([text, json])).
+opt_type(trace,       trace,       boolean).
+
+opt_help(help(usage), " solve [--initial C1,C2,..] [--goal Q1,Q2,..|--goal-counts C1,..] [--scenario FILE] [options]").
+opt_help(initial,     "True initial counts, e.g. 7,2,0,11,6").
+opt_help(goal,        "Goal qualities (full names or first letters), e.g. S,S,M,M,S").
+opt_help('goal-counts', "A goal configuration of counts the robot observes").
+opt_help(scenario,    "A scenario JSON file (flags given as well override it)").
+opt_help(planner,     "search (paper-faithful, default), optimal or robust").
+opt_help(model,       "Belief model: paper (default), interval or probability").
+opt_help(scale,       "A scale JSON file (default: the paper's zero/small/medium/large)").
+opt_help(format,      "Output format: text (default) or json").
+opt_help(trace,       "Also show the belief degrees after every action").
+
+%!  cmd_solve(+Argv:list(atom)) is det.
+
+cmd_solve(Argv) :-
+    argv_options(Argv, Positional, Options, []),
+    (   Positional == []
+    ->  true
+    ;   cli_fail(format("solve takes no positional arguments (got ~w).", [Positional]))
+    ),
+    request_from_options(Options, Request),
+    solve(Request, Result),
+    option(format(Format), Options, text),
+    print_result(Format, Result).
+
+request_from_options(Options, Request) :-
+    (   option(scenario(File), Options)
+    ->  scenario_file_dict(File, Base)
+    ;   Base = _{}
+    ),
+    (   option(scale(ScaleFile), Options)
+    ->  scale_from_file(ScaleFile, Scale),
+        R0 = Base.put(scale, Scale)
+    ;   R0 = Base
+    ),
+    foldl(flag_entry(Options), [initial, goal, goal_counts, planner, model, trace],
+          R0, R),
+    (   get_dict(initial, R, _)
+    ->  true
+    ;   cli_fail("Give the initial counts with --initial C1,C2,... or a --scenario file.")
+    ),
+    scenario_from_json(R, Request).
+
+%   A flag overrides the scenario file; a goal flag replaces either kind
+%   of goal there.
+flag_entry(Options, Key, R0, R) :-
+    Opt =.. [Key, Value],
+    (   option(Opt, Options)
+    ->  flag_value(Key, Value, V),
+        (   goal_key(Key)
+        ->  del_goals(R0, R1)
+        ;   R1 = R0
+        ),
+        R = R1.put(Key, V)
+    ;   R = R0
+    ).
+
+goal_key(goal).
+goal_key(goal_counts).
+
+del_goals(R0, R) :-
+    dict_pairs(R0, T, Pairs0),
+    exclude([K-_]>>goal_key(K), Pairs0, Pairs),
+    dict_pairs(R, T, Pairs).
+
+flag_value(initial, Text, Counts) :- !, parse_count_list(initial, Text, Counts).
+flag_value(goal_counts, Text, Counts) :- !, parse_count_list(goal_counts, Text, Counts).
+flag_value(goal, Text, Names) :- !,
+    split_string(Text, ",", " ", Parts),
+    maplist([S, A]>>atom_string(A, S), Parts, Names).
+flag_value(_, V, V).
+
+%!  parse_count_list(+Flag, +Text, -Items) is det.
+%
+%   Split "7,2,0" into numbers; pieces that are no numbers are kept as
+%   atoms, so that the scenario check names them.
+
+parse_count_list(_, Text, Items) :-
+    split_string(Text, ",", " ", Parts),
+    maplist(count_item, Parts, Items).
+
+count_item(S, Item) :-
+    (   catch(number_string(N, S), _, fail)
+    ->  Item = N
+    ;   atom_string(Item, S)
+    ).
+
+%!  scale_option(+Options, -Scale) is det.
+%
+%   The scale of a --scale FILE flag, else the paper's.
+
+scale_option(Options, Scale) :-
+    (   option(scale(File), Options)
+    ->  scale_from_file(File, Scale)
+    ;   paper_scale(Scale)
+    ).
+
+print_result(json, Result) :-
+    json_write_dict(current_output, Result, [width(0)]),
+    nl.
+print_result(text, Result) :-
+    result_table('Solved scenario.', Result, Table),
+    render_table(text, 1, Table, current_output),
+    plan_text(Result.plan, PlanText),
+    format("Plan (~w planner, ~w model): ~w~n", [Result.planner, Result.model, PlanText]),
+    (   Result.reached == true
+    ->  Reached = "the believed goal is reached"
+    ;   Reached = "the believed goal cannot be reached; this is the closest situation"
+    ),
+    format("Moves: ~w, failed in the world: ~w; ~w.~n", [Result.moves, Result.failed, Reached]),
+    print_extra(Result),
+    (   get_dict(trace, Result, Trace)
+    ->  print_trace(Trace)
+    ;   true
+    ).
+
+print_extra(Result) :-
+    (   get_dict(p_success, Result, P)
+    ->  format("Probability of success: ~4f~w~n",
+               [P, (Result.get(guaranteed) == true -> " (guaranteed)" ; "")])
+    ;   true
+    ).
+
+print_trace(Trace) :-
+    format("~nTrace (degrees of the qualities with a positive degree, per column):~n", []),
+    forall(member(Step, Trace), print_step(Step)).
+
+print_step(Step) :-
+    (   Step.action == null
+    ->  Action = start
+    ;   Step.action = [F, T],
+        format(atom(Action), 'move(~w,~w)~w', [F, T, (Step.failed == true -> ' FAILED' ; '')])
+    ),
+    maplist(degrees_text, Step.degrees, Texts),
+    atomic_list_concat(Texts, ' | ', Line),
+    format("~w~t~5|~w~t~25|~w~n", [Step.step, Action, Line]).
+
+degrees_text(Dict, Text) :-
+    dict_pairs(Dict, _, Pairs),
+    include([_-D]>>(D > 0), Pairs, Positive),
+    maplist([Q-D, A]>>(cell_text(D, DT), sub_atom(Q, 0, 1, _, L), upcase_atom(L, U),
+                       format(atom(A), '~w ~w', [U, DT])), Positive, As),
+    atomic_list_concat(As, ' ', Text).
