@@ -174,12 +174,18 @@ scale_quality_names(Scale, Names) :-
 %   Index is the 0-based position of Quality on Scale.
 
 scale_quality_index(Scale, Quality, Index) :-
-    nth0(Index, Scale.qualities, q(Quality,_,_)).
+    (   nonvar(Quality)
+    ->  once(nth0(Index, Scale.qualities, q(Quality,_,_)))
+    ;   nth0(Index, Scale.qualities, q(Quality,_,_))
+    ).
 
 %!  scale_quality_interval(+Scale, ?Quality, -Low, -High) is semidet.
 
 scale_quality_interval(Scale, Quality, Low, High) :-
-    member(q(Quality, Low, High), Scale.qualities).
+    (   nonvar(Quality)
+    ->  memberchk(q(Quality, Low, High), Scale.qualities)
+    ;   member(q(Quality, Low, High), Scale.qualities)
+    ).
 
 %!  scale_top_count(+Scale, -Max:integer) is det.
 %
