@@ -1,5 +1,6 @@
 :- module(blocks_situation_tree,
           [ situation_tree/5,           % +Scale, +Observed, +Goal, +Options, -Tree
+            scenario_situation_tree/4,  % +Request, +Options, -Scale, -Tree
             situation_children/4,       % +Scale, +Goal, +Beliefs, -Pairs
             plan_moves/2                % +Plan, -Moves
           ]).
@@ -26,6 +27,9 @@ A node is a dict
               children:[...],            % child nodes, in lexical move order
               elided:N}                  % possible moves not expanded here
 
+The root also has the keys `goal` (the goal qualities) and `plan` (the
+marked plan as `[F,T]` lists).
+
 Degrees are exact rationals.
 */
 
@@ -35,6 +39,9 @@ Degrees are exact rationals.
 :- use_module(library(option)).
 :- use_module(library(qbelief/scale)).
 :- use_module(library(qbelief/paper)).
+:- use_module(library(blocks/scenario)).
+:- use_module(library(blocks/world)).
+:- autoload(library(blocks/solve), [solve/2]).
 
 %!  situation_tree(+Scale, +Observed:list(atom), +Goal:list(atom),
 %!                 +Options:list, -Tree:dict) is det.
@@ -77,7 +84,8 @@ situation_tree(Scale, Observed, Goal, Options, Tree) :-
     ),
     maplist(observed_belief(Scale), Observed, Beliefs),
     Ctx = ctx(Scale, Goal, Depth, Expand, Plan, Focus),
-    tree_node(Ctx, [], null, Beliefs, 0, Tree).
+    tree_node(Ctx, [], null, Beliefs, 0, Tree0),
+    Tree = Tree0.put(_{goal:Goal, plan:Plan}).
 
 tree_node(Ctx, RevPath, Action, Beliefs, Level, Node) :-
     Ctx = ctx(Scale, Goal, Depth, Expand, Plan, Focus),
@@ -117,6 +125,25 @@ goal_met(Scale, Belief, Goal, Met) :-
     ->  Met = true
     ;   Met = false
     ).
+
+%!  scenario_situation_tree(+Request:dict, +Options:list, -Scale, -Tree) is det.
+%
+%   The situation tree of a scenario request (as for blocks_solve:solve/2,
+%   checked with check_request/2): from the qualities observed in its
+%   initial counts, towards its goal, with the path of the plan that
+%   solve/2 finds marked.  Options as for situation_tree/5; plan(Plan)
+%   overrides the plan (then nothing is solved).
+
+scenario_situation_tree(Request0, Options, Scale, Tree) :-
+    check_request(Request0, Request),
+    Scale = Request.scale,
+    observe_counts(Scale, Request.initial, Observed),
+    (   option(plan(_), Options)
+    ->  Options1 = Options
+    ;   solve(Request.put(trace, false), Result),
+        Options1 = [plan(Result.plan)|Options]
+    ),
+    situation_tree(Scale, Observed, Request.goal, Options1, Tree).
 
 %!  situation_children(+Scale, +Goal, +Beliefs:list, -Pairs:list) is det.
 %
