@@ -1,0 +1,172 @@
+:- module(blocks_brute,
+          [ brute_plan/5                % +Scale, +Observed, +Goal, -Plan, -Reached
+          ]).
+
+/** <module> Brute-force reference planner for the paper's belief model
+
+Breadth-first search over joint belief vectors (one pb(P, Main) per
+column, qbelief_paper), with a visited set.  Moves are tried in lexical
+order `move(1,2)`, `move(1,3)`, ..., `move(2,1)`, ..., so the first goal
+situation found is reached by the shortest plan that comes first in
+lexical order.  When no situation satisfies the goal, the whole reachable
+space is explored and the closest situation is returned: most columns
+whose goal test holds, then the smallest sum of quality-index distances
+between main belief and goal, then the fewest moves (first found).
+
+This is the oracle of the tests of blocks_optimal; it is exponential in
+the number of columns and meant for 2-5 columns on small scales.
+
+    ?- paper_scale(S), brute_plan(S, [medium,small,zero,large,medium],
+                                   [small,small,medium,medium,small], P, R),
+       length(P, N).
+    N = 9, R = true.
+*/
+
+:- use_module(library(assoc)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(error)).
+:- use_module(library(qbelief/scale)).
+:- use_module(library(qbelief/paper)).
+
+%!  brute_plan(+Scale, +Observed:list(atom), +Goal:list(atom),
+%!             -Plan:list, -Reached:boolean) is det.
+%
+%   Plan is the lexically first shortest plan reaching Goal (Reached =
+%   true), or the plan to the closest reachable situation (Reached =
+%   false).
+
+brute_plan(Scale, Observed, Goal, Plan, Reached) :-
+    must_be(list(atom), Observed),
+    must_be(list(atom), Goal),
+    maplist(observed_belief(Scale), Observed, Bs0),
+    belief_table(Scale, Goal, Bs0, Table),
+    length(Observed, N),
+    numlist(1, N, Cols),
+    findall(X-Y, ( member(X, Cols), member(Y, Cols), X =\= Y ), Moves),
+    closeness(Table, Goal, Bs0, 0, Key0),
+    list_to_assoc([Bs0-true], Visited0),
+    (   Key0 = k(0, _, _)
+    ->  Plan = [], Reached = true
+    ;   bfs([Bs0-[]], [], Table, Goal, Moves, 0, Visited0,
+            best(Key0, []), Plan, Reached)
+    ).
+
+%   belief_table(+Scale, +Goals, +Beliefs, -Table): for every belief
+%   reachable from Beliefs, t(After take or none, After put) and, for
+%   each goal quality, c(Holds, Distance).  Computed with the model once.
+belief_table(Scale, Goals, Bs0, table(Trans, Close)) :-
+    sort(Bs0, Start),
+    closure(Start, Scale, [], All),
+    maplist(belief_transition(Scale), All, TransPairs),
+    list_to_assoc(TransPairs, Trans),
+    scale_quality_names(Scale, Names),
+    sort(Goals, GoalSet),
+    findall((G-B)-c(H, D),
+            ( member(G, GoalSet),
+              member(B, All),
+              goal_closeness(Scale, Names, G, B, H, D)
+            ),
+            ClosePairs),
+    list_to_assoc(ClosePairs, Close).
+
+closure([], _, Seen, Seen).
+closure([B|Bs], Scale, Seen0, Seen) :-
+    (   memberchk(B, Seen0)
+    ->  closure(Bs, Scale, Seen0, Seen)
+    ;   belief_after_put(Scale, B, BP),
+        (   take_possible(Scale, B)
+        ->  belief_after_take(Scale, B, BT),
+            Next = [BT, BP|Bs]
+        ;   Next = [BP|Bs]
+        ),
+        closure(Next, Scale, [B|Seen0], Seen)
+    ).
+
+belief_transition(Scale, B, B-t(Take, Put)) :-
+    (   take_possible(Scale, B)
+    ->  belief_after_take(Scale, B, Take)
+    ;   Take = none
+    ),
+    belief_after_put(Scale, B, Put).
+
+goal_closeness(Scale, Names, G, B, H, D) :-
+    (   goal_holds(Scale, B, G)
+    ->  H = 0
+    ;   H = 1
+    ),
+    B = pb(_, Main),
+    nth0(IM, Names, Main), !,
+    nth0(IG, Names, G), !,
+    D is abs(IM - IG).
+
+%   bfs(+Frontier, +Next, ...): level by level, order preserved.
+bfs([], [], _, _, _, _, _, best(_, Rev), Plan, false) :-
+    !,
+    reverse(Rev, Plan).
+bfs([], Next0, Table, Goal, Moves, D0, Vis, Best, Plan, Reached) :-
+    !,
+    reverse(Next0, Next),
+    D is D0 + 1,
+    bfs(Next, [], Table, Goal, Moves, D, Vis, Best, Plan, Reached).
+bfs([Bs-Rev|Front], Next0, Table, Goal, Moves, D, Vis0, Best0,
+    Plan, Reached) :-
+    D1 is D + 1,
+    expand(Moves, Bs, Rev, Table, Goal, D1, Vis0, Vis, Next0, Next,
+           Best0, Best, Found),
+    (   Found = found(FRev)
+    ->  reverse(FRev, Plan), Reached = true
+    ;   bfs(Front, Next, Table, Goal, Moves, D, Vis, Best, Plan, Reached)
+    ).
+
+expand([], _, _, _, _, _, Vis, Vis, Next, Next, Best, Best, none).
+expand([X-Y|Ms], Bs, Rev, Table, Goal, D, Vis0, Vis, Next0, Next,
+       Best0, Best, Found) :-
+    Table = table(Trans, _),
+    nth1(X, Bs, BX),
+    get_assoc(BX, Trans, t(BX1, _)),
+    (   BX1 \== none
+    ->  nth1(Y, Bs, BY),
+        get_assoc(BY, Trans, t(_, BY1)),
+        replace(Bs, 1, X, BX1, Y, BY1, Bs1),
+        (   get_assoc(Bs1, Vis0, _)
+        ->  expand(Ms, Bs, Rev, Table, Goal, D, Vis0, Vis, Next0, Next,
+                   Best0, Best, Found)
+        ;   put_assoc(Bs1, Vis0, true, Vis1),
+            Rev1 = [move(X,Y)|Rev],
+            closeness(Table, Goal, Bs1, D, Key),
+            (   Key = k(0, _, _)
+            ->  Found = found(Rev1), Vis = Vis1, Next = Next0, Best = Best0
+            ;   Best0 = best(Key0, _),
+                (   Key @< Key0
+                ->  Best1 = best(Key, Rev1)
+                ;   Best1 = Best0
+                ),
+                expand(Ms, Bs, Rev, Table, Goal, D, Vis1, Vis,
+                       [Bs1-Rev1|Next0], Next, Best1, Best, Found)
+            )
+        )
+    ;   expand(Ms, Bs, Rev, Table, Goal, D, Vis0, Vis, Next0, Next,
+               Best0, Best, Found)
+    ).
+
+replace([], _, _, _, _, _, []).
+replace([B|Bs], I, X, BX, Y, BY, [B1|Bs1]) :-
+    (   I =:= X
+    ->  B1 = BX
+    ;   I =:= Y
+    ->  B1 = BY
+    ;   B1 = B
+    ),
+    I1 is I + 1,
+    replace(Bs, I1, X, BX, Y, BY, Bs1).
+
+%   closeness(+Table, +Goal, +Beliefs, +Moves, -Key): k(Failing,
+%   Distance, Moves); smaller is closer, Failing = 0: the goal holds.
+closeness(table(_, Close), Goal, Bs, D, k(Failing, Dist, D)) :-
+    foldl(column_closeness(Close), Goal, Bs, 0-0, Failing-Dist).
+
+column_closeness(Close, G, B, F0-D0, F-D) :-
+    get_assoc(G-B, Close, c(H, D1)),
+    F is F0 + H,
+    D is D0 + D1.
