@@ -249,12 +249,12 @@ fluent_goal(F, M, Vals, G, V) :-
     F =.. [N|Args0],
     maplist(arg_goal(M, Vals), Args0, Gs, Args),
     F1 =.. [N|Args],
-    (   Gs = [],
+    conj(Gs, GA),
+    (   GA == true,
         ground(F1),
         M:'$golog_fluent'(F1, I)
     ->  G = arg(I, Vals, V)
-    ;   append(Gs, [golog_state:fluent_value_in(M, F1, Vals, V)], All),
-        conj(All, G)
+    ;   conj([GA, golog_state:fluent_value_in(M, F1, Vals, V)], G)
     ).
 
 fluent_term(M, T, Kind) :-

@@ -84,9 +84,8 @@ values_after(Domain, Action, Id, Values0, Values) :-
     ->  Values = Values0
     ;   keysort(Effects0, Effects1),
         merge_effects(Effects1, Domain, Action, Effects),
-        Values0 =.. [F|Vs0],
-        apply_effects(Effects, 1, Vs0, Vs),
-        Values =.. [F|Vs]
+        duplicate_term(Values0, Values),
+        set_effects(Effects, Values)
     ).
 
 merge_effects([], _, _, []).
@@ -118,16 +117,10 @@ same_value(V1, V2) :-
         V1 =:= V2
     ).
 
-apply_effects([], _, Vs, Vs).
-apply_effects([I-V|Es], J, [V0|Vs0], [V1|Vs]) :-
-    (   I =:= J
-    ->  V1 = V,
-        Es1 = Es
-    ;   V1 = V0,
-        Es1 = [I-V|Es]
-    ),
-    J1 is J + 1,
-    apply_effects(Es1, J1, Vs0, Vs).
+set_effects([], _).
+set_effects([I-V|Es], Values) :-
+    setarg(I, Values, V),
+    set_effects(Es, Values).
 
 prolog:message(error(qgolog(conflicting_effects(A, F, V1, Src1, V2, Src2)), _)) -->
     [ 'Action ~q gives fluent ~q two values: ~q by the law at ~w and ~q by the law at ~w.'-
