@@ -58,11 +58,14 @@ test_files([], Files) :-
     !,
     absolute_file_name(qgolog(test), Dir, [file_type(directory)]),
     directory_files(Dir, Entries),
-    include([E]>>(sub_atom(E, 0, _, _, test_), file_name_extension(_, pl, E)),
-            Entries, Names0),
+    include(test_file_name, Entries, Names0),
     msort(Names0, Names),
-    maplist([N, F]>>directory_file_path(Dir, N, F), Names, Files).
+    maplist(directory_file_path(Dir), Names, Files).
 test_files(Files, Files).
+
+test_file_name(E) :-
+    sub_atom(E, 0, _, _, test_),
+    file_name_extension(_, pl, E).
 
 load_test_file(File) :-
     load_files(File, [if(not_loaded)]).

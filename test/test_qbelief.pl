@@ -60,7 +60,7 @@ test_scale(S) :- width_scale(2, [zero, small, medium, large], S).
 test_scale(S) :- width_scale(3, [zero, small, medium, large], S).
 test_scale(S) :- width_scale(5, [zero, low, mid, high, top, max], S).
 
-:- begin_tests(paper_tables_1_2).
+:- begin_tests(qbelief_tables_1_2).
 
 test(table1_rows, forall(member(Q, [large, medium, small, zero]))) :-
     paper_table2(11, Rows),
@@ -85,9 +85,9 @@ test(table_above_top, throws(error(qgolog(count_out_of_scale(13, 12)), _))) :-
     paper_scale(S),
     belief_table(S, 13, _).
 
-:- end_tests(paper_tables_1_2).
+:- end_tests(qbelief_tables_1_2).
 
-:- begin_tests(paper_model).
+:- begin_tests(qbelief_paper_model).
 
 test(observed_large) :-
     paper_scale(S),
@@ -186,9 +186,9 @@ test(goal_positions_agree_with_goal_holds,
                assertion(In == Exp)
            )).
 
-:- end_tests(paper_model).
+:- end_tests(qbelief_paper_model).
 
-:- begin_tests(scales).
+:- begin_tests(qbelief_scales).
 
 test(paper_granularity, G == 4) :-
     paper_scale(S),
@@ -235,4 +235,4 @@ test(no_zero, throws(error(qgolog(not_paper_scale(custom, no_zero)), _))) :-
 test(missing_file, throws(error(qgolog(bad_scale('no/such.json', no_file)), _))) :-
     scale_from_file('no/such.json', _).
 
-:- end_tests(scales).
+:- end_tests(qbelief_scales).

@@ -122,10 +122,13 @@ main_after(Scale, P, Main0, Main) :-
     position_degrees(Scale, P, Pairs),
     pairs_values(Pairs, Degrees),
     max_list(Degrees, Max),
-    (   include([_-D]>>(D =:= Max), Pairs, [Q-_])
+    (   include(degree_is(Max), Pairs, [Q-_])
     ->  Main = Q
     ;   Main = Main0
     ).
+
+degree_is(Max, _-D) :-
+    D =:= Max.
 
 %!  goal_holds(+Scale, +Belief, +Goal) is semidet.
 %

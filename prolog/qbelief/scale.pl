@@ -230,10 +230,13 @@ parse_quality(Scale, Text, Quality) :-
     (   memberchk(A, Names)
     ->  Quality = A
     ;   atom_length(A, 1),
-        include([N]>>sub_atom(N, 0, 1, _, A), Names, [Q])
+        include(initial_letter(A), Names, [Q])
     ->  Quality = Q
     ;   throw(error(qgolog(unknown_quality(Text, Names)), _))
     ).
+
+initial_letter(Letter, Name) :-
+    sub_atom(Name, 0, 1, _, Letter).
 
 %!  scale_granularity(+Scale, -G:positive_integer) is det.
 %
