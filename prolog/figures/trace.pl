@@ -94,9 +94,9 @@ write_trace_svg(Out, Result0, Options) :-
     length(Result.trace, NSteps),
     Steps is NSteps - 1,
     Left = 70, PlotTop = 56, PlotH = 240,
-    Step is max(8, min(48, 640 / max(1, Steps))),
-    PlotW is Step * max(1, Steps),
-    W is Left + PlotW + 150,
+    PlotW = 560,
+    Step is PlotW / max(1, Steps),
+    W is Left + PlotW + 200,
     H is PlotTop + PlotH + 70,
     Bottom is PlotTop + PlotH,
     (   Of == goal
@@ -153,7 +153,7 @@ write_trace_svg(Out, Result0, Options) :-
              svg_line(Out, LgX, LgY, LgX2, LgY, [stroke=C, 'stroke-width'=3]),
              nth1(I, Result.goal, G),
              quality_label(G, GL),
-             format(atom(Lab), 'column ~w (~w)', [I, GL]),
+             format(atom(Lab), 'column ~w, goal ~w', [I, GL]),
              TX is LgX2 + 6, TY is LgY + 4,
              svg_text(Out, TX, TY, [], Lab) )),
     svg_end(Out).

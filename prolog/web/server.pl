@@ -68,7 +68,11 @@ web_server_start(Options, Port) :-
     option(workers(Workers), Options, 4),
     must_be(nonneg, Port0),
     must_be(atom, Host),
-    must_be(positive_number, Limit),
+    must_be(number, Limit),
+    (   Limit > 0
+    ->  true
+    ;   domain_error(positive_time_limit, Limit)
+    ),
     register_handlers(Limit),
     (   Port0 =:= 0
     ->  true
