@@ -116,14 +116,14 @@ function drawWorld() {
     degrees = believed.map((q) => Object.fromEntries(names.map((n) => [n, n === q ? 1 : 0])));
   }
   const top = Math.max(topCount(scale), ...counts);
-  const block = Math.max(9, Math.min(16, Math.floor(240 / top)));
-  const barW = Math.max(6, Math.min(11, Math.floor(48 / names.length)));
-  const colW = 22 + 8 + names.length * (barW + 2) + 26;
+  const block = Math.max(10, Math.min(22, Math.floor(300 / top)));
+  const barW = Math.max(8, Math.min(14, Math.floor(64 / names.length)));
+  const colW = 26 + 8 + names.length * (barW + 2) + 30;
   const left = 20;
   const tableY = 40 + top * block + 6;
   const width = left + counts.length * colW + 10;
   const height = tableY + 78;
-  const svg = svgEl('svg', { viewBox: `0 0 ${width} ${height}`, width, height,
+  const svg = svgEl('svg', { viewBox: `0 0 ${width} ${height}`,
                             class: 'world-svg', role: 'img',
                             'aria-label': 'columns of blocks and belief degrees' });
   svg.append(svgEl('rect', { x: 8, y: tableY, width: width - 16, height: 6,
@@ -140,20 +140,20 @@ function drawWorld() {
     }
     const trueQ = countQuality(scale, count);
     for (let k = 0; k < count; k++) {
-      g.append(svgEl('rect', { x, y: tableY - (k + 1) * block, width: 22, height: block - 1,
+      g.append(svgEl('rect', { x, y: tableY - (k + 1) * block, width: 26, height: block - 1,
                                fill: trueQ ? qualityColour(scale, trueQ) : '#bdbdbd',
                                stroke: '#37474f', 'stroke-width': 0.8, rx: 2,
                                class: 'block' }));
     }
     // click target for editing the initial counts
-    const hit = svgEl('rect', { x: x - 4, y: 30, width: 30, height: tableY - 30,
+    const hit = svgEl('rect', { x: x - 4, y: 30, width: 34, height: tableY - 30,
                                 fill: 'transparent', class: 'edit-target' });
     hit.addEventListener('click', (ev) => editColumn(i, ev, hit));
     g.append(hit);
-    g.append(svgEl('text', { x: x + 11, y: tableY - count * block - 5, 'text-anchor': 'middle',
+    g.append(svgEl('text', { x: x + 13, y: tableY - count * block - 5, 'text-anchor': 'middle',
                              class: 'count-label' }, String(count)));
     // belief bars
-    const bx0 = x + 30;
+    const bx0 = x + 34;
     const barH = tableY - 40;
     names.forEach((n, j) => {
       const d = degrees[i][n] || 0;
@@ -183,8 +183,8 @@ function drawWorld() {
     svg.append(g);
   });
   if (action) {
-    const fx = left + (action[0] - 1) * colW + 11;
-    const tx = left + (action[1] - 1) * colW + 11;
+    const fx = left + (action[0] - 1) * colW + 13;
+    const tx = left + (action[1] - 1) * colW + 13;
     const y = 22;
     const path = svgEl('path', { d: `M ${fx} ${y + 8} C ${fx} ${y - 10}, ${tx} ${y - 10}, ${tx} ${y + 8}`,
                                  fill: 'none', stroke: failed ? '#c62828' : '#37474f',
