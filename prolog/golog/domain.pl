@@ -303,10 +303,12 @@ statics(Classified, Statics) :-
 
 %   Bodies may only call predicates of the domain and safe builtins.
 
-check_bodies(M, decl(_, _, B, Src)) :-
+check_bodies(M, Classified) :-
+    classified_body(Classified, B, Src),
     in_src(Src, body_check(M, B)).
-check_bodies(M, static(_, B, Src)) :-
-    in_src(Src, body_check(M, B)).
+
+classified_body(decl(_, _, B, Src), B, Src).
+classified_body(static(_, B, Src), B, Src).
 
 body_check(_, G) :-
     var(G),
@@ -337,16 +339,18 @@ control(aggregate_all(_, G, _), [G]).
 %   assert_item(+M, +Classified, -Ref): store the clause; Ref-Src for the
 %   enumerating declarations, none otherwise.
 
-assert_item(M, static(H, B, Src), none) :-
-    in_src(Src, assert_clause(M, (H :- B), _)).
-assert_item(M, decl(Decl, H, B, Src), Ref) :-
-    decl_store(Decl, H, B, Src, Stored, Enumerating),
+assert_item(M, Classified, Ref) :-
+    item_store(Classified, Stored, Enumerating, Src),
     in_src(Src, assert_clause(M, Stored, Ref0)),
     (   Enumerating == true
     ->  Ref = Ref0-Src,
         assertz(M:'$golog_decl_src'(Ref0, Src))
     ;   Ref = none
     ).
+
+item_store(static(H, B, Src), (H :- B), false, Src).
+item_store(decl(Decl, H, B, Src), Stored, Enumerating, Src) :-
+    decl_store(Decl, H, B, Src, Stored, Enumerating).
 
 assert_clause(M, Clause, Ref) :-
     catch(assertz(M:Clause, Ref),
