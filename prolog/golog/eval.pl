@@ -51,7 +51,7 @@ laws once, per ground action.  holds/3 compiles and calls.
 
 holds(Domain, Cond, State) :-
     state_values(State, Values),
-    holds_values(Domain, Cond, Values).
+    once(holds_values(Domain, Cond, Values)).
 
 %!  holds_values(+Domain, +Cond, +Values) is nondet.
 %

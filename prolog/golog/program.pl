@@ -18,6 +18,7 @@ The user writes programs in IndiGolog syntax (the paper, figs 5-9):
     Action              a primitive action (unbound arguments range over
                         the domain's actions)
     Call                a procedure declared by proc(Call, Body)
+    Var                 a variable: any primitive action (pi(A, A))
 
 program_internal/4 checks a program against its domain and gives the form
 the interpreter (golog_trans) works on, so the interpreter chooses clauses
@@ -50,10 +51,9 @@ program_internal(Domain, Program, Context, Internal) :-
     must_be(atom, Domain),
     internal(Program, Domain, Context, Internal).
 
-internal(P, _, _, _) :-
+internal(P, _, _, act(P)) :-
     var(P),
-    !,
-    throw(error(qgolog(unknown_construct(P)), _)).
+    !.
 internal([], _, _, []) :- !.
 internal([P|Ps], M, Cx, [I|Is]) :- !,
     internal(P, M, Cx, I),
