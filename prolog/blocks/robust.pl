@@ -4,7 +4,8 @@
             plan_success_probability/7,     % +Scale, +Observed, +Goal, +Plan, +Options, -P, -PColumns
             column_change_probability/5,    % +Scale, +Dist, +Goal, +Change, -P
             column_priors/4,                % +Scale, +Observed, +Options, -Dists
-            plan_changes/3                  % +Columns, +Plan, -Changes
+            plan_changes/3,                 % +Columns, +Plan, -Changes
+            robust_plan_distributions/4     % +Scale, +Dists, +Goal, -Result
           ]).
 
 /** <module> Robust plans: the exact chance that an open-loop plan succeeds
@@ -107,6 +108,27 @@ robust_plan(Scale, Observed, Goal, Options, Result) :-
     maplist(goal_bounds(Scale), Goal, GoalBounds),
     robust_plan_(Scale, Dists, GoalBounds, Result).
 
+%!  robust_plan_distributions(+Scale, +Dists:list, +Goal:list(atom), -Result) is det.
+%
+%   As robust_plan/5, but the belief about each column is given directly
+%   as a count distribution (`Count-P` pairs, counts ascending, P > 0,
+%   summing to 1), e.g. the belief of an online robot after moves and
+%   observations.
+%
+%   @error qgolog(length_mismatch(Dists, Goal)); qgolog(unknown_quality(Q, Names)).
+
+robust_plan_distributions(Scale, Dists, Goal, Result) :-
+    must_be(list(list), Dists),
+    must_be(list, Goal),
+    length(Dists, N),
+    length(Goal, M),
+    (   N =:= M
+    ->  true
+    ;   throw(error(qgolog(length_mismatch(Dists, Goal)), _))
+    ),
+    maplist(goal_bounds(Scale), Goal, GoalBounds),
+    robust_plan_(Scale, Dists, GoalBounds, Result).
+
 robust_plan_(Scale, Dists, GoalBounds, Result) :-
     maplist(positive_choices, Dists, GoalBounds, Choices1),
     (   best_changes(Choices1, Changes, PColumns)
@@ -157,8 +179,11 @@ column_priors(Scale, Observed, Options, Dists) :-
         ;   throw(error(qgolog(bad_priors(Priors, N)), _))
         ),
         maplist(column_prior(Scale), Observed, Priors, Dists)
-    ;   maplist([Q, D]>>column_prior(Scale, Q, uniform, D), Observed, Dists)
+    ;   maplist(uniform_prior(Scale), Observed, Dists)
     ).
+
+uniform_prior(Scale, Q, Dist) :-
+    column_prior(Scale, Q, uniform, Dist).
 
 column_prior(Scale, Q, uniform, Dist) :-
     !,

@@ -127,12 +127,15 @@ add_mass_between(Low, High, N-M, S0, S) :-
 degrees_main(Pairs, Main0, Main) :-
     pairs_values(Pairs, Ds),
     max_list(Ds, Max),
-    include([_-D]>>(D =:= Max), Pairs, Tied),
+    include(degree_equal(Max), Pairs, Tied),
     pairs_keys(Tied, TiedQs),
     (   memberchk(Main0, TiedQs)
     ->  Main = Main0
     ;   TiedQs = [Main|_]
     ).
+
+degree_equal(Max, _-D) :-
+    D =:= Max.
 
 %!  interval_degrees(+Scale, +Belief, -Pairs) is det.
 %

@@ -244,10 +244,13 @@ probability_observe(Scale, Quality, E, B0, B) :-
     pairs_values(Joint, Ps),
     sum_list(Ps, Z),
     (   Z > 0
-    ->  maplist([N-P, N-Q]>>(Q is P rdiv Z), Joint, Dist),
+    ->  maplist(normalised(Z), Joint, Dist),
         with_main(Scale, Dist, Quality, B)
     ;   throw(error(qgolog(inconsistent_observation(Quality, B0)), _))
     ).
+
+normalised(Z, N-P, N-Q) :-
+    Q is P rdiv Z.
 
 joint_seen(Scale, E, Quality, N-P, N-J) :-
     seen_likelihood(Scale, E, N, Quality, L),
