@@ -336,6 +336,13 @@ test(takes_from_possibly_empty_zero_column_never_pay) :-
     assertion(R.plan == []),
     assertion(R.guaranteed == true).
 
+test(from_distributions) :-
+    paper_scale(S),
+    uniform_distribution(5, 8, D1),
+    robust_plan_distributions(S, [D1, [0-1r2, 3-1r2]], [large, zero], R),
+    assertion(R.changes == [3, -3]),
+    assertion(R.p_success == 3r8).
+
 :- end_tests(robust_cases).
 
 :- begin_tests(robust_errors).
@@ -376,5 +383,12 @@ test(bad_move) :-
     caught(plan_success_probability(S, [small, zero], [small, zero],
                                     [move(1, 1)], _, _),
            qgolog(bad_move(move(1, 1), 2))).
+
+test(bad_distribution) :-
+    paper_scale(S),
+    caught(robust_plan_distributions(S, [[1-1r2, 2-1r4]], [small], _),
+           qgolog(bad_distribution(_))),
+    caught(robust_plan_distributions(S, [[2-1r2, 1-1r2]], [small], _),
+           qgolog(bad_distribution(_))).
 
 :- end_tests(robust_errors).

@@ -115,11 +115,14 @@ robust_plan(Scale, Observed, Goal, Options, Result) :-
 %   summing to 1), e.g. the belief of an online robot after moves and
 %   observations.
 %
-%   @error qgolog(length_mismatch(Dists, Goal)); qgolog(unknown_quality(Q, Names)).
+%   @error qgolog(length_mismatch(Dists, Goal)); qgolog(unknown_quality(Q, Names));
+%   qgolog(bad_distribution(Dist)) for a list that is not such a
+%   distribution.
 
 robust_plan_distributions(Scale, Dists, Goal, Result) :-
     must_be(list(list), Dists),
     must_be(list, Goal),
+    maplist(check_distribution, Dists),
     length(Dists, N),
     length(Goal, M),
     (   N =:= M
@@ -128,6 +131,24 @@ robust_plan_distributions(Scale, Dists, Goal, Result) :-
     ),
     maplist(goal_bounds(Scale), Goal, GoalBounds),
     robust_plan_(Scale, Dists, GoalBounds, Result).
+
+check_distribution(Dist) :-
+    (   Dist = [_|_],
+        maplist(distribution_entry, Dist),
+        pairs_keys(Dist, Counts),
+        sort(0, @<, Counts, Counts),
+        pairs_values(Dist, Ps),
+        sum_list(Ps, Sum),
+        Sum =:= 1
+    ->  true
+    ;   throw(error(qgolog(bad_distribution(Dist)), _))
+    ).
+
+distribution_entry(N-P) :-
+    integer(N),
+    N >= 0,
+    rational(P),
+    P > 0.
 
 robust_plan_(Scale, Dists, GoalBounds, Result) :-
     maplist(positive_choices, Dists, GoalBounds, Choices1),
@@ -415,5 +436,7 @@ prolog:message(error(qgolog(length_mismatch(Observed, Goal)), _)) -->
     [ 'The goal ~q has ~w columns but ~w columns were observed (~q).'-[Goal, M, N, Observed] ].
 prolog:message(error(qgolog(bad_priors(Priors, N)), _)) -->
     [ 'Bad priors ~q: expected a list of ~w entries, each uniform or a list of Count-Weight pairs.'-[Priors, N] ].
+prolog:message(error(qgolog(bad_distribution(Dist)), _)) -->
+    [ 'Bad count distribution ~q: expected Count-P pairs, counts ascending, exact P > 0 summing to 1.'-[Dist] ].
 prolog:message(error(qgolog(bad_move(Move, N)), _)) -->
     [ 'Bad move ~q: a move is move(From, To) with distinct columns between 1 and ~w.'-[Move, N] ].
