@@ -65,7 +65,10 @@ write_paper_figures(Dir) :-
 %!  membership_figure(+Scale, +File) is det.
 
 membership_figure(Scale, File) :-
-    svg_to_file(File, [Out]>>write_membership_svg(Out, Scale)).
+    svg_to_file(File, membership_writer(Scale)).
+
+membership_writer(Scale, Out) :-
+    write_membership_svg(Out, Scale).
 
 %!  scenario_figure(+Request:dict, +Options:list, +File) is det.
 %

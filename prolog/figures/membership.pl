@@ -126,9 +126,16 @@ write_membership_svg(Out, Scale) :-
     svg_end(Out).
 
 curve_points(triangular, Points, Left, Bottom, Step, PlotH, XY) :-
-    maplist([C-D, X-Y]>>(X is Left + C*Step, Y is Bottom - D*PlotH), Points, XY).
+    maplist(point_xy(Left, Bottom, Step, PlotH), Points, XY).
 curve_points(crisp, Points, Left, Bottom, Step, PlotH, XY) :-
-    foldl([C-D, XY0, XY1]>>(X0 is Left + (C-0.5)*Step, X1 is Left + (C+0.5)*Step,
-                          Y is Bottom - D*PlotH,
-                          append(XY0, [X0-Y, X1-Y], XY1)),
-          Points, [], XY).
+    foldl(crisp_xy(Left, Bottom, Step, PlotH), Points, [], XY).
+
+point_xy(Left, Bottom, Step, PlotH, C-D, X-Y) :-
+    X is Left + C*Step,
+    Y is Bottom - D*PlotH.
+
+crisp_xy(Left, Bottom, Step, PlotH, C-D, XY0, XY) :-
+    X0 is Left + (C-0.5)*Step,
+    X1 is Left + (C+0.5)*Step,
+    Y is Bottom - D*PlotH,
+    append(XY0, [X0-Y, X1-Y], XY).

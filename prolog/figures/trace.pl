@@ -69,9 +69,12 @@ dict_keys_in_scale_order(D, Qualities) :-
     pairs_keys(Pairs, Keys),
     Known = [zero, small, medium, large],
     (   subtract(Keys, Known, [])
-    ->  include([Q]>>memberchk(Q, Keys), Known, Qualities)
+    ->  include(member_of(Keys), Known, Qualities)
     ;   Qualities = Keys
     ).
+
+member_of(List, X) :-
+    memberchk(X, List).
 
 pairs_keys([], []).
 pairs_keys([K-_|Ps], [K|Ks]) :-

@@ -51,6 +51,9 @@ api_solve(Body, Scales, Result) :-
     (   get_dict(scale, Body, Name), atom(Name)
     ->  named_scale(Scales, Name, Scale),
         Body1 = Body.put(scale, Scale)
+    ;   get_dict(scale, Body, Object), is_dict(Object)
+    ->  scale_from_json(Object, Scale),
+        Body1 = Body.put(scale, Scale)
     ;   Body1 = Body
     ),
     scenario_from_json(Body1, Request),

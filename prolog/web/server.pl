@@ -73,28 +73,39 @@ web_server_start(Options, Port) :-
     ->  true
     ;   domain_error(positive_time_limit, Limit)
     ),
-    register_handlers(Limit),
+    register_handlers,
     (   Port0 =:= 0
     ->  true
     ;   Port = Port0
     ),
-    http_server(http_dispatch, [port(Host:Port), workers(Workers)]).
+    web_root(Top),
+    directory_file_path(Top, scales, ScaleDir),
+    http_server(web_dispatch(ctx(Limit, ScaleDir)),
+                [port(Host:Port), workers(Workers)]).
+
+%   Each server has its own settings (time limit, scale folder), handed to
+%   the handlers of its requests in a global variable of the worker thread.
+:- public web_dispatch/2.
+web_dispatch(Ctx, Request) :-
+    b_setval(web_ctx, Ctx),
+    http_dispatch(Request).
+
+request_ctx(Ctx) :-
+    b_getval(web_ctx, Ctx).
 
 %!  web_server_stop(+Port) is det.
 
 web_server_stop(Port) :-
     http_stop_server(Port, []).
 
-register_handlers(Limit) :-
+register_handlers :-
     web_root(Top),
     directory_file_path(Top, web, Web),
-    directory_file_path(Top, scales, ScaleDir),
-    Ctx = ctx(Limit, ScaleDir),
-    http_handler(root(api/solve), solve_handler(Ctx), [id(api_solve)]),
-    http_handler(root(api/beliefs), beliefs_handler(Ctx), [id(api_beliefs)]),
-    http_handler(root(api/scales), scales_handler(Ctx), [id(api_scales)]),
-    http_handler(root(api/tree), tree_handler(Ctx), [id(api_tree)]),
-    http_handler(root(api/figure/'membership.svg'), membership_handler(Ctx),
+    http_handler(root(api/solve), solve_handler, [id(api_solve)]),
+    http_handler(root(api/beliefs), beliefs_handler, [id(api_beliefs)]),
+    http_handler(root(api/scales), scales_handler, [id(api_scales)]),
+    http_handler(root(api/tree), tree_handler, [id(api_tree)]),
+    http_handler(root(api/figure/'membership.svg'), membership_handler,
                  [id(api_membership)]),
     http_handler(root(api), not_found_handler, [prefix, id(api_other)]),
     http_handler(root(.), static_handler(Web), [prefix, id(static)]).
@@ -126,7 +137,8 @@ send_reply(svg(SVG)) :-
 reply_error(Status, Message) :-
     reply_json_dict(_{error:Message}, [status(Status)]).
 
-solve_handler(Ctx, Request) :-
+solve_handler(Request) :-
+    request_ctx(Ctx),
     (   memberchk(method(post), Request)
     ->  answer(Ctx, solve_reply(Ctx, Request))
     ;   reply_error(405, "Use POST for /api/solve, with a JSON body.")
@@ -156,7 +168,8 @@ read_json_body(Request, Dict) :-
     ;   throw(error(qgolog(web(malformed_json)), _))
     ).
 
-beliefs_handler(Ctx, Request) :-
+beliefs_handler(Request) :-
+    request_ctx(Ctx),
     answer(Ctx, beliefs_reply(Ctx, Request)).
 
 beliefs_reply(ctx(_, ScaleDir), Request, json(Reply)) :-
@@ -175,13 +188,15 @@ beliefs_reply(ctx(_, ScaleDir), Request, json(Reply)) :-
     ),
     api_beliefs(Count, Scale, Reply).
 
-scales_handler(Ctx, _Request) :-
+scales_handler(_Request) :-
+    request_ctx(Ctx),
     answer(Ctx, scales_reply(Ctx)).
 
 scales_reply(ctx(_, ScaleDir), json(Reply)) :-
     api_scales(ScaleDir, Reply).
 
-tree_handler(Ctx, Request) :-
+tree_handler(Request) :-
+    request_ctx(Ctx),
     answer(Ctx, tree_reply(Ctx, Request)).
 
 tree_reply(ctx(_, ScaleDir), Request, Reply) :-
@@ -201,7 +216,8 @@ tree_reply(ctx(_, ScaleDir), Request, Reply) :-
     ;   throw(error(qgolog(bad_parameter(format, Format)), _))
     ).
 
-membership_handler(Ctx, Request) :-
+membership_handler(Request) :-
+    request_ctx(Ctx),
     answer(Ctx, membership_reply(Ctx, Request)).
 
 membership_reply(ctx(_, ScaleDir), Request, svg(SVG)) :-
