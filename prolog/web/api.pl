@@ -271,7 +271,8 @@ error_json(time_limit_exceeded(Limit), 503, _{error:Msg}) :-
     format(string(Msg), 'The request took longer than the time limit of ~w s; try a smaller problem or another planner.', [Limit]).
 error_json(E, Status, _{error:Msg}) :-
     message_text(E, Msg),
-    (   bad_input(E)
+    (   E \= error(existence_error(procedure, _), _),
+        bad_input(E)
     ->  Status = 400
     ;   Status = 500
     ).
@@ -286,7 +287,7 @@ bad_input(error(instantiation_error, _)).
 message_text(E, Msg) :-
     (   catch(phrase(prolog:message(E), Lines), _, fail)
     ->  true
-    ;   catch(phrase(translate_message(E), Lines), _, fail)
+    ;   catch(phrase('$messages':translate_message(E), Lines), _, fail)
     ->  true
     ;   Lines = ['~q'-[E]]
     ),
