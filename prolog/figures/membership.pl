@@ -57,7 +57,7 @@ membership_curves(Scale, Curves) :-
 write_membership_svg(Out, Scale) :-
     membership_curves(Scale, Curves),
     scale_top_count(Scale, Top),
-    Left = 64, Right = 24, PlotTop = 48, PlotH = 220,
+    Left = 64, Right = 24, PlotTop = 58, PlotH = 220,
     Step is max(18, min(44, 560 / max(1, Top))),
     PlotW is Step * Top,
     W is Left + PlotW + Right + 110,
@@ -92,8 +92,9 @@ write_membership_svg(Out, Scale) :-
     XLabelX is Left + PlotW / 2, XLabelY is Bottom + 70,
     svg_text(Out, XLabelX, XLabelY, ['text-anchor'=middle, fill='#333333'],
              'blocks in the column'),
-    YLabelY is PlotTop - 10,
-    svg_text(Out, Left, YLabelY, ['text-anchor'=middle, fill='#333333'], degree),
+    YLabelY is PlotTop - 14,
+    YLabelX is Left - 30,
+    svg_text(Out, YLabelX, YLabelY, [fill='#333333'], 'degree of belief'),
     % interval bands
     forall(nth0(I, Scale.qualities, q(Q, Lo, Hi)),
            ( quality_colour(I, Colour),
