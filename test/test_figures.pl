@@ -182,6 +182,17 @@ test(paper_figures) :-
 
 :- end_tests(figures).
 
+%   Run the CLI with its error messages kept from the test output.
+:- dynamic quiet/0.
+:- multifile user:message_hook/3.
+user:message_hook(_, error, _) :-
+    test_figures:quiet.
+
+quietly_main(Argv, Status) :-
+    setup_call_cleanup(assertz(quiet),
+                       qgolog_main(Argv, Status),
+                       retractall(quiet)).
+
 :- begin_tests(figure_command).
 
 test(membership_file) :-
@@ -211,13 +222,12 @@ test(trace_file_from_scenario) :-
 
 test(bad_input_exits_2) :-
     tmp_svg(b, F),
-    with_output_to(string(_),
-                   ( qgolog_main([figure, pie, '--out', F], S1),
-                     qgolog_main([figure, tree, '--initial', '5,3', '--out', F], S2),
-                     qgolog_main([figure, membership], S3),
-                     qgolog_main([figure, membership, '--out', F, '--bogus'], S4),
-                     qgolog_main([figure, tree, '--initial', '5,3', '--goal', 'L,Q', '--out', F], S5)
-                   )),
-    assertion([S1,S2,S3,S4,S5] == [2,2,2,2,2]).
+    quietly_main([figure, pie, '--out', F], S1),
+    quietly_main([figure, tree, '--initial', '5,3', '--out', F], S2),
+    quietly_main([figure, membership], S3),
+    quietly_main([figure, membership, '--out', F, '--bogus'], S4),
+    quietly_main([figure, tree, '--initial', '5,3', '--goal', 'L,Q', '--out', F], S5),
+    assertion([S1,S2,S3,S4,S5] == [2,2,2,2,2]),
+    assertion(\+ exists_file(F)).
 
 :- end_tests(figure_command).
