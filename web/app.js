@@ -172,7 +172,8 @@ function drawWorld() {
     g.append(svgEl('text', { x: cx, y: tableY + 20, 'text-anchor': 'middle', class: 'col-number' },
                    `column ${i + 1}`));
     g.append(svgEl('text', { x: cx, y: tableY + 36, 'text-anchor': 'middle', class: 'believed',
-                             fill: qualityColour(scale, q) }, `believes ${cap(q)}`));
+                             fill: q === names[0] ? '#616161' : qualityColour(scale, q) },
+                   `believes ${cap(q)}`));
     if (goal) {
       let mark = '';
       let cls = 'goal-label';
