@@ -44,10 +44,25 @@ last seen (golog_online:domain_update/5).
   6. otherwise, if the plan has moves, do its first move (an informed
      gamble; the move's outcome is fed back: a failed move proves its
      column empty);
-  7. otherwise (nothing to move but the goal is uncertain) observe the
-     first column whose observation can change the set of counts it may
-     hold, even if the single observation is not worth its cost; if there
-     is none, stop: `uncertain`.
+  7. otherwise (nothing to move, the goal uncertain, and no observation
+     worth its cost for the success probability) settle the question:
+     observe the column whose observation most likely makes the best plan
+     guaranteed or proves the goal unreachable, if one does with positive
+     probability; else probe: find the shortest run of k equal
+     moves from a column F to a column T (k at most the widest quality
+     interval) after which observing F or T settles the question -- the
+     best plan becomes guaranteed or the goal is proven unreachable --
+     with positive probability (most likely first), commit to those
+     moves as an intention and do them (a failed move ends the probe);
+     rule 5 then chooses the observation.  This is how a column above the
+     top of the scale, which the sensor cannot tell from the top quality,
+     is brought back into view;
+  8. otherwise observe the
+     first column not observed since it last changed (the golog fluent
+     `seen(X)` is `unknown`) whose observation can change the set of
+     counts it may hold, even if the single observation is not worth its
+     cost; if there is none, stop: `uncertain` (with noise, a border
+     count can stay ambiguous however often it is observed).
 
 The executor's step bound ends the run otherwise (`bound`).
 
@@ -83,7 +98,8 @@ T; a failed move conditions F on being empty and changes nothing else.
                  *            AGENT             *
                  *******************************/
 
-%   agent(Scale, Model, E, Cost, Goal, Beliefs, GologState)
+%   agent(Scale, Model, E, Cost, Goal, Beliefs, GologState, Intent)
+%   Intent: the moves of a probe still to do (rule 7 of the policy).
 %   Beliefs: one entry per column, `unknown` or a belief of Model.
 
 %!  online_agent(+Scale, +Model, +Noise, +Cost, +Goal:list(atom), -Agent) is det.
@@ -113,7 +129,7 @@ online_agent(Scale, Model, Noise, Cost, Goal, Agent) :-
     numlist(1, N, Columns),
     online_domain(Columns, Scale, Domain),
     initial_state(Domain, State),
-    Agent = agent(Scale, Model, E, Cost, Goal, Beliefs, State).
+    Agent = agent(Scale, Model, E, Cost, Goal, Beliefs, State, []).
 
 goal_check(Scale, Q) :-
     quality_bounds(Scale, Q, _, _).
@@ -122,7 +138,7 @@ goal_check(Scale, Q) :-
 %
 %   The belief about each column (`unknown` before it is seen).
 
-agent_beliefs(agent(_, _, _, _, _, Beliefs, _), Beliefs).
+agent_beliefs(agent(_, _, _, _, _, Beliefs, _, _), Beliefs).
 
 %!  online_domain(+Columns:list(integer), +Scale, -Domain) is det.
 %
@@ -141,6 +157,8 @@ online_domain(Columns, _Scale, Domain) :-
              poss(move(X4, Y4), neg(X4 = Y4)),
              poss(observe(_), true),
              senses(observe(X5), seen(X5)),
+             causal_val(move(X7, _), seen(X7), unknown, true),
+             causal_val(move(_, Y7), seen(Y7), unknown, true),
              (initially(seen(X6), unknown) :- col(X6))
            ],
            Clauses),
@@ -152,7 +170,7 @@ online_domain(Columns, _Scale, Domain) :-
 %   Reason one of `goal`, `unreachable`, `uncertain`.
 
 agent_decision(Agent, Decision) :-
-    Agent = agent(Scale, Model, _, Cost, Goal, Beliefs, _),
+    Agent = agent(Scale, Model, E, Cost, Goal, Beliefs, State, Intent),
     (   nth1(I, Beliefs, unknown)
     ->  Decision = do(observe(I))
     ;   maplist(model_dist(Model), Beliefs, Dists),
@@ -165,11 +183,17 @@ agent_decision(Agent, Decision) :-
         ;   R.guaranteed == true
         ->  R.plan = [Move|_],
             Decision = do(Move)
+        ;   Intent = [Next|_]
+        ->  Decision = do(Next)
         ;   best_observation(Agent, R.p_success, Gain, Column),
             Gain > Cost
         ->  Decision = do(observe(Column))
         ;   R.plan = [Move|_]
         ->  Decision = do(Move)
+        ;   settling_observation(Agent, Column)
+        ->  Decision = do(observe(Column))
+        ;   best_probe(Agent, [Probe|Probes])
+        ->  Decision = do(Probe, agent(Scale, Model, E, Cost, Goal, Beliefs, State, [Probe|Probes]))
         ;   informative_column(Agent, Column)
         ->  Decision = do(observe(Column))
         ;   Decision = stop(uncertain)
@@ -185,7 +209,7 @@ certain_in_goal(Scale, Dist, Goal) :-
     forall(member(N-_, Dist), ( N >= GL, N =< GH )).
 
 best_observation(Agent, PNow, Gain, Column) :-
-    Agent = agent(_, _, _, _, _, Beliefs, _),
+    Agent = agent(_, _, _, _, _, Beliefs, _, _),
     length(Beliefs, N),
     findall(G-C,
             ( between(1, N, C),
@@ -211,14 +235,14 @@ better_gain(G-C, G0-C0, B) :-
 %   minus PNow.
 
 observation_gain(Agent, Column, Gain, PNow) :-
-    Agent = agent(Scale, Model, _, _, Goal, Beliefs, _),
+    Agent = agent(Scale, Model, _, _, Goal, Beliefs, _, _),
     maplist(model_dist(Model), Beliefs, Dists),
     robust_plan_distributions(Scale, Dists, Goal, R),
     PNow = R.p_success,
     gain_(Agent, PNow, Column, Gain).
 
 gain_(Agent, PNow, Column, Gain) :-
-    Agent = agent(Scale, Model, E, _, Goal, Beliefs, _),
+    Agent = agent(Scale, Model, E, _, Goal, Beliefs, _, _),
     observation_outcomes(Agent, Column, Outcomes),
     foldl(outcome_value(Scale, Model, E, Goal, Beliefs, Column), Outcomes, 0, Expected),
     Gain is Expected - PNow.
@@ -232,7 +256,7 @@ outcome_value(Scale, Model, _E, Goal, Beliefs, Column, PQ-B, V0, V) :-
 %   observation_outcomes(+Agent, +Column, -Outcomes): `P-Belief` for
 %   every quality seen with positive probability, Belief the posterior.
 observation_outcomes(Agent, Column, Outcomes) :-
-    Agent = agent(Scale, Model, E, _, _, Beliefs, _),
+    Agent = agent(Scale, Model, E, _, _, Beliefs, _, _),
     nth1(Column, Beliefs, B),
     model_dist(Model, B, Dist),
     scale_quality_names(Scale, Names),
@@ -251,9 +275,104 @@ seen_term(Scale, E, Q, N-P, S0, S) :-
     seen_likelihood(Scale, E, N, Q, L),
     S is S0 + P * L.
 
+%   best_probe(+Agent, -Actions): the shortest probe, k equal moves from
+%   F to T (k up to the widest quality interval) followed by an
+%   observation of F or T, that settles the question (guaranteed plan or
+%   proven unreachable) with positive probability; among probes of one
+%   length the most likely to settle it, then the first.  Actions are the
+%   moves and the observation.
+best_probe(Agent, Actions) :-
+    Agent = agent(Scale, Model, _, _, _, Beliefs, _, _),
+    length(Beliefs, N),
+    findall(W, ( member(q(_, L, H), Scale.qualities), W is H - L + 1 ), Ws),
+    max_list(Ws, K),
+    between(1, K, Length),
+    findall(V-Probe,
+            ( between(1, N, F),
+              between(1, N, T),
+              F =\= T,
+              nth1(F, Beliefs, BF),
+              model_take_possible(Model, Scale, BF),
+              length(Ms, Length),
+              maplist(=(move(F, T)), Ms),
+              member(C, [F, T]),
+              probe_value(Agent, Ms, C, V),
+              V > 0,
+              append(Ms, [observe(C)], Probe)
+            ),
+            Pairs),
+    Pairs = [V0-P0|Rest],
+    !,
+    foldl(better_probe, Rest, V0-P0, _-Actions).
+
+better_probe(V-M, V0-M0, B) :-
+    (   V > V0
+    ->  B = V-M
+    ;   B = V0-M0
+    ).
+
+%   probe_value(+Agent, +Moves, +Column, -Value): the probability that
+%   Moves (each move's outcome seen; a failed move ends the probe) and
+%   then observing Column settle the question.
+probe_value(Agent, [], Column, Value) :-
+    resolution(Agent, Column, Value).
+probe_value(Agent, [Move|Moves], Column, Value) :-
+    Agent = agent(_, Model, _, _, _, Beliefs, _, _),
+    Move = move(F, _),
+    nth1(F, Beliefs, BF),
+    model_dist(Model, BF, DF),
+    (   DF = [0-P0|_]
+    ->  true
+    ;   P0 = 0
+    ),
+    P1 is 1 - P0,
+    (   P0 > 0
+    ->  agent_after(Move, ok(false), Agent, AgentF),
+        probe_value(AgentF, [], Column, VF)
+    ;   VF = 0
+    ),
+    (   P1 > 0
+    ->  agent_after(Move, ok(true), Agent, AgentT),
+        probe_value(AgentT, Moves, Column, VT)
+    ;   VT = 0
+    ),
+    Value is P0 * VF + P1 * VT.
+
+%   settling_observation(+Agent, -Column): the column whose observation
+%   settles the question most likely (module documentation, rule 7),
+%   if any does with positive probability.
+settling_observation(Agent, Column) :-
+    Agent = agent(_, _, _, _, _, Beliefs, _, _),
+    length(Beliefs, N),
+    findall(P-C,
+            ( between(1, N, C),
+              resolution(Agent, C, P),
+              P > 0
+            ),
+            [P0-C0|Pairs]),
+    foldl(better_gain, Pairs, P0-C0, _-Column).
+
+%   resolution(+Agent, +Column, -P): the probability that observing
+%   Column settles the question: afterwards the best plan is guaranteed
+%   or the goal is proven unreachable.
+resolution(Agent, Column, P) :-
+    Agent = agent(Scale, Model, _, _, Goal, Beliefs, _, _),
+    observation_outcomes(Agent, Column, Outcomes),
+    foldl(settled_mass(Scale, Model, Goal, Beliefs, Column), Outcomes, 0, P).
+
+settled_mass(Scale, Model, Goal, Beliefs, Column, PQ-B, P0, P) :-
+    replace_nth1(Column, Beliefs, B, Beliefs1),
+    maplist(model_dist(Model), Beliefs1, Dists),
+    robust_plan_distributions(Scale, Dists, Goal, R),
+    (   ( R.p_success =:= 0 ; R.p_success =:= 1 )
+    ->  P is P0 + PQ
+    ;   P = P0
+    ).
+
 informative_column(Agent, Column) :-
-    Agent = agent(_, Model, _, _, _, Beliefs, _),
+    Agent = agent(_, Model, _, _, _, Beliefs, State, _),
     nth1(Column, Beliefs, B),
+    state_value(State, seen(Column), unknown),
     observation_outcomes(Agent, Column, Outcomes),
     model_dist(Model, B, Dist),
     member(_-B1, Outcomes),
@@ -275,11 +394,12 @@ same_support(D1, D2) :-
 %   impossible under the belief (a device that contradicts the model).
 
 agent_after(Action, Outcome, Agent0, Agent) :-
-    Agent0 = agent(Scale, Model, E, Cost, Goal, Beliefs0, State0),
+    Agent0 = agent(Scale, Model, E, Cost, Goal, Beliefs0, State0, Intent0),
     beliefs_after(Action, Outcome, Scale, Model, E, Beliefs0, Beliefs),
     State0 = state(Domain, _),
     domain_update(Domain, Action, Outcome, State0, State),
-    Agent = agent(Scale, Model, E, Cost, Goal, Beliefs, State).
+    intent_after(Action, Outcome, Intent0, Intent),
+    Agent = agent(Scale, Model, E, Cost, Goal, Beliefs, State, Intent).
 
 beliefs_after(observe(N), ok(Q), Scale, Model, E, Beliefs0, Beliefs) :-
     nth1(N, Beliefs0, B0),
@@ -303,6 +423,13 @@ beliefs_after(move(F, T), ok(Moved), Scale, Model, _, Beliefs0, Beliefs) :-
     ;   restrict(Model, Scale, move(F, T), 0, 0, BF0, BF),
         replace_nth1(F, Beliefs0, BF, Beliefs)
     ).
+
+%   A probe goes on while its moves succeed and it is followed.
+intent_after(move(F, T), ok(true), [move(F, T)|Intent], Intent) :-
+    !.
+intent_after(observe(C), ok(_), [observe(C)|Intent], Intent) :-
+    !.
+intent_after(_, _, _, []).
 
 %   The belief of a column about which nothing is known: every count of
 %   the scale equally possible.
@@ -416,7 +543,7 @@ online_solve(Request, Result) :-
     get_dict(observe_cost, Request, Cost),
     get_dict(max_steps, Request, MaxSteps),
     online_agent(Scale, Model, Noise, Cost, Goal, Agent0),
-    Agent0 = agent(_, _, _, _, _, _, state(Domain, _)),
+    Agent0 = agent(_, _, _, _, _, _, state(Domain, _), _),
     setup_call_cleanup(
         true,
         run_in_environment(Request, Agent0, Domain, MaxSteps, Run, Final),

@@ -18,7 +18,9 @@ of any domain: everything is passed in as closures of the caller's code
 
     online_run(:Choose, :Update, :Env, +Agent0-Env0, +Options, -Run)
 
-  - `call(Choose, Agent, Decision)`: Decision is `do(Action)` or
+  - `call(Choose, Agent, Decision)`: Decision is `do(Action)`,
+    `do(Action, Agent1)` (the policy also revises its own state, e.g. it
+    commits to an intention; Agent1 is then updated by the outcome), or
     `stop(Reason)` (the policy's verdict, e.g. `goal`, `unreachable`).
   - `call(Env, Action, Env0, Outcome, Env)`: the environment executes
     Action; Outcome is `ok(Result)` (Result the sensing result, e.g. the
@@ -71,7 +73,7 @@ of a domain: progression by the action's causal laws, then (IndiGolog's
 %   documentation).
 %
 %   @error type_error(online_decision, D) when Choose gives something
-%   else than do(Action) or stop(Reason); type_error(online_outcome, O)
+%   else than do(Action), do(Action, Agent) or stop(Reason); type_error(online_outcome, O)
 %   for a bad environment outcome; qgolog(undeclared_online_action(A, D))
 %   when option domain(D) is given and A is none of its actions.
 
@@ -100,7 +102,7 @@ loop(Step, Max, Check, Choose, Update, Env, Agent0, Env0, Events, Reason,
         Reason = Reason0,
         Agent = Agent0,
         EnvF = Env0
-    ;   Decision = do(Action)
+    ;   decision_action(Decision, Agent0, Action, AgentD)
     ->  (   Step > Max
         ->  Events = [],
             Reason = bound,
@@ -109,10 +111,13 @@ loop(Step, Max, Check, Choose, Update, Env, Agent0, Env0, Events, Reason,
         ;   check_action(Check, Action),
             call(Env, Action, Env0, Outcome, Env1),
             outcome_step(Outcome, Check, Action, Step, Max, Choose, Update,
-                         Env, Agent0, Env1, Events, Reason, Agent, EnvF)
+                         Env, AgentD, Env1, Events, Reason, Agent, EnvF)
         )
     ;   type_error(online_decision, Decision)
     ).
+
+decision_action(do(Action), Agent, Action, Agent).
+decision_action(do(Action, Agent1), _, Action, Agent1).
 
 outcome_step(fault(Why), _, Action, Step, _, _, _, _, Agent0, Env1,
              [event(Step, Action, fault(Why), Agent0)], fault(Why), Agent0, Env1) :-
