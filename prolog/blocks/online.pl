@@ -591,8 +591,8 @@ run_result(Request, Run, Final, Result) :-
     run_agent(Run, Agent),
     agent_beliefs(Agent, Beliefs),
     maplist(event_json(Scale, Request.model), Events, JEvents),
-    aggregate_all(count, member(event(_, move(_, _), _, _), Events), Moves),
-    aggregate_all(count, member(event(_, observe(_), _, _), Events), Observations),
+    aggregate_all(count, member(event(_, move(_, _), ok(_), _), Events), Moves),
+    aggregate_all(count, member(event(_, observe(_), sensed(_, _), _), Events), Observations),
     aggregate_all(count, member(event(_, move(_, _), ok(false), _), Events), Failed),
     (   is_list(Final), length(Final, N), length(Goal, N)
     ->  columns_achieved(Scale, Final, Goal, Achieved)

@@ -14,7 +14,8 @@ stdout.  This module knows only the transport; what the requests mean is
 up to the caller (see docs/ONLINE.md for the moving-blocks requests).
 
 The command is split into words (command_words/2: blanks separate words,
-single or double quotes group them, no other shell syntax) and started
+single or double quotes group them, `\"` inside double quotes, no other
+shell syntax) and started
 directly with process_create/3 -- never through a shell.  The first word
 is the program, looked up on PATH unless it contains a `/`.
 
@@ -144,8 +145,9 @@ device_close(device(Pid, In, Out, _)) :-
 %!  command_words(+Command:text, -Words:list(atom)) is det.
 %
 %   Split a command line into words: blanks separate words; a part in
-%   single or double quotes is kept whole (quotes removed); nothing else
-%   is special.
+%   single or double quotes is kept whole (quotes removed; inside double
+%   quotes `\"` stands for `"` and `\\` for `\`); nothing else is
+%   special.
 %
 %   @error qgolog(bad_device_command(Command)) for an unclosed quote.
 
@@ -178,6 +180,7 @@ part(Cs) --> [0''], !, quoted(0'', Cs).
 part([C]) --> [C], { \+ code_type(C, space) }.
 
 quoted(Q, []) --> [Q], !.
+quoted(0'", [C|Cs]) --> [0'\\, C], { memberchk(C, [0'", 0'\\]) }, !, quoted(0'", Cs).
 quoted(Q, [C|Cs]) --> [C], quoted(Q, Cs).
 
 prolog:message(error(qgolog(bad_device_command(Command)), _)) -->
