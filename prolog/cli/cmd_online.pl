@@ -22,6 +22,7 @@ flags or a device fault (the run up to the fault is printed first).
 :- use_module(library(qbelief/noise)).
 :- use_module(library(blocks/scenario)).
 :- use_module(library(blocks/online)).
+:- use_module(library(approach/sim)).
 :- use_module(library(cli/qgolog)).
 :- use_module(library(cli/cmd_solve), [parse_count_list/3]).
 
@@ -38,6 +39,10 @@ opt_type(observe_cost,   observe_cost,   number).
 opt_type(format,         format,         oneof([text, json])).
 opt_type(device,         device,         atom).
 opt_type(device_timeout, device_timeout, number).
+opt_type(domain,         domain,         file(read)).
+opt_type(proc,           proc,           atom).
+opt_type(distance,       distance,       nonneg).
+opt_type(slip,           slip,           number).
 
 opt_help(help(usage), " online [--initial C1,..] --goal Q1,.. [--scenario FILE] [--device CMD] [options]").
 opt_help(initial,        "True initial counts of the simulated world, e.g. 5,3,0,7,10").
@@ -53,6 +58,10 @@ opt_help(observe_cost, "Cost of one observation, in probability of success (defa
 opt_help(format,         "Output format: text (default) or json").
 opt_help(device,         "A device program to act on instead of the simulated world; split into words, no shell").
 opt_help(device_timeout, "Seconds to wait for each device answer (default 5)").
+opt_help(domain,         "Run a procedure of this domain file online against the approach simulator (e.g. domains/approach.pl)").
+opt_help(proc,           "With --domain: the procedure to run (default careful)").
+opt_help(distance,       "With --domain: the true initial distance of the object, in steps (default 8)").
+opt_help(slip,           "With --domain: probability that a step forward slips (default 0)").
 
 %!  cmd_online(+Argv:list(atom)) is det.
 %
@@ -66,14 +75,91 @@ cmd_online(Argv) :-
     ;   format(string(Msg), "online takes no positional arguments (got ~w).", [Positional]),
         cli_fail(Msg)
     ),
-    request_from_options(Options, Request),
-    online_solve(Request, Result),
     option(format(Format), Options, text),
-    print_result(Format, Result),
-    exit_status(Result.stopped, Status),
+    (   domain_run(Options, File, Proc, DOptions)
+    ->  approach_online(File, Proc, DOptions, Result),
+        print_domain_result(Format, Result),
+        domain_exit_status(Result.stopped, Status)
+    ;   request_from_options(Options, Request),
+        online_solve(Request, Result),
+        print_result(Format, Result),
+        exit_status(Result.stopped, Status)
+    ),
     (   Status =:= 0
     ->  true
     ;   throw(qgolog_exit(Status))
+    ).
+
+domain_exit_status("final", 0) :- !.
+domain_exit_status(_, 1).
+
+%   domain_run(+Options, -File, -Proc, -DomainOptions): a --domain run,
+%   or a --scenario file with a "domain" entry (scenarios/approach.json).
+domain_run(Options, File, Proc, DOptions) :-
+    (   option(domain(File0), Options)
+    ->  Base = _{}
+    ;   option(scenario(SFile), Options),
+        json_file_dict(SFile, scenario, Base),
+        is_dict(Base),
+        get_dict(domain, Base, File1)
+    ->  forall(get_dict(K, Base, _), approach_key(K, SFile)),
+        file_directory_name(SFile, Dir),
+        directory_file_path(Dir, '..', Top),
+        (   exists_file(File1)
+        ->  File0 = File1
+        ;   directory_file_path(Top, File1, File0)
+        )
+    ),
+    File = File0,
+    dict_default(proc, Base, careful, Proc0),
+    option(proc(ProcText), Options, Proc0),
+    (   atom(ProcText), catch(term_to_atom(Proc, ProcText), _, fail), callable(Proc)
+    ->  true
+    ;   Proc = ProcText
+    ),
+    findall(O, domain_option(Options, Base, O), DOptions).
+
+approach_key(K, File) :-
+    (   memberchk(K, [domain, proc, distance, slip, noise, seed, max_steps, name, description])
+    ->  true
+    ;   format(string(Msg), "Scenario ~w: unknown key \"~w\" for a domain run.", [File, K]),
+        cli_fail(Msg)
+    ).
+
+domain_option(Options, Base, O) :-
+    member(K, [distance, slip, noise, seed, max_steps]),
+    Flag =.. [K, V],
+    (   option(Flag, Options)
+    ->  true
+    ;   get_dict(K, Base, V)
+    ),
+    O =.. [K, V].
+
+print_domain_result(json, Result) :-
+    json_write_dict(current_output, Result, [width(0)]),
+    nl.
+print_domain_result(text, Result) :-
+    format("~w~t~6|~w~t~26|~w~t~36|~w~n", [step, action, result, 'state after (fluents)']),
+    forall(member(E, Result.events),
+           ( state_text(E.state, ST),
+             format("~w~t~6|~w~t~26|~w~t~36|~w~n", [E.step, E.action, E.result, ST]) )),
+    format("Stopped: ~w~nTrue distance at the end: ~w; holding the object: ~w; steps: ~w~n",
+           [Result.stopped, Result.distance, Result.holding, Result.steps]).
+
+state_text(State, Text) :-
+    dict_pairs(State, _, Pairs),
+    exclude(zero_value, Pairs, Shown),
+    maplist(pair_text, Shown, Parts),
+    atomic_list_concat(Parts, ' ', Text).
+
+zero_value(_-V) :-
+    number(V),
+    V =:= 0.
+
+pair_text(K-V, T) :-
+    (   float(V)
+    ->  format(atom(T), "~w=~2f", [K, V])
+    ;   format(atom(T), "~w=~w", [K, V])
     ).
 
 exit_status(goal, 0) :- !.

@@ -4,7 +4,11 @@
             run_stopped/2,              % +Run, -Reason
             run_agent/2,                % +Run, -Agent
             run_environment/2,          % +Run, -Env
-            domain_update/5             % +Domain, +Action, +Outcome, +State0, -State
+            domain_update/5,            % +Domain, +Action, +Outcome, +State0, -State
+            program_agent/4,            % +Domain, +Program, +State, -Agent
+            program_decision/2,         % +Agent, -Decision
+            program_update/4,           % +Action, +Outcome, +Agent0, -Agent
+            program_agent_state/2       % +Agent, -State
           ]).
 
 /** <module> The online executor: act, sense, update, choose again
@@ -51,6 +55,15 @@ domain_update/5 is the update of an agent whose state is a golog state
 of a domain: progression by the action's causal laws, then (IndiGolog's
 `senses/2`) the sensed fluent takes the sensing result.
 
+program_agent/4, program_decision/2 and program_update/4 make a policy of
+a Golog program, as IndiGolog's online interpreter does: the agent is
+the remaining program and the golog state; the next action is the first
+transition of the program (golog_trans:trans/5, alternatives in program
+order, no lookahead beyond `search(P)` blocks, committed once done); the
+run stops with `final` when the remaining program may end, and with
+`stuck` when it can neither end nor step.  Sensing results enter the
+state by domain_update/5, so later tests of the program see them.
+
     ?- online_run(count_choose, count_update, count_env, 0-none,
                   [max_steps(5)], R).     % see test/test_online.pl
 */
@@ -61,6 +74,8 @@ of a domain: progression by the action's causal laws, then (IndiGolog's
 :- use_module(library(golog/domain)).
 :- use_module(library(golog/state)).
 :- use_module(library(golog/progress)).
+:- use_module(library(golog/program)).
+:- use_module(library(golog/trans)).
 
 :- meta_predicate
     online_run(2, 4, 4, +, +, -).
@@ -176,6 +191,44 @@ domain_update(Domain, Action, Outcome, State0, State) :-
     ->  state_update(State1, [Fluent-Result], State)
     ;   State = State1
     ).
+
+%!  program_agent(+Domain, +Program, +State, -Agent) is det.
+%
+%   An agent that executes the Golog Program (user syntax, checked by
+%   golog_program:program_internal/4) online from State.
+
+program_agent(Domain, Program, State, prog(Domain, Internal, State)) :-
+    must_be(atom, Domain),
+    program_internal(Domain, Program, top, Internal).
+
+%!  program_decision(+Agent, -Decision) is det.
+%
+%   `stop(final)` when the remaining program may end here, else
+%   `do(Action, Agent1)` for its first transition (Agent1 holds the rest of
+%   the program), else `stop(stuck)`.
+
+program_decision(prog(Domain, P, State), Decision) :-
+    state_values(State, Values),
+    (   final(Domain, P, Values)
+    ->  Decision = stop(final)
+    ;   trans(Domain, P, Values, Action, P1)
+    ->  Decision = do(Action, prog(Domain, P1, State))
+    ;   Decision = stop(stuck)
+    ).
+
+%!  program_update(+Action, +Outcome, +Agent0, -Agent) is det.
+%
+%   The state progressed by Action and its sensing result
+%   (domain_update/5); the remaining program is kept.
+
+program_update(Action, Outcome, prog(Domain, P, State0), prog(Domain, P, State)) :-
+    domain_update(Domain, Action, Outcome, State0, State).
+
+%!  program_agent_state(+Agent, -State) is det.
+%
+%   The golog state of a program agent.
+
+program_agent_state(prog(_, _, State), State).
 
 prolog:message(error(qgolog(undeclared_online_action(Action, Domain)), _)) -->
     [ 'The policy chose ~q, which is no action of the domain ~w.'-[Action, Domain] ].

@@ -1,0 +1,1 @@
+# A device that exits at once, without answering.
