@@ -234,8 +234,10 @@ table_predicate('$golog_proc'/2).
 table_predicate('$golog_senses'/4).
 table_predicate('$golog_exog'/3).
 table_predicate('$golog_poss'/2).
-table_predicate('$golog_effect'/5).
+table_predicate('$golog_effects'/3).
 table_predicate('$golog_initial'/1).
+table_predicate('$golog_cond'/3).
+table_predicate('$golog_cond_known'/2).
 
 items_source([item(_, src(clauses(Name), _))|_], clauses(Name)) :- !.
 items_source([item(_, src(File, _))|_], File) :- !.
@@ -497,6 +499,7 @@ compile_actions(M) :-
            compile_action(M, A, Id)).
 
 compile_action(M, A, Id) :-
+    findall(law(Src, F0, V0, C0, B), M:'$golog_law'(Src, A, F0, V0, C0, B), Laws),
     findall(Src-C, ( M:'$golog_poss_decl'(Src, A, C, B), call(M:B) ), Poss),
     (   Poss == []
     ->  throw(error(qgolog(no_precondition(A)), _))
@@ -504,12 +507,19 @@ compile_action(M, A, Id) :-
     ),
     forall(member(Src-C, Poss),
            in_src(Src, compile_poss(M, Id, C))),
-    forall(( M:'$golog_law'(Src, A, F0, V0, C0, B),
-             call(M:B),
-             law_instance(M, Src, F0, V0, C0, I, V, C)
-           ),
-           in_src(Src, compile_law(M, Id, Src, I, V, C))).
-
+    findall(I-(K-law(Src, V, C)),
+            ( nth1(K, Laws, law(Src, F0, V0, C0, B)),
+              call(M:B),
+              law_instance(M, Src, F0, V0, C0, I, V, C)
+            ),
+            Instances0),
+    msort(Instances0, Instances1),
+    pairs_values(Instances1, Instances2),
+    pairs_values(Instances2, Instances),
+    pairs_keys(Instances1, Is),
+    maplist(compile_law(M, Vals), Is, Instances, Steps),
+    effects_body(Steps, Effects, Body),
+    assertz(M:('$golog_effects'(Id, Vals, Effects) :- Body)).
 law_instance(M, Src, F0, V0, C0, I, V, C) :-
     (   ground(F0)
     ->  (   M:'$golog_fluent'(F0, I)
@@ -525,9 +535,24 @@ compile_poss(M, Id, C) :-
     condition_goal(M, C, Vals, G),
     assertz(M:('$golog_poss'(Id, Vals) :- G)).
 
-compile_law(M, Id, Src, I, V, C) :-
-    condition_goal(M, C, Vals, G),
-    assertz(M:('$golog_effect'(Id, Vals, I, V, Src) :- (G -> true))).
+%   All laws of one ground action become one clause
+%
+%       '$golog_effects'(Id, Vals, Effects) :-
+%           ( G1 -> E0 = [I1-(V1-Src1)|E1] ; E0 = E1 ), ..., En = [].
+%
+%   with the laws in order of fluent index (then file order), so Effects
+%   comes out sorted by fluent and progression needs no findall or sort.
+
+compile_law(M, Vals, I, law(Src, V, C), step(G, I-(V-Src))) :-
+    in_src(Src, condition_goal(M, C, Vals, G)).
+
+effects_body([], [], true).
+effects_body([step(G, E)|Steps], Effects0, (Step, Body)) :-
+    Step = (   G
+           ->  Effects0 = [E|Effects1]
+           ;   Effects0 = Effects1
+           ),
+    effects_body(Steps, Effects1, Body).
 
                  /*******************************
                  *        INITIAL STATE         *

@@ -35,7 +35,9 @@ Other forms of all/2 are rejected when the domain is loaded.
 
 Conditions are compiled to Prolog goals over the state's value vector
 (condition_goal/4); the domain loader compiles preconditions and causal
-laws once, per ground action.  holds/3 compiles and calls.
+laws once, per ground action.  holds/3 and holds_values/3 compile a
+ground condition once and keep the compiled clause in the domain module
+(`$golog_cond/3`); other conditions are compiled and called each time.
 */
 
 :- use_module(library(error)).
@@ -59,8 +61,29 @@ holds(Domain, Cond, State) :-
 %   that want bindings of some/2-like conditions can enumerate them).
 
 holds_values(Domain, Cond, Values) :-
+    (   ground(Cond)
+    ->  term_hash(Cond, Hash),
+        (   Domain:'$golog_cond_known'(Hash, Cond)
+        ->  true
+        ;   cache_condition(Domain, Hash, Cond)
+        ),
+        Domain:'$golog_cond'(Hash, Cond, Values)
+    ;   condition_goal(Domain, Cond, Values, Goal),
+        call(Goal)
+    ).
+
+%   Ground conditions of programs (tests, if and while conditions) are
+%   compiled once into a clause of the domain module, like the laws;
+%   this is a cache of compiled code, not search state.
+
+cache_condition(Domain, Hash, Cond) :-
     condition_goal(Domain, Cond, Values, Goal),
-    call(Goal).
+    with_mutex(golog_condition_cache,
+               (   Domain:'$golog_cond_known'(Hash, Cond)
+               ->  true
+               ;   assertz(Domain:('$golog_cond'(Hash, Cond, Values) :- Goal)),
+                   assertz(Domain:'$golog_cond_known'(Hash, Cond))
+               )).
 
 %!  fluent_value(+Domain, +Expr, +State, -Value) is semidet.
 %

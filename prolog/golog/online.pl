@@ -33,7 +33,8 @@ of any domain: everything is passed in as closures of the caller's code
   - `call(Update, Action, Outcome, Agent0, Agent)`: the agent's state after
     Action gave Outcome (`ok(Result)` only).
 
-The loop stops when the policy says `stop(Reason)`, when the environment
+Each closure is called once (its first solution): what is done online
+is not undone by backtracking.  The loop stops when the policy says `stop(Reason)`, when the environment
 reports `fault(Why)` (reason `fault(Why)`), or when `max_steps(N)`
 actions were done (reason `bound`).  The run is the term
 
@@ -111,7 +112,7 @@ online_run(Choose, Update, Env, Start, Options, Run) :-
 
 loop(Step, Max, Check, Choose, Update, Env, Agent0, Env0, Events, Reason,
      Agent, EnvF) :-
-    call(Choose, Agent0, Decision),
+    once(call(Choose, Agent0, Decision)),
     (   Decision = stop(Reason0)
     ->  Events = [],
         Reason = Reason0,
@@ -124,7 +125,7 @@ loop(Step, Max, Check, Choose, Update, Env, Agent0, Env0, Events, Reason,
             Agent = Agent0,
             EnvF = Env0
         ;   check_action(Check, Action),
-            call(Env, Action, Env0, Outcome, Env1),
+            once(call(Env, Action, Env0, Outcome, Env1)),
             outcome_step(Outcome, Check, Action, Step, Max, Choose, Update,
                          Env, AgentD, Env1, Events, Reason, Agent, EnvF)
         )
@@ -141,7 +142,7 @@ outcome_step(ok(Result), Check, Action, Step, Max, Choose, Update, Env, Agent0,
              Env1, [event(Step, Action, Recorded, Agent1)|Events], Reason,
              Agent, EnvF) :-
     !,
-    call(Update, Action, ok(Result), Agent0, Agent1),
+    once(call(Update, Action, ok(Result), Agent0, Agent1)),
     recorded_outcome(Check, Action, ok(Result), Recorded),
     Step1 is Step + 1,
     loop(Step1, Max, Check, Choose, Update, Env, Agent1, Env1, Events, Reason,

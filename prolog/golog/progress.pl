@@ -16,7 +16,7 @@ both.  Preconditions are checked separately by action_possible/3.
 
 The laws and preconditions were compiled per ground action when the
 domain was loaded (golog_domain), so this module only runs the compiled
-clauses `$golog_poss/2` and `$golog_effect/5` of the domain module.
+clauses `$golog_poss/2` and `$golog_effects/3` of the domain module.
 */
 
 :- use_module(library(error)).
@@ -79,11 +79,10 @@ state_after(Domain, Action, State0, State) :-
 %   Worker of state_after/4 on value vectors.
 
 values_after(Domain, Action, Id, Values0, Values) :-
-    findall(I-(V-Src), Domain:'$golog_effect'(Id, Values0, I, V, Src), Effects0),
+    Domain:'$golog_effects'(Id, Values0, Effects0),
     (   Effects0 == []
     ->  Values = Values0
-    ;   keysort(Effects0, Effects1),
-        merge_effects(Effects1, Domain, Action, Effects),
+    ;   merge_effects(Effects0, Domain, Action, Effects),
         duplicate_term(Values0, Values),
         set_effects(Effects, Values)
     ).

@@ -224,7 +224,8 @@ ida(M, IP, Vals0, H, Options, Result) :-
     bounds(Options, MaxDepth, MaxNodes),
     values_state(M, Vals0, S0),
     call(H, S0, F0),
-    Ctx = ictx(M, H, MaxDepth, MaxNodes),
+    ht_new(HCache),
+    Ctx = ictx(M, H-HCache, MaxDepth, MaxNodes),
     ida_loop(F0, IP, Vals0, Ctx, 0, 0, Result).
 
 ida_loop(Bound, IP, Vals0, Ctx, Count0, Depth0, Result) :-
@@ -249,8 +250,7 @@ ida_loop(Bound, IP, Vals0, Ctx, Count0, Depth0, Result) :-
 dfs(n(P, Vals, Hist, D), Bound, Ctx, TT, S0, S, Found) :-
     Ctx = ictx(M, H, _, MaxNodes),
     S0 = st(Count0, Depth0, Next0, Cut0),
-    values_state(M, Vals, State),
-    call(H, State, Lower),
+    lower_bound(H, M, Vals, Lower),
     F is D + Lower,
     (   F > Bound
     ->  Next is min(Next0, F),
@@ -270,6 +270,19 @@ dfs(n(P, Vals, Hist, D), Bound, Ctx, TT, S0, S, Found) :-
             dfs_expand(P, Vals, Hist, D, Bound, Ctx, TT,
                        st(Count, Depth, Next0, Cut0), S, Found)
         )
+    ).
+
+%   lower_bound(+H-Cache, +M, +Vals, -Lower): the heuristic, computed once
+%   per state over all iterations.
+
+lower_bound(H-Cache, M, Vals, Lower) :-
+    (   ht_get(Cache, Vals, Lower0)
+    ->  Lower = Lower0
+    ;   values_state(M, Vals, State),
+        call(H, State, Lower0),
+        must_be(number, Lower0),
+        ht_put(Cache, Vals, Lower0),
+        Lower = Lower0
     ).
 
 dfs_expand(P, Vals, Hist, D, Bound, Ctx, TT, S0, S, Found) :-

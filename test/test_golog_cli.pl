@@ -1,0 +1,126 @@
+:- module(test_golog_cli, []).
+
+/*  qgolog run: text and JSON output, exit codes, messages on stderr.
+*/
+
+:- use_module(library(plunit)).
+:- use_module(library(lists)).
+:- use_module(library(process)).
+:- use_module(library(readutil)).
+:- use_module(library(http/json)).
+:- use_module(library(cli/qgolog)).
+
+counter_file(File) :-
+    absolute_file_name(qgolog('domains/counter.pl'), File, [access(read)]).
+
+%   main_output(+Argv, -Out, -Status): run in this process, stdout captured.
+main_output(Argv, Out, Status) :-
+    with_output_to(string(Out), qgolog_main(Argv, Status)).
+
+%   bin_run(+Args, -Out, -Err, -Status): run bin/qgolog as a process.
+bin_run(Args, Out, Err, Status) :-
+    absolute_file_name(qgolog('bin/qgolog'), Exe, [access(execute)]),
+    process_create(Exe, Args,
+                   [ stdout(pipe(O)), stderr(pipe(E)), process(Pid) ]),
+    read_string(O, _, Out),
+    read_string(E, _, Err),
+    close(O),
+    close(E),
+    process_wait(Pid, exit(Status)).
+
+:- begin_tests(golog_cli).
+
+test(text_one_action_per_line) :-
+    counter_file(File),
+    main_output([run, File, '--proc', main], Out, Status),
+    assertion(Status == 0),
+    assertion(Out == "add(2)\nadd(3)\nadd(3)\nswitch_on\n").
+
+test(default_proc_is_main) :-
+    counter_file(File),
+    main_output([run, File], Out, 0),
+    assertion(Out == "add(2)\nadd(3)\nadd(3)\nswitch_on\n").
+
+test(proc_with_arguments) :-
+    counter_file(File),
+    main_output([run, File, '--proc', 'reach(7)'], Out, 0),
+    assertion(Out == "add(1)\nadd(3)\nadd(3)\n").
+
+test(json_actions_and_final) :-
+    counter_file(File),
+    main_output([run, File, '--format', json], Out, 0),
+    atom_json_dict(Out, Dict, []),
+    assertion(Dict.actions == ["add(2)", "add(3)", "add(3)", "switch_on"]),
+    assertion(Dict.final.count == 8),
+    assertion(Dict.final.lamp_on == true).
+
+test(json_rationals_as_floats) :-
+    tmp_file_stream(text, File, S),
+    format(S, "prim_action(a).~nposs(a, true).~nprim_fluent(p).~nprim_fluent(large(1)).~n", []),
+    format(S, "initially(p, 1r4).~ninitially(large(1), 0.5).~nproc(main, a).~n", []),
+    close(S),
+    main_output([run, File, '--format', json], Out, St),
+    delete_file(File),
+    assertion(St == 0),
+    atom_json_dict(Out, Dict, []),
+    assertion(Dict.final.p == 0.25),
+    assertion(get_dict('large(1)', Dict.final, 0.5)).
+
+test(no_execution_exit_1) :-
+    counter_file(File),
+    bin_run([run, File, '--proc', 'reach(20)'], Out, Err, Status),
+    assertion(Status == 1),
+    assertion(Out == ""),
+    assertion(sub_string(Err, _, _, _, "no execution")).
+
+test(bound_reached_exit_1) :-
+    counter_file(File),
+    bin_run([run, File, '--proc', 'reach(20)', '--max-nodes', '3'], _, Err, Status),
+    assertion(Status == 1),
+    assertion(sub_string(Err, _, _, _, "bound reached (max_nodes 3)")).
+
+test(max_depth_flag) :-
+    counter_file(File),
+    bin_run([run, File, '--max-depth', '2'], _, Err, Status),
+    assertion(Status == 1),
+    assertion(sub_string(Err, _, _, _, "bound reached (max_depth 2)")).
+
+test(bad_domain_file_exit_2) :-
+    tmp_file_stream(text, File, S),
+    format(S, "prim_action(a).~nposs(a, true).~nproc(main, [a,).~n", []),
+    close(S),
+    bin_run([run, File], _, Err, Status),
+    delete_file(File),
+    assertion(Status == 2),
+    file_base_name(File, Base),
+    assertion(sub_string(Err, _, _, _, Base)),
+    assertion(sub_string(Err, _, _, _, ":3: syntax error")),
+    assertion(\+ sub_string(Err, _, _, _, "Unknown message")).
+
+test(undeclared_fluent_exit_2) :-
+    tmp_file_stream(text, File, S),
+    format(S, "prim_action(a).~nposs(a, true).~ncauses_val(a, nope, 1, true).~nproc(main, a).~n", []),
+    close(S),
+    bin_run([run, File], _, Err, Status),
+    delete_file(File),
+    assertion(Status == 2),
+    assertion(sub_string(Err, _, _, _, ":3: nope is not a declared fluent.")).
+
+test(unknown_procedure_exit_2) :-
+    counter_file(File),
+    bin_run([run, File, '--proc', nope], _, Err, Status),
+    assertion(Status == 2),
+    assertion(sub_string(Err, _, _, _, "no procedure nope")).
+
+test(bad_flag_exit_2) :-
+    counter_file(File),
+    bin_run([run, File, '--format', xml], _, Err, Status),
+    assertion(Status == 2),
+    assertion(sub_string(Err, _, _, _, "xml")).
+
+test(missing_file_exit_2) :-
+    bin_run([run, '/nonexistent/domain.pl'], _, Err, Status),
+    assertion(Status == 2),
+    assertion(sub_string(Err, _, _, _, "Cannot read the domain file /nonexistent/domain.pl.")).
+
+:- end_tests(golog_cli).
