@@ -74,7 +74,7 @@ approach_env_initial(Distance, Noise, Slip, Seed, aenv(Distance, E, S, X, false)
     ->  S is rationalize(Slip)
     ;   throw(error(qgolog(bad_slip(Slip)), _))
     ),
-    X is 1 + (Seed mod 2147483646).
+    X is 1 + ((Seed * 2654435761 + 12345) mod 2147483646).
 
 %!  approach_env_step(+Action, +Env0, -Outcome, -Env) is det.
 %

@@ -638,12 +638,21 @@ event_json(Scale, Model, event(Step, Action, Outcome0, Agent), J) :-
     action_json(Action, Outcome, J0),
     put_dict(_{step:Step, belief:JB}, J0, J).
 
-action_json(move(F, T), ok(Ok), _{action:move, from:F, to:T, ok:Ok}).
-action_json(observe(N), ok(Q), _{action:observe, column:N, seen:Q}).
-action_json(move(F, T), fault(Why), _{action:move, from:F, to:T, fault:Text}) :-
-    fault_text(Why, Text).
-action_json(observe(N), fault(Why), _{action:observe, column:N, fault:Text}) :-
-    fault_text(Why, Text).
+action_json(Action, Outcome, J) :-
+    action_fields(Action, J0),
+    (   Outcome = fault(Why)
+    ->  fault_text(Why, Text),
+        J1 = _{fault:Text}
+    ;   Outcome = ok(Result),
+        Action = move(_, _)
+    ->  J1 = _{ok:Result}
+    ;   Outcome = ok(Result)
+    ->  J1 = _{seen:Result}
+    ),
+    put_dict(J1, J0, J).
+
+action_fields(move(F, T), _{action:move, from:F, to:T}).
+action_fields(observe(N), _{action:observe, column:N}).
 
 %   A column's belief as JSON: null (not seen yet), or the possible counts
 %   low..high, the main belief and the degrees (floats).

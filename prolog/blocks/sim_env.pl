@@ -18,8 +18,8 @@ actions of an online robot:
 
 The environment is a term passed explicitly, `sim(Scale, Counts, E, X)`,
 where X is the state of its own pseudo-random generator (Park-Miller,
-X' = 16807 X mod 2^31-1), so a run is reproducible from its seed and
-independent of any global random state.
+X' = 16807 X mod 2^31-1, started from a scrambled seed), so a run is
+reproducible from its seed and independent of any global random state.
 
     ?- paper_scale(S), sim_env_initial(S, [5,3], 0, 7, E0),
        sim_env_step(observe(1), E0, O, _).
@@ -42,7 +42,7 @@ sim_env_initial(Scale, Counts, Noise, Seed, sim(Scale, Counts, E, X)) :-
     must_be(list(nonneg), Counts),
     must_be(integer, Seed),
     noise_value(Noise, E),
-    X is 1 + (Seed mod 2147483646).
+    X is 1 + ((Seed * 2654435761 + 12345) mod 2147483646).
 
 %!  sim_env_step(+Action, +Env0, -Outcome, -Env) is det.
 %
