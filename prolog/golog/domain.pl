@@ -94,14 +94,17 @@ syntax_error(File, What, Context) :-
     ->  true
     ;   Line = '?'
     ),
-    message_to_codes(What, Text),
+    syntax_error_text(What, Text),
     throw(error(qgolog(at(src(File, Line), syntax_error(Text))), _)).
 
-message_to_codes(What, Text) :-
-    (   atom(What)
-    ->  atomic_list_concat(Parts, '_', What),
-        atomic_list_concat(Parts, ' ', Text)
-    ;   format(atom(Text), '~w', [What])
+%   syntax_error_text(+What, -Text): SWI-Prolog's own wording.
+
+syntax_error_text(What, Text) :-
+    (   catch(phrase('$messages':syntax_error(What), Lines), _, fail)
+    ->  with_output_to(string(Text0),
+                       print_message_lines(current_output, '', Lines)),
+        split_string(Text0, "", "\n. ", [Text])
+    ;   format(string(Text), '~w', [What])
     ).
 
 %!  domain_from_clauses(+Name:atom, +Clauses:list, -Domain:atom) is det.
@@ -626,7 +629,7 @@ src_prefix(src(File, Line)) -->
     [ '~w:~w: '-[File, Line] ].
 
 domain_message(directive(D)) -->
-    [ 'the directive :- ~p is not allowed in a domain file (only :- discontiguous is).'-[D] ].
+    [ 'the directive :- ~q is not allowed in a domain file (only :- discontiguous is).'-[D] ].
 domain_message(grammar_rule) -->
     [ 'grammar rules are not allowed in a domain file.' ].
 domain_message(bad_clause(T)) -->
