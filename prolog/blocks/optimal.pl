@@ -129,7 +129,9 @@ check_input(Scale, Observed, Goal) :-
     ),
     scale_granularity(Scale, _),
     scale_quality_names(Scale, Names),
-    forall(( member(Q, Observed) ; member(Q, Goal) ),
+    append(Observed, Goal, All),
+    sort(All, Used),
+    forall(member(Q, Used),
            (   memberchk(Q, Names)
            ->  true
            ;   throw(error(qgolog(unknown_quality(Q, Names)), _))
@@ -166,17 +168,16 @@ column_profiles(Scale, Observed, Goal, Cols) :-
     maplist(type_profile(Scale), Types, Profiles),
     pairs_keys_values(TP, Types, Profiles),
     list_to_assoc(TP, Assoc),
-    foldl(column_profile(Scale, Assoc), Observed, Goal, Cols, 1, _).
+    foldl(column_profile(Assoc), Observed, Goal, Cols, 1, _).
 
-column_profile(Scale, Assoc, Q, G, c(I, G, B0, Prof), I, I1) :-
-    get_assoc(Q-G, Assoc, Prof),
-    observed_belief(Scale, Q, B0),
+column_profile(Assoc, Q, G, c(I, G, B0, Prof), I, I1) :-
+    get_assoc(Q-G, Assoc, B0-Prof),
     I1 is I + 1.
 
 %   prof(Lo, Hi, Cap, Up, Sink, MMin, MMax) or none (goal not reachable
 %   by a monotone word).  MMin/MMax are `none` when the goal cannot be
 %   reached by takes from the top.
-type_profile(Scale, Q-G, Prof) :-
+type_profile(Scale, Q-G, B0-Prof) :-
     observed_belief(Scale, Q, B0),
     take_chain(Scale, B0, Down),
     put_chain(Scale, B0, UpBs, Top),
@@ -256,8 +257,11 @@ initial_change(c(_, _, _, prof(Lo, Hi, _, _, _, _, _)), D) :-
     D is max(Lo, min(Hi, 0)).
 
 sum_changes(Ds, Plus, Minus) :-
-    foldl([D, P0-M0, P-M]>>( P is P0 + max(D, 0), M is M0 + max(-D, 0) ),
-          Ds, 0-0, Plus-Minus).
+    foldl(add_change, Ds, 0-0, Plus-Minus).
+
+add_change(D, P0-M0, P-M) :-
+    P is P0 + max(D, 0),
+    M is M0 + max(-D, 0).
 
 %   Lower a change (more takes) by up to the amount still wanted.
 lower_change(c(_, _, _, prof(Lo, _, _, _, _, _, _)), D0, D, W0, W) :-
@@ -362,7 +366,7 @@ absorbing_cost(t(FP, FM, U, V, C), R, M, L) :-
 
 %   Build the plan for absorbing column X (raised by R, gives M).
 absorbing_construct(Cols, X, R, M, Plan) :-
-    exclude([c(I,_,_,_)]>>(I =:= X), Cols, Others),
+    exclude(column_index(X), Cols, Others),
     maplist(initial_change, Others, D0s),
     sum_changes(D0s, FP, FM),
     foldl(profile_up_room, Others, 0, U),
@@ -386,10 +390,17 @@ absorbing_construct(Cols, X, R, M, Plan) :-
     append(Phase1, Rest, Takes),
     length(Direct, O),
     append(Direct, Phase2, Puts),
-    maplist([I, move(I, X)]>>true, Phase1, Moves1),
+    maplist(move_to(X), Phase1, Moves1),
     pair_moves(Rest, Direct, Moves15),
-    maplist([J, move(X, J)]>>true, Phase2, Moves2),
+    maplist(move_from(X), Phase2, Moves2),
     append([Moves1, Moves15, Moves2], Plan).
+
+column_index(X, c(I, _, _, _)) :-
+    I =:= X.
+
+move_to(X, I, move(I, X)).
+
+move_from(X, J, move(X, J)).
 
 profile_up_room(c(_, _, _, Prof), U0, U) :-
     profile_totals(Prof, t(_, _, U1, _, _)),
@@ -414,52 +425,103 @@ loan_letters(c(I, _, _, _), D, E, T0-P0, T-P) :-
 
 reduced_search(Scale, Observed, Goal, Plan, Reached) :-
     maplist(observed_belief(Scale), Observed, Bs0),
-    scale_quality_names(Scale, Names),
+    belief_table(Scale, Goal, Bs0, Table),
     state_key(Goal, Bs0, Key0),
-    state_closeness(Scale, Names, Goal, Bs0, 0, C0),
+    state_closeness(Table, Goal, Bs0, 0, C0),
     list_to_assoc([Key0-true], Vis0),
     (   C0 = k(0, _, _)
     ->  Plan = [], Reached = true
-    ;   search_levels([Bs0-[]], [], Scale, Names, Goal, 0, Vis0,
+    ;   search_levels([Bs0-[]], [], Table, Goal, 0, Vis0,
                       best(C0, []), Plan, Reached)
     ).
+
+%   belief_table(+Scale, +Goals, +Beliefs, -Table): for every belief
+%   reachable from Beliefs its successors t(AfterTake or none, AfterPut)
+%   and, per goal quality, c(Failing, Distance); computed with the model.
+belief_table(Scale, Goals, Bs0, table(Trans, Close)) :-
+    sort(Bs0, Start),
+    belief_closure(Start, Scale, [], All),
+    maplist(belief_transition(Scale), All, TransPairs),
+    list_to_assoc(TransPairs, Trans),
+    scale_quality_names(Scale, Names),
+    sort(Goals, GoalSet),
+    findall((G-B)-c(F, D),
+            ( member(G, GoalSet),
+              member(B, All),
+              belief_distance(Scale, Names, G, B, F, D)
+            ),
+            ClosePairs),
+    list_to_assoc(ClosePairs, Close).
+
+belief_closure([], _, Seen, Seen).
+belief_closure([B|Bs], Scale, Seen0, Seen) :-
+    (   memberchk(B, Seen0)
+    ->  belief_closure(Bs, Scale, Seen0, Seen)
+    ;   belief_transition(Scale, B, B-t(BT, BP)),
+        (   BT == none
+        ->  Next = [BP|Bs]
+        ;   Next = [BT, BP|Bs]
+        ),
+        belief_closure(Next, Scale, [B|Seen0], Seen)
+    ).
+
+belief_transition(Scale, B, B-t(Take, Put)) :-
+    (   take_possible(Scale, B)
+    ->  belief_after_take(Scale, B, Take)
+    ;   Take = none
+    ),
+    belief_after_put(Scale, B, Put).
+
+belief_distance(Scale, Names, G, B, F, D) :-
+    (   goal_holds(Scale, B, G)
+    ->  F = 0
+    ;   F = 1
+    ),
+    B = pb(_, Main),
+    nth0(IM, Names, Main), !,
+    nth0(IG, Names, G), !,
+    D is abs(IM - IG).
 
 state_key(Goal, Bs, Key) :-
     pairs_keys_values(Pairs, Goal, Bs),
     msort(Pairs, Key).
 
-search_levels([], [], _, _, _, _, _, best(_, Rev), Plan, false) :-
+search_levels([], [], _, _, _, _, best(_, Rev), Plan, false) :-
     !,
     reverse(Rev, Plan).
-search_levels([], Next, Scale, Names, Goal, D0, Vis, Best, Plan, Reached) :-
+search_levels([], Next, Table, Goal, D0, Vis, Best, Plan, Reached) :-
     !,
     D is D0 + 1,
-    search_levels(Next, [], Scale, Names, Goal, D, Vis, Best, Plan, Reached).
-search_levels([Bs-Rev|Front], Next0, Scale, Names, Goal, D, Vis0, Best0,
+    search_levels(Next, [], Table, Goal, D, Vis, Best, Plan, Reached).
+search_levels([Bs-Rev|Front], Next0, Table, Goal, D, Vis0, Best0,
               Plan, Reached) :-
     D1 is D + 1,
-    representative_moves(Scale, Goal, Bs, Moves),
-    search_expand(Moves, Bs, Rev, Scale, Names, Goal, D1, Vis0, Vis,
+    representative_moves(Table, Goal, Bs, Moves),
+    search_expand(Moves, Bs, Rev, Table, Goal, D1, Vis0, Vis,
                   Next0, Next, Best0, Best, Found),
     (   Found = found(FRev)
     ->  reverse(FRev, Plan), Reached = true
-    ;   search_levels(Front, Next, Scale, Names, Goal, D, Vis, Best,
+    ;   search_levels(Front, Next, Table, Goal, D, Vis, Best,
                       Plan, Reached)
     ).
 
 %   One move per pair of classes (same goal, same belief) of columns.
-representative_moves(Scale, Goal, Bs, Moves) :-
+representative_moves(table(Trans, _), Goal, Bs, Moves) :-
     pairs_keys_values(GBs, Goal, Bs),
     length(Bs, N),
     numlist(1, N, Is),
     pairs_keys_values(IGBs, Is, GBs),
     findall(move(X, Y),
             ( class_representative(IGBs, [], X, _-BX),
-              take_possible(Scale, BX),
-              exclude([I-_]>>(I =:= X), IGBs, Rest),
+              get_assoc(BX, Trans, t(BT, _)),
+              BT \== none,
+              exclude(key_is(X), IGBs, Rest),
               class_representative(Rest, [], Y, _)
             ),
             Moves).
+
+key_is(X, I-_) :-
+    I =:= X.
 
 class_representative([I-C|ICs], Seen, X, CX) :-
     (   memberchk(C, Seen)
@@ -469,21 +531,22 @@ class_representative([I-C|ICs], Seen, X, CX) :-
         )
     ).
 
-search_expand([], _, _, _, _, _, _, Vis, Vis, Next, Next, Best, Best, none).
-search_expand([move(X,Y)|Ms], Bs, Rev, Scale, Names, Goal, D, Vis0, Vis,
+search_expand([], _, _, _, _, _, Vis, Vis, Next, Next, Best, Best, none).
+search_expand([move(X,Y)|Ms], Bs, Rev, Table, Goal, D, Vis0, Vis,
               Next0, Next, Best0, Best, Found) :-
+    Table = table(Trans, _),
     nth1(X, Bs, BX),
-    belief_after_take(Scale, BX, BX1),
+    get_assoc(BX, Trans, t(BX1, _)),
     nth1(Y, Bs, BY),
-    belief_after_put(Scale, BY, BY1),
+    get_assoc(BY, Trans, t(_, BY1)),
     set_two(Bs, 1, X, BX1, Y, BY1, Bs1),
     state_key(Goal, Bs1, Key),
     (   get_assoc(Key, Vis0, _)
-    ->  search_expand(Ms, Bs, Rev, Scale, Names, Goal, D, Vis0, Vis,
+    ->  search_expand(Ms, Bs, Rev, Table, Goal, D, Vis0, Vis,
                       Next0, Next, Best0, Best, Found)
     ;   put_assoc(Key, Vis0, true, Vis1),
         Rev1 = [move(X,Y)|Rev],
-        state_closeness(Scale, Names, Goal, Bs1, D, C),
+        state_closeness(Table, Goal, Bs1, D, C),
         (   C = k(0, _, _)
         ->  Found = found(Rev1), Vis = Vis1, Next = Next0, Best = Best0
         ;   Best0 = best(C0, _),
@@ -491,7 +554,7 @@ search_expand([move(X,Y)|Ms], Bs, Rev, Scale, Names, Goal, D, Vis0, Vis,
             ->  Best1 = best(C, Rev1)
             ;   Best1 = Best0
             ),
-            search_expand(Ms, Bs, Rev, Scale, Names, Goal, D, Vis1, Vis,
+            search_expand(Ms, Bs, Rev, Table, Goal, D, Vis1, Vis,
                           [Bs1-Rev1|Next0], Next, Best1, Best, Found)
         )
     ).
@@ -507,15 +570,11 @@ set_two([B|Bs], I, X, BX, Y, BY, [B1|Bs1]) :-
     I1 is I + 1,
     set_two(Bs, I1, X, BX, Y, BY, Bs1).
 
-state_closeness(Scale, Names, Goal, Bs, D, k(Failing, Dist, D)) :-
-    foldl(column_distance(Scale, Names), Goal, Bs, 0-0, Failing-Dist).
+%   k(Failing, Distance, Moves): smaller is closer; Failing = 0 is the goal.
+state_closeness(table(_, Close), Goal, Bs, D, k(Failing, Dist, D)) :-
+    foldl(column_distance(Close), Goal, Bs, 0-0, Failing-Dist).
 
-column_distance(Scale, Names, G, B, F0-D0, F-D) :-
-    (   goal_holds(Scale, B, G)
-    ->  F = F0
-    ;   F is F0 + 1
-    ),
-    B = pb(_, Main),
-    nth0(IM, Names, Main), !,
-    nth0(IG, Names, G), !,
-    D is D0 + abs(IM - IG).
+column_distance(Close, G, B, F0-D0, F-D) :-
+    get_assoc(G-B, Close, c(F1, D1)),
+    F is F0 + F1,
+    D is D0 + D1.

@@ -1,0 +1,208 @@
+:- module(test_optimal, []).
+
+/*  Tests of blocks_optimal: the paper's tables, the DESIGN example of a
+    column that absorbs at the top, unreachable goals, input errors, and
+    random cases on many scales against the brute-force planner
+    blocks_brute (same length, same closeness when unreachable, and
+    every plan replays validly).
+*/
+
+:- use_module(library(plunit)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(assoc)).
+:- use_module(library(pairs)).
+:- use_module(library(qbelief/scale)).
+:- use_module(library(qbelief/paper)).
+:- use_module(library(blocks/optimal)).
+:- use_module(library(blocks/brute)).
+
+%   replay(+Scale, +Beliefs0, +Plan, -Beliefs): fails on an impossible move.
+replay(Scale, Bs0, Plan, Bs) :-
+    length(Bs0, N),
+    numlist(1, N, Is),
+    pairs_keys_values(Pairs0, Is, Bs0),
+    list_to_assoc(Pairs0, A0),
+    foldl(replay_move(Scale, N), Plan, A0, A),
+    assoc_to_values(A, Bs).
+
+replay_move(Scale, N, move(X,Y), A0, A) :-
+    integer(X), integer(Y), X =\= Y,
+    between(1, N, X), between(1, N, Y),
+    get_assoc(X, A0, BX),
+    take_possible(Scale, BX),
+    belief_after_take(Scale, BX, BX1),
+    get_assoc(Y, A0, BY),
+    belief_after_put(Scale, BY, BY1),
+    put_assoc(X, A0, BX1, A1),
+    put_assoc(Y, A1, BY1, A).
+
+%   closeness(+Scale, +Goal, +Beliefs, -Failing-Distance)
+closeness(Scale, Goal, Bs, Failing-Dist) :-
+    scale_quality_names(Scale, Names),
+    foldl(column_closeness(Scale, Names), Goal, Bs, 0-0, Failing-Dist).
+
+column_closeness(Scale, Names, G, B, F0-D0, F-D) :-
+    (   goal_holds(Scale, B, G)
+    ->  F = F0
+    ;   F is F0 + 1
+    ),
+    B = pb(_, Main),
+    nth0(IM, Names, Main), !,
+    nth0(IG, Names, G), !,
+    D is D0 + abs(IM - IG).
+
+%   plan_outcome(+Scale, +Observed, +Goal, +Plan, -Outcome)
+plan_outcome(Scale, Observed, Goal, Plan, Outcome) :-
+    maplist(observed_belief(Scale), Observed, Bs0),
+    (   replay(Scale, Bs0, Plan, Bs)
+    ->  closeness(Scale, Goal, Bs, Close),
+        length(Plan, N),
+        Outcome = outcome(N, Close)
+    ;   Outcome = invalid
+    ).
+
+paper_length(Observed, Goal, N, Reached) :-
+    paper_scale(Scale),
+    optimal_plan(Scale, Observed, Goal, Plan, Reached),
+    plan_outcome(Scale, Observed, Goal, Plan, outcome(N, Close)),
+    (   Reached == true
+    ->  Close = 0-0
+    ;   true
+    ).
+
+:- begin_tests(optimal_paper).
+
+test(design_absorbing_column, N-R == 14-true) :-
+    paper_length([small,zero,small,large,small],
+                 [small,zero,zero,small,small], N, R).
+test(table3, N-R == 9-true) :-
+    paper_length([medium,small,zero,large,medium],
+                 [small,small,medium,medium,small], N, R).
+test(table4, N-R == 10-true) :-
+    paper_length([large,medium,small,large,zero],
+                 [medium,medium,large,medium,small], N, R).
+test(table5_believed_goal, R == true) :-
+    paper_length([medium,small,zero,medium,large],
+                 [large,zero,small,small,large], _, R).
+test(already_there, P-R == []-true) :-
+    paper_scale(S),
+    optimal_plan(S, [small,large], [small,large], P, R).
+test(all_zero_unreachable, P-R == []-false) :-
+    paper_scale(S),
+    optimal_plan(S, [zero,zero,zero], [small,zero,medium], P, R).
+test(too_few_blocks, R == false) :-
+    paper_scale(S),
+    optimal_plan(S, [small,zero], [medium,small], P, R),
+    brute_plan(S, [small,zero], [medium,small], BP, false),
+    plan_outcome(S, [small,zero], [medium,small], P, O),
+    plan_outcome(S, [small,zero], [medium,small], BP, O).
+test(many_columns, R == true) :-
+    paper_scale(S),
+    length(Obs, 2000),
+    maplist(=(large), Obs),
+    length(Goal, 2000),
+    maplist(=(small), Goal),
+    Goal = [_|Rest],
+    optimal_plan(S, Obs, [large|Rest], P, R),
+    plan_outcome(S, Obs, [large|Rest], P, outcome(N, 0-0)),
+    N =:= 1999*7.
+
+:- end_tests(optimal_paper).
+
+:- begin_tests(optimal_errors).
+
+test(length_mismatch, error(qgolog(column_count_mismatch(2, 1)))) :-
+    paper_scale(S),
+    optimal_plan(S, [small,zero], [small], _, _).
+test(unknown_quality, error(qgolog(unknown_quality(huge, _)))) :-
+    paper_scale(S),
+    optimal_plan(S, [small,huge], [small,small], _, _).
+test(not_a_list, error(type_error(list(atom), _))) :-
+    paper_scale(S),
+    optimal_plan(S, small, [small], _, _).
+test(message_is_one_sentence, Text == "The goal names 1 columns but 2 were observed; they must match.") :-
+    phrase(prolog:message(error(qgolog(column_count_mismatch(2, 1)), _)),
+           [Format-Args]),
+    format(string(Text), Format, Args).
+
+:- end_tests(optimal_errors).
+
+%   ---------------------------------------------------------------
+%   Random cases against brute force
+%   ---------------------------------------------------------------
+
+%   random_case(-Scale, -Observed, -Goal): widths 1..6, 2..6 qualities,
+%   as many columns (2..5) as keep the joint space small.
+random_case(Scale, Observed, Goal) :-
+    random_between(1, 6, Width),
+    random_between(2, 6, NQ),
+    numlist(1, NQ, Is),
+    maplist([I, A]>>format(atom(A), 'q~w', [I]), Is, Names),
+    width_scale(Width, Names, Scale),
+    scale_top_count(Scale, Top),
+    Cells is Top + 1,
+    findall(N, ( between(2, 5, N), Cells^N =< 1200 ), Ns),
+    (   Ns == []
+    ->  N = 2
+    ;   random_member(N, Ns)
+    ),
+    random_qualities(Names, N, Observed),
+    random_qualities(Names, N, Goal).
+
+random_qualities(Names, N, Qs) :-
+    length(Qs, N),
+    maplist(random_quality(Names), Qs).
+
+random_quality(Names, Q) :-
+    random_member(Q, Names).
+
+%   case_agrees(+Seed, -Result): Result = ok or bad(...)
+case_agrees(Seed, Result) :-
+    set_random(seed(Seed)),
+    random_case(Scale, Observed, Goal),
+    brute_plan(Scale, Observed, Goal, BP, BR),
+    optimal_plan(Scale, Observed, Goal, OP, OR),
+    plan_outcome(Scale, Observed, Goal, BP, BO),
+    plan_outcome(Scale, Observed, Goal, OP, OO),
+    (   BR == OR, BO == OO,
+        ( OR == true -> OO = outcome(_, 0-0) ; true )
+    ->  Result = ok
+    ;   Result = bad(Seed, Scale.name, Observed, Goal, BR-BO, OR-OO)
+    ).
+
+random_failures(From, To, Bad) :-
+    findall(R, ( between(From, To, Seed),
+                 case_agrees(Seed, R),
+                 R \== ok ),
+            Bad).
+
+paper_case_agrees(Seed, Result) :-
+    set_random(seed(Seed)),
+    paper_scale(Scale),
+    scale_quality_names(Scale, Names),
+    random_between(2, 3, N),
+    random_qualities(Names, N, Observed),
+    random_qualities(Names, N, Goal),
+    brute_plan(Scale, Observed, Goal, BP, BR),
+    optimal_plan(Scale, Observed, Goal, OP, OR),
+    plan_outcome(Scale, Observed, Goal, BP, BO),
+    plan_outcome(Scale, Observed, Goal, OP, OO),
+    (   BR == OR, BO == OO
+    ->  Result = ok
+    ;   Result = bad(Seed, Observed, Goal, BR-BO, OR-OO)
+    ).
+
+:- begin_tests(optimal_random).
+
+test(scales_1_to_1000, Bad == []) :-
+    random_failures(1, 1000, Bad).
+test(scales_1001_to_2000, Bad == []) :-
+    random_failures(1001, 2000, Bad).
+test(paper_scale_500, Bad == []) :-
+    findall(R, ( between(1, 500, Seed),
+                 paper_case_agrees(Seed, R),
+                 R \== ok ),
+            Bad).
+
+:- end_tests(optimal_random).
