@@ -133,13 +133,22 @@ line_outcome(Line, Outcome) :-
 device_close(device(Pid, In, Out, _)) :-
     catch(close(In), _, true),
     catch(close(Out), _, true),
-    (   catch(process_wait(Pid, _, [timeout(0.5)]), _, fail)
+    (   exited_within(Pid, 10)
     ->  true
-    ;   true
-    ),
-    (   catch(process_kill(Pid, 9), _, fail)
-    ->  catch(process_wait(Pid, _, [timeout(1)]), _, true)
-    ;   true
+    ;   catch(process_kill(Pid, 9), _, true),
+        catch(process_wait(Pid, _), _, true)
+    ).
+
+%   exited_within(+Pid, +Polls): the process ended within Polls times
+%   50 ms (process_wait/3 honours only timeout 0 on Unix, so we poll).
+exited_within(Pid, Polls) :-
+    catch(process_wait(Pid, Status, [timeout(0)]), _, Status = gone),
+    (   Status \== timeout
+    ->  true
+    ;   Polls > 0
+    ->  sleep(0.05),
+        Polls1 is Polls - 1,
+        exited_within(Pid, Polls1)
     ).
 
 %!  command_words(+Command:text, -Words:list(atom)) is det.
