@@ -20,7 +20,19 @@ main :-
     format("~w~t~12|~w~t~24|~w~t~36|~w~t~48|~w~n",
            [columns, 'median s', moves, reached, method]),
     forall(member(N-Runs, [10-9, 1000-7, 10000-5, 100000-3]),
-           bench_row(Scale, Names, N, Runs)).
+           bench_row(Scale, Names, N, Runs)),
+    format("~nEvery column seen large, goal small (one absorbing column):~n"),
+    forall(member(N-Runs, [10000-5, 100000-3]),
+           uniform_row(Scale, N, Runs)).
+
+uniform_row(Scale, N, Runs) :-
+    length(Observed, N),
+    maplist(=(large), Observed),
+    length(Goal, N),
+    maplist(=(small), Goal),
+    numlist(1, Runs, Is),
+    maplist(timed_run(Scale, Observed, Goal), Is, Times, Results),
+    report_row(N, Runs, Times, Results).
 
 bench_row(Scale, Names, N, Runs) :-
     set_random(seed(N)),
@@ -30,6 +42,9 @@ bench_row(Scale, Names, N, Runs) :-
     maplist(random_quality(Names), Goal),
     numlist(1, Runs, Is),
     maplist(timed_run(Scale, Observed, Goal), Is, Times, Results),
+    report_row(N, Runs, Times, Results).
+
+report_row(N, Runs, Times, Results) :-
     msort(Times, Sorted),
     Mid is Runs // 2,
     nth0(Mid, Sorted, Median),

@@ -58,7 +58,11 @@ of pure takers; phase 2 pairs X's takes with the remaining puts.  Each
 column's takes come before its puts, as its word says.  This is the
 shape of the DESIGN example (S Z S L S -> S Z Z S S, 14 moves: X is
 column 4, columns 1 and 5 lend 2 blocks each).  The minimum is taken
-over the column types of X and over m.
+over the column types of X and over m.  Minimality *within* this
+shape is argued above; that no plan with several absorbing columns (or
+several absorbing rounds) is ever shorter is not proven, it is checked
+against the brute-force planner (blocks_brute) on thousands of random
+cases, with no counterexample.
 
 **4. Everything else** (no goal-reaching plan of shapes 1 and 3: the
 unreachable closest situation, or plans needing several absorbing
@@ -66,7 +70,12 @@ columns) falls back to breadth-first search over joint states reduced
 by symmetry (columns with the same goal and belief are interchangeable,
 so only one of each class is tried as X or Y, and visited states are
 compared as multisets).  It is exact and fine for small cases, but
-exponential; when no column can give at all it answers at once.
+exponential; when no column can give at all it answers at once.  On
+random cases the search is needed only for unreachable goals (the
+closest situation); no reachable random case has needed it.  A
+structured solver for the closest situation (which must also weigh
+hysteresis at 1/2 ties, e.g. overshooting by one block and taking it
+back so that the main belief is the goal's) is left to do.
 
 optimal_plan/6 also returns the Method used: monotone, absorbing,
 search or stuck.
