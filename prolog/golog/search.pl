@@ -125,15 +125,20 @@ bounds(Options, MaxDepth, MaxNodes) :-
                  *        BREADTH FIRST         *
                  *******************************/
 
-%   The queue is an open list Front/Tail of n(Program, Values, RevActions,
-%   Depth); the visited set holds Program-Values of every queued node.
+%   The queue is an open list Front/Tail of n(Id, Program, Values,
+%   RevActions, Depth).  Programs are interned per search: Id numbers the
+%   program up to variable renaming (a child whose program is a variant of
+%   its parent's shares the parent's term and number), so the visited set
+%   holds the ground keys Id-Values of every queued node.
 
 bfs(M, IP, Vals0, Mode, Options, Result) :-
     bounds(Options, MaxDepth, MaxNodes),
     empty_nb_set(Set),
-    add_nb_set(IP-Vals0, Set, true),
-    Front = [n(IP, Vals0, [], 0)|Tail],
-    Ctx = ctx(M, Set, MaxDepth, MaxNodes, Mode),
+    ht_new(Programs),
+    intern_program(Programs, IP, Id0),
+    add_nb_set(Id0-Vals0, Set, true),
+    Front = [n(Id0, IP, Vals0, [], 0)|Tail],
+    Ctx = ctx(M, Set-Programs, MaxDepth, MaxNodes, Mode),
     bfs_loop(Front, Tail, Ctx, 0, 0, false, none, Result).
 
 bfs_loop(Front, Tail, Ctx, Count, Depth, Cut, Best, Result) :-
@@ -162,9 +167,9 @@ bfs_loop(_, _, Ctx, Count, Depth, _, Best, Result) :-
         Result = found(Acts, State, Stats)
     ;   Result = bound_reached(Stats)
     ).
-bfs_loop([n(P, Vals, Hist, D)|Front], Tail, Ctx, Count0, Depth0, Cut0, Best0,
+bfs_loop([n(Id, P, Vals, Hist, D)|Front], Tail, Ctx, Count0, Depth0, Cut0, Best0,
          Result) :-
-    Ctx = ctx(M, Set, MaxDepth, _, Mode),
+    Ctx = ctx(M, Tables, MaxDepth, _, Mode),
     Count is Count0 + 1,
     Depth is max(Depth0, D),
     (   Mode == first,
@@ -183,9 +188,20 @@ bfs_loop([n(P, Vals, Hist, D)|Front], Tail, Ctx, Count0, Depth0, Cut0, Best0,
         ;   Cut = Cut0,
             findall(A-P1, trans(M, P, Vals, A, P1), Steps),
             D1 is D + 1,
-            enqueue(Steps, M, Set, Vals, Hist, D1, Tail, Tail1)
+            enqueue(Steps, M, Tables, Id-P, Vals, Hist, D1, Tail, Tail1)
         ),
         bfs_loop(Front, Tail1, Ctx, Count, Depth, Cut, Best, Result)
+    ).
+
+%   intern_program(+Table, +P, -Id): the number of P up to renaming.
+
+intern_program(Table, P, Id) :-
+    variant_sha1(P, Key),
+    (   ht_get(Table, Key, Id1)
+    ->  Id = Id1
+    ;   ht_size(Table, Size),
+        Id is Size + 1,
+        ht_put(Table, Key, Id)
     ).
 
 best_update(first, _, _, _, _, Best, Best).
@@ -202,15 +218,23 @@ best_update(best(Score), M, P, Vals, Hist, Best0, Best) :-
     ;   Best = Best0
     ).
 
-enqueue([], _, _, _, _, _, Tail, Tail).
-enqueue([A-P1|Steps], M, Set, Vals, Hist, D, Tail0, Tail) :-
-    action_id(M, A, Id),
-    values_after(M, A, Id, Vals, Vals1),
-    (   add_nb_set(P1-Vals1, Set, true)
-    ->  Tail0 = [n(P1, Vals1, [A|Hist], D)|Tail1]
+enqueue([], _, _, _, _, _, _, Tail, Tail).
+enqueue([A-P1|Steps], M, Tables, Parent, Vals, Hist, D, Tail0, Tail) :-
+    Tables = Set-Programs,
+    Parent = PId-P,
+    action_id(M, A, AId),
+    values_after(M, A, AId, Vals, Vals1),
+    (   P1 =@= P
+    ->  Id = PId,
+        P2 = P
+    ;   intern_program(Programs, P1, Id),
+        P2 = P1
+    ),
+    (   add_nb_set(Id-Vals1, Set, true)
+    ->  Tail0 = [n(Id, P2, Vals1, [A|Hist], D)|Tail1]
     ;   Tail1 = Tail0
     ),
-    enqueue(Steps, M, Set, Vals, Hist, D, Tail1, Tail).
+    enqueue(Steps, M, Tables, Parent, Vals, Hist, D, Tail1, Tail).
 
                  /*******************************
                  *     ITERATIVE DEEPENING      *
