@@ -168,6 +168,22 @@ test(bad_construct_at_top, error(qgolog(unknown_construct(while(true))))) :-
     counter(D),
     call_cleanup(run(D, while(true), _), domain_unload(D)).
 
+test(recursive_procedure) :-
+    domain_from_clauses(rec,
+                        [ prim_action(a), poss(a, true),
+                          prim_fluent(n), initially(n, 0),
+                          causes_val(a, n, V, V is n + 1),
+                          proc(upto(K), if(n < K, [a, upto(K)], [])) ],
+                        D),
+    actions(D, upto(3), As),
+    domain_unload(D),
+    assertion(As == [a, a, a]).
+
+test(unfolding_without_action, error(qgolog(unfolding_loop(p)))) :-
+    domain_from_clauses(loop2, [prim_action(a), poss(a, true),
+                                proc(p, [?(true), p])], D),
+    call_cleanup(run(D, p, _), domain_unload(D)).
+
 :- end_tests(golog_programs).
 
 :- begin_tests(golog_search).

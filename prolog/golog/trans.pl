@@ -23,79 +23,104 @@ execution of P from the current state (golog_search) and commits to it.
 :- use_module(library(golog/progress)).
 :- use_module(library(golog/search), []).
 
+:- multifile prolog:message//1.
+
 %!  trans(+Domain, +Program, +Values, -Action, -Program1) is nondet.
 %
 %   Program can do the ground, possible Action for the value vector
 %   Values, leaving Program1.  Solutions come in program order.
+%
+%   @error qgolog(unfolding_loop(Call)) if procedure calls unfold more
+%   than 10000 times without an action (a recursion that never acts).
 
-trans(M, [P|R], Vals, A, Q) :-
-    (   trans(M, P, Vals, A, P1),
-        seq(P1, R, Q)
-    ;   final(M, P, Vals),
-        trans(M, R, Vals, A, Q)
-    ).
-trans(M, act(A), Vals, A, []) :-
-    action_id(M, A, Id),
-    values_possible(M, Id, Vals).
-trans(M, ndet(P1, P2), Vals, A, Q) :-
-    (   trans(M, P1, Vals, A, Q)
-    ;   trans(M, P2, Vals, A, Q)
-    ).
-trans(M, pi(V, P), Vals, A, Q) :-
-    fresh(V, P, P1),
-    trans(M, P1, Vals, A, Q).
-trans(M, star(P), Vals, A, Q) :-
-    trans(M, P, Vals, A, P1),
-    seq(P1, [star(P)], Q).
-trans(M, if(C, P1, P2), Vals, A, Q) :-
-    (   holds_values(M, C, Vals)
-    ->  trans(M, P1, Vals, A, Q)
-    ;   trans(M, P2, Vals, A, Q)
-    ).
-trans(M, while(C, P), Vals, A, Q) :-
-    holds_values(M, C, Vals),
-    trans(M, P, Vals, A, P1),
-    seq(P1, [while(C, P)], Q).
-trans(M, call(H), Vals, A, Q) :-
-    M:'$golog_proc'(H, B),
-    trans(M, B, Vals, A, Q).
-trans(M, search(P), Vals, A, Q) :-
-    golog_search:first_execution(M, P, Vals, [A|As]),
-    findall(act(X), member(X, As), Q).
+trans(M, P, Vals, A, Q) :-
+    trans_(P, M, Vals, A, Q, 0).
 
 %!  final(+Domain, +Program, +Values) is nondet.
 %
 %   Program may end here, for the value vector Values.
 
-final(_, [], _).
-final(M, [P|R], Vals) :-
-    final(M, P, Vals),
-    final(M, R, Vals).
-final(M, test(C), Vals) :-
-    holds_values(M, C, Vals).
-final(M, ndet(P1, P2), Vals) :-
-    (   final(M, P1, Vals)
-    ;   final(M, P2, Vals)
+final(M, P, Vals) :-
+    final_(P, M, Vals, 0).
+
+%   trans_/6 and final_/4 take the program first, so clauses are chosen by
+%   its main functor; U counts procedure unfoldings since the last action.
+
+trans_([P|R], M, Vals, A, Q, U) :-
+    (   trans_(P, M, Vals, A, P1, U),
+        seq(P1, R, Q)
+    ;   final_(P, M, Vals, U),
+        trans_(R, M, Vals, A, Q, U)
     ).
-final(M, pi(V, P), Vals) :-
+trans_(act(A), M, Vals, A, [], _) :-
+    action_id(M, A, Id),
+    values_possible(M, Id, Vals).
+trans_(ndet(P1, P2), M, Vals, A, Q, U) :-
+    (   trans_(P1, M, Vals, A, Q, U)
+    ;   trans_(P2, M, Vals, A, Q, U)
+    ).
+trans_(pi(V, P), M, Vals, A, Q, U) :-
     fresh(V, P, P1),
-    final(M, P1, Vals).
-final(_, star(_), _).
-final(M, if(C, P1, P2), Vals) :-
+    trans_(P1, M, Vals, A, Q, U).
+trans_(star(P), M, Vals, A, Q, U) :-
+    trans_(P, M, Vals, A, P1, U),
+    seq(P1, [star(P)], Q).
+trans_(if(C, P1, P2), M, Vals, A, Q, U) :-
     (   holds_values(M, C, Vals)
-    ->  final(M, P1, Vals)
-    ;   final(M, P2, Vals)
+    ->  trans_(P1, M, Vals, A, Q, U)
+    ;   trans_(P2, M, Vals, A, Q, U)
     ).
-final(M, while(C, P), Vals) :-
+trans_(while(C, P), M, Vals, A, Q, U) :-
+    holds_values(M, C, Vals),
+    trans_(P, M, Vals, A, P1, U),
+    seq(P1, [while(C, P)], Q).
+trans_(call(H), M, Vals, A, Q, U) :-
+    unfold(H, U, U1),
+    M:'$golog_proc'(H, B),
+    trans_(B, M, Vals, A, Q, U1).
+trans_(search(P), M, Vals, A, Q, _) :-
+    golog_search:first_execution(M, P, Vals, [A|As]),
+    findall(act(X), member(X, As), Q).
+
+final_([], _, _, _).
+final_([P|R], M, Vals, U) :-
+    final_(P, M, Vals, U),
+    final_(R, M, Vals, U).
+final_(test(C), M, Vals, _) :-
+    holds_values(M, C, Vals).
+final_(ndet(P1, P2), M, Vals, U) :-
+    (   final_(P1, M, Vals, U)
+    ;   final_(P2, M, Vals, U)
+    ).
+final_(pi(V, P), M, Vals, U) :-
+    fresh(V, P, P1),
+    final_(P1, M, Vals, U).
+final_(star(_), _, _, _).
+final_(if(C, P1, P2), M, Vals, U) :-
+    (   holds_values(M, C, Vals)
+    ->  final_(P1, M, Vals, U)
+    ;   final_(P2, M, Vals, U)
+    ).
+final_(while(C, P), M, Vals, U) :-
     (   \+ holds_values(M, C, Vals)
     ->  true
-    ;   final(M, P, Vals)
+    ;   final_(P, M, Vals, U)
     ).
-final(M, call(H), Vals) :-
+final_(call(H), M, Vals, U) :-
+    unfold(H, U, U1),
     M:'$golog_proc'(H, B),
-    final(M, B, Vals).
-final(M, search(P), Vals) :-
-    final(M, P, Vals).
+    final_(B, M, Vals, U1).
+final_(search(P), M, Vals, U) :-
+    final_(P, M, Vals, U).
+final_(act(_), _, _, _) :-
+    fail.
+
+unfold(H, U, U1) :-
+    U1 is U + 1,
+    (   U1 > 10000
+    ->  throw(error(qgolog(unfolding_loop(H)), _))
+    ;   true
+    ).
 
 %   seq(+P, +Rest, -Q): the sequence P then Rest, flattened.
 
@@ -121,3 +146,6 @@ exclude_vars([X|Xs], Local, Out) :-
     ;   Out = [X|Out1]
     ),
     exclude_vars(Xs, Local, Out1).
+
+prolog:message(error(qgolog(unfolding_loop(H)), _)) -->
+    [ 'The procedure call ~p unfolds forever without doing an action.'-[H] ].
