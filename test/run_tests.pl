@@ -1,10 +1,10 @@
 /*  QGolog test runner.
 
-    swipl test/run_tests.pl [FILE ...]
+    swipl test/run_tests.pl [NAME ...]
 
-    Loads every test/test_*.pl (or the files given), runs all plunit
-    units and ends with the line "N passed, N failed".  Exits 0 only
-    when nothing failed.
+    Loads every test/test_*.pl (or, given names, test/test_NAME.pl for
+    each), runs their plunit units and ends with the line
+    "N passed, N failed".  Exits 0 only when nothing failed.
 */
 
 :- initialization(main, main).
@@ -61,7 +61,13 @@ test_files([], Files) :-
     include(test_file_name, Entries, Names0),
     msort(Names0, Names),
     maplist(directory_file_path(Dir), Names, Files).
-test_files(Files, Files).
+test_files(Names, Files) :-
+    absolute_file_name(qgolog(test), Dir, [file_type(directory)]),
+    maplist(named_test_file(Dir), Names, Files).
+
+named_test_file(Dir, Name, File) :-
+    format(atom(Base), 'test_~w.pl', [Name]),
+    directory_file_path(Dir, Base, File).
 
 test_file_name(E) :-
     sub_atom(E, 0, _, _, test_),

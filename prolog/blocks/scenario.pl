@@ -100,10 +100,10 @@ scenario_from_json(Dict, Request) :-
            ;   bad(unknown_key(Key))
            )),
     (   get_dict(scale, Dict, S0)
-    ->  (   is_dict(S0), get_dict(qualities, S0, _), \+ is_dict(S0, scale)
-        ->  scale_from_json(S0, Scale)
-        ;   is_dict(S0, scale)
+    ->  (   checked_scale(S0)
         ->  Scale = S0
+        ;   is_dict(S0), get_dict(qualities, S0, _)
+        ->  scale_from_json(S0, Scale)
         ;   bad(bad_scale_entry)
         )
     ;   paper_scale(Scale)
@@ -112,6 +112,12 @@ scenario_from_json(Dict, Request) :-
     copy_keys([initial, goal, goal_counts, planner, model, trace, prior,
                noise, seed], Dict, R0, R1),
     check_request(R1, Request).
+
+%   A scale dict made by qbelief_scale (tagged `scale`); JSON objects
+%   have an unbound tag.
+checked_scale(S) :-
+    is_dict(S, Tag),
+    Tag == scale.
 
 scenario_key(initial).
 scenario_key(goal).

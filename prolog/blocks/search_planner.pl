@@ -51,8 +51,8 @@ search_plan(Scale, Observed, Goal, Options, Plan, Reached, Stats) :-
     blocks_domain(Scale, Observed, Goal, Domain, Columns),
     goal_condition(Columns, Goal, Condition),
     Program = [star(pi(X, pi(Y, move(X, Y)))), ?(Condition)],
-    (   option(heuristic(false), Options)
-    ->  SearchOptions = Options
+    (   select_option(heuristic(false), Options, Options1)
+    ->  SearchOptions = Options1
     ;   SearchOptions = [heuristic(blocks_search_planner:remaining_moves(Scale, Columns, Goal))
                         |Options]
     ),

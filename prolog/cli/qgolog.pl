@@ -82,9 +82,14 @@ command_summary(serve,      "the web explorer").
 command_summary(figure,     "write the paper's figures as SVG").
 command_summary(experiment, "exact success rates over all scenarios").
 
-%!  cli_fail(+Message:string) is det.
+%!  cli_fail(+Message) is det.
 %
-%   End the command with exit status 2 and the one-line Message.
+%   End the command with exit status 2 and the one-line Message, a
+%   string or `format(Format, Args)`.
 
+cli_fail(format(Format, Args)) :-
+    !,
+    format(string(Message), Format, Args),
+    throw(error(qgolog(cli(Message)), _)).
 cli_fail(Message) :-
     throw(error(qgolog(cli(Message)), _)).

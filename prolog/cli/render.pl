@@ -129,6 +129,9 @@ cell_text(Cell, Text) :-
     number(Cell),
     !,
     number_text(Cell, Text).
+cell_text(Cell, Cell) :-
+    yes_no(Cell),
+    !.
 cell_text(Cell, Text) :-
     atom(Cell),
     !,
@@ -157,6 +160,9 @@ trim_zeros(T0, T) :-
     ->  sub_atom(T0, 0, B, _, T)
     ;   T = T0
     ).
+
+yes_no(yes).
+yes_no(no).
 
 %!  table_json(+Table, -Dict) is det.
 %
