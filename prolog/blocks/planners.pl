@@ -9,7 +9,12 @@ plan_scenario/3 runs the planner a request names and returns a dict with at
 least `plan` (a list of move(From,To)) and `reached` (true when the believed
 goal holds at the end, false for the closest situation); planners may add
 keys of their own (figures such as `nodes` or `p_success`), which solve/2
-passes on to its result.
+passes on to its result.  The search planner adds `nodes`, and `exhaustive: false` when its node
+bound cut the search for the closest situation short.  For the robust
+planner `reached` is true when
+the plan succeeds with a positive probability; `p_success` (a float),
+`p_success_exact` (e.g. `1r4`), `p_column`, `changes` and `guaranteed`
+(success is certain) say more.
 
 Each planner lives in its own module, loaded the first time it is used.
 */
@@ -39,12 +44,31 @@ plan_scenario(Request, Observed, Planned) :-
     use_module(Library),
     planner_run(Planner, Request, Observed, Planned).
 
-planner_run(search, Request, Observed, _{plan:Plan, reached:Reached, nodes:Nodes}) :-
+planner_run(search, Request, Observed, Planned) :-
     blocks_search_planner:search_plan(Request.scale, Observed, Request.goal,
                                       [], Plan, Reached, Stats),
-    Nodes = Stats.nodes.
+    Planned0 = _{plan:Plan, reached:Reached, nodes:Stats.nodes},
+    (   get_dict(bound, Stats, _)
+    ->  Planned = Planned0.put(exhaustive, false)
+    ;   Planned = Planned0
+    ).
 planner_run(optimal, Request, Observed, _{plan:Plan, reached:Reached}) :-
     blocks_optimal:optimal_plan(Request.scale, Observed, Request.goal,
                                 Plan, Reached).
 planner_run(robust, Request, Observed, Planned) :-
-    blocks_robust:robust_solve(Request, Observed, Planned).
+    (   get_dict(prior, Request, Priors)
+    ->  Options = [priors(Priors)]
+    ;   Options = []
+    ),
+    blocks_robust:robust_plan(Request.scale, Observed, Request.goal, Options, R),
+    P = R.p_success,
+    (   P > 0 -> Reached = true ; Reached = false ),
+    maplist(float_probability, R.p_column, PColumn),
+    format(atom(Exact), '~w', [P]),
+    Planned = _{plan:R.plan, reached:Reached, p_success:PF,
+                p_success_exact:Exact, p_column:PColumn,
+                changes:R.changes, guaranteed:R.guaranteed},
+    PF is float(P).
+
+float_probability(P, F) :-
+    F is float(P).

@@ -143,7 +143,8 @@ copy_keys([K|Ks], D, R0, R) :-
 %!  check_request(+Request0:dict, -Request:dict) is det.
 %
 %   Validate a request and fill in defaults (paper scale, planner
-%   `search`, model `paper`, no trace).  A goal given as counts is
+%   `search`, model `paper` — `probability` for the robust planner —,
+%   no trace).  A goal given as counts is
 %   observed through the scale.
 %
 %   @error qgolog(bad_scenario(request, Why)) naming the bad value.
@@ -164,7 +165,11 @@ check_request(R0, R) :-
     ),
     request_goal(R0, Scale, N, Goal),
     option_value(R0, planner, search, [search, optimal, robust], Planner),
-    option_value(R0, model, paper, [paper, interval, probability], Model),
+    (   Planner == robust
+    ->  DefaultModel = probability
+    ;   DefaultModel = paper
+    ),
+    option_value(R0, model, DefaultModel, [paper, interval, probability], Model),
     (   get_dict(trace, R0, Trace)
     ->  (   memberchk(Trace, [true, false])
         ->  true
@@ -172,8 +177,13 @@ check_request(R0, R) :-
         )
     ;   Trace = false
     ),
-    R1 = R0.put(_{scale:Scale, initial:Initial, goal:Goal,
-                  planner:Planner, model:Model, trace:Trace}),
+    R1a = R0.put(_{scale:Scale, initial:Initial, goal:Goal,
+                   planner:Planner, model:Model, trace:Trace}),
+    (   get_dict(prior, R0, Prior0)
+    ->  request_prior(Prior0, N, Prior),
+        R1 = R1a.put(prior, Prior)
+    ;   R1 = R1a
+    ),
     (   del_dict(goal_counts, R1, _, R)
     ->  true
     ;   R = R1
@@ -229,6 +239,43 @@ check_count(Key, Max, C) :-
     ;   bad(above_top(Key, C, Max))
     ).
 
+%   "prior": one entry per column, "uniform" or an object mapping counts
+%   to weights ({"5": 0.5, "6": 0.5}); weights become exact rationals.
+%   Whether they sum to 1 and lie in the observed interval is checked by
+%   the belief model.
+request_prior(Prior0, N, Prior) :-
+    (   is_list(Prior0), length(Prior0, N)
+    ->  maplist(column_prior, Prior0, Prior)
+    ;   bad(bad_prior(Prior0, N))
+    ).
+
+column_prior(uniform, uniform) :-
+    !.
+column_prior(Entry, uniform) :-
+    Entry == "uniform",
+    !.
+column_prior(Pairs, Pairs) :-
+    is_list(Pairs),
+    !.
+column_prior(Dict, Pairs) :-
+    is_dict(Dict),
+    !,
+    dict_pairs(Dict, _, Pairs0),
+    maplist(prior_pair, Pairs0, Pairs1),
+    keysort(Pairs1, Pairs).
+column_prior(Entry, _) :-
+    bad(bad_prior_entry(Entry)).
+
+prior_pair(Key-W0, Count-W) :-
+    (   atom_number(Key, Count), integer(Count)
+    ->  true
+    ;   bad(bad_prior_entry(Key))
+    ),
+    (   number(W0)
+    ->  W is rationalize(W0)
+    ;   bad(bad_prior_entry(W0))
+    ).
+
 option_value(R0, Key, Default, Allowed, Value) :-
     (   get_dict(Key, R0, V0)
     ->  (   atomic(V0), atom_string(V, V0), memberchk(V, Allowed)
@@ -273,4 +320,8 @@ scenario_why(goal_length(G, N)) -->
 scenario_why(unknown_value(K, V, Allowed)) -->
     { atomic_list_concat(Allowed, ', ', A) },
     [ 'unknown ~w "~w" (one of: ~w).'-[K, V, A] ].
+scenario_why(bad_prior(P, N)) -->
+    [ '"prior" must be a list of ~w entries, one per column (got ~q).'-[N, P] ].
+scenario_why(bad_prior_entry(E)) -->
+    [ 'a prior entry must be "uniform" or an object {"count": weight, ...} (got ~q).'-[E] ].
 scenario_why(not_boolean(K, V)) --> [ '~w must be true or false (got ~q).'-[K, V] ].

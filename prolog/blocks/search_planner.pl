@@ -42,36 +42,71 @@ between main belief and goal, then the fewest moves.
 %!  search_plan(+Scale, +Observed, +Goal, +Options, -Plan, -Reached, -Stats) is det.
 %
 %   Plan with the engine's search.  Options are passed to the engine
-%   (max_depth(N), max_nodes(N)); heuristic(false) switches the lower
-%   bound off (plain breadth-first, same answer, slower).
+%   (max_depth(N), max_nodes(N), default 20,000 nodes, for the goal
+%   search; closest_nodes(N), default 5,000, for the closest situation);
+%   heuristic(false) switches the lower bound off (plain breadth-first,
+%   same answer, slower).  When the goal search ends without a plan
+%   (no plan, or its node bound), the closest situation is searched
+%   breadth-first; if the node bound cuts that short, Stats has a
+%   `bound` key and the plan leads to the closest situation seen.
 %
-%   @error qgolog(search_bound(Stats)) if a bound stops the search.
+%   @error qgolog(search_bound(Stats)) if a bound stops the search
+%   before any situation was scored.
 
-search_plan(Scale, Observed, Goal, Options, Plan, Reached, Stats) :-
+search_plan(Scale, Observed, Goal, Options0, Plan, Reached, Stats) :-
     blocks_domain(Scale, Observed, Goal, Domain, Columns),
     goal_condition(Columns, Goal, Condition),
     Program = [star(pi(X, pi(Y, move(X, Y)))), ?(Condition)],
+    option(max_nodes(MaxNodes), Options0, 20000),
+    merge_options([max_nodes(MaxNodes)], Options0, Options),
     (   select_option(heuristic(false), Options, Options1)
     ->  SearchOptions = Options1
     ;   SearchOptions = [heuristic(blocks_search_planner:remaining_moves(Scale, Columns, Goal))
                         |Options]
     ),
-    search_program(Domain, Program, SearchOptions, Result),
+    (   lacks_blocks(Scale, Observed, Goal)
+    ->  Result = no_execution(_{nodes:0, depth:0})
+    ;   search_program(Domain, Program, SearchOptions, Result)
+    ),
     (   Result = found(Plan, _, Stats)
     ->  Reached = true
-    ;   Result = no_execution(_)
-    ->  Reached = false,
-        closest_plan(Domain, Scale, Columns, Goal, Options, Plan, Stats)
-    ;   Result = bound_reached(Stats)
-    ->  throw(error(qgolog(search_bound(Stats)), _))
-    ).
+    ;   exclude(is_heuristic_option, Options, BestOptions0),
+        option(closest_nodes(CN), Options0, 5000),
+        merge_options([max_nodes(CN)], BestOptions0, BestOptions),
+        closest_plan(Domain, Scale, Columns, Goal, BestOptions, Plan, Reached, Stats)
+    ),
+    domain_unload(Domain).
 
-closest_plan(Domain, Scale, Columns, Goal, Options, Plan, Stats) :-
+%   No plan can reach the goal when the columns together would have to
+%   rise: a move lowers one position and raises another by at most one
+%   (a put at the top raises nothing), so the sum of positions never
+%   grows.
+lacks_blocks(Scale, Observed, Goal) :-
+    foldl(rise_needed(Scale), Observed, Goal, 0, Rise),
+    Rise > 0.
+
+rise_needed(Scale, Seen, Goal, R0, R) :-
+    observed_belief(Scale, Seen, pb(P, _)),
+    goal_positions(Scale, Goal, Low, _),
+    R is R0 + Low - P.
+
+is_heuristic_option(heuristic(_)).
+
+%   Breadth-first over every reachable situation for the closest one,
+%   stopping early if the goal itself turns up (score 0-0: the goal
+%   search above only stops at its node bound).  Stats has `bound` when
+%   the node bound cut the exploration short: then the answer is the
+%   closest situation among those explored.
+closest_plan(Domain, Scale, Columns, Goal, Options, Plan, Reached, Stats) :-
     Program = star(pi(X, pi(Y, move(X, Y)))),
-    search_best(Domain, Program, closeness(Scale, Columns, Goal), Options,
-                Result),
-    (   Result = found(Plan, _, Stats)
-    ->  true
+    search_best(Domain, Program, closeness(Scale, Columns, Goal),
+                [stop_at(0-0)|Options], Result),
+    (   Result = found(Plan, State, Stats)
+    ->  closeness(Scale, Columns, Goal, State, Missed-_),
+        (   Missed =:= 0
+        ->  Reached = true
+        ;   Reached = false
+        )
     ;   Result = bound_reached(Stats)
     ->  throw(error(qgolog(search_bound(Stats)), _))
     ).

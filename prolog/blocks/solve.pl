@@ -1,7 +1,7 @@
 :- module(blocks_solve,
           [ solve/2,                    % +Request, -Result
-            plan_beliefs/5,             % +Scale, +Observed, +Plan, -Beliefs, -Steps
-            belief_row/3                % +Scale, +Beliefs, -DegreeDicts
+            plan_beliefs/7,             % +Model, +Scale, +Observed, +Priors, +Plan, -Beliefs, -Steps
+            belief_row/4                % +Model, +Scale, +Beliefs, -DegreeDicts
           ]).
 
 /** <module> One moving-blocks scenario, end to end
@@ -21,7 +21,7 @@ lists), as documented in docs/INTERFACES.md.
 :- use_module(library(apply)).
 :- use_module(library(pairs)).
 :- use_module(library(qbelief/scale)).
-:- use_module(library(qbelief/paper)).
+:- use_module(library(qbelief/model)).
 :- use_module(library(blocks/world)).
 :- use_module(library(blocks/scenario)).
 :- use_module(library(blocks/planners)).
@@ -39,8 +39,9 @@ solve(Request0, Result) :-
     observe_counts(Scale, Initial, Observed),
     plan_scenario(Request, Observed, Planned),
     Plan = Planned.plan,
-    plan_beliefs(Scale, Observed, Plan, Final, Steps),
-    maplist(belief_main, Final, Believed),
+    request_priors(Request, Observed, Priors),
+    plan_beliefs(Model, Scale, Observed, Priors, Plan, Final, Steps),
+    maplist(model_main(Model, Scale), Final, Believed),
     execute_plan(Initial, Plan, Counts, Failed),
     columns_achieved(Scale, Counts, Goal, Achieved),
     maplist(move_pair, Plan, Pairs),
@@ -50,76 +51,97 @@ solve(Request0, Result) :-
                 plan:Pairs, moves:Moves, reached:Planned.reached,
                 believed:Believed, final:Counts, failed:Failed,
                 achieved:Achieved},
-    dict_pairs(Planned, _, Extra0),
-    exclude([K-_]>>memberchk(K, [plan, reached]), Extra0, Extra),
-    dict_pairs(ExtraDict, _, Extra),
-    Result1 = Result0.put(ExtraDict),
+    del_dict(plan, Planned, _, Extra0),
+    del_dict(reached, Extra0, _, Extra),
+    Result1 = Result0.put(Extra),
     (   Trace == true
-    ->  trace_steps(Scale, Initial, Plan, Steps, TraceList),
+    ->  trace_steps(Model, Scale, Initial, Plan, Steps, TraceList),
         Result = Result1.put(trace, TraceList)
     ;   Result = Result1
     ).
 
 move_pair(move(From, To), [From, To]).
 
-%!  plan_beliefs(+Scale, +Observed, +Plan, -Beliefs, -Steps) is det.
-%
-%   Replay Plan through the paper's model from the observed qualities.
-%   Beliefs are the final beliefs (pb/2 terms), Steps the list of belief
-%   vectors after each step, the start first.
-%
-%   @error domain_error(possible_move, Move) if a move is not possible.
+%   One prior per column: `uniform`, or Count-Weight pairs from the
+%   request's "prior" entry (checked by the model).
+request_priors(Request, Observed, Priors) :-
+    (   get_dict(prior, Request, Priors0)
+    ->  Priors = Priors0
+    ;   maplist(uniform_prior, Observed, Priors)
+    ).
 
-plan_beliefs(Scale, Observed, Plan, Beliefs, [B0|Steps]) :-
-    maplist(observed_belief(Scale), Observed, B0),
-    foldl(belief_step(Scale), Plan, Steps, B0, Beliefs).
+uniform_prior(_, uniform).
 
-belief_step(Scale, Move, Bs, Bs0, Bs) :-
+%!  plan_beliefs(+Model, +Scale, +Observed, +Priors, +Plan, -Beliefs, -Steps) is det.
+%
+%   Replay Plan through belief model Model (qbelief_model) from the
+%   observed qualities (and priors: `uniform` or Count-Weight pairs, one
+%   per column).  Beliefs are the final beliefs, Steps the list of
+%   belief vectors after each step, the start first.
+%
+%   @error domain_error(possible_move, Move) if the paper model's
+%   precondition fails for a move.
+
+plan_beliefs(Model, Scale, Observed, Priors, Plan, Beliefs, [B0|Steps]) :-
+    maplist(initial_belief(Model, Scale), Observed, Priors, B0),
+    foldl(belief_step(Model, Scale), Plan, Steps, B0, Beliefs).
+
+initial_belief(Model, Scale, Quality, Prior, Belief) :-
+    (   Prior == uniform
+    ->  Options = []
+    ;   Options = [prior(Prior)]
+    ),
+    model_initial(Model, Scale, Quality, Options, Belief).
+
+belief_step(Model, Scale, Move, Bs, Bs0, Bs) :-
     Move = move(From, To),
     nth1(From, Bs0, BF0),
-    (   take_possible(Scale, BF0)
+    (   model_take_possible(Model, Scale, BF0)
     ->  true
     ;   domain_error(possible_move, Move)
     ),
-    belief_after_take(Scale, BF0, BF),
+    model_take(Model, Scale, BF0, BF),
     replace_nth1(From, Bs0, BF, Bs1),
     nth1(To, Bs1, BT0),
-    belief_after_put(Scale, BT0, BT),
+    model_put(Model, Scale, BT0, BT),
     replace_nth1(To, Bs1, BT, Bs).
 
 replace_nth1(I, List0, X, List) :-
     nth1(I, List0, _, Rest),
     nth1(I, List, X, Rest).
 
-%!  belief_row(+Scale, +Beliefs, -DegreeDicts) is det.
+%!  belief_row(+Model, +Scale, +Beliefs, -DegreeDicts) is det.
 %
 %   One dict `quality: degree` (floats) per column.
 
-belief_row(Scale, Beliefs, Dicts) :-
-    maplist(belief_dict(Scale), Beliefs, Dicts).
+belief_row(Model, Scale, Beliefs, Dicts) :-
+    maplist(belief_dict(Model, Scale), Beliefs, Dicts).
 
-belief_dict(Scale, B, Dict) :-
-    belief_degrees(Scale, B, Pairs0),
-    maplist([Q-D, Q-F]>>(F is float(D)), Pairs0, Pairs),
+belief_dict(Model, Scale, B, Dict) :-
+    model_degrees(Model, Scale, B, Pairs0),
+    maplist(float_degree, Pairs0, Pairs),
     dict_pairs(Dict, _, Pairs).
 
-trace_steps(Scale, Initial, Plan, Steps, Trace) :-
+float_degree(Q-D, Q-F) :-
+    F is float(D).
+
+trace_steps(Model, Scale, Initial, Plan, Steps, Trace) :-
     Steps = [B0|Rest],
-    step_dict(Scale, 0, null, B0, Initial, false, T0),
-    trace_rest(Plan, Rest, Scale, 1, Initial, Ts),
+    step_dict(Model, Scale, 0, null, B0, Initial, false, T0),
+    trace_rest(Plan, Rest, Model, Scale, 1, Initial, Ts),
     Trace = [T0|Ts].
 
-trace_rest([], [], _, _, _, []).
-trace_rest([Move|Moves], [Bs|Bss], Scale, K, Counts0, [T|Ts]) :-
+trace_rest([], [], _, _, _, _, []).
+trace_rest([Move|Moves], [Bs|Bss], Model, Scale, K, Counts0, [T|Ts]) :-
     execute_move(Move, Counts0, Counts, Ok),
     (   Ok == true -> Failed = false ; Failed = true ),
     move_pair(Move, Pair),
-    step_dict(Scale, K, Pair, Bs, Counts, Failed, T),
+    step_dict(Model, Scale, K, Pair, Bs, Counts, Failed, T),
     K1 is K + 1,
-    trace_rest(Moves, Bss, Scale, K1, Counts, Ts).
+    trace_rest(Moves, Bss, Model, Scale, K1, Counts, Ts).
 
-step_dict(Scale, K, Action, Bs, Counts, Failed, Dict) :-
-    maplist(belief_main, Bs, Believed),
-    belief_row(Scale, Bs, Degrees),
+step_dict(Model, Scale, K, Action, Bs, Counts, Failed, Dict) :-
+    maplist(model_main(Model, Scale), Bs, Believed),
+    belief_row(Model, Scale, Bs, Degrees),
     Dict = _{step:K, action:Action, believed:Believed, degrees:Degrees,
              counts:Counts, failed:Failed}.

@@ -137,22 +137,26 @@ print_result(text, Result) :-
     render_table(text, 1, Table, current_output),
     plan_text(Result.plan, PlanText),
     format("Plan (~w planner, ~w model): ~w~n", [Result.planner, Result.model, PlanText]),
-    (   Result.reached == true
-    ->  Reached = "the believed goal is reached"
-    ;   Reached = "the believed goal cannot be reached; this is the closest situation"
-    ),
-    format("Moves: ~w, failed in the world: ~w; ~w.~n", [Result.moves, Result.failed, Reached]),
-    print_extra(Result),
+    format("Moves: ~w, failed in the world: ~w.~n", [Result.moves, Result.failed]),
+    print_outcome(Result),
     (   get_dict(trace, Result, Trace)
     ->  print_trace(Trace)
     ;   true
     ).
 
-print_extra(Result) :-
-    (   get_dict(p_success, Result, P)
-    ->  format("Probability of success: ~4f~w~n",
-               [P, (Result.get(guaranteed) == true -> " (guaranteed)" ; "")])
-    ;   true
+print_outcome(Result) :-
+    get_dict(p_success, Result, P),
+    !,
+    (   Result.guaranteed == true
+    ->  Note = " (guaranteed)"
+    ;   Note = ""
+    ),
+    format("Probability of success: ~4f = ~w~w; per column: ~w.~n",
+           [P, Result.p_success_exact, Note, Result.p_column]).
+print_outcome(Result) :-
+    (   Result.reached == true
+    ->  format("The believed goal is reached.~n")
+    ;   format("The believed goal cannot be reached; this is the closest situation.~n")
     ).
 
 print_trace(Trace) :-
@@ -160,14 +164,21 @@ print_trace(Trace) :-
     forall(member(Step, Trace), print_step(Step)).
 
 print_step(Step) :-
-    (   Step.action == null
-    ->  Action = start
-    ;   Step.action = [F, T],
-        format(atom(Action), 'move(~w,~w)~w', [F, T, (Step.failed == true -> ' FAILED' ; '')])
-    ),
+    step_action_text(Step, Action),
     maplist(degrees_text, Step.degrees, Texts),
     atomic_list_concat(Texts, ' | ', Line),
     format("~w~t~5|~w~t~25|~w~n", [Step.step, Action, Line]).
+
+step_action_text(Step, start) :-
+    Step.action == null,
+    !.
+step_action_text(Step, Text) :-
+    Step.action = [F, T],
+    (   Step.failed == true
+    ->  Suffix = ' FAILED'
+    ;   Suffix = ''
+    ),
+    format(atom(Text), 'move(~w,~w)~w', [F, T, Suffix]).
 
 degrees_text(Dict, Text) :-
     dict_pairs(Dict, _, Pairs),

@@ -43,6 +43,9 @@ bounds) and returns the final configuration of smallest score.
 :- predicate_options(search_program/4, 3,
                      [ max_depth(nonneg), max_nodes(positive_integer),
                        heuristic(callable), state(compound) ]).
+:- predicate_options(search_best/5, 4,
+                     [ max_depth(nonneg), max_nodes(positive_integer),
+                       state(compound), stop_at(any) ]).
 
 %!  search_program(+Domain, +Program, :Options, -Result) is det.
 %
@@ -75,10 +78,18 @@ search_program(Domain, Program, Options0, Result) :-
 %   go to fewer actions, then program order.  Result is as for
 %   search_program/4; when a bound stopped the exploration but a final
 %   configuration was seen, Result is `found/3` with `bound` in Stats.
+%   Option stop_at(+Key): stop at the first final configuration whose
+%   key is not above Key (in standard order) — when Key is known to be
+%   the best possible, this returns the same answer without exploring
+%   everything.
 
 search_best(Domain, Program, Score, Options0, Result) :-
     search_setup(Domain, Program, Options0, IP, Vals0, Options),
-    bfs(Domain, IP, Vals0, best(Score), Options, Result).
+    (   option(stop_at(StopKey), Options)
+    ->  Stop = key(StopKey)
+    ;   Stop = none
+    ),
+    bfs(Domain, IP, Vals0, best(Score, Stop), Options, Result).
 
 %!  first_execution(+Domain, +Internal, +Values, -Actions) is semidet.
 %
@@ -146,7 +157,7 @@ bfs_loop(Front, Tail, Ctx, Count, Depth, Cut, Best, Result) :-
     !,
     Ctx = ctx(M, _, MaxDepth, _, Mode),
     Stats = _{nodes:Count, depth:Depth},
-    (   Mode = best(_), Best = best(_, Acts, Vals)
+    (   Mode = best(_, _), Best = best(_, Acts, Vals)
     ->  values_state(M, Vals, State),
         (   Cut == true
         ->  Stats1 = Stats.put(bound, max_depth(MaxDepth))
@@ -162,7 +173,7 @@ bfs_loop(_, _, Ctx, Count, Depth, _, Best, Result) :-
     Count >= MaxNodes,
     !,
     Stats = _{nodes:Count, depth:Depth, bound:max_nodes(MaxNodes)},
-    (   Mode = best(_), Best = best(_, Acts, Vals)
+    (   Mode = best(_, _), Best = best(_, Acts, Vals)
     ->  values_state(M, Vals, State),
         Result = found(Acts, State, Stats)
     ;   Result = bound_reached(Stats)
@@ -178,20 +189,30 @@ bfs_loop([n(Id, P, Vals, Hist, D)|Front], Tail, Ctx, Count0, Depth0, Cut0, Best0
         values_state(M, Vals, State),
         Result = found(Acts, State, _{nodes:Count, depth:Depth})
     ;   best_update(Mode, M, P, Vals, Hist, Best0, Best),
-        (   D >= MaxDepth
-        ->  (   Cut0 == false,
-                once(trans(M, P, Vals, _, _))
-            ->  Cut = true
-            ;   Cut = Cut0
+        (   stop_reached(Mode, Best)
+        ->  Best = best(_, Acts, BVals),
+            values_state(M, BVals, State),
+            Result = found(Acts, State, _{nodes:Count, depth:Depth})
+        ;   (   D >= MaxDepth
+            ->  (   Cut0 == false,
+                    once(trans(M, P, Vals, _, _))
+                ->  Cut = true
+                ;   Cut = Cut0
+                ),
+                Tail1 = Tail
+            ;   Cut = Cut0,
+                findall(A-P1, trans(M, P, Vals, A, P1), Steps),
+                D1 is D + 1,
+                enqueue(Steps, M, Tables, Id-P, Vals, Hist, D1, Tail, Tail1)
             ),
-            Tail1 = Tail
-        ;   Cut = Cut0,
-            findall(A-P1, trans(M, P, Vals, A, P1), Steps),
-            D1 is D + 1,
-            enqueue(Steps, M, Tables, Id-P, Vals, Hist, D1, Tail, Tail1)
-        ),
-        bfs_loop(Front, Tail1, Ctx, Count, Depth, Cut, Best, Result)
+            bfs_loop(Front, Tail1, Ctx, Count, Depth, Cut, Best, Result)
+        )
     ).
+
+%   The best final configuration so far is as good as the caller said
+%   the best can be (option stop_at/1 of search_best/5).
+stop_reached(best(_, key(StopKey)), best(Key, _, _)) :-
+    Key @=< StopKey.
 
 %   intern_program(+Table, +P, -Id): the number of P up to renaming.
 
@@ -205,7 +226,7 @@ intern_program(Table, P, Id) :-
     ).
 
 best_update(first, _, _, _, _, Best, Best).
-best_update(best(Score), M, P, Vals, Hist, Best0, Best) :-
+best_update(best(Score, _), M, P, Vals, Hist, Best0, Best) :-
     (   final(M, P, Vals)
     ->  values_state(M, Vals, State),
         call(Score, State, Key),
