@@ -199,7 +199,7 @@ success_svg(R, Out) :-
     length(Bars, NB),
     Left = 60, Top = 50, PlotH = 260, BarW = 44, Gap = 16,
     PlotW is NB * (BarW + Gap) + Gap,
-    W is Left + PlotW + 30,
+    W is max(700, Left + PlotW + 30),
     H is Top + PlotH + 90,
     format(atom(Title), 'Success over ~D (initial, goal) pairs: ~w columns, 0..~w, width ~w, ~w model, ~w planner',
            [R.pairs, S.columns, S.max, S.width, S.model, S.planner]),
@@ -273,19 +273,23 @@ granularity_svg(Results, Out) :-
     maplist(x_position(Left, PlotW, N), Is, Xs),
     Bottom is Top + PlotH,
     svg_line(Out, Left, Bottom, Left + PlotW, Bottom, [stroke='#000000']),
+    YT is Bottom + 16,
     forall(nth1(I, Results, R),
            ( nth1(I, Xs, X),
-             YT is Bottom + 16,
-             svg_text(Out, X, YT, ['text-anchor'=middle], R.setting.width)
+             result_width(R, Width),
+             svg_text(Out, X, YT, ['text-anchor'=middle], Width)
            )),
     XL is Left + PlotW / 2,
     YL is Bottom + 40,
     svg_text(Out, XL, YL, ['text-anchor'=middle],
              'width of a quality (counts per quality)'),
-    findall(Name-Colour, line_figure(Name, Colour, _), Figures),
+    findall(Name-Colour, line_figure(Name, Colour), Figures),
     foldl(figure_line_svg(Out, Results, Xs, Top, PlotH, Left, PlotW),
           Figures, 0, _),
     svg_end(Out).
+
+result_width(R, Width) :-
+    Width = R.setting.width.
 
 x_position(Left, PlotW, N, I, X) :-
     (   N =:= 1
@@ -293,20 +297,26 @@ x_position(Left, PlotW, N, I, X) :-
     ;   X is Left + 30 + (I - 1) * (PlotW - 60) / (N - 1)
     ).
 
-line_figure('all columns achieved', '#4e79a7', R-V) :- V = R.all.
-line_figure('mean column achieved', '#76b7b2', R-V) :-
+line_figure('all columns achieved',   '#4e79a7').
+line_figure('mean column achieved',   '#76b7b2').
+line_figure('believed goal reached',  '#59a14f').
+line_figure('some move failed',       '#e15759').
+line_figure('full-knowledge bound',   '#9c755f').
+
+line_value('all columns achieved', R, R.all).
+line_value('mean column achieved', R, V) :-
     sum_list(R.columns, Sum),
     length(R.columns, N),
     V is Sum / N.
-line_figure('believed goal reached', '#59a14f', R-V) :- V = R.reached.
-line_figure('some move failed', '#e15759', R-V) :- V = R.failed.
-line_figure('full-knowledge bound', '#9c755f', R-V) :- V = R.bound.
+line_value('believed goal reached', R, R.reached).
+line_value('some move failed', R, R.failed).
+line_value('full-knowledge bound', R, R.bound).
 
 figure_line_svg(Out, Results, Xs, Top, PlotH, Left, PlotW, Name-Colour, K, K1) :-
     K1 is K + 1,
     Bottom is Top + PlotH,
     maplist({Name, Bottom, PlotH}/[R, X, X-Y]>>(
-                line_figure(Name, _, R-V),
+                line_value(Name, R, V),
                 Y is Bottom - float(V) * PlotH),
             Results, Xs, Points),
     svg_polyline(Out, Points, [stroke=Colour, 'stroke-width'=2]),

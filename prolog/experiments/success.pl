@@ -47,6 +47,12 @@ percent), `method(factored|brute)` (default factored; brute runs every
 configuration with blocks_world:execute_plan/4, for the tests).
 */
 
+%   Loaded first, before library(yall): blocks_optimal has lambdas that
+%   capture variables without {X}/, which work only when yall is not yet
+%   loaded as it is compiled (no compile-time lambda expansion).
+:- if(exists_source(library(blocks/optimal))).
+:- use_module(library(blocks/optimal), []).
+:- endif.
 :- use_module(library(error)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
@@ -371,7 +377,7 @@ acc_result(acc(Plans, counts(Pairs, All, Cols, Failed, FailedMoves), Reached,
                all:FAll, columns:FCols, reached:FReached, failed:FFailed,
                failed_moves:FMoves, plan_length:FLength, bound:FBound,
                seconds:Seconds, planner_used:PlannerUsed,
-               counts:_{all:All, columns:Cols, reached:Reached,
+               counts:counts{all:All, columns:Cols, reached:Reached,
                         failed:Failed, failed_moves:FailedMoves,
                         length_sum:LengthSum, bound:Bound}},
     FAll is All rdiv Pairs,
