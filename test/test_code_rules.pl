@@ -1,13 +1,15 @@
 :- module(test_code_rules, []).
 
-/*  Project-wide code rules, checked on every source file under prolog/.
+/*  Project-wide code rules, checked on every source file under prolog/,
+    test/ and bench/.
 
     - No yall lambda (Params>>Body) may use a variable of its clause that
       is not one of its parameters or declared free (Free/Params>>Body):
       whether such a variable is shared depends on whether library(yall)
       was loaded before the file (compiled lambdas do not share it,
       interpreted ones copy its binding), so the code would behave
-      differently in the CLI and in the tests.
+      differently in the CLI and in the tests.  Declare shared variables
+      with {X, Y}/[Params]>>Body, or use a helper predicate.
 */
 
 :- use_module(library(plunit)).
@@ -18,8 +20,13 @@
 source_file_under_prolog(File) :-
     module_property(test_code_rules, file(Me)),
     file_directory_name(Me, TestDir),
-    directory_file_path(TestDir, '../prolog', Prolog),
-    directory_member(Prolog, File, [extensions([pl]), recursive(true)]).
+    (   directory_file_path(TestDir, '../prolog', Dir)
+    ;   Dir = TestDir
+    ;   directory_file_path(TestDir, '../bench', Dir)
+    ),
+    directory_member(Dir, File, [extensions([pl]), recursive(true)]),
+    file_base_name(File, Base),
+    Base \== 'test_code_rules.pl'.
 
 file_clause(File, Clause) :-
     setup_call_cleanup(open(File, read, In),

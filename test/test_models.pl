@@ -60,7 +60,7 @@ finals_distribution(Finals, Dist) :-
     length(Finals, W),
     msort(Finals, Sorted),
     clumped_pairs(Sorted, Clumps),
-    maplist([N-C, N-P]>>(P is C rdiv W), Clumps, Dist).
+    maplist({W}/[N-C, N-P]>>(P is C rdiv W), Clumps, Dist).
 
 clumped_pairs(Sorted, Clumps) :-
     clumped(Sorted, Clumps).
@@ -168,7 +168,7 @@ test(observe_brute_force,
     model_initial(interval, S, Q, [], B0),
     foldl(model_op(interval, S), Ops, B0, B1),
     brute_finals(S, Q, Ops, Finals),
-    include([N]>>( seen_likelihood(S, E, N, Seen, P), P > 0 ), Finals, Kept0),
+    include({S, E, Seen}/[N]>>( seen_likelihood(S, E, N, Seen, P), P > 0 ), Finals, Kept0),
     sort(Kept0, Kept),
     (   Kept == []
     ->  catch(model_observe(interval, S, Seen, E, B1, _), Err, true),
@@ -238,7 +238,7 @@ test(bayes_brute_force,
     (   Z =:= 0
     ->  catch(model_observe(probability, S, Seen, E, B1, _), Err, true),
         assertion(subsumes_term(error(qgolog(inconsistent_observation(_, _)), _), Err))
-    ;   maplist([N-J, N-P]>>(P is J rdiv Z), Joint, Posterior),
+    ;   maplist({Z}/[N-J, N-P]>>(P is J rdiv Z), Joint, Posterior),
         model_observe(probability, S, Seen, E, B1, pd(Dist, _)),
         assertion(Dist == Posterior)
     ).
@@ -381,7 +381,7 @@ test(sampler_frequency) :-
     paper_scale(S),
     set_random(seed(7)),
     length(Xs, 4000),
-    maplist([Q]>>noisy_observation(S, 1r4, 5, Q), Xs),
+    maplist({S}/[Q]>>noisy_observation(S, 1r4, 5, Q), Xs),
     aggregate_all(count, member(small, Xs), NSmall),
     F is NSmall / 4000,
     assertion(abs(F - 0.25) < 0.03),

@@ -46,7 +46,7 @@ set_nth1(I, [X|Xs], Y, [X|Ys]) :-
     set_nth1(I1, Xs, Y, Ys).
 
 joint_counts(S, Observed, Counts) :-
-    maplist([Q, C]>>( scale_quality_interval(S, Q, L, H), between(L, H, C) ),
+    maplist({S}/[Q, C]>>( scale_quality_interval(S, Q, L, H), between(L, H, C) ),
             Observed, Counts).
 
 brute_success(S, Observed, Goal, Plan, P) :-
@@ -54,7 +54,7 @@ brute_success(S, Observed, Goal, Plan, P) :-
     aggregate_all(count,
                   ( joint_counts(S, Observed, Cs0),
                     foldl(world_move, Plan, Cs0-0, Cs-0),
-                    maplist([C, G]>>( scale_quality_interval(S, G, GL, GH),
+                    maplist({S}/[C, G]>>( scale_quality_interval(S, G, GL, GH),
                                       C >= GL, C =< GH ), Cs, Goal)
                   ),
                   Good),
@@ -115,8 +115,8 @@ random_case(Seed, S, Observed, Goal) :-
     random_between(1, 3, N),
     length(Observed, N),
     length(Goal, N),
-    maplist([Q]>>random_member(Q, Names), Observed),
-    maplist([Q]>>random_member(Q, Names), Goal).
+    maplist({Names}/[Q]>>random_member(Q, Names), Observed),
+    maplist({Names}/[Q]>>random_member(Q, Names), Goal).
 
 random_plan(1, Plan) :-
     !,
@@ -136,14 +136,14 @@ random_move(N, move(F, T)) :-
 %   The best changes by enumerating every change vector with sum 0.
 brute_best(S, Observed, Goal, BestP, BestMoves, BestChanges) :-
     scale_top_count(S, Top),
-    maplist([Q, Ds]>>( scale_quality_interval(S, Q, L, H),
+    maplist({S, Top}/[Q, Ds]>>( scale_quality_interval(S, Q, L, H),
                        DMin is -H, DMax is Top - L,
                        numlist(DMin, DMax, Ds) ),
             Observed, Ranges),
     findall(P-(M-Changes),
             ( maplist(member, Changes, Ranges),
               sum_list(Changes, 0),
-              maplist([Q, G, D, F]>>( uniform_of(S, Q, Dist),
+              maplist({S}/[Q, G, D, F]>>( uniform_of(S, Q, Dist),
                                       column_change_probability(S, Dist, G, D, F) ),
                       Observed, Goal, Changes, Fs),
               foldl([F, P0, P1]>>(P1 is P0 * F), Fs, 1, P),
@@ -159,7 +159,7 @@ uniform_of(S, Q, Dist) :-
     probability_initial(S, Q, [], pd(Dist, _)).
 
 beliefs_follow_plan(Model, S, Observed, Plan) :-
-    maplist([Q, B]>>model_initial(Model, S, Q, [], B), Observed, Bs0),
+    maplist({Model, S}/[Q, B]>>model_initial(Model, S, Q, [], B), Observed, Bs0),
     foldl(model_move(Model, S), Plan, Bs0, _).
 
 model_move(Model, S, move(F, T), Bs0, Bs) :-

@@ -182,7 +182,7 @@ domain_exog_action(Domain, Action) :-
 
 build_domain(Base, Items, Domain) :-
     fresh_domain_name(Base, Domain),
-    catch(build_domain_(Domain, Base, Items),
+    catch(once(build_domain_(Domain, Base, Items)),
           E,
           ( domain_unload(Domain),
             throw(E)
