@@ -111,21 +111,23 @@ same_pair(F-V1, F-V2) :-
     ;   V1 == V2
     ).
 
-replay(_, [], S, S).
-replay(D, [A|As], S0, S) :-
+replay(D, Plan, S0, S) :-
+    foldl(replay_step(D), Plan, S0, S).
+
+replay_step(D, A, S0, S) :-
     action_possible(D, A, S0),
-    state_after(D, A, S0, S1),
-    replay(D, As, S1, S).
+    state_after(D, A, S0, S).
 
 %   Walk both domains along the same moves, comparing every fluent.
-lockstep(_, _, [], _, _).
-lockstep(DF, DG, [A|As], SF0, SG0) :-
+lockstep(DF, DG, Moves, SF0, SG0) :-
+    foldl(lockstep_move(DF, DG), Moves, SF0-SG0, _).
+
+lockstep_move(DF, DG, A, SF0-SG0, SF-SG) :-
     assertion(action_possible(DF, A, SF0)),
     assertion(action_possible(DG, A, SG0)),
     state_after(DF, A, SF0, SF),
     state_after(DG, A, SG0, SG),
-    assertion(same_values(SF, SG)),
-    lockstep(DF, DG, As, SF, SG).
+    assertion(same_values(SF, SG)).
 
 :- begin_tests(paper_domain_file).
 

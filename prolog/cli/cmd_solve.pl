@@ -36,7 +36,7 @@ opt_type(trace,       trace,       boolean).
 opt_help(help(usage), " solve [--initial C1,C2,..] [--goal Q1,Q2,..|--goal-counts C1,..] [--scenario FILE] [options]").
 opt_help(initial,     "True initial counts, e.g. 7,2,0,11,6").
 opt_help(goal,        "Goal qualities (full names or first letters), e.g. S,S,M,M,S").
-opt_help('goal-counts', "A goal configuration of counts the robot observes").
+opt_help(goal_counts, "A goal configuration of counts the robot observes").
 opt_help(scenario,    "A scenario JSON file (flags given as well override it)").
 opt_help(planner,     "search (paper-faithful, default), optimal or robust").
 opt_help(model,       "Belief model: paper (default), interval or probability").
