@@ -45,8 +45,9 @@ plan_scenario(Request, Observed, Planned) :-
     planner_run(Planner, Request, Observed, Planned).
 
 planner_run(search, Request, Observed, Planned) :-
+    findall(Opt, search_option(Request, Opt), Options),
     blocks_search_planner:search_plan(Request.scale, Observed, Request.goal,
-                                      [], Plan, Reached, Stats),
+                                      Options, Plan, Reached, Stats),
     Planned0 = _{plan:Plan, reached:Reached, nodes:Stats.nodes},
     (   get_dict(bound, Stats, _)
     ->  Planned = Planned0.put(exhaustive, false)
@@ -69,6 +70,11 @@ planner_run(robust, Request, Observed, Planned) :-
                 p_success_exact:Exact, p_column:PColumn,
                 changes:R.changes, guaranteed:R.guaranteed},
     PF is float(P).
+
+search_option(Request, max_nodes(N)) :-
+    get_dict(max_nodes, Request, N).
+search_option(Request, closest_nodes(N)) :-
+    get_dict(closest_nodes, Request, N).
 
 float_probability(P, F) :-
     F is float(P).

@@ -110,7 +110,7 @@ scenario_from_json(Dict, Request) :-
     ),
     R0 = _{scale:Scale},
     copy_keys([initial, goal, goal_counts, planner, model, trace, prior,
-               noise, seed], Dict, R0, R1),
+               noise, seed, max_nodes, closest_nodes], Dict, R0, R1),
     check_request(R1, Request).
 
 %   A scale dict made by qbelief_scale (tagged `scale`); JSON objects
@@ -129,6 +129,8 @@ scenario_key(trace).
 scenario_key(prior).
 scenario_key(noise).
 scenario_key(seed).
+scenario_key(max_nodes).
+scenario_key(closest_nodes).
 scenario_key(name).
 scenario_key(description).
 
@@ -179,6 +181,12 @@ check_request(R0, R) :-
     ),
     R1a = R0.put(_{scale:Scale, initial:Initial, goal:Goal,
                    planner:Planner, model:Model, trace:Trace}),
+    forall(( member(Key, [max_nodes, closest_nodes]),
+             get_dict(Key, R0, V) ),
+           (   integer(V), V > 0
+           ->  true
+           ;   bad(not_positive(Key, V))
+           )),
     (   get_dict(prior, R0, Prior0)
     ->  request_prior(Prior0, N, Prior),
         R1 = R1a.put(prior, Prior)
@@ -324,4 +332,6 @@ scenario_why(bad_prior(P, N)) -->
     [ '"prior" must be a list of ~w entries, one per column (got ~q).'-[N, P] ].
 scenario_why(bad_prior_entry(E)) -->
     [ 'a prior entry must be "uniform" or an object {"count": weight, ...} (got ~q).'-[E] ].
+scenario_why(not_positive(K, V)) -->
+    [ '~w must be a positive integer (got ~q).'-[K, V] ].
 scenario_why(not_boolean(K, V)) --> [ '~w must be true or false (got ~q).'-[K, V] ].

@@ -32,6 +32,8 @@ opt_type(model,       model,       oneof([paper, interval, probability])).
 opt_type(scale,       scale,       file(read)).
 opt_type(format,      format,      oneof([text, json])).
 opt_type(trace,       trace,       boolean).
+opt_type(max_nodes, max_nodes, nonneg).
+opt_type(closest_nodes, closest_nodes, nonneg).
 
 opt_help(help(usage), " solve [--initial C1,C2,..] [--goal Q1,Q2,..|--goal-counts C1,..] [--scenario FILE] [options]").
 opt_help(initial,     "True initial counts, e.g. 7,2,0,11,6").
@@ -43,6 +45,8 @@ opt_help(model,       "Belief model: paper (default), interval or probability").
 opt_help(scale,       "A scale JSON file (default: the paper's zero/small/medium/large)").
 opt_help(format,      "Output format: text (default) or json").
 opt_help(trace,       "Also show the belief degrees after every action").
+opt_help(max_nodes,   "Search planner: nodes for the goal search (default 20000)").
+opt_help(closest_nodes, "Search planner: nodes for the closest situation when the goal is unreachable (default 5000)").
 
 %!  cmd_solve(+Argv:list(atom)) is det.
 
@@ -67,7 +71,8 @@ request_from_options(Options, Request) :-
         R0 = Base.put(scale, Scale)
     ;   R0 = Base
     ),
-    foldl(flag_entry(Options), [initial, goal, goal_counts, planner, model, trace],
+    foldl(flag_entry(Options), [initial, goal, goal_counts, planner, model, trace,
+                                max_nodes, closest_nodes],
           R0, R),
     (   get_dict(initial, R, _)
     ->  true
@@ -156,6 +161,9 @@ print_outcome(Result) :-
 print_outcome(Result) :-
     (   Result.reached == true
     ->  format("The believed goal is reached.~n")
+    ;   Result.get(exhaustive) == false
+    ->  format("No plan reaching the believed goal was found within the search bound; this is the closest situation among the ~w explored (raise --closest-nodes to search further).~n",
+               [Result.nodes])
     ;   format("The believed goal cannot be reached; this is the closest situation.~n")
     ).
 
