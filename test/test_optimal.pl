@@ -122,8 +122,8 @@ test(not_a_list, error(type_error(list(atom), _))) :-
     paper_scale(S),
     optimal_plan(S, small, [small], _, _).
 test(message_is_one_sentence, Text == "The goal names 1 columns but 2 were observed; they must match.") :-
-    phrase(prolog:message(error(qgolog(column_count_mismatch(2, 1)), _)),
-           [Format-Args]),
+    once(phrase(prolog:message(error(qgolog(column_count_mismatch(2, 1)), _)),
+                [Format-Args])),
     format(string(Text), Format, Args).
 
 :- end_tests(optimal_errors).
