@@ -12,6 +12,7 @@ which is printed as one sentence (via print_message/2) with exit status 2.
 */
 
 :- use_module(library(lists)).
+:- use_module(library(main), [argv_usage/1]).
 :- use_module(library(cli/cli_messages)).
 
 %!  qgolog_main(+Argv:list(atom), -Status:integer) is det.
@@ -40,11 +41,21 @@ dispatch([]) :-
 dispatch([Cmd|Args]) :-
     (   command(Cmd, Module, Pred)
     ->  load_command_module(Module),
-        call(Module:Pred, Args)
+        (   Args = [Flag],
+            help_flag(Flag)
+        ->  argv_usage(Module:debug)    % what argv_options/4 does, minus halt/1
+        ;   call(Module:Pred, Args)
+        )
     ;   help_word(Cmd)
     ->  usage(user_output)
     ;   throw(error(qgolog(unknown_command(Cmd)), _))
     ).
+
+%   argv_options/4 answers these (alone) with usage and halt(0), which
+%   would end the whole process when qgolog_main/2 runs in-process.
+help_flag('--help').
+help_flag('-h').
+help_flag('-?').
 
 help_word(help).
 help_word('--help').
