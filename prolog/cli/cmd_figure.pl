@@ -18,6 +18,7 @@
 :- use_module(library(figures/figures)).
 :- use_module(library(cli/qgolog)).
 :- use_module(library(cli/cmd_solve)).
+:- use_module(library(cli/scenario_flags)).
 
 opt_type(out,         out,         file(write)).
 opt_type(scale,       scale,       file(read)).

@@ -24,7 +24,7 @@ flags or a device fault (the run up to the fault is printed first).
 :- use_module(library(blocks/online)).
 :- use_module(library(approach/sim)).
 :- use_module(library(cli/qgolog)).
-:- use_module(library(cli/cmd_solve), [parse_count_list/3]).
+:- use_module(library(cli/scenario_flags)).
 
 opt_type(initial,        initial,        atom).
 opt_type(goal,           goal,           atom).
@@ -176,7 +176,7 @@ request_from_options(Options, Request) :-
         B1 = Base.put(scale, Scale0)
     ;   B1 = Base
     ),
-    foldl(flag_entry(Options), [initial, goal, goal_counts, noise, seed, model], B1, B2),
+    scenario_flags(Options, [initial, goal, goal_counts, noise, seed, model], B1, B2),
     (   option(device(Command), Options)
     ->  Device = device(Command)
     ;   Device = none
@@ -254,41 +254,6 @@ checked_request(B, Device, Request) :-
         del_dict(initial, Request0, _, Request)
     ;   cli_fail("Give the goal with --goal Q1,Q2,... or a --scenario file.")
     ).
-
-flag_entry(Options, Key, R0, R) :-
-    Opt =.. [Key, Value],
-    (   option(Opt, Options)
-    ->  flag_value(Key, Value, V),
-        (   goal_key(Key)
-        ->  del_goals(R0, R1)
-        ;   R1 = R0
-        ),
-        R = R1.put(Key, V)
-    ;   R = R0
-    ).
-
-goal_key(goal).
-goal_key(goal_counts).
-
-del_goals(R0, R) :-
-    (   del_dict(goal, R0, _, R1)
-    ->  true
-    ;   R1 = R0
-    ),
-    (   del_dict(goal_counts, R1, _, R)
-    ->  true
-    ;   R = R1
-    ).
-
-flag_value(initial, Text, Counts) :- !, parse_count_list(initial, Text, Counts).
-flag_value(goal_counts, Text, Counts) :- !, parse_count_list(goal_counts, Text, Counts).
-flag_value(goal, Text, Names) :- !,
-    split_string(Text, ",", " ", Parts),
-    maplist(string_atom, Parts, Names).
-flag_value(_, V, V).
-
-string_atom(S, A) :-
-    atom_string(A, S).
 
                  /*******************************
                  *            OUTPUT            *

@@ -1,6 +1,5 @@
 :- module(cli_solve,
           [ cmd_solve/1,                % +Argv
-            parse_count_list/3,         % +Flag, +Text, -Items
             scale_option/2              % +Options, -Scale
           ]).
 
@@ -22,6 +21,7 @@
 :- use_module(library(blocks/tables)).
 :- use_module(library(cli/render)).
 :- use_module(library(cli/qgolog)).
+:- use_module(library(cli/scenario_flags)).
 
 opt_type(initial,     initial,     atom).
 opt_type(goal,        goal,        atom).
@@ -71,58 +71,14 @@ request_from_options(Options, Request) :-
         R0 = Base.put(scale, Scale)
     ;   R0 = Base
     ),
-    foldl(flag_entry(Options), [initial, goal, goal_counts, planner, model, trace,
-                                max_nodes, closest_nodes],
-          R0, R),
+    scenario_flags(Options, [initial, goal, goal_counts, planner, model, trace,
+                             max_nodes, closest_nodes],
+                   R0, R),
     (   get_dict(initial, R, _)
     ->  true
     ;   cli_fail("Give the initial counts with --initial C1,C2,... or a --scenario file.")
     ),
     scenario_from_json(R, Request).
-
-%   A flag overrides the scenario file; a goal flag replaces either kind
-%   of goal there.
-flag_entry(Options, Key, R0, R) :-
-    Opt =.. [Key, Value],
-    (   option(Opt, Options)
-    ->  flag_value(Key, Value, V),
-        (   goal_key(Key)
-        ->  del_goals(R0, R1)
-        ;   R1 = R0
-        ),
-        R = R1.put(Key, V)
-    ;   R = R0
-    ).
-
-goal_key(goal).
-goal_key(goal_counts).
-
-del_goals(R0, R) :-
-    dict_pairs(R0, T, Pairs0),
-    exclude([K-_]>>goal_key(K), Pairs0, Pairs),
-    dict_pairs(R, T, Pairs).
-
-flag_value(initial, Text, Counts) :- !, parse_count_list(initial, Text, Counts).
-flag_value(goal_counts, Text, Counts) :- !, parse_count_list(goal_counts, Text, Counts).
-flag_value(goal, Text, Names) :- !,
-    split_string(Text, ",", " ", Parts),
-    maplist([S, A]>>atom_string(A, S), Parts, Names).
-flag_value(_, V, V).
-
-%!  parse_count_list(+Flag, +Text, -Items) is det.
-%
-%   Split "7,2,0" into numbers; pieces that are no numbers are kept as
-%   atoms, so that the scenario check names them.
-
-parse_count_list(_, Text, Items) :-
-    split_string(Text, ",", " ", Parts),
-    maplist(count_item, Parts, Items).
-
-count_item(S, Item) :-
-    (   catch(number_string(N, S), _, fail)
-    ->  Item = N
-    ;   atom_string(Item, S)
-    ).
 
 %!  scale_option(+Options, -Scale) is det.
 %
