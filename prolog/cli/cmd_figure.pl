@@ -24,7 +24,7 @@ opt_type(out,         out,         file(write)).
 opt_type(scale,       scale,       file(read)).
 opt_type(initial,     initial,     atom).
 opt_type(goal,        goal,        atom).
-opt_type('goal-counts', goal_counts, atom).
+opt_type(goal_counts, goal_counts, atom).
 opt_type(scenario,    scenario,    file(read)).
 opt_type(planner,     planner,     oneof([search, optimal, robust])).
 opt_type(depth,       depth,       between(1, 3)).
@@ -35,7 +35,7 @@ opt_help(out,         "The SVG file to write (required)").
 opt_help(scale,       "A scale JSON file (default: the paper's)").
 opt_help(initial,     "True initial counts, e.g. 5,3,0,7,10").
 opt_help(goal,        "Goal qualities, e.g. L,Z,S,S,L (tree, trace; optional for scenario)").
-opt_help('goal-counts', "A goal configuration of counts instead of --goal").
+opt_help(goal_counts, "A goal configuration of counts instead of --goal").
 opt_help(scenario,    "A scenario JSON file instead of --initial/--goal").
 opt_help(planner,     "The planner whose plan is marked or traced (default search)").
 opt_help(depth,       "Depth of the situation tree, 1-3 (default 2)").

@@ -22,12 +22,12 @@ world.
 
 opt_type(format,  format,  oneof([text, json, markdown, latex])).
 opt_type(planner, planner, oneof([search, optimal])).
-opt_type(figures, figures, directory(write)).
+opt_type(figures, figures, atom).
 
 opt_help(help(usage), " paper [--format text|json|markdown|latex] [--planner search|optimal] [--figures DIR]").
 opt_help(format,  "Output format (default text)").
 opt_help(planner, "Planner for Tables 3-5 (default search, the paper's)").
-opt_help(figures, "Also write the paper's figures as SVG files into DIR").
+opt_help(figures, "Also write the paper's figures as SVG files into DIR (made if missing)").
 
 %!  cmd_paper(+Argv:list(atom)) is det.
 
@@ -42,7 +42,9 @@ cmd_paper(Argv) :-
     paper_tables(Planner, Tables),
     print_tables(Format, Tables),
     (   option(figures(Dir), Options)
-    ->  use_module(library(figures/figures)),
+    ->  catch(make_directory_path(Dir), E,
+              cli_fail(format("Cannot write figures into ~w (~w).", [Dir, E]))),
+        use_module(library(figures/figures)),
         figures:write_paper_figures(Dir),
         format(user_error, "Figures written to ~w~n", [Dir])
     ;   true

@@ -17,12 +17,12 @@ Starts SWI-Prolog's HTTP server with the explorer page and the JSON API
 
 opt_type(port,         port,       between(0, 65535)).
 opt_type(host,         host,       atom).
-opt_type('time-limit', time_limit, number).
+opt_type(time_limit, time_limit, number).
 
 opt_help(help(usage), " serve [--port 8080] [--host 127.0.0.1] [--time-limit SECONDS]").
 opt_help(port,         "The port to listen on (default 8080; 0 picks a free one)").
 opt_help(host,         "The address to bind (default 127.0.0.1, this machine only)").
-opt_help('time-limit', "Seconds one request may take before it is answered with an error (default 10)").
+opt_help(time_limit, "Seconds one request may take before it is answered with an error (default 10)").
 
 %!  cmd_serve(+Argv:list(atom)) is det.
 %

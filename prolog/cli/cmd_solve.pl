@@ -25,7 +25,7 @@
 
 opt_type(initial,     initial,     atom).
 opt_type(goal,        goal,        atom).
-opt_type('goal-counts', goal_counts, atom).
+opt_type(goal_counts, goal_counts, atom).
 opt_type(scenario,    scenario,    file(read)).
 opt_type(planner,     planner,     oneof([search, optimal, robust])).
 opt_type(model,       model,       oneof([paper, interval, probability])).
