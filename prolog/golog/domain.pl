@@ -56,6 +56,8 @@ names starting with `$golog_`, which domain files may not use.
 %   Load the domain file File into a fresh module Domain and validate it.
 %
 %   @error qgolog(no_domain_file(File)) if File cannot be read;
+%   qgolog(load_exhausted(File, How)) if loading does not end within
+%   5,000,000 inferences or exhausts a resource (How);
 %   qgolog(at(src(File, Line), What)) for a bad clause, naming its line.
 
 domain_load(File, Domain) :-
@@ -72,7 +74,19 @@ domain_load(File, Domain) :-
         open(Abs, read, In),
         read_items(In, File, Items),
         close(In)),
-    build_domain(Base, Items, Domain).
+    load_inference_limit(Limit),
+    catch(call_with_inference_limit(build_domain(Base, Items, Domain), Limit, R),
+          error(resource_error(Which), _),
+          throw(error(qgolog(load_exhausted(File, resource(Which))), _))),
+    (   R == inference_limit_exceeded
+    ->  throw(error(qgolog(load_exhausted(File, inferences(Limit))), _))
+    ;   true
+    ).
+
+%   Loading calls the file's declarations and static predicates; one that
+%   loops or enumerates without end must end the load with an error, not
+%   hang it or overflow the stacks.  The shipped domains need < 100,000.
+load_inference_limit(5_000_000).
 
 read_items(In, File, Items) :-
     catch(read_term(In, Term,
@@ -608,7 +622,10 @@ relocate(_, at(Src, What), C) :- !,
 relocate(Src, What, C) :-
     throw(error(qgolog(at(Src, What)), C)).
 
-prolog:message(error(qgolog(at(Src, What)), C)) -->
+prolog:message(error(qgolog(at(Src, What0)), C)) -->
+    % variables print as A, B, ... (or _), not as _12345
+    { copy_term(What0, What),
+      numbervars(What, 0, _, [singletons(true)]) },
     src_prefix(Src),
     (   {What = syntax_error(Text)}
     ->  [ 'syntax error: ~w.'-[Text] ]
@@ -618,10 +635,19 @@ prolog:message(error(qgolog(at(Src, What)), C)) -->
     ->  []
     ;   [ '~p'-[What] ]
     ).
+prolog:message(error(qgolog(load_exhausted(File, How)), _)) -->
+    [ 'Loading the domain file ~w '-[File] ],
+    exhausted(How),
+    [ ': a declaration or static predicate loops or has infinitely many solutions.' ].
 prolog:message(error(qgolog(no_domain_file(File)), _)) -->
     [ 'Cannot read the domain file ~w.'-[File] ].
 prolog:message(error(qgolog(no_precondition(A)), _)) -->
     [ 'Action ~q has no precondition; write poss(~q, true) if it is always possible.'-[A, A] ].
+
+exhausted(inferences(Limit)) -->
+    [ 'did not end within ~D inferences'-[Limit] ].
+exhausted(resource(Which)) -->
+    [ 'ran out of ~w'-[Which] ].
 
 src_prefix(src(clauses(Name), I)) --> !,
     [ 'clause ~w of domain ~w: '-[I, Name] ].

@@ -29,6 +29,8 @@ limit.  The server binds 127.0.0.1 unless told otherwise.
 :- use_module(library(http/thread_httpd)).
 :- use_module(library(http/http_dispatch)).
 :- use_module(library(http/http_json)).
+:- use_module(library(http/http_stream), [stream_range_open/3]).
+:- use_module(library(utf8), [utf8_codes//1]).
 :- use_module(library(http/http_files)).
 :- use_module(library(http/http_parameters)).
 :- use_module(library(http/json)).
@@ -161,8 +163,18 @@ read_json_body(Request, Dict) :-
     ;   throw(http_json_error(413, 'The request body is larger than 1 MB.'))
     ),
     memberchk(input(In), Request),
-    set_stream(In, encoding(utf8)),
-    read_string(In, Len, Text),
+    % Len counts bytes: read exactly Len bytes, then decode them as UTF-8
+    % (read_string/3 on In would wait for Len characters).
+    setup_call_cleanup(
+        stream_range_open(In, Body, [size(Len)]),
+        ( set_stream(Body, encoding(octet)),
+          read_string(Body, _, Bytes) ),
+        close(Body)),
+    string_codes(Bytes, ByteCodes),
+    (   phrase(utf8_codes(Codes), ByteCodes)
+    ->  string_codes(Text, Codes)
+    ;   throw(error(qgolog(web(not_utf8)), _))
+    ),
     (   catch(atom_json_dict(Text, Dict, [value_string_as(atom)]), _, fail)
     ->  true
     ;   throw(error(qgolog(web(malformed_json)), _))
@@ -260,7 +272,7 @@ static_handler(Web, Request) :-
     ),
     (   static_file(Web, Rel, File)
     ->  http_reply_file(File, [unsafe(true), cache(false)], Request)
-    ;   format(string(Msg), 'Not found: ~w', [Path]),
+    ;   format(string(Msg), 'Not found: ~w (see docs/WEB.md).', [Path]),
         reply_error(404, Msg)
     ).
 
@@ -278,3 +290,5 @@ prolog:message(error(qgolog(web(no_length)), _)) -->
     [ 'The request has no Content-Length; send the JSON body with a length.' ].
 prolog:message(error(qgolog(web(malformed_json)), _)) -->
     [ 'The request body is not well-formed JSON.' ].
+prolog:message(error(qgolog(web(not_utf8)), _)) -->
+    [ 'The request body is not valid UTF-8.' ].
