@@ -257,7 +257,8 @@ scale_granularity(Scale, G) :-
     ;   throw(error(qgolog(not_paper_scale(Scale.name, unequal)), _))
     ).
 
-prolog:message(error(qgolog(bad_scale(Where, Why)), _)) -->
+prolog:message(error(qgolog(bad_scale(Where, Why0)), _)) -->
+    { dicts_as_json(Why0, Why) },
     [ 'Bad scale ~w: '-[Where] ],
     scale_why(Why).
 prolog:message(error(qgolog(count_out_of_scale(Count, Max)), _)) -->
@@ -268,6 +269,19 @@ prolog:message(error(qgolog(unknown_quality(Text, Names)), _)) -->
 prolog:message(error(qgolog(not_paper_scale(Name, Why)), _)) -->
     [ 'Scale ~w does not fit the paper model: '-[Name] ],
     paper_why(Why).
+
+%   Values read from JSON print as JSON in messages: {"a":1}, not the
+%   dict _123{a:1}.
+dicts_as_json(T0, T) :-
+    (   is_dict(T0)
+    ->  with_output_to(string(S), json_write_dict(current_output, T0, [width(0)])),
+        atom_string(T, S)
+    ;   compound(T0)
+    ->  T0 =.. [F|As0],
+        maplist(dicts_as_json, As0, As),
+        T =.. [F|As]
+    ;   T = T0
+    ).
 
 scale_why(no_file) --> [ 'no such file.' ].
 scale_why(json(What)) --> [ 'malformed JSON (~w).'-[What] ].
