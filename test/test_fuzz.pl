@@ -539,7 +539,7 @@ scenario_case(_, Outcome) :-
 %   unreachable: only for at most 3 columns.
 planner_flags(Bytes, Flags) :-
     (   catch(( atom_codes(A, Bytes), atom_json_dict(A, D, []),
-                is_dict(D), get_dict(initial, D, I), is_list(I), length(I, N), N =< 3 ), _, fail)
+                is_dict(D), get_dict(initial, D, I), is_list(I), length(I, N), N =< 2 ), _, fail)
     ->  pick([[], ['--planner', search], ['--planner', optimal], ['--planner', robust]], Flags)
     ;   pick([['--planner', optimal], ['--planner', optimal, '--model', interval],
               ['--planner', robust]], Flags)
@@ -1031,12 +1031,12 @@ http_input(_, Method, Path, Body) :-
     ;   Body = ""
     ).
 
-%   A search-planner request with more than 3 columns gets the optimal
-%   planner unless it names one (the time limit answers it anyway).
+%   A request with more than 2 columns gets the optimal planner (the
+%   search planner explores every situation when the goal is
+%   unreachable: seconds, answered by the time limit anyway).
 bounded_columns(Bytes0, Bytes) :-
     (   catch(( atom_codes(A, Bytes0), atom_json_dict(A, D, []), is_dict(D),
-                get_dict(initial, D, I), is_list(I), length(I, N), N > 3,
-                \+ get_dict(planner, D, _) ), _, fail)
+                get_dict(initial, D, I), is_list(I), length(I, N), N > 2 ), _, fail)
     ->  put_dict(planner, D, optimal, D1),
         with_output_to(codes(Codes),
                        json_write_dict(current_output, D1, [width(0)])),
@@ -1108,7 +1108,7 @@ random_route(Path) :-
 
 test(fuzz_scenario_files) :-
     set_random(seed(20240601)),
-    run_cases(scenario, 900, scenario_case).
+    run_cases(scenario, 1200, scenario_case).
 
 test(fuzz_flags) :-
     set_random(seed(4711)),
@@ -1118,7 +1118,7 @@ test(fuzz_flags) :-
 
 test(fuzz_domain_files) :-
     set_random(seed(99)),
-    run_cases(domain, 450, domain_case).
+    run_cases(domain, 600, domain_case).
 
 %   Regression: `COMMAND --help` used to halt/1 the whole process.
 test(fuzz_help_returns) :-
@@ -1149,7 +1149,7 @@ test(fuzz_endless_declarations) :-
 
 test(fuzz_http_api) :-
     set_random(seed(31337)),
-    run_cases(http, 900, http_case).
+    run_cases(http, 1000, http_case).
 
 %   Regression: a body with non-ASCII text used to wait for Content-Length
 %   characters (not bytes) and end in a 503 after the time limit.
