@@ -109,7 +109,8 @@ fail_with(Format, Args) :-
 
 write_plot(Options, Writer) :-
     (   option(plot(File), Options)
-    ->  svg_to_file(File, Writer),
+    ->  cli_output_file(File),
+        svg_to_file(File, Writer),
         format(user_error, "Plot written to ~w~n", [File])
     ;   true
     ).

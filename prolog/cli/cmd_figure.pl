@@ -52,7 +52,7 @@ cmd_figure(Argv) :-
     ;   cli_fail("Say which figure: qgolog figure membership|tree|trace|scenario --out FILE.")
     ),
     (   option(out(File), Options)
-    ->  true
+    ->  cli_output_file(File)
     ;   cli_fail("Give the output file with --out FILE.svg.")
     ),
     figure(Kind, Options, File),

@@ -42,8 +42,11 @@ cmd_paper(Argv) :-
     paper_tables(Planner, Tables),
     print_tables(Format, Tables),
     (   option(figures(Dir), Options)
-    ->  catch(make_directory_path(Dir), E,
-              cli_fail(format("Cannot write figures into ~w (~w).", [Dir, E]))),
+    ->  (   exists_file(Dir)
+        ->  cli_fail(format("Cannot write figures into ~w: it is a file, not a directory.", [Dir]))
+        ;   catch(make_directory_path(Dir), _,
+                  cli_fail(format("Cannot make the directory ~w for the figures.", [Dir])))
+        ),
         use_module(library(figures/figures)),
         figures:write_paper_figures(Dir),
         format(user_error, "Figures written to ~w~n", [Dir])

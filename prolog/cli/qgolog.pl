@@ -1,6 +1,7 @@
 :- module(qgolog_cli,
           [ qgolog_main/2,              % +Argv, -ExitStatus
-            cli_fail/1                  % +Message
+            cli_fail/1,                 % +Message
+            cli_output_file/1           % +File
           ]).
 
 /** <module> The qgolog command line: one clause per subcommand
@@ -104,3 +105,20 @@ cli_fail(format(Format, Args)) :-
     throw(error(qgolog(cli(Message)), _)).
 cli_fail(Message) :-
     throw(error(qgolog(cli(Message)), _)).
+
+%!  cli_output_file(+File) is det.
+%
+%   Check that File can be written: not a directory, in a directory
+%   that exists and is writable; else end with exit status 2 and one
+%   sentence.
+
+cli_output_file(File) :-
+    (   exists_directory(File)
+    ->  cli_fail(format("Cannot write ~w: it is a directory.", [File]))
+    ;   file_directory_name(File, Dir),
+        \+ exists_directory(Dir)
+    ->  cli_fail(format("Cannot write ~w: there is no directory ~w.", [File, Dir]))
+    ;   access_file(File, write)
+    ->  true
+    ;   cli_fail(format("Cannot write ~w: permission denied.", [File]))
+    ).

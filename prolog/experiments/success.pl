@@ -59,6 +59,7 @@ configuration with blocks_world:execute_plan/4, for the tests).
 :- use_module(library(yall)).
 :- use_module(library(option)).
 :- use_module(library(assoc)).
+:- use_module(library(pairs)).
 :- use_module(library(random)).
 :- use_module(library(thread)).
 :- use_module(library(qbelief/scale)).
@@ -95,9 +96,11 @@ success_experiment(Setting, Options, Result) :-
     ->  true
     ;   throw(error(qgolog(bad_setting(too_many_plans(Plans), Plans)), _))
     ),
-    setting_planner(Setting, Planner),
+    setting_planner(Setting, Planner0),
     Scale = Setting.scale,
     maplist(goal_entry(Scale), Goals0, Goals),
+    symmetric_plans(Planner0, Observations, Goals0, Setting.jobs, Progress,
+                    Planner),
     get_time(T0),
     chunks(Observations, Setting.jobs, Chunks),
     (   Progress == true
@@ -232,6 +235,14 @@ search_engine_works :-
 
 planner_plan(optimal(Scale), Observed, Goal, Plan, Reached) :-
     blocks_optimal:optimal_plan(Scale, Observed, Goal, Plan, Reached).
+planner_plan(optimal(Scale, Table), Observed, Goal, Plan, Reached) :-
+    column_order(Observed, Goal, Key, Order),
+    (   get_assoc(Key, Table, CanonicalPlan-Reached)
+    ->  true
+    ;   canonical_columns(Key, CO, CG),
+        blocks_optimal:optimal_plan(Scale, CO, CG, CanonicalPlan, Reached)
+    ),
+    maplist(renumbered_move(Order), CanonicalPlan, Plan).
 planner_plan(online(Scale), Observed, Goal, Plan, Reached) :-
     blocks_optimal:optimal_plan(Scale, Observed, Goal, Plan, Reached).
 planner_plan(search(Scale), Observed, Goal, Plan, Reached) :-
@@ -249,6 +260,62 @@ planner_plan(robust(Model, Scale), Observed, Goal, Plan, Reached) :-
         ;   Reached = false
         )
     ).
+
+%   Symmetry of the optimal planner.  The problem is the same under any
+%   renumbering of the columns, and a minimum-length plan of a renumbered
+%   scenario, renumbered back, is a minimum-length plan of the scenario.
+%   So the optimal planner is run once per multiset of (observed, goal)
+%   column types — 15,504 in the paper's full setting instead of
+%   1,048,576 — in parallel, before the counting.  Other planners (the
+%   lexical-first ones in particular) are not symmetric and run per pair.
+symmetric_plans(optimal(Scale), Observations, Goals, Jobs, Progress,
+                optimal(Scale, Table)) :-
+    !,
+    empty_assoc(Keys0),
+    foldl(observation_keys(Goals), Observations, Keys0, KeySet),
+    assoc_to_keys(KeySet, Keys),
+    length(Keys, NK),
+    (   Progress == true
+    ->  format(user_error, "planning ~D distinct column multisets~n", [NK])
+    ;   true
+    ),
+    (   Jobs > 1
+    ->  concurrent_maplist(canonical_plan(Scale), Keys, Plans)
+    ;   maplist(canonical_plan(Scale), Keys, Plans)
+    ),
+    pairs_keys_values(Pairs, Keys, Plans),
+    list_to_assoc(Pairs, Table).
+symmetric_plans(Planner, _, _, _, _, Planner).
+
+observation_keys(Goals, Observed, Keys0, Keys) :-
+    foldl(pair_key(Observed), Goals, Keys0, Keys).
+
+pair_key(Observed, Goal, Keys0, Keys) :-
+    column_order(Observed, Goal, Key, _),
+    put_assoc(Key, Keys0, true, Keys).
+
+canonical_plan(Scale, Key, Plan-Reached) :-
+    canonical_columns(Key, Observed, Goal),
+    blocks_optimal:optimal_plan(Scale, Observed, Goal, Plan, Reached).
+
+%   column_order(+Observed, +Goal, -Key, -Order): Key is the sorted list
+%   of the columns' Observed-Goal types; Order lists, for each position of
+%   Key, the column (numbered from 1) it came from.
+column_order(Observed, Goal, Key, Order) :-
+    length(Observed, N),
+    numlist(1, N, Columns),
+    maplist(typed_column, Observed, Goal, Columns, Typed),
+    msort(Typed, Sorted),
+    pairs_keys_values(Sorted, Key, Order).
+
+typed_column(O, G, C, (O-G)-C).
+
+canonical_columns(Key, Observed, Goal) :-
+    pairs_keys_values(Key, Observed, Goal).
+
+renumbered_move(Order, move(A, B), move(X, Y)) :-
+    nth1(A, Order, X),
+    nth1(B, Order, Y).
 
 %   The accumulator: acc(Plans, Counts, Reached, LengthSum, Bound).
 empty_acc(Columns, acc(0, counts(0, 0, Zeros, 0, 0), 0, 0, 0)) :-
