@@ -438,11 +438,67 @@ reduced_search(Scale, Observed, Goal, Plan, Reached) :-
     state_key(Goal, Bs0, Key0),
     state_closeness(Table, Goal, Bs0, 0, C0),
     list_to_assoc([Key0-true], Vis0),
+    closeness_bound(Scale, Table, Goal, Bs0, Bound),
     (   C0 = k(0, _, _)
     ->  Plan = [], Reached = true
-    ;   search_levels([Bs0-[]], [], Table, Goal, 0, Vis0,
+    ;   C0 = k(F0, D0, _), F0-D0 @=< Bound
+    ->  Plan = [], Reached = false
+    ;   search_levels([Bs0-[]], [], Table-Bound, Goal, 0, Vis0,
                       best(C0, []), Plan, Reached)
     ).
+
+%   closeness_bound(+Scale, +Table, +Goal, +Beliefs, -Failing-Distance):
+%   a lower bound on the closeness of every reachable situation, so that
+%   the search can stop at the first situation that meets it.  Each
+%   column can only end in a belief reachable by its own takes and puts,
+%   and the sum of positions never grows (a take lowers its column by
+%   one, a put raises its column by one or, at the top, by nothing); the
+%   best sum of per-column (failing, distance) under that constraint,
+%   found by a knapsack over the sum of position changes, is the bound.
+closeness_bound(Scale, table(_, Close), Goal, Bs0, Bound) :-
+    maplist(column_options(Scale, Close), Goal, Bs0, Options),
+    foldl(add_column_options, Options, [0-(0-0)], Sums),
+    findall(Cost, ( member(Sum-Cost, Sums), Sum =< 0 ), Costs),
+    min_member(Bound, Costs).
+
+%   The best (failing-distance) cost of a column per change of position.
+column_options(Scale, Close, G, B0, Options) :-
+    belief_closure([B0], Scale, [], All),
+    B0 = pb(P0, _),
+    findall(D-(F-Dist),
+            ( member(B, All),
+              B = pb(P, _),
+              D is P - P0,
+              get_assoc(G-B, Close, c(F, Dist))
+            ),
+            Pairs),
+    cheapest_per_key(Pairs, Options).
+
+add_column_options(Options, Sums0, Sums) :-
+    findall(S-(F-D),
+            ( member(S0-(F0-D0), Sums0),
+              member(DS-(F1-D1), Options),
+              S is S0 + DS,
+              F is F0 + F1,
+              D is D0 + D1
+            ),
+            Pairs),
+    cheapest_per_key(Pairs, Sums).
+
+cheapest_per_key(Pairs, Cheapest) :-
+    msort(Pairs, Sorted),
+    first_per_key(Sorted, Cheapest).
+
+first_per_key([], []).
+first_per_key([K-V|Ps], [K-V|Cs]) :-
+    drop_key(Ps, K, Rest),
+    first_per_key(Rest, Cs).
+
+drop_key([K1-_|Ps], K, Rest) :-
+    K1 == K,
+    !,
+    drop_key(Ps, K, Rest).
+drop_key(Ps, _, Ps).
 
 %   belief_table(+Scale, +Goals, +Beliefs, -Table): for every belief
 %   reachable from Beliefs its successors t(AfterTake or none, AfterPut)
@@ -510,12 +566,14 @@ search_levels([Bs-Rev|Front], Next0, Table, Goal, D, Vis0, Best0,
                   Next0, Next, Best0, Best, Found),
     (   Found = found(FRev)
     ->  reverse(FRev, Plan), Reached = true
+    ;   Found = closest(FRev)
+    ->  reverse(FRev, Plan), Reached = false
     ;   search_levels(Front, Next, Table, Goal, D, Vis, Best,
                       Plan, Reached)
     ).
 
 %   One move per pair of classes (same goal, same belief) of columns.
-representative_moves(table(Trans, _), Goal, Bs, Moves) :-
+representative_moves(table(Trans, _)-_, Goal, Bs, Moves) :-
     pairs_keys_values(GBs, Goal, Bs),
     length(Bs, N),
     numlist(1, N, Is),
@@ -543,7 +601,7 @@ class_representative([I-C|ICs], Seen, X, CX) :-
 search_expand([], _, _, _, _, _, Vis, Vis, Next, Next, Best, Best, none).
 search_expand([move(X,Y)|Ms], Bs, Rev, Table, Goal, D, Vis0, Vis,
               Next0, Next, Best0, Best, Found) :-
-    Table = table(Trans, _),
+    Table = table(Trans, _)-Bound,
     nth1(X, Bs, BX),
     get_assoc(BX, Trans, t(BX1, _)),
     nth1(Y, Bs, BY),
@@ -555,9 +613,13 @@ search_expand([move(X,Y)|Ms], Bs, Rev, Table, Goal, D, Vis0, Vis,
                       Next0, Next, Best0, Best, Found)
     ;   put_assoc(Key, Vis0, true, Vis1),
         Rev1 = [move(X,Y)|Rev],
-        state_closeness(Table, Goal, Bs1, D, C),
+        Table = Tab-_,
+        state_closeness(Tab, Goal, Bs1, D, C),
         (   C = k(0, _, _)
         ->  Found = found(Rev1), Vis = Vis1, Next = Next0, Best = Best0
+        ;   C = k(F, Dist, _),
+            F-Dist @=< Bound
+        ->  Found = closest(Rev1), Vis = Vis1, Next = Next0, Best = Best0
         ;   Best0 = best(C0, _),
             (   C @< C0
             ->  Best1 = best(C, Rev1)
