@@ -1,6 +1,7 @@
 :- module(blocks_optimal,
           [ optimal_plan/5,             % +Scale, +Observed, +Goal, -Plan, -Reached
-            optimal_plan/6              % +Scale, +Observed, +Goal, -Plan, -Reached, -Method
+            optimal_plan/6,             % +Scale, +Observed, +Goal, -Plan, -Reached, -Method
+            closeness_lower_bound/4     % +Scale, +Observed, +Goal, -Bound
           ]).
 
 /** <module> Optimal planner for the moving-blocks domain (paper model)
@@ -446,6 +447,18 @@ reduced_search(Scale, Observed, Goal, Plan, Reached) :-
     ;   search_levels([Bs0-[]], [], Table-Bound, Goal, 0, Vis0,
                       best(C0, []), Plan, Reached)
     ).
+
+%!  closeness_lower_bound(+Scale, +Observed, +Goal, -Bound) is det.
+%
+%   Bound is `Failing-Distance`, a lower bound (in standard order) on
+%   the closeness of every situation reachable from the observed
+%   qualities: the number of columns whose goal test fails, then the sum
+%   of distances between main belief and goal.  See closeness_bound/5.
+
+closeness_lower_bound(Scale, Observed, Goal, Bound) :-
+    maplist(observed_belief(Scale), Observed, Bs0),
+    belief_table(Scale, Goal, Bs0, Table),
+    closeness_bound(Scale, Table, Goal, Bs0, Bound).
 
 %   closeness_bound(+Scale, +Table, +Goal, +Beliefs, -Failing-Distance):
 %   a lower bound on the closeness of every reachable situation, so that

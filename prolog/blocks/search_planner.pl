@@ -36,6 +36,7 @@ between main belief and goal, then the fewest moves.
 :- use_module(library(qbelief/scale)).
 :- use_module(library(qbelief/paper)).
 :- use_module(library(qbelief/laws)).
+:- use_module(library(blocks/optimal), [closeness_lower_bound/4]).
 
 :- multifile prolog:message//1.
 
@@ -73,7 +74,9 @@ search_plan(Scale, Observed, Goal, Options0, Plan, Reached, Stats) :-
     ;   exclude(is_heuristic_option, Options, BestOptions0),
         option(closest_nodes(CN), Options0, 5000),
         merge_options([max_nodes(CN)], BestOptions0, BestOptions),
-        closest_plan(Domain, Scale, Columns, Goal, BestOptions, Plan, Reached, Stats)
+        closeness_lower_bound(Scale, Observed, Goal, Bound),
+        closest_plan(Domain, Scale, Columns, Goal, Bound, BestOptions, Plan,
+                     Reached, Stats)
     ),
     domain_unload(Domain).
 
@@ -93,14 +96,17 @@ rise_needed(Scale, Seen, Goal, R0, R) :-
 is_heuristic_option(heuristic(_)).
 
 %   Breadth-first over every reachable situation for the closest one,
-%   stopping early if the goal itself turns up (score 0-0: the goal
-%   search above only stops at its node bound).  Stats has `bound` when
-%   the node bound cut the exploration short: then the answer is the
-%   closest situation among those explored.
-closest_plan(Domain, Scale, Columns, Goal, Options, Plan, Reached, Stats) :-
+%   stopping early at the first situation as close as Bound, a proven
+%   lower bound (blocks_optimal:closeness_lower_bound/4; 0-0 is the goal
+%   itself, which turns up here when the goal search above stopped at
+%   its node bound).  Stats has `bound` when the node bound cut the
+%   exploration short: then the answer is the closest situation among
+%   those explored.
+closest_plan(Domain, Scale, Columns, Goal, Bound, Options, Plan, Reached,
+             Stats) :-
     Program = star(pi(X, pi(Y, move(X, Y)))),
     search_best(Domain, Program, closeness(Scale, Columns, Goal),
-                [stop_at(0-0)|Options], Result),
+                [stop_at(Bound)|Options], Result),
     (   Result = found(Plan, State, Stats)
     ->  closeness(Scale, Columns, Goal, State, Missed-_),
         (   Missed =:= 0
