@@ -279,13 +279,27 @@ symmetric_plans(optimal(Scale), Observations, Goals, Jobs, Progress,
     ->  format(user_error, "planning ~D distinct column multisets~n", [NK])
     ;   true
     ),
+    Size is max(1, NK // 20),
+    chunks_of(Keys, Size, KeyChunks),
+    foldl(plan_key_chunk(Scale, Jobs, Progress, NK), KeyChunks, PlanChunks,
+          0, _),
+    append(PlanChunks, Plans),
+    pairs_keys_values(Pairs, Keys, Plans),
+    list_to_assoc(Pairs, Table).
+symmetric_plans(Planner, _, _, _, _, Planner).
+
+plan_key_chunk(Scale, Jobs, Progress, NK, Keys, Plans, Done0, Done) :-
     (   Jobs > 1
     ->  concurrent_maplist(canonical_plan(Scale), Keys, Plans)
     ;   maplist(canonical_plan(Scale), Keys, Plans)
     ),
-    pairs_keys_values(Pairs, Keys, Plans),
-    list_to_assoc(Pairs, Table).
-symmetric_plans(Planner, _, _, _, _, Planner).
+    length(Keys, N),
+    Done is Done0 + N,
+    (   Progress == true
+    ->  Percent is 100 * Done // NK,
+        format(user_error, "planned ~D of ~D multisets (~w%)~n", [Done, NK, Percent])
+    ;   true
+    ).
 
 observation_keys(Goals, Observed, Keys0, Keys) :-
     foldl(pair_key(Observed), Goals, Keys0, Keys).
