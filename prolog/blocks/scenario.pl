@@ -28,6 +28,8 @@ fills in defaults, so the planners can trust what they get.
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(http/json)).
+:- use_module(library(readutil)).
+:- use_module(library(utf8)).
 :- use_module(library(qbelief/scale)).
 
 :- multifile prolog:message//1.
@@ -45,9 +47,13 @@ json_file_dict(File, Kind, Dict) :-
     ->  true
     ;   throw(error(qgolog(bad_file(Kind, File, no_file)), _))
     ),
-    catch(setup_call_cleanup(open(File, read, In, [encoding(utf8)]),
-                             json_read_dict(In, Dict, [value_string_as(atom)]),
-                             close(In)),
+    read_file_to_codes(File, Bytes, [type(binary)]),
+    (   phrase(utf8_codes(Codes), Bytes)
+    ->  true
+    ;   throw(error(qgolog(bad_file(Kind, File, not_utf8)), _))
+    ),
+    string_codes(Text, Codes),
+    catch(atom_json_dict(Text, Dict, [value_string_as(atom)]),
           error(syntax_error(What), _),
           throw(error(qgolog(bad_file(Kind, File, json(What))), _))).
 
@@ -322,6 +328,7 @@ dicts_as_json(T0, T) :-
 
 file_why(no_file) --> [ 'no such file.' ].
 file_why(json(What)) --> [ 'malformed JSON (~w).'-[What] ].
+file_why(not_utf8) --> [ 'it is not valid UTF-8 text.' ].
 
 scenario_why(not_object) -->
     [ 'expected a JSON object with "initial" and "goal" (or "goal_counts").' ].
