@@ -143,14 +143,12 @@ cli_status_problem(Status, _, _, _, status(Status)) :-
 cli_status_problem(_, _, Err, _, raw(Sign)) :-
     split_string(Err, "\n", "\r", Lines),
     member(Line, Lines),
-    \+ known_issue(Line),
     raw_sign(Line, Sign),
     \+ input_has(Sign).
 cli_status_problem(_, _, Err, _, warning(Line)) :-
     split_string(Err, "\n", "\r", Lines),
     member(Line, Lines),
-    sub_string(Line, _, _, _, "Warning:"),
-    \+ known_issue(Line).
+    sub_string(Line, _, _, _, "Warning:").
 
 cli_status_problem(Status, _, Err, _, error_lines(N)) :-
     error_lines(Err, Lines),
@@ -182,16 +180,6 @@ input_has(Sign) :-
     ->  sub_string(Input, _, _, _, Sign)
     ;   raw_sign(Input, Sign)
     ).
-
-%   Known, reported, not fixed here (see the commit message):
-%   reading a scenario file with bytes that are not UTF-8 warns about them
-%   before the error.
-known_issue(Line) :-
-    sub_string(Line, _, _, _, "Illegal UTF-8").
-%   figure --out DIR and experiment --plot DIR: the file(write) flag type
-%   accepts a directory, and open/4's own error is printed.
-known_issue(Line) :-
-    sub_string(Line, _, _, _, "(Is a directory)").
 
 %!  raw_sign(+Text, -Sign) is semidet.
 %
