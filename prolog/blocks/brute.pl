@@ -28,6 +28,7 @@ the number of columns and meant for 2-5 columns on small scales.
 :- use_module(library(error)).
 :- use_module(library(qbelief/scale)).
 :- use_module(library(qbelief/paper)).
+:- use_module(library(blocks/belief_table)).
 
 %!  brute_plan(+Scale, +Observed:list(atom), +Goal:list(atom),
 %!             -Plan:list, -Reached:boolean) is det.
@@ -51,54 +52,6 @@ brute_plan(Scale, Observed, Goal, Plan, Reached) :-
     ;   bfs([Bs0-[]], [], Table, Goal, Moves, 0, Visited0,
             best(Key0, []), Plan, Reached)
     ).
-
-%   belief_table(+Scale, +Goals, +Beliefs, -Table): for every belief
-%   reachable from Beliefs, t(After take or none, After put) and, for
-%   each goal quality, c(Holds, Distance).  Computed with the model once.
-belief_table(Scale, Goals, Bs0, table(Trans, Close)) :-
-    sort(Bs0, Start),
-    closure(Start, Scale, [], All),
-    maplist(belief_transition(Scale), All, TransPairs),
-    list_to_assoc(TransPairs, Trans),
-    scale_quality_names(Scale, Names),
-    sort(Goals, GoalSet),
-    findall((G-B)-c(H, D),
-            ( member(G, GoalSet),
-              member(B, All),
-              goal_closeness(Scale, Names, G, B, H, D)
-            ),
-            ClosePairs),
-    list_to_assoc(ClosePairs, Close).
-
-closure([], _, Seen, Seen).
-closure([B|Bs], Scale, Seen0, Seen) :-
-    (   memberchk(B, Seen0)
-    ->  closure(Bs, Scale, Seen0, Seen)
-    ;   belief_after_put(Scale, B, BP),
-        (   take_possible(Scale, B)
-        ->  belief_after_take(Scale, B, BT),
-            Next = [BT, BP|Bs]
-        ;   Next = [BP|Bs]
-        ),
-        closure(Next, Scale, [B|Seen0], Seen)
-    ).
-
-belief_transition(Scale, B, B-t(Take, Put)) :-
-    (   take_possible(Scale, B)
-    ->  belief_after_take(Scale, B, Take)
-    ;   Take = none
-    ),
-    belief_after_put(Scale, B, Put).
-
-goal_closeness(Scale, Names, G, B, H, D) :-
-    (   goal_holds(Scale, B, G)
-    ->  H = 0
-    ;   H = 1
-    ),
-    B = pb(_, Main),
-    nth0(IM, Names, Main), !,
-    nth0(IG, Names, G), !,
-    D is abs(IM - IG).
 
 %   bfs(+Frontier, +Next, ...): level by level, order preserved.
 bfs([], [], _, _, _, _, _, best(_, Rev), Plan, false) :-

@@ -94,6 +94,7 @@ search or stuck.
 :- use_module(library(pairs)).
 :- use_module(library(qbelief/scale)).
 :- use_module(library(qbelief/paper)).
+:- use_module(library(blocks/belief_table)).
 
 :- multifile prolog:message//1.
 
@@ -512,53 +513,6 @@ drop_key([K1-_|Ps], K, Rest) :-
     !,
     drop_key(Ps, K, Rest).
 drop_key(Ps, _, Ps).
-
-%   belief_table(+Scale, +Goals, +Beliefs, -Table): for every belief
-%   reachable from Beliefs its successors t(AfterTake or none, AfterPut)
-%   and, per goal quality, c(Failing, Distance); computed with the model.
-belief_table(Scale, Goals, Bs0, table(Trans, Close)) :-
-    sort(Bs0, Start),
-    belief_closure(Start, Scale, [], All),
-    maplist(belief_transition(Scale), All, TransPairs),
-    list_to_assoc(TransPairs, Trans),
-    scale_quality_names(Scale, Names),
-    sort(Goals, GoalSet),
-    findall((G-B)-c(F, D),
-            ( member(G, GoalSet),
-              member(B, All),
-              belief_distance(Scale, Names, G, B, F, D)
-            ),
-            ClosePairs),
-    list_to_assoc(ClosePairs, Close).
-
-belief_closure([], _, Seen, Seen).
-belief_closure([B|Bs], Scale, Seen0, Seen) :-
-    (   memberchk(B, Seen0)
-    ->  belief_closure(Bs, Scale, Seen0, Seen)
-    ;   belief_transition(Scale, B, B-t(BT, BP)),
-        (   BT == none
-        ->  Next = [BP|Bs]
-        ;   Next = [BT, BP|Bs]
-        ),
-        belief_closure(Next, Scale, [B|Seen0], Seen)
-    ).
-
-belief_transition(Scale, B, B-t(Take, Put)) :-
-    (   take_possible(Scale, B)
-    ->  belief_after_take(Scale, B, Take)
-    ;   Take = none
-    ),
-    belief_after_put(Scale, B, Put).
-
-belief_distance(Scale, Names, G, B, F, D) :-
-    (   goal_holds(Scale, B, G)
-    ->  F = 0
-    ;   F = 1
-    ),
-    B = pb(_, Main),
-    nth0(IM, Names, Main), !,
-    nth0(IG, Names, G), !,
-    D is abs(IM - IG).
 
 state_key(Goal, Bs, Key) :-
     pairs_keys_values(Pairs, Goal, Bs),
