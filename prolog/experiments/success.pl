@@ -99,9 +99,9 @@ success_experiment(Setting, Options, Result) :-
     setting_planner(Setting, Planner0),
     Scale = Setting.scale,
     maplist(goal_entry(Scale), Goals0, Goals),
+    get_time(T0),
     symmetric_plans(Planner0, Observations, Goals0, Setting.jobs, Progress,
                     Planner),
-    get_time(T0),
     chunks(Observations, Setting.jobs, Chunks),
     (   Progress == true
     ->  progress_start(Plans, T0, Queue, Printer)
