@@ -313,19 +313,6 @@ prolog:message(error(qgolog(bad_scenario(Where, Why0)), _)) -->
     ),
     scenario_why(Why).
 
-%   Values read from JSON print as JSON in messages: {"a":1}, not the
-%   dict _123{a:1}.
-dicts_as_json(T0, T) :-
-    (   is_dict(T0)
-    ->  with_output_to(string(S), json_write_dict(current_output, T0, [width(0)])),
-        atom_string(T, S)
-    ;   compound(T0)
-    ->  T0 =.. [F|As0],
-        maplist(dicts_as_json, As0, As),
-        T =.. [F|As]
-    ;   T = T0
-    ).
-
 file_why(no_file) --> [ 'no such file.' ].
 file_why(json(What)) --> [ 'malformed JSON (~w).'-[What] ].
 file_why(not_utf8) --> [ 'it is not valid UTF-8 text.' ].

@@ -10,7 +10,8 @@
             count_quality/3,            % +Scale, +Count, -Quality
             parse_quality/3,            % +Scale, +Text, -Quality
             scale_granularity/2,        % +Scale, -G
-            width_scale/3               % +Width, +Names, -Scale
+            width_scale/3,              % +Width, +Names, -Scale
+            dicts_as_json/2             % +Term0, -Term
           ]).
 
 /** <module> Scales of qualities
@@ -270,8 +271,11 @@ prolog:message(error(qgolog(not_paper_scale(Name, Why)), _)) -->
     [ 'Scale ~w does not fit the paper model: '-[Name] ],
     paper_why(Why).
 
-%   Values read from JSON print as JSON in messages: {"a":1}, not the
-%   dict _123{a:1}.
+%!  dicts_as_json(+Term0, -Term) is det.
+%
+%   Term0 with every dict replaced by its JSON text, so that values read
+%   from JSON print as JSON in messages: {"a":1}, not the dict _123{a:1}.
+
 dicts_as_json(T0, T) :-
     (   is_dict(T0)
     ->  with_output_to(string(S), json_write_dict(current_output, T0, [width(0)])),
