@@ -205,4 +205,24 @@ test(paper_scale_500, Bad == []) :-
                  R \== ok ),
             Bad).
 
+%   The closeness lower bound never exceeds the closeness of the closest
+%   situation that breadth-first search finds (the early stop of the
+%   optimal planner's search relies on it).
+bound_is_below_brute(Seed, Result) :-
+    set_random(seed(Seed)),
+    random_case(Scale, Observed, Goal),
+    brute_plan(Scale, Observed, Goal, BP, _),
+    plan_outcome(Scale, Observed, Goal, BP, outcome(_, Closest)),
+    closeness_lower_bound(Scale, Observed, Goal, Bound),
+    (   Bound @=< Closest
+    ->  Result = ok
+    ;   Result = bad(Seed, Observed, Goal, Bound, Closest)
+    ).
+
+test(closeness_bound_is_a_lower_bound, Bad == []) :-
+    findall(R, ( between(3001, 3400, Seed),
+                 bound_is_below_brute(Seed, R),
+                 R \== ok ),
+            Bad).
+
 :- end_tests(optimal_random).
