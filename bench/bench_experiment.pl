@@ -3,7 +3,7 @@
     swipl -p library=prolog bench/bench_experiment.pl [--sample N] [--full]
                                                       [--planner optimal]
 
-    Times a sample of observed vectors (default 8 of the 4^5 = 1024, each
+    Times a sample of observed vectors (default 2 of the 4^5 = 1024, each
     with all 1024 goals) on one thread: plans per second of the planner
     alone and of planning plus exact counting, and the projected time of
     the full setting (1,048,576 plans) on the given number of jobs.
@@ -29,7 +29,7 @@ opt_type(jobs,    jobs,    integer).
 
 main(Argv) :-
     argv_options(Argv, _, Options, []),
-    option(sample(N), Options, 8),
+    option(sample(N), Options, 2),
     option(planner(Planner), Options, optimal),
     option(jobs(Jobs), Options, 2),
     experiment_setting([planner(Planner), jobs(Jobs)], Setting),
