@@ -5,6 +5,7 @@
 */
 
 :- use_module(library(plunit)).
+:- use_module(cli_capture).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(readutil)).
@@ -153,19 +154,7 @@ test(approach_bad_slip, [error(qgolog(bad_slip(1)))]) :-
 :- end_tests(approach_online).
 
 cli(Argv, Status, Out) :-
-    with_output_to(string(Out),
-                   with_error_to_null(qgolog_main(Argv, Status))).
-
-with_error_to_null(Goal) :-
-    setup_call_cleanup(open_null_stream(Null),
-                       with_error_stream(Null, Goal),
-                       close(Null)).
-
-with_error_stream(Null, Goal) :-
-    stream_property(Err, alias(user_error)),
-    setup_call_cleanup(set_stream(Null, alias(user_error)),
-                       once(Goal),
-                       set_stream(Err, alias(user_error))).
+    cli_run(Argv, Status, Out).
 
 :- begin_tests(approach_cli).
 

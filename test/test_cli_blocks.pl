@@ -4,28 +4,15 @@
     solve; their outputs and their errors (exit status 2, one sentence).  */
 
 :- use_module(library(plunit)).
+:- use_module(cli_capture).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(readutil)).
 :- use_module(library(http/json)).
 :- use_module(library(cli/qgolog)).
 
-%   run_cli(+Argv, -Status, -Out, -Err)
 run_cli(Argv, Status, Out, Err) :-
-    setup_call_cleanup(
-        tmp_file_stream(text, ErrFile, ErrStream),
-        ( with_output_to(string(Out),
-                         with_error_to(ErrStream, qgolog_main(Argv, Status))),
-          close(ErrStream),
-          read_file_to_string(ErrFile, Err, [])
-        ),
-        delete_file(ErrFile)).
-
-with_error_to(Stream, Goal) :-
-    stream_property(OldErr, alias(user_error)),
-    setup_call_cleanup(set_stream(Stream, alias(user_error)),
-                       Goal,
-                       set_stream(OldErr, alias(user_error))).
+    cli_run(Argv, Status, Out, Err).
 
 json_out(Argv, Dict) :-
     run_cli(Argv, 0, Out, _),

@@ -7,6 +7,7 @@
 */
 
 :- use_module(library(plunit)).
+:- use_module(cli_capture).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(golog/device)).
@@ -131,19 +132,7 @@ test(device_missing_program, [error(qgolog(device_start(_, _)))]) :-
 :- end_tests(device_protocol).
 
 cli(Argv, Status, Out) :-
-    with_output_to(string(Out),
-                   with_error_to_null(qgolog_main(Argv, Status))).
-
-with_error_to_null(Goal) :-
-    setup_call_cleanup(open_null_stream(Null),
-                       with_error_stream(Null, Goal),
-                       close(Null)).
-
-with_error_stream(Null, Goal) :-
-    stream_property(Err, alias(user_error)),
-    setup_call_cleanup(set_stream(Null, alias(user_error)),
-                       once(Goal),
-                       set_stream(Err, alias(user_error))).
+    cli_run(Argv, Status, Out).
 
 :- begin_tests(device_cli).
 
