@@ -19,8 +19,11 @@
 :- use_module(library(plunit)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
+:- use_module(library(aggregate)).
 
 :- dynamic totals/2.
+:- dynamic loading/0.
+:- dynamic load_problem/1.
 
 %   plunit prints its overall summary as plunit(Dict) at level silent;
 %   we catch it to print the one line CI reads.
@@ -33,9 +36,20 @@ user:message_hook(plunit(Summary), _, _) :-
     assertz(totals(Passed, Failed)),
     fail.
 
+%   An error or warning while the test files load (a syntax error, a
+%   test plunit refuses) would otherwise just drop tests: it fails the run.
+user:message_hook(Term, Kind, _) :-
+    loading,
+    memberchk(Kind, [error, warning]),
+    assertz(load_problem(Term)),
+    fail.
+
 main(Argv) :-
     test_files(Argv, Files),
-    maplist(load_test_file, Files),
+    setup_call_cleanup(assertz(loading),
+                       maplist(load_test_file, Files),
+                       retractall(loading)),
+    aggregate_all(count, load_problem(_), LoadProblems),
     (   catch(run_tests, E, (print_message(error, E), fail))
     ->  Ok = true
     ;   Ok = false
@@ -45,8 +59,14 @@ main(Argv) :-
     ;   Passed = 0, Failed = 1
     ),
     (   Ok == false, Failed =:= 0
-    ->  Failed1 = 1
-    ;   Failed1 = Failed
+    ->  Failed2 = 1
+    ;   Failed2 = Failed
+    ),
+    Failed1 is Failed2 + LoadProblems,
+    (   LoadProblems > 0
+    ->  format(user_error, "~D problem(s) while loading the tests~n",
+               [LoadProblems])
+    ;   true
     ),
     format("~D passed, ~D failed~n", [Passed, Failed1]),
     (   Failed1 =:= 0

@@ -16,6 +16,8 @@
 :- use_module(library(qbelief/paper)).
 :- use_module(library(blocks/optimal)).
 :- use_module(library(blocks/brute)).
+:- use_module(library(blocks/words)).
+:- use_module(library(aggregate)).
 
 %   replay(+Scale, +Beliefs0, +Plan, -Beliefs): fails on an impossible move.
 replay(Scale, Bs0, Plan, Bs) :-
@@ -226,3 +228,93 @@ test(closeness_bound_is_a_lower_bound, Bad == []) :-
             Bad).
 
 :- end_tests(optimal_random).
+
+%   ---------------------------------------------------------------
+%   The per-column words solver (blocks_words)
+%   ---------------------------------------------------------------
+
+%   Makespan of a permutation of two-machine jobs First-Second.
+flow_makespan(Jobs, C) :-
+    foldl(flow_step, Jobs, 0-0, _-C).
+
+flow_step(A-B, C1-C2, E1-E2) :-
+    E1 is C1 + A,
+    E2 is max(E1, C2) + B.
+
+best_permutation_makespan(Jobs, C) :-
+    aggregate_all(min(M), ( permutation(Jobs, P), flow_makespan(P, M) ), C).
+
+random_jobs(Jobs) :-
+    random_between(0, 5, N),
+    length(Jobs, N),
+    maplist(random_job, Jobs).
+
+random_job(A-B) :-
+    random_between(0, 6, A),
+    random_between(0, 6, B).
+
+johnson_agrees(Seed, Result) :-
+    set_random(seed(Seed)),
+    random_jobs(Jobs),
+    johnson_makespan(Jobs, J),
+    best_permutation_makespan(Jobs, C),
+    (   J =:= C
+    ->  Result = ok
+    ;   Result = bad(Jobs, J, C)
+    ).
+
+%   The lower bound never exceeds the brute-force optimum, and a plan of
+%   words, when there is one, is as short and as close as brute force's.
+words_agree(Seed, Result) :-
+    set_random(seed(Seed)),
+    random_case(Scale, Observed, Goal),
+    brute_plan(Scale, Observed, Goal, BP, _),
+    plan_outcome(Scale, Observed, Goal, BP, outcome(BN, BF-BD)),
+    words_lower_bound(Scale, Observed, Goal, Bound),
+    (   Bound @> k(BF, BD, BN)
+    ->  Result = bad(bound, Seed, Observed, Goal, Bound, BN-BF-BD)
+    ;   words_plan(Scale, Observed, Goal, WP, Key)
+    ->  plan_outcome(Scale, Observed, Goal, WP, WO),
+        (   WO == outcome(BN, BF-BD), Key == k(BF, BD, BN)
+        ->  Result = ok(words)
+        ;   Result = bad(plan, Seed, Observed, Goal, WO, BN-BF-BD)
+        )
+    ;   Result = ok(none)
+    ).
+
+:- begin_tests(optimal_words).
+
+test(johnson_examples, Js == [0, 5, 3, 8]) :-
+    maplist(johnson_makespan, [[], [3-2], [1-1, 1-1], [1-4, 3-1, 2-2]], Js).
+test(johnson_is_the_best_permutation, Bad == []) :-
+    findall(R, ( between(1, 300, Seed),
+                 johnson_agrees(Seed, R),
+                 R \== ok ),
+            Bad).
+test(words_against_brute_force, Bad-Many == []-true) :-
+    findall(R, ( between(5001, 6200, Seed), words_agree(Seed, R) ), Rs),
+    exclude(==(ok(words)), Rs, Rest),
+    exclude(==(ok(none)), Rest, Bad),
+    include(==(ok(words)), Rs, Ws),
+    length(Ws, Words),
+    (   Words > 300
+    ->  Many = true
+    ;   Many = Words
+    ).
+test(one_turn_words_closest, [Method-R-N-C == words-false-14-(1-0)]) :-
+    paper_scale(S),
+    O = [medium,medium,zero,medium,medium],
+    G = [large,medium,large,small,zero],
+    optimal_plan(S, O, G, P, R, Method),
+    plan_outcome(S, O, G, P, outcome(N, C)).
+%   Column 2 needs t^3 p^2 t^2 (two turns): the bound is not met by
+%   one-turn words, and exact search answers.
+test(two_turns_fall_back_to_search, [Method-N-C == search-15-(1-1)]) :-
+    paper_scale(S),
+    O = [zero,small,medium,medium,zero],
+    G = [zero,zero,zero,small,zero],
+    \+ words_plan(S, O, G, _, _),
+    optimal_plan(S, O, G, P, false, Method),
+    plan_outcome(S, O, G, P, outcome(N, C)).
+
+:- end_tests(optimal_words).

@@ -66,20 +66,22 @@ against the brute-force planner (blocks_brute) on thousands of random
 cases, with no counterexample.
 
 **4. Everything else** (no goal-reaching plan of shapes 1 and 3: the
-unreachable closest situation, or plans needing several absorbing
-columns) falls back to breadth-first search over joint states reduced
-by symmetry (columns with the same goal and belief are interchangeable,
-so only one of each class is tried as X or Y, and visited states are
-compared as multisets).  It is exact and fine for small cases, but
-exponential; when no column can give at all it answers at once.  On
-random cases the search is needed only for unreachable goals (the
-closest situation); no reachable random case has needed it.  A
-structured solver for the closest situation (which must also weigh
-hysteresis at 1/2 ties, e.g. overshooting by one block and taking it
-back so that the main belief is the goal's) is left to do.
+unreachable goals' closest situation, or plans needing several
+absorbing columns) goes to blocks_words, which chooses one word per
+column with at most one turn, checks that the words interleave (a
+two-machine flow shop, Johnson's rule) and proves the plan optimal by
+meeting a lower bound that holds for every plan.  On random 5-column
+cases on the paper's scale it answers about 96 cases in 100, in about
+15 ms each.  When it cannot prove a plan optimal (the bound is not
+tight, or a word needs two turns), an exact breadth-first search over
+joint states answers, reduced by symmetry (columns with the same goal
+and belief are interchangeable, so only one of each class is tried as X
+or Y, and visited states are compared as multisets) and stopped at a
+proven lower bound on closeness; when no column can give at all it
+answers at once.
 
 optimal_plan/6 also returns the Method used: monotone, absorbing,
-search or stuck.
+words, search or stuck.
 
     ?- paper_scale(S), optimal_plan(S, [small,zero,small,large,small],
                                      [small,zero,zero,small,small], P, R),
@@ -95,6 +97,7 @@ search or stuck.
 :- use_module(library(qbelief/scale)).
 :- use_module(library(qbelief/paper)).
 :- use_module(library(blocks/belief_table)).
+:- use_module(library(blocks/words)).
 
 :- multifile prolog:message//1.
 
@@ -118,8 +121,8 @@ optimal_plan(Scale, Observed, Goal, Plan, Reached) :-
 
 %!  optimal_plan(+Scale, +Observed, +Goal, -Plan, -Reached, -Method) is det.
 %
-%   As optimal_plan/5; Method is `monotone`, `absorbing`, `search` or
-%   `stuck` (see the module comment).
+%   As optimal_plan/5; Method is `monotone`, `absorbing`, `words`,
+%   `search` or `stuck` (see the module comment).
 
 optimal_plan(Scale, Observed, Goal, Plan, Reached, Method) :-
     check_input(Scale, Observed, Goal),
@@ -164,6 +167,13 @@ optimal_plan_(Scale, Observed, Goal, Plan, Reached, Method) :-
     ->  Reached = true, Method = absorbing
     ;   \+ ( member(c(_, _, B0, _), Cols), take_possible(Scale, B0) )
     ->  Plan = [], Reached = false, Method = stuck
+    ;   words_plan(Scale, Observed, Goal, Plan0, k(F, _, _))
+    ->  Plan = Plan0,
+        (   F =:= 0
+        ->  Reached = true
+        ;   Reached = false
+        ),
+        Method = words
     ;   reduced_search(Scale, Observed, Goal, Plan, Reached),
         Method = search
     ).

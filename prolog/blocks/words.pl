@@ -1,0 +1,639 @@
+:- module(blocks_words,
+          [ words_plan/5,               % +Scale, +Observed, +Goal, -Plan, -Key
+            words_lower_bound/4,        % +Scale, +Observed, +Goal, -Key
+            johnson_makespan/2          % +Jobs, -Makespan
+          ]).
+
+/** <module> Closest situations from per-column words (paper model)
+
+A plan in the moving-blocks domain is, per column, a word over {t, p}
+(takes and puts) that the column's own automaton accepts, and the words
+must be *interleavable*: every move does one column's next t and another
+column's next p.  blocks_optimal handles the goals that monotone words
+(and one absorbing column) reach; this module finds, for everything else,
+the *closest* situation - most columns whose goal test holds, then the
+smallest sum of distances between main belief and goal, then the fewest
+moves - by choosing one word per column.
+
+**Words.**  Each column may use a word with at most one turn: nothing,
+t^a, p^b, t^a p^b (down, then up: a lender, or an overshoot that comes
+back so that a 1/2 tie keeps the lower main belief) or p^b t^a (up,
+then down: the absorbing column, or an overshoot from above).  A word
+that reaches the top prototype may absorb any number of extra puts
+there (at its end for t^a p^b and p^b, before the takes for p^b t^a).
+
+**When words interleave.**  Let L be the number of takes (= puts).  In
+some schedule all takes of t^a p^b words come first, then those of t^a
+words, then those of p^b t^a words; all puts of p^b t^a words come
+first, then those of p^b words, then those of t^a p^b words: moving a
+letter of another kind out of the way never breaks a word's order.
+Within the t^a p^b words this is a two-machine flow shop (takes on the
+first machine, puts on the second) and the words fit iff its makespan,
+by Johnson's rule, is at most L; the same holds for the p^b t^a words
+with the machines swapped.  So a choice of words is a plan iff
+takes = puts and both makespans are at most L; the plan is built by
+pairing the two sequences above.
+
+**A lower bound, and proof.**  Whatever the plan, each column ends in
+a belief its own automaton reaches; the sum of positions never grows
+(the K absorbed puts make up the difference), and when it shrinks at
+all, the end has at least the blocks of one column at the top and of
+every other column at its lowest (the situation right after the last
+absorbed put); and a plan of L moves has
+L >= the sum of the columns' takes, L >= the sum of their non-absorbed
+puts plus K, and L >= every column's word length.  Minimising the
+closeness, then each of the three, over the columns' ends (a knapsack
+over the sum of position changes) gives a lower bound k(F, D, L) on
+every plan.  The search below looks only for a plan of one-turn words
+that *meets* this bound, so a plan it returns is optimal among all
+plans, one-turn or not.  When there is none (the bound is not tight,
+or an optimal plan needs a word with two turns, as in
+[zero,small,medium,medium,zero] -> [zero,zero,zero,small,zero], whose
+15-move plan has t^3 p^2 t^2 in column 2), words_plan/5 fails and
+blocks_optimal falls back to exact search.
+
+**Search.**  Branch and bound over the columns, each column's options
+sorted by cost; a partial choice is dropped when the partial cost plus
+the best cost of the remaining columns (under the constraint that the
+number of blocks does not grow, tabulated once over the sum of position
+changes), with L at least the longest word so far, exceeds the lower
+bound.  Every plan returned is replayed against the model first.
+*/
+
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(assoc)).
+:- use_module(library(pairs)).
+:- use_module(library(aggregate)).
+:- use_module(library(qbelief/paper)).
+:- use_module(library(blocks/belief_table)).
+
+%!  words_plan(+Scale, +Observed:list(atom), +Goal:list(atom),
+%!             -Plan:list, -Key) is semidet.
+%
+%   Plan is a shortest plan to a closest situation; Key is
+%   k(Failing, Distance, Moves) of its end.  Succeeds only when a plan
+%   of one-turn words meets the lower bound of words_lower_bound/4, so
+%   the plan is optimal; fails otherwise (the caller then searches).
+
+words_plan(Scale, Observed, Goal, Plan, Key) :-
+    maplist(observed_belief(Scale), Observed, Bs0),
+    belief_table(Scale, Goal, Bs0, Table),
+    lower_bound(Table, Goal, Bs0, Bound),
+    maplist(column_options(Table), Goal, Bs0, OptLists),
+    suffix_bounds(OptLists, Bounds),
+    length(Bs0, N),
+    numlist(1, N, Is),
+    pairs_keys_values(Cols, Is, OptLists),
+    Start = part(0, 0, 0, 0, 0, 0, no, []),
+    once(meet(Bound, Cols, Bounds, Start, Words)),
+    build_plan(Words, Plan),
+    Key = Bound,
+    replays_to(Table, Goal, Bs0, Plan, Key).
+
+%   ---------------------------------------------------------------
+%   A lower bound over all plans
+%   ---------------------------------------------------------------
+
+%!  words_lower_bound(+Scale, +Observed:list(atom), +Goal:list(atom),
+%!                    -Key) is det.
+%
+%   Key = k(Failing, Distance, Moves) is a lower bound, in standard
+%   order, on the closeness and length of every plan's end: see
+%   lower_bound/4 below.  words_plan/5 returns only plans that meet it.
+
+words_lower_bound(Scale, Observed, Goal, Key) :-
+    maplist(observed_belief(Scale), Observed, Bs0),
+    belief_table(Scale, Goal, Bs0, Table),
+    lower_bound(Table, Goal, Bs0, Key).
+
+%   lower_bound(+Table, +Goal, +Beliefs0, -k(F, D, L)): no plan ends
+%   closer than F-D, nor reaches an F-D end in fewer than L moves.  Every
+%   column ends in a belief its own automaton reaches; the positions
+%   never grow in sum (the K = -(sum of position changes) puts that are
+%   absorbed at a top make up the difference); and a plan of L moves
+%   has, for every column, L >= its takes, L >= its non-absorbed puts
+%   plus K in sum, and L >= the length of its word.  Each of the three
+%   is minimised over the ends separately, so the largest is a bound.
+lower_bound(table(Trans, Close), Goal, Bs0, k(F, D, L)) :-
+    assoc_to_keys(Trans, Beliefs),
+    aggregate_all(max(P), member(pb(P, _), Beliefs), Top),
+    memberchk(pb(Top, TopMain), Beliefs),
+    shortest(Trans, pb(Top, TopMain), 1, 1, FromTop),
+    maplist(column_metrics(Trans, Close, Top-FromTop), Goal, Bs0, Metrics),
+    absorbing_floor(Top, Bs0, Metrics, Least),
+    relaxed_best(Metrics, Least, takes, k(F, D, L1)),
+    relaxed_best(Metrics, Least, net_puts, k(F, D, L2)),
+    relaxed_best(Metrics, Least, longest, k(F, D, L3)),
+    relaxed_best(Metrics, Least, absorbing, k(F, D, L4)),
+    L is max(max(L1, L2), max(L3, L4)).
+
+%   absorbing_floor(+Top, +Beliefs0, +Metrics, -Least): when a plan
+%   destroys blocks at all, the sum of position changes is at least
+%   Least.  Right after the last absorbed put its column is at the top
+%   and every other column at a position it can reach; no block is
+%   destroyed after that, so the final sum of positions is at least
+%   Top + (sum of the others' lowest reachable positions).
+absorbing_floor(Top, Bs0, Metrics, Least) :-
+    maplist(lowest_position, Bs0, Metrics, Lowest),
+    sum_list(Lowest, SumLowest),
+    max_list(Lowest, MaxLowest),
+    foldl(add_position, Bs0, 0, Sum0),
+    Least is Top + SumLowest - MaxLowest - Sum0.
+
+lowest_position(pb(P0, _), Ms, Lowest) :-
+    aggregate_all(min(Dl), member(m(_, _, Dl, _, _, _, _), Ms), MinDl),
+    Lowest is P0 + MinDl.
+
+add_position(pb(P, _), S0, S) :-
+    S is S0 + P.
+
+%   m(F, D, Change, MinTakes, MinPuts, MinLength, ViaTop) for every
+%   belief the column can reach: its closeness, its change of position,
+%   the fewest takes, puts and letters of a word that ends there, and
+%   the fewest non-absorbed letters of a word that visits the top on the
+%   way there (a large number when the top cannot come back to it).
+column_metrics(Trans, Close, Top-FromTop, G, B0, Metrics) :-
+    shortest(Trans, B0, 1, 0, ByTakes),
+    shortest(Trans, B0, 0, 1, ByPuts),
+    shortest(Trans, B0, 1, 1, ByLength),
+    B0 = pb(P0, _),
+    assoc_to_list(ByTakes, Pairs),
+    findall(m(F, D, Dl, T, P, W, Down),
+            ( member(B-T, Pairs),
+              B = pb(Pos, _),
+              Dl is Pos - P0,
+              get_assoc(B, ByPuts, P),
+              get_assoc(B, ByLength, W),
+              (   get_assoc(B, FromTop, Down0)
+              ->  Down is Top - P0 + Down0
+              ;   Down = 1000000
+              ),
+              get_assoc(G-B, Close, c(F, D))
+            ),
+            Metrics).
+
+%   Shortest paths from B0 over the column's automaton, a take costing
+%   WT and a put WP (Bellman-Ford; a column has few beliefs).
+shortest(Trans, B0, WT, WP, Dist) :-
+    list_to_assoc([B0-0], Dist0),
+    relax_until_fixed(Trans, WT-WP, Dist0, Dist).
+
+relax_until_fixed(Trans, W, Dist0, Dist) :-
+    assoc_to_list(Dist0, Pairs),
+    foldl(relax_from(Trans, W), Pairs, Dist0-false, Dist1-Changed),
+    (   Changed == true
+    ->  relax_until_fixed(Trans, W, Dist1, Dist)
+    ;   Dist = Dist1
+    ).
+
+relax_from(Trans, WT-WP, B-C, S0, S) :-
+    get_assoc(B, Trans, t(BT, BP)),
+    (   BT == none
+    ->  S1 = S0
+    ;   CT is C + WT,
+        improve(BT, CT, S0, S1)
+    ),
+    CP is C + WP,
+    improve(BP, CP, S1, S).
+
+improve(B, C, Dist0-Ch0, Dist-Ch) :-
+    (   get_assoc(B, Dist0, C0), C0 =< C
+    ->  Dist = Dist0, Ch = Ch0
+    ;   put_assoc(B, Dist0, C, Dist), Ch = true
+    ).
+
+%   The best k(F, D, X) over ends whose changes of position sum to zero,
+%   or to a negative number no less than Least (blocks destroyed).  X
+%   sums takes, sums puts minus change, or is the longest word; or, for
+%   `absorbing`, it is K plus the least number of letters of a word to
+%   an end through the top: the column of the last absorbed put must go
+%   up to the top (those puts are moves other than the K absorbed puts),
+%   and after the last absorbed put must still go down to its end.
+relaxed_best(Metrics, Least, Kind, Best) :-
+    start_value(Kind, X0),
+    foldl(relaxed_column(Kind), Metrics, [0-k(0, 0, X0)], Sums),
+    findall(k(F, D, X),
+            ( member(S-k(F, D, X1), Sums),
+              ( S =:= 0 ; S < 0, S >= Least ),
+              end_value(Kind, S, X1, X)
+            ),
+            Ks),
+    min_member(Best, Ks).
+
+start_value(absorbing, 1000000) :- !.
+start_value(_, 0).
+
+end_value(absorbing, S, X1, X) :-
+    !,
+    (   S < 0
+    ->  X is X1 - S
+    ;   X = 0
+    ).
+end_value(_, _, X, X).
+
+relaxed_column(Kind, Ms, Sums0, Sums) :-
+    findall(Dl-k(F, D, X),
+            ( member(m(F, D, Dl, T, P, W, Down), Ms),
+              metric_value(Kind, Dl, T, P, W, Down, X) ),
+            Own0),
+    cheapest_per_key(Own0, Own),
+    findall(S-k(F, D, X),
+            ( member(S0-k(F0, D0, X0), Sums0),
+              member(Dl-k(F1, D1, X1), Own),
+              S is S0 + Dl, F is F0 + F1, D is D0 + D1,
+              combine(Kind, X0, X1, X)
+            ),
+            Pairs),
+    cheapest_per_key(Pairs, Sums).
+
+metric_value(takes, _, T, _, _, _, T).
+metric_value(net_puts, Dl, _, P, _, _, X) :- X is P - Dl.
+metric_value(longest, _, _, _, W, _, W).
+metric_value(absorbing, _, _, _, _, Down, Down).
+
+combine(longest, X0, X1, X) :- !, X is max(X0, X1).
+combine(absorbing, X0, X1, X) :- !, X is min(X0, X1).
+combine(_, X0, X1, X) :- X is X0 + X1.
+
+%   ---------------------------------------------------------------
+%   Options of one column
+%   ---------------------------------------------------------------
+
+%   o(F, D, T, P, Abs, Shape): the word's end has closeness F-D, it has
+%   T takes and P puts (before extra absorbed puts); Abs = yes when the
+%   word can absorb extra puts at the top; Shape is n, t, p, tp or pt.
+column_options(table(Trans, Close), G, B0, Options) :-
+    findall(O, column_option(Trans, Close, G, B0, O), Os0),
+    sort(Os0, Options).
+
+column_option(Trans, Close, G, B0, o(F, D, T, P, Abs, Shape)) :-
+    take_chain(Trans, B0, Down),
+    put_chain(Trans, B0, Up),
+    at_top(Up, B0, Top0),
+    (   Shape = n, T = 0, P = 0, B = B0, Abs = Top0
+    ;   Shape = t, nth1(T, Down, B), P = 0, Abs = Top0
+    ;   Shape = p, nth1(P, Up, B), T = 0, last_abs(P, Up, Abs)
+    ;   Shape = tp, nth1(T, Down, BT),
+        put_chain(Trans, BT, UpT),
+        nth1(P, UpT, B), last_abs(P, UpT, Abs)
+    ;   Shape = pt, nth1(P, Up, BP),
+        last_abs(P, Up, Abs),
+        take_chain(Trans, BP, DownP),
+        nth1(T, DownP, B)
+    ),
+    get_assoc(G-B, Close, c(F, D)).
+
+%   The beliefs after 1, 2, ... takes while takes are possible.
+take_chain(Trans, B0, Bs) :-
+    get_assoc(B0, Trans, t(B1, _)),
+    (   B1 == none
+    ->  Bs = []
+    ;   Bs = [B1|Bs1],
+        take_chain(Trans, B1, Bs1)
+    ).
+
+%   The beliefs after 1, 2, ... puts until the top (no absorbed put).
+put_chain(Trans, B0, Bs) :-
+    get_assoc(B0, Trans, t(_, B1)),
+    (   B1 == B0
+    ->  Bs = []
+    ;   Bs = [B1|Bs1],
+        put_chain(Trans, B1, Bs1)
+    ).
+
+at_top([], _, yes) :- !.
+at_top(_, _, no).
+
+%   A put word ending on the last belief of its chain is at the top.
+last_abs(P, Up, Abs) :-
+    (   length(Up, P)
+    ->  Abs = yes
+    ;   Abs = no
+    ).
+
+%   ---------------------------------------------------------------
+%   Bounds: best cost of the remaining columns per position change
+%   ---------------------------------------------------------------
+
+%   Bounds: one entry per column position i (and a last for none left),
+%   bounds(Exact, Absorbing, Any): the best k(F, D, T) of columns i..
+%   per sum of position changes: Exact for choices with no word that can
+%   absorb, as Sum-Key pairs; Absorbing for choices with one, and Any for
+%   all, as Sum-Key pairs sorted by Sum with a running minimum (the best
+%   for a sum at most Sum).  Blocks can only be destroyed by a word that
+%   absorbs, so without one the changes must sum to exactly zero.
+suffix_bounds(OptLists, Bounds) :-
+    reverse(OptLists, RevLists),
+    foldl(add_suffix, RevLists, [[(0-no)-k(0, 0, 0)]], Stack),
+    foldl(add_range, RevLists, [[(0-0)-(0-0)]], RangeStack),
+    maplist(suffix_tables, Stack, RangeStack, Bounds).
+
+add_suffix(Options, [Next|Rest], [Table, Next|Rest]) :-
+    findall((Dl-A)-k(F, D, T), ( member(o(F, D, T, P, A, _), Options),
+                                 Dl is P - T ), Own0),
+    cheapest_per_key(Own0, Own),
+    findall((S-A)-k(F, D, T),
+            ( member((D1-A1)-k(F1, E1, T1), Own),
+              member((D2-A2)-k(F2, E2, T2), Next),
+              S is D1 + D2, F is F1 + F2, D is E1 + E2, T is T1 + T2,
+              either(A1, A2, A)
+            ),
+            Pairs),
+    cheapest_per_key(Pairs, Table).
+
+either(no, no, no) :- !.
+either(_, _, yes).
+
+%   Ranges: per closeness F-D of columns i.., the fewest and the most
+%   takes, as (F-D)-(MinT-MaxT).
+add_range(Options, [Next|Rest], [Range, Next|Rest]) :-
+    findall((F-D)-(T-T), member(o(F, D, T, _, _, _), Options), Own0),
+    merge_ranges(Own0, Own),
+    findall((F-D)-(Lo-Hi),
+            ( member((F1-D1)-(Lo1-Hi1), Own),
+              member((F2-D2)-(Lo2-Hi2), Next),
+              F is F1 + F2, D is D1 + D2,
+              Lo is Lo1 + Lo2, Hi is Hi1 + Hi2
+            ),
+            Pairs),
+    merge_ranges(Pairs, Range).
+
+merge_ranges(Pairs, Merged) :-
+    keysort(Pairs, Sorted),
+    group_pairs_by_key(Sorted, Groups),
+    maplist(merge_group, Groups, Merged).
+
+merge_group(K-Ranges, K-(Lo-Hi)) :-
+    pairs_keys_values(Ranges, Los, His),
+    min_list(Los, Lo),
+    max_list(His, Hi).
+
+suffix_tables(Table, Range0, bounds(Exact, Absorbing, Any, Range)) :-
+    list_to_assoc(Range0, Range),
+    findall(S-K, member((S-no)-K, Table), Exact0),
+    list_to_assoc(Exact0, Exact),
+    findall(S-K, member((S-yes)-K, Table), Abs0),
+    running_min(Abs0, Absorbing),
+    findall(S-K, member((S-_)-K, Table), Any0),
+    cheapest_per_key(Any0, Any1),
+    running_min(Any1, Any).
+
+%   The best key of the remaining columns when the chosen ones changed
+%   positions by -Room in sum; Abs tells whether a chosen word absorbs.
+remaining_bound(bounds(Exact, Absorbing, Any, _), Abs, Room, Best) :-
+    (   Abs == yes
+    ->  bound_at_most(Any, Room, Best)
+    ;   findall(K, ( get_assoc(Room, Exact, K)
+                   ; bound_at_most(Absorbing, Room, K)
+                   ),
+                Ks),
+        min_member(Best, Ks)
+    ).
+
+running_min([], []).
+running_min([S-K|Ps], [S-K|Ms]) :-
+    running_min(Ps, K, Ms).
+
+running_min([], _, []).
+running_min([S-K|Ps], Min0, [S-Min|Ms]) :-
+    (   K @< Min0
+    ->  Min = K
+    ;   Min = Min0
+    ),
+    running_min(Ps, Min, Ms).
+
+%   The best key among sums at most Max; fails when there is none.
+bound_at_most([S-K|Ps], Max, Best) :-
+    S =< Max,
+    bound_at_most_(Ps, Max, K, Best).
+
+bound_at_most_([], _, K, K).
+bound_at_most_([S-K|Ps], Max, K0, Best) :-
+    (   S =< Max
+    ->  bound_at_most_(Ps, Max, K, Best)
+    ;   Best = K0
+    ).
+
+cheapest_per_key(Pairs, Cheapest) :-
+    msort(Pairs, Sorted),
+    first_per_key(Sorted, Cheapest).
+
+first_per_key([], []).
+first_per_key([K-V|Ps], [K-V|Cs]) :-
+    drop_key(Ps, K, Rest),
+    first_per_key(Rest, Cs).
+
+drop_key([K1-_|Ps], K, Rest) :-
+    K1 == K,
+    !,
+    drop_key(Ps, K, Rest).
+drop_key(Ps, _, Ps).
+
+%   ---------------------------------------------------------------
+%   Branch and bound
+%   ---------------------------------------------------------------
+
+%   meet(+Target, +Cols, +Bounds, +Part, -Words) is nondet: a choice of
+%   one option per column whose end has exactly the closeness and length
+%   of Target = k(F, D, L), the lower bound.  Part is
+%   part(F, D, T, P, Sum, MaxWord, Abs, ChosenRev) of the columns chosen.
+meet(k(F, D, L), [], [_], part(F, D, L, P, _, _, _, Rev), Words) :-
+    reverse(Rev, Chosen),
+    leaf_words(Chosen, L, P, Words).
+meet(Target, [I-Options|Cols], [_, Next|Bounds], Part0, Words) :-
+    member(O, Options),
+    extend(Part0, O, I, Part),
+    promising(Target, Next, Part),
+    meet(Target, Cols, [Next|Bounds], Part, Words).
+
+%   The remaining columns can still make the end meet the target: no
+%   word longer than L, the best closeness of the rest no worse, and the
+%   rest can bring the closeness to exactly F-D with a number of takes
+%   that makes L.
+promising(k(Ft, Dt, Lt), Bounds, part(F, D, T, P, Sum, W, Abs, _)) :-
+    W =< Lt,
+    P =< Lt,
+    Bounds = bounds(_, _, _, Range),
+    RF is Ft - F,
+    RD is Dt - D,
+    get_assoc(RF-RD, Range, MinT-MaxT),
+    T + MinT =< Lt,
+    T + MaxT >= Lt,
+    Room is -Sum,
+    remaining_bound(Bounds, Abs, Room, k(F1, D1, T1)),
+    FB is F + F1, DB is D + D1, TB is T + T1,
+    k(FB, DB, TB) @=< k(Ft, Dt, Lt).
+
+extend(part(F0, D0, T0, P0, S0, W0, A0, Rev), O, I,
+       part(F, D, T, P, S, W, A, [I-O|Rev])) :-
+    O = o(F1, D1, T1, P1, A1, _),
+    either(A0, A1, A),
+    F is F0 + F1, D is D0 + D1,
+    T is T0 + T1, P is P0 + P1,
+    S is S0 + P1 - T1,
+    W is max(W0, T1 + P1).
+
+%   leaf_words(+Chosen, +T, +P, -Words): the surplus of takes T - P is
+%   absorbed at the top by one column; Words is a list of
+%   w(Column, Shape, Takes, Puts) if the words interleave.
+leaf_words(Chosen, T, P, Words) :-
+    Surplus is T - P,
+    Surplus >= 0,
+    (   Surplus =:= 0
+    ->  maplist(plain_word, Chosen, Words)
+    ;   absorber_order(Chosen, Absorbers),
+        member(A, Absorbers),
+        maplist(absorbed_word(A, Surplus), Chosen, Words)
+    ),
+    interleave_ok(Words, T),
+    !.
+
+plain_word(I-o(_, _, T, P, _, Shape), w(I, Shape, T, P)).
+
+%   Columns that can absorb, the ones whose words need no order first.
+absorber_order(Chosen, Absorbers) :-
+    findall(K-I, ( member(I-o(_, _, _, _, yes, Shape), Chosen),
+                   absorb_rank(Shape, K) ),
+            Pairs),
+    keysort(Pairs, Sorted),
+    pairs_values(Sorted, Absorbers).
+
+absorb_rank(n, 0).
+absorb_rank(p, 0).
+absorb_rank(t, 1).
+absorb_rank(tp, 1).
+absorb_rank(pt, 1).
+
+absorbed_word(A, X, I-o(_, _, T, P, _, Shape0), w(I, Shape, T, P1)) :-
+    (   I =:= A
+    ->  P1 is P + X,
+        absorbed_shape(Shape0, Shape)
+    ;   P1 = P, Shape = Shape0
+    ).
+
+absorbed_shape(n, p).
+absorbed_shape(p, p).
+absorbed_shape(t, pt).
+absorbed_shape(tp, tp).
+absorbed_shape(pt, pt).
+
+interleave_ok(Words, L) :-
+    findall(A-B, member(w(_, tp, A, B), Words), TP),
+    johnson_makespan(TP, JT),
+    JT =< L,
+    findall(B-A, member(w(_, pt, A, B), Words), PT),
+    johnson_makespan(PT, JP),
+    JP =< L.
+
+%!  johnson_makespan(+Jobs:list(pair), -Makespan:integer) is det.
+%
+%   The least makespan of the two-machine flow shop with jobs First-Second
+%   (unit operations, Johnson's rule).
+
+johnson_makespan(Jobs, Makespan) :-
+    johnson_order(Jobs, Ordered),
+    foldl(flow_step, Ordered, 0-0, _-Makespan).
+
+johnson_order(Jobs, Ordered) :-
+    partition(first_shorter, Jobs, Early0, Late0),
+    msort(Early0, Early),
+    map_list_to_pairs(second_of, Late0, Keyed),
+    keysort(Keyed, Asc),
+    reverse(Asc, Desc),
+    pairs_values(Desc, Late),
+    append(Early, Late, Ordered).
+
+first_shorter(A-B) :-
+    A < B.
+
+second_of(_-B, B).
+
+%   Completion times on the first and the second machine.
+flow_step(A-B, C1-C2, E1-E2) :-
+    E1 is C1 + A,
+    E2 is max(E1, C2) + B.
+
+%   ---------------------------------------------------------------
+%   The plan: two sequences paired, as in the module comment
+%   ---------------------------------------------------------------
+
+build_plan(Words, Plan) :-
+    include(shape_is(tp), Words, TPs0),
+    include(shape_is(pt), Words, PTs0),
+    johnson_words(TPs0, take_first, TPs),
+    johnson_words(PTs0, put_first, PTs),
+    letters(TPs, takes, TakesTP),
+    letters(TPs, puts, PutsTP),
+    letters(PTs, takes, TakesPT),
+    letters(PTs, puts, PutsPT),
+    include(shape_is(t), Words, Ts),
+    letters(Ts, takes, TakesT),
+    include(plain_put, Words, Ps),
+    letters(Ps, puts, PutsP),
+    append([TakesTP, TakesT, TakesPT], Takes),
+    append([PutsPT, PutsP, PutsTP], Puts),
+    maplist(make_move, Takes, Puts, Plan).
+
+shape_is(S, w(_, S, _, _)).
+
+plain_put(w(_, S, _, _)) :-
+    memberchk(S, [n, p]).
+
+%   Words in Johnson's order of their flow-shop jobs.
+johnson_words(Words, Kind, Ordered) :-
+    map_list_to_pairs(word_job(Kind), Words, Keyed),
+    pairs_keys(Keyed, Jobs),
+    johnson_order(Jobs, OrderedJobs),
+    order_words(OrderedJobs, Keyed, Ordered).
+
+word_job(take_first, w(_, _, T, P), T-P).
+word_job(put_first, w(_, _, T, P), P-T).
+
+order_words([], _, []).
+order_words([J|Js], Keyed, [W|Ws]) :-
+    selectchk(J-W, Keyed, Rest),
+    order_words(Js, Rest, Ws).
+
+letters(Words, Kind, Letters) :-
+    foldl(word_letters(Kind), Words, Letters, []).
+
+word_letters(Kind, w(I, _, T, P), L0, L) :-
+    (   Kind == takes
+    ->  N = T
+    ;   N = P
+    ),
+    length(Is, N),
+    maplist(=(I), Is),
+    append(Is, L, L0).
+
+make_move(X, Y, move(X, Y)).
+
+%   ---------------------------------------------------------------
+%   Check: the plan replays and ends with the promised closeness
+%   ---------------------------------------------------------------
+
+replays_to(table(Trans, Close), Goal, Bs0, Plan, k(F, D, L)) :-
+    length(Plan, L),
+    foldl(replay_move(Trans), Plan, Bs0, Bs),
+    foldl(column_cost(Close), Goal, Bs, 0-0, F-D).
+
+replay_move(Trans, move(X, Y), Bs0, Bs) :-
+    X =\= Y,
+    nth1(X, Bs0, BX),
+    get_assoc(BX, Trans, t(BX1, _)),
+    BX1 \== none,
+    nth1(Y, Bs0, BY),
+    get_assoc(BY, Trans, t(_, BY1)),
+    replace_nth(X, Bs0, BX1, Bs1),
+    replace_nth(Y, Bs1, BY1, Bs).
+
+replace_nth(1, [_|T], X, [X|T]) :- !.
+replace_nth(N, [H|T], X, [H|T1]) :-
+    N1 is N - 1,
+    replace_nth(N1, T, X, T1).
+
+column_cost(Close, G, B, F0-D0, F-D) :-
+    get_assoc(G-B, Close, c(F1, D1)),
+    F is F0 + F1,
+    D is D0 + D1.
