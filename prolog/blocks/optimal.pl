@@ -70,9 +70,9 @@ unreachable goals' closest situation, or plans needing several
 absorbing columns) goes to blocks_words, which chooses one word per
 column with at most one turn, checks that the words interleave (a
 two-machine flow shop, Johnson's rule) and proves the plan optimal by
-meeting a lower bound that holds for every plan.  On random 5-column
-cases on the paper's scale it answers about 96 cases in 100, in about
-15 ms each.  When it cannot prove a plan optimal (the bound is not
+meeting a lower bound that holds for every plan.  Of 400 random
+5-column cases on the paper's scale, 187 needed it; it answered 182 of
+them, in 28 ms on average (136 ms at most).  When it cannot prove a plan optimal (the bound is not
 tight, or a word needs two turns), an exact breadth-first search over
 joint states answers, reduced by symmetry (columns with the same goal
 and belief are interchangeable, so only one of each class is tried as X
@@ -450,7 +450,7 @@ reduced_search(Scale, Observed, Goal, Plan, Reached) :-
     state_key(Goal, Bs0, Key0),
     state_closeness(Table, Goal, Bs0, 0, C0),
     list_to_assoc([Key0-true], Vis0),
-    closeness_bound(Scale, Table, Goal, Bs0, Bound),
+    closeness_lower_bound(Scale, Observed, Goal, Bound),
     (   C0 = k(0, _, _)
     ->  Plan = [], Reached = true
     ;   C0 = k(F0, D0, _), F0-D0 @=< Bound
@@ -464,65 +464,11 @@ reduced_search(Scale, Observed, Goal, Plan, Reached) :-
 %   Bound is `Failing-Distance`, a lower bound (in standard order) on
 %   the closeness of every situation reachable from the observed
 %   qualities: the number of columns whose goal test fails, then the sum
-%   of distances between main belief and goal.  See closeness_bound/5.
+%   of distances between main belief and goal (the closeness part of
+%   blocks_words:words_lower_bound/4).
 
-closeness_lower_bound(Scale, Observed, Goal, Bound) :-
-    maplist(observed_belief(Scale), Observed, Bs0),
-    belief_table(Scale, Goal, Bs0, Table),
-    closeness_bound(Scale, Table, Goal, Bs0, Bound).
-
-%   closeness_bound(+Scale, +Table, +Goal, +Beliefs, -Failing-Distance):
-%   a lower bound on the closeness of every reachable situation, so that
-%   the search can stop at the first situation that meets it.  Each
-%   column can only end in a belief reachable by its own takes and puts,
-%   and the sum of positions never grows (a take lowers its column by
-%   one, a put raises its column by one or, at the top, by nothing); the
-%   best sum of per-column (failing, distance) under that constraint,
-%   found by a knapsack over the sum of position changes, is the bound.
-closeness_bound(Scale, table(_, Close), Goal, Bs0, Bound) :-
-    maplist(column_options(Scale, Close), Goal, Bs0, Options),
-    foldl(add_column_options, Options, [0-(0-0)], Sums),
-    findall(Cost, ( member(Sum-Cost, Sums), Sum =< 0 ), Costs),
-    min_member(Bound, Costs).
-
-%   The best (failing-distance) cost of a column per change of position.
-column_options(Scale, Close, G, B0, Options) :-
-    belief_closure([B0], Scale, [], All),
-    B0 = pb(P0, _),
-    findall(D-(F-Dist),
-            ( member(B, All),
-              B = pb(P, _),
-              D is P - P0,
-              get_assoc(G-B, Close, c(F, Dist))
-            ),
-            Pairs),
-    cheapest_per_key(Pairs, Options).
-
-add_column_options(Options, Sums0, Sums) :-
-    findall(S-(F-D),
-            ( member(S0-(F0-D0), Sums0),
-              member(DS-(F1-D1), Options),
-              S is S0 + DS,
-              F is F0 + F1,
-              D is D0 + D1
-            ),
-            Pairs),
-    cheapest_per_key(Pairs, Sums).
-
-cheapest_per_key(Pairs, Cheapest) :-
-    msort(Pairs, Sorted),
-    first_per_key(Sorted, Cheapest).
-
-first_per_key([], []).
-first_per_key([K-V|Ps], [K-V|Cs]) :-
-    drop_key(Ps, K, Rest),
-    first_per_key(Rest, Cs).
-
-drop_key([K1-_|Ps], K, Rest) :-
-    K1 == K,
-    !,
-    drop_key(Ps, K, Rest).
-drop_key(Ps, _, Ps).
+closeness_lower_bound(Scale, Observed, Goal, F-D) :-
+    words_lower_bound(Scale, Observed, Goal, k(F, D, _)).
 
 state_key(Goal, Bs, Key) :-
     pairs_keys_values(Pairs, Goal, Bs),

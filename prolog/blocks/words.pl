@@ -35,29 +35,39 @@ takes = puts and both makespans are at most L; the plan is built by
 pairing the two sequences above.
 
 **A lower bound, and proof.**  Whatever the plan, each column ends in
-a belief its own automaton reaches; the sum of positions never grows
-(the K absorbed puts make up the difference), and when it shrinks at
-all, the end has at least the blocks of one column at the top and of
-every other column at its lowest (the situation right after the last
-absorbed put); and a plan of L moves has
-L >= the sum of the columns' takes, L >= the sum of their non-absorbed
-puts plus K, and L >= every column's word length.  Minimising the
-closeness, then each of the three, over the columns' ends (a knapsack
-over the sum of position changes) gives a lower bound k(F, D, L) on
-every plan.  The search below looks only for a plan of one-turn words
-that *meets* this bound, so a plan it returns is optimal among all
-plans, one-turn or not.  When there is none (the bound is not tight,
-or an optimal plan needs a word with two turns, as in
-[zero,small,medium,medium,zero] -> [zero,zero,zero,small,zero], whose
-15-move plan has t^3 p^2 t^2 in column 2), words_plan/5 fails and
-blocks_optimal falls back to exact search.
+a belief its own automaton reaches, and:
 
-**Search.**  Branch and bound over the columns, each column's options
-sorted by cost; a partial choice is dropped when the partial cost plus
-the best cost of the remaining columns (under the constraint that the
-number of blocks does not grow, tabulated once over the sum of position
-changes), with L at least the longest word so far, exceeds the lower
-bound.  Every plan returned is replayed against the model first.
+  - the sum of positions never grows (the K absorbed puts make up the
+    difference), and when it shrinks at all, the end has at least the
+    blocks of one column at the top and of every other column at its
+    lowest (the situation right after the last absorbed put);
+  - a plan of L moves has L >= the sum of the columns' takes,
+    L >= the sum of their non-absorbed puts plus K, and L >= every
+    column's word length;
+  - when blocks are destroyed, L >= K + the letters of the last
+    absorbing column's word without its absorbed puts (it must go up to
+    the top before, with puts other than the K, and come down to its
+    end after).
+
+Minimising the closeness, then each of these measures of L, over the
+columns' ends (a knapsack over the sum of position changes) gives a
+lower bound k(F, D, L) on every plan.  The search below looks only for
+a plan of one-turn words that *meets* this bound, so a plan it returns
+is optimal among all plans, one-turn or not.  When there is none (the
+bound is not tight, or an optimal plan needs a word with two turns, as
+in [zero,small,medium,medium,zero] -> [zero,zero,zero,small,zero],
+whose 15-move plan has t^3 p^2 t^2 in column 2), words_plan/5 fails
+and blocks_optimal falls back to exact search.
+
+**Search.**  Depth first over the columns, each column's options
+sorted by cost, for a choice whose end has exactly the bound's
+closeness and length.  A partial choice is dropped when no word may be
+longer than the bound's L, when the remaining columns cannot bring the
+closeness to exactly the bound's with a number of takes that makes L
+(a table of the fewest and most takes per closeness), or when their
+best closeness under the constraint that blocks are destroyed only by
+a word that absorbs (a table over the sum of position changes) is
+worse.  Every plan is replayed against the model before it is returned.
 */
 
 :- use_module(library(lists)).
