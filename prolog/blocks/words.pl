@@ -132,11 +132,7 @@ lower_bound(table(Trans, Close), Goal, Bs0, k(F, D, L)) :-
     shortest(Trans, pb(Top, TopMain), 1, 1, FromTop),
     maplist(column_metrics(Trans, Close, Top-FromTop), Goal, Bs0, Metrics),
     absorbing_floor(Top, Bs0, Metrics, Least),
-    relaxed_best(Metrics, Least, takes, k(F, D, L1)),
-    relaxed_best(Metrics, Least, net_puts, k(F, D, L2)),
-    relaxed_best(Metrics, Least, longest, k(F, D, L3)),
-    relaxed_best(Metrics, Least, absorbing, k(F, D, L4)),
-    L is max(max(L1, L2), max(L3, L4)).
+    relaxed_best(Metrics, Least, k(F, D, L)).
 
 %   absorbing_floor(+Top, +Beliefs0, +Metrics, -Least): when a plan
 %   destroys blocks at all, the sum of position changes is at least
@@ -213,58 +209,65 @@ improve(B, C, Dist0-Ch0, Dist-Ch) :-
     ;   put_assoc(B, Dist0, C, Dist), Ch = true
     ).
 
-%   The best k(F, D, X) over ends whose changes of position sum to zero,
-%   or to a negative number no less than Least (blocks destroyed).  X
-%   sums takes, sums puts minus change, or is the longest word; or, for
-%   `absorbing`, it is K plus the least number of letters of a word to
-%   an end through the top: the column of the last absorbed put must go
-%   up to the top (those puts are moves other than the K absorbed puts),
-%   and after the last absorbed put must still go down to its end.
-relaxed_best(Metrics, Least, Kind, Best) :-
-    start_value(Kind, X0),
-    foldl(relaxed_column(Kind), Metrics, [0-k(0, 0, X0)], Sums),
-    findall(k(F, D, X),
-            ( member(S-k(F, D, X1), Sums),
+%   relaxed_best(+Metrics, +Least, -Best): the best closeness F-D over
+%   ends whose changes of position sum to zero, or to a negative number
+%   no less than Least (blocks destroyed), and L the largest of four
+%   measures, each minimised over the ends of that closeness: the sum of
+%   takes; the sum of puts minus changes; the longest word; and, when
+%   blocks are destroyed, K plus the fewest non-absorbed letters of a
+%   word through the top (the column of the last absorbed put must go up
+%   to the top before, with puts other than the K, and from there to its
+%   end after).  One knapsack over the sum of changes carries all four:
+%   per sum, the best closeness and, for it, each measure's least value.
+relaxed_best(Metrics, Least, k(F, D, L)) :-
+    foldl(relaxed_column, Metrics, [0-v(0, 0, 0, 0, 0, 1000000)], Sums),
+    findall(k(F1, D1, X),
+            ( member(S-v(F1, D1, T, P, W, A), Sums),
               ( S =:= 0 ; S < 0, S >= Least ),
-              end_value(Kind, S, X1, X)
+              (   S < 0
+              ->  X is max(max(T, P), max(W, A - S))
+              ;   X is max(max(T, P), W)
+              )
             ),
             Ks),
-    min_member(Best, Ks).
+    min_member(k(F, D, L), Ks).
 
-start_value(absorbing, 1000000) :- !.
-start_value(_, 0).
-
-end_value(absorbing, S, X1, X) :-
-    !,
-    (   S < 0
-    ->  X is X1 - S
-    ;   X = 0
-    ).
-end_value(_, _, X, X).
-
-relaxed_column(Kind, Ms, Sums0, Sums) :-
-    findall(Dl-k(F, D, X),
+relaxed_column(Ms, Sums0, Sums) :-
+    findall(Dl-v(F, D, T, X, W, Down),
             ( member(m(F, D, Dl, T, P, W, Down), Ms),
-              metric_value(Kind, Dl, T, P, W, Down, X) ),
+              X is P - Dl ),
             Own0),
-    cheapest_per_key(Own0, Own),
-    findall(S-k(F, D, X),
-            ( member(S0-k(F0, D0, X0), Sums0),
-              member(Dl-k(F1, D1, X1), Own),
+    best_per_sum(Own0, Own),
+    findall(S-v(F, D, T, P, W, A),
+            ( member(S0-v(F0, D0, T0, P0, W0, A0), Sums0),
+              member(Dl-v(F1, D1, T1, P1, W1, A1), Own),
               S is S0 + Dl, F is F0 + F1, D is D0 + D1,
-              combine(Kind, X0, X1, X)
+              T is T0 + T1, P is P0 + P1,
+              W is max(W0, W1), A is min(A0, A1)
             ),
             Pairs),
-    cheapest_per_key(Pairs, Sums).
+    best_per_sum(Pairs, Sums).
 
-metric_value(takes, _, T, _, _, _, T).
-metric_value(net_puts, Dl, _, P, _, _, X) :- X is P - Dl.
-metric_value(longest, _, _, _, W, _, W).
-metric_value(absorbing, _, _, _, _, Down, Down).
+%   Per sum, the entries of the best closeness, each measure minimised.
+best_per_sum(Pairs, Best) :-
+    msort(Pairs, Sorted),
+    best_runs(Sorted, Best).
 
-combine(longest, X0, X1, X) :- !, X is max(X0, X1).
-combine(absorbing, X0, X1, X) :- !, X is min(X0, X1).
-combine(_, X0, X1, X) :- X is X0 + X1.
+best_runs([], []).
+best_runs([S-v(F, D, T, P, W, A)|Ps], [S-v(F, D, T1, P1, W1, A1)|Bs]) :-
+    same_best(Ps, S, F, D, T, P, W, A, T1, P1, W1, A1, Rest),
+    best_runs(Rest, Bs).
+
+same_best([S1-V|Ps], S, F, D, T0, P0, W0, A0, T, P, W, A, Rest) :-
+    S1 == S,
+    !,
+    (   V = v(F1, D1, T1, P1, W1, A1), F1 == F, D1 == D
+    ->  T2 is min(T0, T1), P2 is min(P0, P1),
+        W2 is min(W0, W1), A2 is min(A0, A1)
+    ;   T2 = T0, P2 = P0, W2 = W0, A2 = A0
+    ),
+    same_best(Ps, S, F, D, T2, P2, W2, A2, T, P, W, A, Rest).
+same_best(Ps, _, _, _, T, P, W, A, T, P, W, A, Ps).
 
 %   ---------------------------------------------------------------
 %   Options of one column
