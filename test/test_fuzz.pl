@@ -548,6 +548,9 @@ command_flags(figure,     [out, scale, initial, goal, 'goal-counts', scenario,
                            planner, depth, of]).
 command_flags(experiment, [model, planner, columns, max, width, widths, goals,
                            seed, jobs, format, plot, progress]).
+command_flags(online,     [initial, goal, 'goal-counts', scenario, scale, noise,
+                           seed, model, 'max-steps', 'observe-cost', format,
+                           device, 'device-timeout']).
 
 flag_value(Cmd, Flag, V) :-
     (   \+ memberchk(Flag, [out, plot, figures]),   % written: only in the temp dir
@@ -583,6 +586,17 @@ good_value(_, Flag, V) :-
     memberchk(Flag, ['max-nodes', max_nodes]),
     pick(['1', '10', '500', '0', '-5'], V).
 good_value(_, out, V) :- pick_tmp([svg, svg, dir, missing], V).
+good_value(_, noise, V) :- pick(['0', '0.1', '0.49', '0.5', '-0.1', x], V).
+good_value(_, 'max-steps', V) :- pick(['0', '1', '5', '30', '-1'], V).
+good_value(_, 'observe-cost', V) :- pick(['0', '0.05', '1', '-1', x], V).
+good_value(_, 'device-timeout', V) :- pick(['0.5', '1', '2', '0', '-1', x], V).
+good_value(_, device, V) :-
+    pick([ 'python3 examples/device_sim.py --initial 5,3,0,7,10',
+           'python3 examples/device_sim.py --initial 2,9',
+           'python3 test/devices/garbage.py',
+           'python3 test/devices/exits.py',
+           'python3 test/devices/dies_later.py',
+           'no_such_program_qgolog', '' ], V).
 good_value(_, plot, V) :- pick_tmp([svg, svg, missing], V).
 good_value(_, depth, V) :- pick(['1', '2', '3', '0', '4'], V).
 good_value(_, of, V) :- pick([goal, main, other], V).
@@ -662,6 +676,7 @@ positional(Cmd, []) :-
 %   (option/2 takes the first occurrence).
 quick_tail(experiment, ['--columns', '1', '--max', '4', '--no-progress']).
 quick_tail(solve, ['--planner', optimal]).
+quick_tail(online, ['--max-steps', '30', '--device-timeout', '2']).
 quick_tail(run, ['--max-nodes', '2000']).
 quick_tail(figure, ['--out', Out]) :- pick_tmp([svg], Out).
 quick_tail(Cmd, []) :-
@@ -1100,7 +1115,8 @@ test(fuzz_scenario_files) :-
 
 test(fuzz_flags) :-
     set_random(seed(4711)),
-    Counts = [paper-30, beliefs-160, solve-220, run-160, figure-160, experiment-160],
+    Counts = [paper-30, beliefs-160, solve-220, run-160, figure-160, experiment-160,
+              online-120],
     forall(member(Cmd-N, Counts),
            assertion(run_cases(flags(Cmd), N, flags_case(Cmd)))).
 
@@ -1108,12 +1124,23 @@ test(fuzz_domain_files) :-
     set_random(seed(99)),
     run_cases(domain, 600, domain_case).
 
-%   Regression: `COMMAND --help` used to halt/1 the whole process.
+%   Regression: `COMMAND --help` used to halt/1 the whole process, and
+%   printed "swipl ... qgolog_script.pl" and flags spelled --max_nodes.
 test(fuzz_help_returns) :-
-    forall(member(Cmd, [paper, beliefs, solve, run, figure, experiment]),
-           ( cli_run([Cmd, '--help'], Status, _, Err, _),
+    forall(member(Cmd, [paper, beliefs, solve, run, figure, experiment,
+                        online, serve]),
+           ( cli_run([Cmd, '--help'], Status, Out, _, _),
              assertion(Status == 0),
-             assertion(sub_string(Err, _, _, _, "Usage")) )).
+             format(string(Usage), "usage: qgolog ~w", [Cmd]),
+             assertion(sub_string(Out, 0, _, _, Usage)),
+             assertion(\+ sub_string(Out, _, _, _, "swipl")),
+             split_string(Out, "\n", "", Lines),
+             forall(( member(Line, Lines),
+                      sub_string(Line, 0, _, _, "  --") ),
+                    ( split_string(Line, " =", "", [_, _, Flag|_]),
+                      assertion(\+ sub_string(Flag, _, _, _, "_")) )) )),
+    cli_run([solve, '--help'], _, SolveOut, _, _),
+    assertion(sub_string(SolveOut, _, _, _, "--max-nodes=N")).
 
 %   Regression: a declaration that enumerates or loops without end used
 %   to overflow the stacks (with a stack trace) or hang the load.

@@ -133,6 +133,22 @@ test(senses_and_exog_kept) :-
     assertion(domain_exog_action(D, bump)),
     domain_unload(D).
 
+%   A domain built for one goal leaves no module behind, whether the
+%   goal succeeds, fails or raises.
+tick_clauses([prim_action(tick), poss(tick, true),
+              prim_fluent(count), initially(count, 0),
+              causes_val(tick, count, V, V is count + 1)]).
+
+test(with_domain_leaves_no_module, Left == []) :-
+    tick_clauses(Cs),
+    with_domain_from_clauses(w, Cs, D1,
+                             search_program(D1, [tick], [], found(_, _, _))),
+    assertion(\+ with_domain_from_clauses(w, Cs, _, fail)),
+    catch(with_domain_from_clauses(w, Cs, D3, throw(stop(D3))), stop(D3b), true),
+    assertion(atom(D3b)),
+    catch(with_domain_from_clauses(w, [poss(jump, true)], _, true), _, true),
+    include(current_module, [D1, D3b], Left).
+
 test(discontiguous_directive_accepted) :-
     load_text(":- discontiguous poss/2.\nprim_action(a).\nposs(a, true).\n", D),
     assertion(domain_actions(D, [a])),

@@ -235,4 +235,22 @@ test(no_zero, throws(error(qgolog(not_paper_scale(custom, no_zero)), _))) :-
 test(missing_file, throws(error(qgolog(bad_scale('no/such.json', no_file)), _))) :-
     scale_from_file('no/such.json', _).
 
+%   A file that is not UTF-8 gets one clear error, and no encoding
+%   warnings before it.
+test(not_utf8, [Why-Warnings == not_utf8-[]]) :-
+    tmp_file_stream(binary, File, Out),
+    format(Out, "{\"name\": \"x", []),
+    put_byte(Out, 0xff),
+    put_byte(Out, 0xfe),
+    format(Out, "\", \"qualities\": []}", []),
+    close(Out),
+    setup_call_cleanup(
+        asserta((user:message_hook(M, warning, _) :- nb_getval(qb_warnings, W0),
+                                                       nb_setval(qb_warnings, [M|W0])),
+                Ref),
+        ( nb_setval(qb_warnings, []),
+          catch(scale_from_file(File, _), error(qgolog(bad_scale(_, Why)), _), true),
+          nb_getval(qb_warnings, Warnings) ),
+        ( erase(Ref), delete_file(File) )).
+
 :- end_tests(qbelief_scales).

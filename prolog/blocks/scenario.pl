@@ -28,9 +28,8 @@ fills in defaults, so the planners can trust what they get.
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(http/json)).
-:- use_module(library(readutil)).
-:- use_module(library(utf8)).
 :- use_module(library(qbelief/scale)).
+:- use_module(library(qbelief/json_text)).
 
 :- multifile prolog:message//1.
 
@@ -47,12 +46,10 @@ json_file_dict(File, Kind, Dict) :-
     ->  true
     ;   throw(error(qgolog(bad_file(Kind, File, no_file)), _))
     ),
-    read_file_to_codes(File, Bytes, [type(binary)]),
-    (   phrase(utf8_codes(Codes), Bytes)
+    (   utf8_file_text(File, Text)
     ->  true
     ;   throw(error(qgolog(bad_file(Kind, File, not_utf8)), _))
     ),
-    string_codes(Text, Codes),
     catch(atom_json_dict(Text, Dict, [value_string_as(atom)]),
           error(syntax_error(What), _),
           throw(error(qgolog(bad_file(Kind, File, json(What))), _))).

@@ -55,7 +55,14 @@ between main belief and goal, then the fewest moves.
 %   before any situation was scored.
 
 search_plan(Scale, Observed, Goal, Options0, Plan, Reached, Stats) :-
-    blocks_domain(Scale, Observed, Goal, Domain, Columns),
+    blocks_clauses(Scale, Observed, Goal, Clauses, Columns),
+    with_domain_from_clauses(
+        moving_blocks, Clauses, Domain,
+        search_in(Domain, Scale, Observed, Goal, Columns, Options0,
+                  Plan, Reached, Stats)).
+
+search_in(Domain, Scale, Observed, Goal, Columns, Options0,
+          Plan, Reached, Stats) :-
     goal_condition(Columns, Goal, Condition),
     Program = [star(pi(X, pi(Y, move(X, Y)))), ?(Condition)],
     option(max_nodes(MaxNodes), Options0, 20000),
@@ -77,8 +84,7 @@ search_plan(Scale, Observed, Goal, Options0, Plan, Reached, Stats) :-
         closeness_lower_bound(Scale, Observed, Goal, Bound),
         closest_plan(Domain, Scale, Columns, Goal, Bound, BestOptions, Plan,
                      Reached, Stats)
-    ),
-    domain_unload(Domain).
+    ).
 
 %   No plan can reach the goal when the columns together would have to
 %   rise: a move lowers one position and raises another by at most one
@@ -123,12 +129,15 @@ closest_plan(Domain, Scale, Columns, Goal, Bound, Options, Plan, Reached,
 %   1..N seen as Observed and the goal Goal.
 
 blocks_domain(Scale, Observed, Goal, Domain, Columns) :-
+    blocks_clauses(Scale, Observed, Goal, Clauses, Columns),
+    domain_from_clauses(moving_blocks, Clauses, Domain).
+
+blocks_clauses(Scale, Observed, Goal, Clauses, Columns) :-
     length(Observed, N),
     numlist(1, N, Columns),
     paper_laws(Scale, Columns, Laws),
     paper_initially(Scale, Columns, Observed, Goal, Initially),
-    append(Laws, Initially, Clauses),
-    domain_from_clauses(moving_blocks, Clauses, Domain).
+    append(Laws, Initially, Clauses).
 
 %!  goal_condition(+Columns, +Goal, -Condition) is det.
 %

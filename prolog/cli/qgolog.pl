@@ -13,7 +13,7 @@ which is printed as one sentence (via print_message/2) with exit status 2.
 */
 
 :- use_module(library(lists)).
-:- use_module(library(main), [argv_usage/1]).
+:- use_module(library(cli/help)).
 :- use_module(library(cli/cli_messages)).
 
 %!  qgolog_main(+Argv:list(atom), -Status:integer) is det.
@@ -44,7 +44,7 @@ dispatch([Cmd|Args]) :-
     ->  load_command_module(Module),
         (   Args = [Flag],
             help_flag(Flag)
-        ->  argv_usage(Module:debug)    % what argv_options/4 does, minus halt/1
+        ->  command_help(current_output, Cmd, Module)
         ;   call(Module:Pred, Args)
         )
     ;   help_word(Cmd)

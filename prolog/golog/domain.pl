@@ -1,6 +1,7 @@
 :- module(golog_domain,
           [ domain_load/2,              % +File, -Domain
             domain_from_clauses/3,      % +Name, +Clauses, -Domain
+            with_domain_from_clauses/4, % +Name, +Clauses, -Domain, :Goal
             domain_unload/1,            % +Domain
             domain_source/2,            % +Domain, -Source
             domain_fluents/2,           % +Domain, -Fluents
@@ -42,6 +43,7 @@ names starting with `$golog_`, which domain files may not use.
 */
 
 :- use_module(library(error)).
+:- use_module(library(modules), [in_temporary_module/3]).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(pairs)).
@@ -134,6 +136,25 @@ domain_from_clauses(Name, Clauses, Domain) :-
     findall(item(C, src(clauses(Name), I)), nth1(I, Clauses, C), Items),
     build_domain(Name, Items, Domain).
 
+:- meta_predicate with_domain_from_clauses(+, +, -, 0).
+
+%!  with_domain_from_clauses(+Name:atom, +Clauses:list, -Domain:atom,
+%!                            :Goal) is semidet.
+%
+%   Build a domain from Clauses as domain_from_clauses/3 does, in a
+%   temporary module, call Goal once with Domain bound, and destroy the
+%   module afterwards, also when Goal fails or raises (a time limit in
+%   the web server, say).  A long-running process that builds a domain
+%   per request keeps no trace of it.
+
+with_domain_from_clauses(Name, Clauses, Domain, Goal) :-
+    must_be(atom, Name),
+    must_be(list, Clauses),
+    findall(item(C, src(clauses(Name), I)), nth1(I, Clauses, C), Items),
+    in_temporary_module(Domain,
+                        build_domain_(Domain, Name, Items),
+                        once(Goal)).
+
 %!  domain_unload(+Domain:atom) is det.
 %
 %   Remove all clauses of Domain.
@@ -216,7 +237,10 @@ fresh_domain_name(Base0, Domain) :-
 
 build_domain_(M, _Base, Items0) :-
     set_module(M:base(system)),
-    set_module(M:class(user)),
+    (   module_property(M, class(temporary))
+    ->  true
+    ;   set_module(M:class(user))
+    ),
     forall(table_predicate(N/A), dynamic(M:N/A)),
     items_source(Items0, Source),
     exclude(ignored_directive, Items0, Items),

@@ -40,6 +40,7 @@ given by its full name or its first letter, in any case.
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(http/json)).
+:- use_module(library(qbelief/json_text)).
 
 :- multifile prolog:message//1.
 
@@ -81,9 +82,11 @@ scale_from_file(File, Scale) :-
     ->  true
     ;   throw(error(qgolog(bad_scale(File, no_file)), _))
     ),
-    catch(setup_call_cleanup(open(File, read, In, [encoding(utf8)]),
-                             json_read_dict(In, Dict, [value_string_as(atom)]),
-                             close(In)),
+    (   utf8_file_text(File, Text)
+    ->  true
+    ;   throw(error(qgolog(bad_scale(File, not_utf8)), _))
+    ),
+    catch(atom_json_dict(Text, Dict, [value_string_as(atom)]),
           error(syntax_error(What), _),
           throw(error(qgolog(bad_scale(File, json(What))), _))),
     catch(scale_from_json(Dict, Scale),
@@ -288,6 +291,7 @@ dicts_as_json(T0, T) :-
     ).
 
 scale_why(no_file) --> [ 'no such file.' ].
+scale_why(not_utf8) --> [ 'it is not valid UTF-8 text.' ].
 scale_why(json(What)) --> [ 'malformed JSON (~w).'-[What] ].
 scale_why(missing_qualities) --> [ 'expected an object with a "qualities" list.' ].
 scale_why(bad_quality_entry(D)) -->
