@@ -188,6 +188,18 @@ test(unfolding_without_action, error(qgolog(unfolding_loop(p)))) :-
 
 :- begin_tests(golog_search).
 
+%   A rule that recurses without end passes the loader; at search time
+%   the step's inference limit stops it with a clear error.
+test(endless_condition_is_bounded, error(qgolog(step_limit(_)))) :-
+    with_domain_from_clauses(
+        loopy,
+        [ prim_action(a), prim_fluent(f), initially(f, 0),
+          (loop(X) :- loop(X)),
+          poss(a, loop(f)),
+          causal_val(a, f, 1, true) ],
+        D,
+        search_program(D, [a], [], _)).
+
 test(terminates_on_finite_loop) :-
     loop(D),
     run(D, while(neg(done), pi(X, act(X))), R),

@@ -559,7 +559,8 @@ compile_action(M, A, Id) :-
     pairs_values(Instances2, Instances),
     pairs_keys(Instances1, Is),
     maplist(compile_law(M, Vals), Is, Instances, Steps),
-    effects_body(Steps, Effects, Body),
+    effects_body(Steps, Effects, Body0),
+    local_goal(M, Body0, Body),
     assertz(M:('$golog_effects'(Id, Vals, Effects) :- Body)).
 law_instance(M, Src, F0, V0, C0, I, V, C) :-
     (   ground(F0)
@@ -573,7 +574,8 @@ law_instance(M, Src, F0, V0, C0, I, V, C) :-
     ).
 
 compile_poss(M, Id, C) :-
-    condition_goal(M, C, Vals, G),
+    condition_goal(M, C, Vals, G0),
+    local_goal(M, G0, G),
     assertz(M:('$golog_poss'(Id, Vals) :- G)).
 
 %   All laws of one ground action become one clause

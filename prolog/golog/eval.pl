@@ -3,6 +3,7 @@
             fluent_value/4,             % +Domain, +Expr, +State, -Value
             holds_values/3,             % +Domain, +Cond, +Values
             condition_goal/4,           % +Domain, +Cond, +Values, -Goal
+            local_goal/3,               % +Domain, +Goal0, -Goal
             condition_check/2,          % +Domain, +Cond
             safe_builtin/1              % ?PredicateIndicator
           ]).
@@ -77,7 +78,8 @@ holds_values(Domain, Cond, Values) :-
 %   this is a cache of compiled code, not search state.
 
 cache_condition(Domain, Hash, Cond) :-
-    condition_goal(Domain, Cond, Values, Goal),
+    condition_goal(Domain, Cond, Values, Goal0),
+    local_goal(Domain, Goal0, Goal),
     with_mutex(golog_condition_cache,
                (   Domain:'$golog_cond_known'(Hash, Cond)
                ->  true
@@ -107,6 +109,25 @@ arithmetic_expression(Domain, Expr) :-
     current_arithmetic_function(Head),
     functor(Head, N, A),
     !.
+
+%!  local_goal(+Domain, +Goal0, -Goal) is det.
+%
+%   Goal is Goal0 with the qualifications `Domain:G` dropped, for a
+%   clause that is asserted into Domain itself: there they mean the
+%   same, and SWI-Prolog refuses clauses that name a temporary module
+%   (golog_domain:with_domain_from_clauses/4 builds domains in one).
+
+local_goal(Domain, Goal0, Goal) :-
+    (   var(Goal0)
+    ->  Goal = Goal0
+    ;   Goal0 = M:G0, M == Domain
+    ->  local_goal(Domain, G0, Goal)
+    ;   compound(Goal0)
+    ->  compound_name_arguments(Goal0, Name, Args0),
+        maplist(local_goal(Domain), Args0, Args),
+        compound_name_arguments(Goal, Name, Args)
+    ;   Goal = Goal0
+    ).
 
 %!  condition_goal(+Domain, +Cond, +Values, -Goal) is det.
 %

@@ -184,7 +184,7 @@ bfs_loop([n(Id, P, Vals, Hist, D)|Front], Tail, Ctx, Count0, Depth0, Cut0, Best0
     Count is Count0 + 1,
     Depth is max(Depth0, D),
     (   Mode == first,
-        final(M, P, Vals)
+        is_final(M, P, Vals)
     ->  reverse(Hist, Acts),
         values_state(M, Vals, State),
         Result = found(Acts, State, _{nodes:Count, depth:Depth})
@@ -195,13 +195,13 @@ bfs_loop([n(Id, P, Vals, Hist, D)|Front], Tail, Ctx, Count0, Depth0, Cut0, Best0
             Result = found(Acts, State, _{nodes:Count, depth:Depth})
         ;   (   D >= MaxDepth
             ->  (   Cut0 == false,
-                    once(trans(M, P, Vals, _, _))
+                    can_step(M, P, Vals)
                 ->  Cut = true
                 ;   Cut = Cut0
                 ),
                 Tail1 = Tail
             ;   Cut = Cut0,
-                findall(A-P1, trans(M, P, Vals, A, P1), Steps),
+                program_steps(M, P, Vals, Steps),
                 D1 is D + 1,
                 enqueue(Steps, M, Tables, Id-P, Vals, Hist, D1, Tail, Tail1)
             ),
@@ -227,7 +227,7 @@ intern_program(Table, P, Id) :-
 
 best_update(first, _, _, _, _, Best, Best).
 best_update(best(Score, _), M, P, Vals, Hist, Best0, Best) :-
-    (   final(M, P, Vals)
+    (   is_final(M, P, Vals)
     ->  values_state(M, Vals, State),
         call(Score, State, Key),
         (   Best0 = best(Key0, _, _),
@@ -333,18 +333,18 @@ lower_bound(H-Cache, M, Vals, Lower) :-
 dfs_expand(P, Vals, Hist, D, Bound, Ctx, TT, S0, S, Found) :-
     Ctx = ictx(M, _, MaxDepth, _),
     S0 = st(Count, Depth, Next, Cut0),
-    (   final(M, P, Vals)
+    (   is_final(M, P, Vals)
     ->  reverse(Hist, Acts),
         S = S0,
         Found = found(Acts, Vals)
     ;   D >= MaxDepth
-    ->  (   once(trans(M, P, Vals, _, _))
+    ->  (   can_step(M, P, Vals)
         ->  Cut = true
         ;   Cut = Cut0
         ),
         S = st(Count, Depth, Next, Cut),
         Found = none
-    ;   findall(A-P1, trans(M, P, Vals, A, P1), Steps),
+    ;   program_steps(M, P, Vals, Steps),
         D1 is D + 1,
         dfs_children(Steps, M, Vals, Hist, D1, Bound, Ctx, TT, S0, S, Found)
     ).
@@ -359,3 +359,37 @@ dfs_children([A-P1|Steps], M, Vals, Hist, D, Bound, Ctx, TT, S0, S, Found) :-
     ;   S = S1,
         Found = Found1
     ).
+
+%   ---------------------------------------------------------------
+%   One step, bounded
+%   ---------------------------------------------------------------
+
+%   A domain's rules may recurse without end (a condition `p :- p`
+%   passes every check a file gets).  Each step of the search - the
+%   transitions of one configuration, or whether it is final - may use
+%   at most this many inferences; past it the search stops with
+%   qgolog(step_limit(N)) instead of running forever.
+step_inference_limit(10000000).
+
+program_steps(M, P, Vals, Steps) :-
+    bounded(findall(A-P1, trans(M, P, Vals, A, P1), Steps)).
+
+can_step(M, P, Vals) :-
+    bounded(once(trans(M, P, Vals, _, _))).
+
+is_final(M, P, Vals) :-
+    bounded(once(final(M, P, Vals))).
+
+bounded(Goal) :-
+    step_inference_limit(Limit),
+    call_with_inference_limit(Goal, Limit, Result),
+    (   Result == inference_limit_exceeded
+    ->  throw(error(qgolog(step_limit(Limit)), _))
+    ;   true
+    ).
+
+:- multifile prolog:message//1.
+
+prolog:message(error(qgolog(step_limit(Limit)), _)) -->
+    [ 'One step of the search took more than ~D inferences; '-[Limit],
+      'a condition or rule of the domain probably never ends.' ].
