@@ -72,9 +72,9 @@ column with at most one turn, checks that the words interleave (a
 two-machine flow shop, Johnson's rule) and proves the plan optimal by
 meeting a lower bound that holds for every plan.  Of 400 random
 5-column cases on the paper's scale, 187 needed it; it answered 182 of
-them, in 28 ms on average (136 ms at most).  When it cannot prove a plan optimal (the bound is not
-tight, or a word needs two turns), an exact breadth-first search over
-joint states answers, reduced by symmetry (columns with the same goal
+them, in 21 ms on average (110 ms at most).  When it cannot prove a
+plan optimal (the bound is not tight, or a word needs two turns), an
+exact breadth-first search over joint states answers, reduced by symmetry (columns with the same goal
 and belief are interchangeable, so only one of each class is tried as X
 or Y, and visited states are compared as multisets) and stopped at a
 proven lower bound on closeness; when no column can give at all it
