@@ -444,7 +444,7 @@ drop_key([K1-_|Ps], K, Rest) :-
 drop_key(Ps, _, Ps).
 
 %   ---------------------------------------------------------------
-%   Branch and bound
+%   Search for a choice of words that meets the bound
 %   ---------------------------------------------------------------
 
 %   meet(+Target, +Cols, +Bounds, +Part, -Words) is nondet: a choice of
