@@ -51,7 +51,10 @@ a belief its own automaton reaches, and:
 
 Minimising the closeness, then each of these measures of L, over the
 columns' ends (a knapsack over the sum of position changes) gives a
-lower bound k(F, D, L) on every plan.  The search below looks only for
+lower bound k(F, D, L) on every plan.  When no plan meets it, a second,
+slower knapsack whose cells also fix the sum of takes couples the
+measures (coupled_bound/2) and the search runs again if that bound is
+higher.  The search below looks only for
 a plan of one-turn words that *meets* this bound, so a plan it returns
 is optimal among all plans, one-turn or not.  When there is none (the
 bound is not tight, or an optimal plan needs a word with two turns, as
@@ -89,14 +92,20 @@ worse.  Every plan is replayed against the model before it is returned.
 words_plan(Scale, Observed, Goal, Plan, Key) :-
     maplist(observed_belief(Scale), Observed, Bs0),
     belief_table(Scale, Goal, Bs0, Table),
-    lower_bound(Table, Goal, Bs0, Bound),
+    lower_bound(Table, Goal, Bs0, Bound1, Relaxed),
     maplist(column_options(Table), Goal, Bs0, OptLists),
     suffix_bounds(OptLists, Bounds),
     length(Bs0, N),
     numlist(1, N, Is),
     pairs_keys_values(Cols, Is, OptLists),
     Start = part(0, 0, 0, 0, 0, 0, no, []),
-    once(meet(Bound, Cols, Bounds, Start, Words)),
+    (   once(meet(Bound1, Cols, Bounds, Start, Words0))
+    ->  Bound = Bound1, Words = Words0
+    ;   coupled_bound(Relaxed, Bound2),
+        Bound2 @> Bound1,
+        once(meet(Bound2, Cols, Bounds, Start, Words0))
+    ->  Bound = Bound2, Words = Words0
+    ),
     build_plan(Words, Plan),
     Key = Bound,
     replays_to(Table, Goal, Bs0, Plan, Key).
@@ -115,7 +124,7 @@ words_plan(Scale, Observed, Goal, Plan, Key) :-
 words_lower_bound(Scale, Observed, Goal, Key) :-
     maplist(observed_belief(Scale), Observed, Bs0),
     belief_table(Scale, Goal, Bs0, Table),
-    lower_bound(Table, Goal, Bs0, Key).
+    lower_bound(Table, Goal, Bs0, Key, _).
 
 %   lower_bound(+Table, +Goal, +Beliefs0, -k(F, D, L)): no plan ends
 %   closer than F-D, nor reaches an F-D end in fewer than L moves.  Every
@@ -125,7 +134,8 @@ words_lower_bound(Scale, Observed, Goal, Key) :-
 %   has, for every column, L >= its takes, L >= its non-absorbed puts
 %   plus K in sum, and L >= the length of its word.  Each of the three
 %   is minimised over the ends separately, so the largest is a bound.
-lower_bound(table(Trans, Close), Goal, Bs0, k(F, D, L)) :-
+lower_bound(table(Trans, Close), Goal, Bs0, k(F, D, L),
+            relaxed(Metrics, Least)) :-
     assoc_to_keys(Trans, Beliefs),
     aggregate_all(max(P), member(pb(P, _), Beliefs), Top),
     memberchk(pb(Top, TopMain), Beliefs),
@@ -268,6 +278,44 @@ same_best([S1-V|Ps], S, F, D, T0, P0, W0, A0, T, P, W, A, Rest) :-
     ),
     same_best(Ps, S, F, D, T2, P2, W2, A2, T, P, W, A, Rest).
 same_best(Ps, _, _, _, T, P, W, A, T, P, W, A, Ps).
+
+%   coupled_bound(+Relaxed, -Bound): the same bound, with the sum of
+%   takes kept exact per knapsack cell instead of minimised on its own:
+%   the cells are (sum of changes, sum of the fewest takes), and each
+%   cell's L is the largest of its takes and the other measures' least
+%   values in it.  Slower (the cells are many), so words_plan/5 computes
+%   it only when no plan meets the first bound.  E.g. [large,large,large,
+%   medium,zero] -> [small,zero,zero,zero,zero]: 28 takes in one choice
+%   of ends and 28 = absorbed puts plus the last absorber's way in
+%   another, but 29 in every single one.
+coupled_bound(relaxed(Metrics, Least), k(F, D, L)) :-
+    foldl(coupled_column, Metrics, [(0-0)-v(0, 0, 0, 0, 0, 1000000)], Cells),
+    findall(k(F1, D1, X),
+            ( member((S-_)-v(F1, D1, T, P, W, A), Cells),
+              ( S =:= 0 ; S < 0, S >= Least ),
+              (   S < 0
+              ->  X is max(max(T, P), max(W, A - S))
+              ;   X is max(max(T, P), W)
+              )
+            ),
+            Ks),
+    min_member(k(F, D, L), Ks).
+
+coupled_column(Ms, Cells0, Cells) :-
+    findall((Dl-T)-v(F, D, T, X, W, Down),
+            ( member(m(F, D, Dl, T, P, W, Down), Ms),
+              X is P - Dl ),
+            Own0),
+    best_per_sum(Own0, Own),
+    findall((S-T)-v(F, D, T, P, W, A),
+            ( member((S0-T0)-v(F0, D0, _, P0, W0, A0), Cells0),
+              member((Dl-T1)-v(F1, D1, _, P1, W1, A1), Own),
+              S is S0 + Dl, T is T0 + T1,
+              F is F0 + F1, D is D0 + D1, P is P0 + P1,
+              W is max(W0, W1), A is min(A0, A1)
+            ),
+            Pairs),
+    best_per_sum(Pairs, Cells).
 
 %   ---------------------------------------------------------------
 %   Options of one column
