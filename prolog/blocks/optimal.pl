@@ -72,7 +72,7 @@ column with at most one turn, checks that the words interleave (a
 two-machine flow shop, Johnson's rule) and proves the plan optimal by
 meeting a lower bound that holds for every plan.  Of 400 random
 5-column cases on the paper's scale, 187 needed it; it answered 182 of
-them, in 21 ms on average (110 ms at most).  When it cannot prove a
+them, in 18 ms on average (83 ms at most).  When it cannot prove a
 plan optimal (the bound is not tight, or a word needs two turns), an
 exact breadth-first search over joint states answers, reduced by symmetry (columns with the same goal
 and belief are interchangeable, so only one of each class is tried as X
