@@ -17,6 +17,7 @@
 :- use_module(library(blocks/optimal)).
 :- use_module(library(blocks/brute)).
 :- use_module(library(blocks/words)).
+:- use_module(library(blocks/plan_bound)).
 :- use_module(library(aggregate)).
 
 %   replay(+Scale, +Beliefs0, +Plan, -Beliefs): fails on an impossible move.
@@ -270,7 +271,7 @@ words_agree(Seed, Result) :-
     random_case(Scale, Observed, Goal),
     brute_plan(Scale, Observed, Goal, BP, _),
     plan_outcome(Scale, Observed, Goal, BP, outcome(BN, BF-BD)),
-    words_lower_bound(Scale, Observed, Goal, Bound),
+    plan_lower_bound(Scale, Observed, Goal, Bound),
     (   Bound @> k(BF, BD, BN)
     ->  Result = bad(bound, Seed, Observed, Goal, Bound, BN-BF-BD)
     ;   words_plan(Scale, Observed, Goal, WP, Key)

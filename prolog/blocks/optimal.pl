@@ -98,6 +98,7 @@ words, search or stuck.
 :- use_module(library(qbelief/paper)).
 :- use_module(library(blocks/belief_table)).
 :- use_module(library(blocks/words)).
+:- use_module(library(blocks/plan_bound)).
 
 :- multifile prolog:message//1.
 
@@ -465,10 +466,10 @@ reduced_search(Scale, Observed, Goal, Plan, Reached) :-
 %   the closeness of every situation reachable from the observed
 %   qualities: the number of columns whose goal test fails, then the sum
 %   of distances between main belief and goal (the closeness part of
-%   blocks_words:words_lower_bound/4).
+%   blocks_plan_bound:plan_lower_bound/4).
 
 closeness_lower_bound(Scale, Observed, Goal, F-D) :-
-    words_lower_bound(Scale, Observed, Goal, k(F, D, _)).
+    plan_lower_bound(Scale, Observed, Goal, k(F, D, _)).
 
 state_key(Goal, Bs, Key) :-
     pairs_keys_values(Pairs, Goal, Bs),

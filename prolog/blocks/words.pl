@@ -1,6 +1,5 @@
 :- module(blocks_words,
           [ words_plan/5,               % +Scale, +Observed, +Goal, -Plan, -Key
-            words_lower_bound/4,        % +Scale, +Observed, +Goal, -Key
             johnson_makespan/2          % +Jobs, -Makespan
           ]).
 
@@ -34,33 +33,16 @@ with the machines swapped.  So a choice of words is a plan iff
 takes = puts and both makespans are at most L; the plan is built by
 pairing the two sequences above.
 
-**A lower bound, and proof.**  Whatever the plan, each column ends in
-a belief its own automaton reaches, and:
-
-  - the sum of positions never grows (the K absorbed puts make up the
-    difference), and when it shrinks at all, the end has at least the
-    blocks of one column at the top and of every other column at its
-    lowest (the situation right after the last absorbed put);
-  - a plan of L moves has L >= the sum of the columns' takes,
-    L >= the sum of their non-absorbed puts plus K, and L >= every
-    column's word length;
-  - when blocks are destroyed, L >= K + the letters of the last
-    absorbing column's word without its absorbed puts (it must go up to
-    the top before, with puts other than the K, and come down to its
-    end after).
-
-Minimising the closeness, then each of these measures of L, over the
-columns' ends (a knapsack over the sum of position changes) gives a
-lower bound k(F, D, L) on every plan.  When no plan meets it, a second,
-slower knapsack whose cells also fix the sum of takes couples the
-measures (coupled_bound/2) and the search runs again if that bound is
-higher.  The search below looks only for
-a plan of one-turn words that *meets* this bound, so a plan it returns
-is optimal among all plans, one-turn or not.  When there is none (the
-bound is not tight, or an optimal plan needs a word with two turns, as
-in [zero,small,medium,medium,zero] -> [zero,zero,zero,small,zero],
-whose 15-move plan has t^3 p^2 t^2 in column 2), words_plan/5 fails
-and blocks_optimal falls back to exact search.
+**Proof.**  blocks_plan_bound gives a lower bound k(F, D, L) on the
+closeness and length of every plan, one-turn or not.  The search below
+looks only for a plan of one-turn words that *meets* it, so a plan it
+returns is optimal among all plans.  When there is none, a second,
+slower bound of that module (the coupled knapsack) is tried, and when
+that is not met either (the bound is not tight, or an optimal plan
+needs a word with two turns, as in [zero,small,medium,medium,zero] ->
+[zero,zero,zero,small,zero], whose 15-move plan has t^3 p^2 t^2 in
+column 2), words_plan/5 fails and blocks_optimal falls back to exact
+search.
 
 **Search.**  Depth first over the columns, each column's options
 sorted by cost, for a choice whose end has exactly the bound's
@@ -77,22 +59,22 @@ worse.  Every plan is replayed against the model before it is returned.
 :- use_module(library(apply)).
 :- use_module(library(assoc)).
 :- use_module(library(pairs)).
-:- use_module(library(aggregate)).
 :- use_module(library(qbelief/paper)).
 :- use_module(library(blocks/belief_table)).
+:- use_module(library(blocks/plan_bound)).
 
 %!  words_plan(+Scale, +Observed:list(atom), +Goal:list(atom),
 %!             -Plan:list, -Key) is semidet.
 %
 %   Plan is a shortest plan to a closest situation; Key is
 %   k(Failing, Distance, Moves) of its end.  Succeeds only when a plan
-%   of one-turn words meets the lower bound of words_lower_bound/4, so
+%   of one-turn words meets the lower bound of blocks_plan_bound, so
 %   the plan is optimal; fails otherwise (the caller then searches).
 
 words_plan(Scale, Observed, Goal, Plan, Key) :-
     maplist(observed_belief(Scale), Observed, Bs0),
     belief_table(Scale, Goal, Bs0, Table),
-    lower_bound(Table, Goal, Bs0, Bound1, Relaxed),
+    table_lower_bound(Table, Goal, Bs0, Bound1, Relaxed),
     maplist(column_options(Table), Goal, Bs0, OptLists),
     suffix_bounds(OptLists, Bounds),
     length(Bs0, N),
@@ -109,213 +91,6 @@ words_plan(Scale, Observed, Goal, Plan, Key) :-
     build_plan(Words, Plan),
     Key = Bound,
     replays_to(Table, Goal, Bs0, Plan, Key).
-
-%   ---------------------------------------------------------------
-%   A lower bound over all plans
-%   ---------------------------------------------------------------
-
-%!  words_lower_bound(+Scale, +Observed:list(atom), +Goal:list(atom),
-%!                    -Key) is det.
-%
-%   Key = k(Failing, Distance, Moves) is a lower bound, in standard
-%   order, on the closeness and length of every plan's end: see
-%   lower_bound/4 below.  words_plan/5 returns only plans that meet it.
-
-words_lower_bound(Scale, Observed, Goal, Key) :-
-    maplist(observed_belief(Scale), Observed, Bs0),
-    belief_table(Scale, Goal, Bs0, Table),
-    lower_bound(Table, Goal, Bs0, Key, _).
-
-%   lower_bound(+Table, +Goal, +Beliefs0, -k(F, D, L)): no plan ends
-%   closer than F-D, nor reaches an F-D end in fewer than L moves.  Every
-%   column ends in a belief its own automaton reaches; the positions
-%   never grow in sum (the K = -(sum of position changes) puts that are
-%   absorbed at a top make up the difference); and a plan of L moves
-%   has, for every column, L >= its takes, L >= its non-absorbed puts
-%   plus K in sum, and L >= the length of its word.  Each of the three
-%   is minimised over the ends separately, so the largest is a bound.
-lower_bound(table(Trans, Close), Goal, Bs0, k(F, D, L),
-            relaxed(Metrics, Least)) :-
-    assoc_to_keys(Trans, Beliefs),
-    aggregate_all(max(P), member(pb(P, _), Beliefs), Top),
-    memberchk(pb(Top, TopMain), Beliefs),
-    shortest(Trans, pb(Top, TopMain), 1, 1, FromTop),
-    maplist(column_metrics(Trans, Close, Top-FromTop), Goal, Bs0, Metrics),
-    absorbing_floor(Top, Bs0, Metrics, Least),
-    relaxed_best(Metrics, Least, k(F, D, L)).
-
-%   absorbing_floor(+Top, +Beliefs0, +Metrics, -Least): when a plan
-%   destroys blocks at all, the sum of position changes is at least
-%   Least.  Right after the last absorbed put its column is at the top
-%   and every other column at a position it can reach; no block is
-%   destroyed after that, so the final sum of positions is at least
-%   Top + (sum of the others' lowest reachable positions).
-absorbing_floor(Top, Bs0, Metrics, Least) :-
-    maplist(lowest_position, Bs0, Metrics, Lowest),
-    sum_list(Lowest, SumLowest),
-    max_list(Lowest, MaxLowest),
-    foldl(add_position, Bs0, 0, Sum0),
-    Least is Top + SumLowest - MaxLowest - Sum0.
-
-lowest_position(pb(P0, _), Ms, Lowest) :-
-    aggregate_all(min(Dl), member(m(_, _, Dl, _, _, _, _), Ms), MinDl),
-    Lowest is P0 + MinDl.
-
-add_position(pb(P, _), S0, S) :-
-    S is S0 + P.
-
-%   m(F, D, Change, MinTakes, MinPuts, MinLength, ViaTop) for every
-%   belief the column can reach: its closeness, its change of position,
-%   the fewest takes, puts and letters of a word that ends there, and
-%   the fewest non-absorbed letters of a word that visits the top on the
-%   way there (a large number when the top cannot come back to it).
-column_metrics(Trans, Close, Top-FromTop, G, B0, Metrics) :-
-    shortest(Trans, B0, 1, 0, ByTakes),
-    shortest(Trans, B0, 0, 1, ByPuts),
-    shortest(Trans, B0, 1, 1, ByLength),
-    B0 = pb(P0, _),
-    assoc_to_list(ByTakes, Pairs),
-    findall(m(F, D, Dl, T, P, W, Down),
-            ( member(B-T, Pairs),
-              B = pb(Pos, _),
-              Dl is Pos - P0,
-              get_assoc(B, ByPuts, P),
-              get_assoc(B, ByLength, W),
-              (   get_assoc(B, FromTop, Down0)
-              ->  Down is Top - P0 + Down0
-              ;   Down = 1000000
-              ),
-              get_assoc(G-B, Close, c(F, D))
-            ),
-            Metrics).
-
-%   Shortest paths from B0 over the column's automaton, a take costing
-%   WT and a put WP (Bellman-Ford; a column has few beliefs).
-shortest(Trans, B0, WT, WP, Dist) :-
-    list_to_assoc([B0-0], Dist0),
-    relax_until_fixed(Trans, WT-WP, Dist0, Dist).
-
-relax_until_fixed(Trans, W, Dist0, Dist) :-
-    assoc_to_list(Dist0, Pairs),
-    foldl(relax_from(Trans, W), Pairs, Dist0-false, Dist1-Changed),
-    (   Changed == true
-    ->  relax_until_fixed(Trans, W, Dist1, Dist)
-    ;   Dist = Dist1
-    ).
-
-relax_from(Trans, WT-WP, B-C, S0, S) :-
-    get_assoc(B, Trans, t(BT, BP)),
-    (   BT == none
-    ->  S1 = S0
-    ;   CT is C + WT,
-        improve(BT, CT, S0, S1)
-    ),
-    CP is C + WP,
-    improve(BP, CP, S1, S).
-
-improve(B, C, Dist0-Ch0, Dist-Ch) :-
-    (   get_assoc(B, Dist0, C0), C0 =< C
-    ->  Dist = Dist0, Ch = Ch0
-    ;   put_assoc(B, Dist0, C, Dist), Ch = true
-    ).
-
-%   relaxed_best(+Metrics, +Least, -Best): the best closeness F-D over
-%   ends whose changes of position sum to zero, or to a negative number
-%   no less than Least (blocks destroyed), and L the largest of four
-%   measures, each minimised over the ends of that closeness: the sum of
-%   takes; the sum of puts minus changes; the longest word; and, when
-%   blocks are destroyed, K plus the fewest non-absorbed letters of a
-%   word through the top (the column of the last absorbed put must go up
-%   to the top before, with puts other than the K, and from there to its
-%   end after).  One knapsack over the sum of changes carries all four:
-%   per sum, the best closeness and, for it, each measure's least value.
-relaxed_best(Metrics, Least, k(F, D, L)) :-
-    foldl(relaxed_column, Metrics, [0-v(0, 0, 0, 0, 0, 1000000)], Sums),
-    findall(k(F1, D1, X),
-            ( member(S-v(F1, D1, T, P, W, A), Sums),
-              ( S =:= 0 ; S < 0, S >= Least ),
-              (   S < 0
-              ->  X is max(max(T, P), max(W, A - S))
-              ;   X is max(max(T, P), W)
-              )
-            ),
-            Ks),
-    min_member(k(F, D, L), Ks).
-
-relaxed_column(Ms, Sums0, Sums) :-
-    findall(Dl-v(F, D, T, X, W, Down),
-            ( member(m(F, D, Dl, T, P, W, Down), Ms),
-              X is P - Dl ),
-            Own0),
-    best_per_sum(Own0, Own),
-    findall(S-v(F, D, T, P, W, A),
-            ( member(S0-v(F0, D0, T0, P0, W0, A0), Sums0),
-              member(Dl-v(F1, D1, T1, P1, W1, A1), Own),
-              S is S0 + Dl, F is F0 + F1, D is D0 + D1,
-              T is T0 + T1, P is P0 + P1,
-              W is max(W0, W1), A is min(A0, A1)
-            ),
-            Pairs),
-    best_per_sum(Pairs, Sums).
-
-%   Per sum, the entries of the best closeness, each measure minimised.
-best_per_sum(Pairs, Best) :-
-    msort(Pairs, Sorted),
-    best_runs(Sorted, Best).
-
-best_runs([], []).
-best_runs([S-v(F, D, T, P, W, A)|Ps], [S-v(F, D, T1, P1, W1, A1)|Bs]) :-
-    same_best(Ps, S, F, D, T, P, W, A, T1, P1, W1, A1, Rest),
-    best_runs(Rest, Bs).
-
-same_best([S1-V|Ps], S, F, D, T0, P0, W0, A0, T, P, W, A, Rest) :-
-    S1 == S,
-    !,
-    (   V = v(F1, D1, T1, P1, W1, A1), F1 == F, D1 == D
-    ->  T2 is min(T0, T1), P2 is min(P0, P1),
-        W2 is min(W0, W1), A2 is min(A0, A1)
-    ;   T2 = T0, P2 = P0, W2 = W0, A2 = A0
-    ),
-    same_best(Ps, S, F, D, T2, P2, W2, A2, T, P, W, A, Rest).
-same_best(Ps, _, _, _, T, P, W, A, T, P, W, A, Ps).
-
-%   coupled_bound(+Relaxed, -Bound): the same bound, with the sum of
-%   takes kept exact per knapsack cell instead of minimised on its own:
-%   the cells are (sum of changes, sum of the fewest takes), and each
-%   cell's L is the largest of its takes and the other measures' least
-%   values in it.  Slower (the cells are many), so words_plan/5 computes
-%   it only when no plan meets the first bound.  E.g. [large,large,large,
-%   medium,zero] -> [small,zero,zero,zero,zero]: 28 takes in one choice
-%   of ends and 28 = absorbed puts plus the last absorber's way in
-%   another, but 29 in every single one.
-coupled_bound(relaxed(Metrics, Least), k(F, D, L)) :-
-    foldl(coupled_column, Metrics, [(0-0)-v(0, 0, 0, 0, 0, 1000000)], Cells),
-    findall(k(F1, D1, X),
-            ( member((S-_)-v(F1, D1, T, P, W, A), Cells),
-              ( S =:= 0 ; S < 0, S >= Least ),
-              (   S < 0
-              ->  X is max(max(T, P), max(W, A - S))
-              ;   X is max(max(T, P), W)
-              )
-            ),
-            Ks),
-    min_member(k(F, D, L), Ks).
-
-coupled_column(Ms, Cells0, Cells) :-
-    findall((Dl-T)-v(F, D, T, X, W, Down),
-            ( member(m(F, D, Dl, T, P, W, Down), Ms),
-              X is P - Dl ),
-            Own0),
-    best_per_sum(Own0, Own),
-    findall((S-T)-v(F, D, T, P, W, A),
-            ( member((S0-T0)-v(F0, D0, _, P0, W0, A0), Cells0),
-              member((Dl-T1)-v(F1, D1, _, P1, W1, A1), Own),
-              S is S0 + Dl, T is T0 + T1,
-              F is F0 + F1, D is D0 + D1, P is P0 + P1,
-              W is max(W0, W1), A is min(A0, A1)
-            ),
-            Pairs),
-    best_per_sum(Pairs, Cells).
 
 %   ---------------------------------------------------------------
 %   Options of one column
