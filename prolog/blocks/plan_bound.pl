@@ -154,10 +154,20 @@ improve(B, C, Dist0-Ch0, Dist-Ch) :-
 %   to the top before, with puts other than the K, and from there to its
 %   end after).  One knapsack over the sum of changes carries all four:
 %   per sum, the best closeness and, for it, each measure's least value.
-relaxed_best(Metrics, Least, k(F, D, L)) :-
-    foldl(relaxed_column, Metrics, [0-v(0, 0, 0, 0, 0, 1000000)], Sums),
+relaxed_best(Metrics, Least, Key) :-
+    knapsack_bound(sums, Metrics, Least, Key).
+
+%   knapsack_bound(+Cells, +Metrics, +Least, -Key): the knapsack over
+%   the columns' ends; Cells is `sums` (a cell per sum of position
+%   changes) or `sums_takes` (a cell per sum of changes and sum of the
+%   fewest takes).  Each cell keeps its best closeness and, for it, each
+%   measure's least value; its L is the largest measure.
+knapsack_bound(Cells, Metrics, Least, k(F, D, L)) :-
+    start_cell(Cells, C0),
+    foldl(knapsack_column(Cells), Metrics, [C0-v(0, 0, 0, 0, 0, 1000000)], Sums),
     findall(k(F1, D1, X),
-            ( member(S-v(F1, D1, T, P, W, A), Sums),
+            ( member(C-v(F1, D1, T, P, W, A), Sums),
+              cell_sum(C, S),
               ( S =:= 0 ; S < 0, S >= Least ),
               (   S < 0
               ->  X is max(max(T, P), max(W, A - S))
@@ -167,21 +177,39 @@ relaxed_best(Metrics, Least, k(F, D, L)) :-
             Ks),
     min_member(k(F, D, L), Ks).
 
-relaxed_column(Ms, Sums0, Sums) :-
-    findall(Dl-v(F, D, T, X, W, Down),
+knapsack_column(Cells, Ms, Sums0, Sums) :-
+    findall(C-v(F, D, T, X, W, Down),
             ( member(m(F, D, Dl, T, P, W, Down), Ms),
+              own_cell(Cells, Dl, T, C),
               X is P - Dl ),
             Own0),
     best_per_sum(Own0, Own),
-    findall(S-v(F, D, T, P, W, A),
-            ( member(S0-v(F0, D0, T0, P0, W0, A0), Sums0),
-              member(Dl-v(F1, D1, T1, P1, W1, A1), Own),
-              S is S0 + Dl, F is F0 + F1, D is D0 + D1,
+    findall(C-v(F, D, T, P, W, A),
+            ( member(C0-v(F0, D0, T0, P0, W0, A0), Sums0),
+              member(C1-v(F1, D1, T1, P1, W1, A1), Own),
+              add_cells(C0, C1, C),
+              F is F0 + F1, D is D0 + D1,
               T is T0 + T1, P is P0 + P1,
               W is max(W0, W1), A is min(A0, A1)
             ),
             Pairs),
     best_per_sum(Pairs, Sums).
+
+start_cell(sums, 0).
+start_cell(sums_takes, 0-0).
+
+own_cell(sums, Dl, _, Dl).
+own_cell(sums_takes, Dl, T, Dl-T).
+
+add_cells(S0-T0, S1-T1, S-T) :-
+    !,
+    S is S0 + S1,
+    T is T0 + T1.
+add_cells(S0, S1, S) :-
+    S is S0 + S1.
+
+cell_sum(S-_, S) :- !.
+cell_sum(S, S).
 
 %   Per sum, the entries of the best closeness, each measure minimised.
 best_per_sum(Pairs, Best) :-
@@ -206,40 +234,14 @@ same_best(Ps, _, _, _, T, P, W, A, T, P, W, A, Ps).
 
 %!  coupled_bound(+Relaxed, -Key) is det.
 %
-%   The same bound, with the sum of
-%   takes kept exact per knapsack cell instead of minimised on its own:
-%   the cells are (sum of changes, sum of the fewest takes), and each
+%   The same bound, with the sum of takes kept exact per knapsack cell
+%   instead of minimised on its own: the cells are (sum of changes, sum
+%   of the fewest takes), and each
 %   cell's L is the largest of its takes and the other measures' least
 %   values in it.  Slower (the cells are many), so words_plan/5 computes
 %   it only when no plan meets the first bound.  E.g. [large,large,large,
 %   medium,zero] -> [small,zero,zero,zero,zero]: 28 takes in one choice
 %   of ends and 28 = absorbed puts plus the last absorber's way in
 %   another, but 29 in every single one.
-coupled_bound(relaxed(Metrics, Least), k(F, D, L)) :-
-    foldl(coupled_column, Metrics, [(0-0)-v(0, 0, 0, 0, 0, 1000000)], Cells),
-    findall(k(F1, D1, X),
-            ( member((S-_)-v(F1, D1, T, P, W, A), Cells),
-              ( S =:= 0 ; S < 0, S >= Least ),
-              (   S < 0
-              ->  X is max(max(T, P), max(W, A - S))
-              ;   X is max(max(T, P), W)
-              )
-            ),
-            Ks),
-    min_member(k(F, D, L), Ks).
-
-coupled_column(Ms, Cells0, Cells) :-
-    findall((Dl-T)-v(F, D, T, X, W, Down),
-            ( member(m(F, D, Dl, T, P, W, Down), Ms),
-              X is P - Dl ),
-            Own0),
-    best_per_sum(Own0, Own),
-    findall((S-T)-v(F, D, T, P, W, A),
-            ( member((S0-T0)-v(F0, D0, _, P0, W0, A0), Cells0),
-              member((Dl-T1)-v(F1, D1, _, P1, W1, A1), Own),
-              S is S0 + Dl, T is T0 + T1,
-              F is F0 + F1, D is D0 + D1, P is P0 + P1,
-              W is max(W0, W1), A is min(A0, A1)
-            ),
-            Pairs),
-    best_per_sum(Pairs, Cells).
+coupled_bound(relaxed(Metrics, Least), Key) :-
+    knapsack_bound(sums_takes, Metrics, Least, Key).
