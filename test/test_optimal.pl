@@ -308,6 +308,15 @@ test(one_turn_words_closest, [Method-R-N-C == words-false-14-(1-0)]) :-
     G = [large,medium,large,small,zero],
     optimal_plan(S, O, G, P, R, Method),
     plan_outcome(S, O, G, P, outcome(N, C)).
+%   The first bound says 28 moves (its measures minimised apart); the
+%   coupled knapsack proves 29, which one-turn words meet.
+test(coupled_bound_proves, [Method-R-N-C == words-false-29-(1-2)]) :-
+    paper_scale(S),
+    O = [large,large,large,medium,zero],
+    G = [small,zero,zero,zero,zero],
+    plan_lower_bound(S, O, G, k(1, 2, 28)),
+    optimal_plan(S, O, G, P, R, Method),
+    plan_outcome(S, O, G, P, outcome(N, C)).
 %   Column 2 needs t^3 p^2 t^2 (two turns): the bound is not met by
 %   one-turn words, and exact search answers.
 test(two_turns_fall_back_to_search, [Method-N-C == search-15-(1-1)]) :-
