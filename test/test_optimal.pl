@@ -283,6 +283,25 @@ words_agree(Seed, Result) :-
     ;   Result = ok(none)
     ).
 
+%   On the paper's scale with 4 columns, every words plan is as short and
+%   as close as the exact joint search's.
+paper_words_agree(Seed, Result) :-
+    set_random(seed(Seed)),
+    paper_scale(Scale),
+    scale_quality_names(Scale, Names),
+    random_qualities(Names, 4, Observed),
+    random_qualities(Names, 4, Goal),
+    (   optimal_plan(Scale, Observed, Goal, WP, _, words)
+    ->  blocks_optimal:reduced_search(Scale, Observed, Goal, SP, _),
+        plan_outcome(Scale, Observed, Goal, WP, WO),
+        plan_outcome(Scale, Observed, Goal, SP, SO),
+        (   WO == SO
+        ->  Result = ok(words)
+        ;   Result = bad(Seed, Observed, Goal, WO, SO)
+        )
+    ;   Result = ok(other)
+    ).
+
 :- begin_tests(optimal_words).
 
 test(johnson_examples, Js == [0, 5, 3, 8]) :-
@@ -299,6 +318,15 @@ test(words_against_brute_force, Bad-Many == []-true) :-
     include(==(ok(words)), Rs, Ws),
     length(Ws, Words),
     (   Words > 300
+    ->  Many = true
+    ;   Many = Words
+    ).
+test(words_against_search_paper_4_columns, Bad-Many == []-true) :-
+    findall(R, ( between(7001, 7150, Seed), paper_words_agree(Seed, R) ), Rs),
+    exclude([R]>>( R = ok(_) ), Rs, Bad),
+    include(==(ok(words)), Rs, Ws),
+    length(Ws, Words),
+    (   Words > 40
     ->  Many = true
     ;   Many = Words
     ).
