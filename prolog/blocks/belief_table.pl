@@ -1,6 +1,8 @@
 :- module(blocks_belief_table,
           [ belief_table/4,             % +Scale, +Goals, +Beliefs, -Table
-            belief_closure/4            % +Beliefs, +Scale, +Seen0, -Seen
+            belief_closure/4,           % +Beliefs, +Scale, +Seen0, -Seen
+            table_move/4,               % +Table, +Move, +Beliefs0, -Beliefs
+            table_closeness/5           % +Table, +Goals, +Beliefs, +Moves, -Key
           ]).
 
 /** <module> The beliefs a column can reach, tabulated
@@ -78,3 +80,43 @@ belief_closeness(Scale, Names, G, B, F, D) :-
     once(nth0(IM, Names, Main)),
     once(nth0(IG, Names, G)),
     D is abs(IM - IG).
+
+%!  table_move(+Table, +Move, +Beliefs0:list, -Beliefs:list) is semidet.
+%
+%   Beliefs are the column beliefs (numbered from 1) after
+%   `move(X, Y)`; fails when X = Y or the precondition forbids the take.
+
+table_move(table(Trans, _), move(X, Y), Bs0, Bs) :-
+    X =\= Y,
+    nth1(X, Bs0, BX),
+    get_assoc(BX, Trans, t(BX1, _)),
+    BX1 \== none,
+    nth1(Y, Bs0, BY),
+    get_assoc(BY, Trans, t(_, BY1)),
+    set_two(Bs0, 1, X, BX1, Y, BY1, Bs).
+
+set_two([], _, _, _, _, _, []).
+set_two([B|Bs], I, X, BX, Y, BY, [B1|Bs1]) :-
+    (   I =:= X
+    ->  B1 = BX
+    ;   I =:= Y
+    ->  B1 = BY
+    ;   B1 = B
+    ),
+    I1 is I + 1,
+    set_two(Bs, I1, X, BX, Y, BY, Bs1).
+
+%!  table_closeness(+Table, +Goals:list, +Beliefs:list, +Moves:integer,
+%!                  -Key) is det.
+%
+%   Key = k(Failing, Distance, Moves): how many columns fail their goal
+%   test, the sum of their distances between main belief and goal, and
+%   Moves; smaller (standard order) is closer, Failing = 0 is the goal.
+
+table_closeness(table(_, Close), Goals, Bs, Moves, k(Failing, Dist, Moves)) :-
+    foldl(column_closeness(Close), Goals, Bs, 0-0, Failing-Dist).
+
+column_closeness(Close, G, B, F0-D0, F-D) :-
+    get_assoc(G-B, Close, c(F1, D1)),
+    F is F0 + F1,
+    D is D0 + D1.

@@ -45,7 +45,7 @@ brute_plan(Scale, Observed, Goal, Plan, Reached) :-
     length(Observed, N),
     numlist(1, N, Cols),
     findall(X-Y, ( member(X, Cols), member(Y, Cols), X =\= Y ), Moves),
-    closeness(Table, Goal, Bs0, 0, Key0),
+    table_closeness(Table, Goal, Bs0, 0, Key0),
     list_to_assoc([Bs0-true], Visited0),
     (   Key0 = k(0, _, _)
     ->  Plan = [], Reached = true
@@ -75,51 +75,21 @@ bfs([Bs-Rev|Front], Next0, Table, Goal, Moves, D, Vis0, Best0,
 expand([], _, _, _, _, _, Vis, Vis, Next, Next, Best, Best, none).
 expand([X-Y|Ms], Bs, Rev, Table, Goal, D, Vis0, Vis, Next0, Next,
        Best0, Best, Found) :-
-    Table = table(Trans, _),
-    nth1(X, Bs, BX),
-    get_assoc(BX, Trans, t(BX1, _)),
-    (   BX1 \== none
-    ->  nth1(Y, Bs, BY),
-        get_assoc(BY, Trans, t(_, BY1)),
-        replace(Bs, 1, X, BX1, Y, BY1, Bs1),
-        (   get_assoc(Bs1, Vis0, _)
-        ->  expand(Ms, Bs, Rev, Table, Goal, D, Vis0, Vis, Next0, Next,
-                   Best0, Best, Found)
-        ;   put_assoc(Bs1, Vis0, true, Vis1),
-            Rev1 = [move(X,Y)|Rev],
-            closeness(Table, Goal, Bs1, D, Key),
-            (   Key = k(0, _, _)
-            ->  Found = found(Rev1), Vis = Vis1, Next = Next0, Best = Best0
-            ;   Best0 = best(Key0, _),
-                (   Key @< Key0
-                ->  Best1 = best(Key, Rev1)
-                ;   Best1 = Best0
-                ),
-                expand(Ms, Bs, Rev, Table, Goal, D, Vis1, Vis,
-                       [Bs1-Rev1|Next0], Next, Best1, Best, Found)
-            )
+    (   table_move(Table, move(X, Y), Bs, Bs1),
+        \+ get_assoc(Bs1, Vis0, _)
+    ->  put_assoc(Bs1, Vis0, true, Vis1),
+        Rev1 = [move(X,Y)|Rev],
+        table_closeness(Table, Goal, Bs1, D, Key),
+        (   Key = k(0, _, _)
+        ->  Found = found(Rev1), Vis = Vis1, Next = Next0, Best = Best0
+        ;   Best0 = best(Key0, _),
+            (   Key @< Key0
+            ->  Best1 = best(Key, Rev1)
+            ;   Best1 = Best0
+            ),
+            expand(Ms, Bs, Rev, Table, Goal, D, Vis1, Vis,
+                   [Bs1-Rev1|Next0], Next, Best1, Best, Found)
         )
     ;   expand(Ms, Bs, Rev, Table, Goal, D, Vis0, Vis, Next0, Next,
                Best0, Best, Found)
     ).
-
-replace([], _, _, _, _, _, []).
-replace([B|Bs], I, X, BX, Y, BY, [B1|Bs1]) :-
-    (   I =:= X
-    ->  B1 = BX
-    ;   I =:= Y
-    ->  B1 = BY
-    ;   B1 = B
-    ),
-    I1 is I + 1,
-    replace(Bs, I1, X, BX, Y, BY, Bs1).
-
-%   closeness(+Table, +Goal, +Beliefs, +Moves, -Key): k(Failing,
-%   Distance, Moves); smaller is closer, Failing = 0: the goal holds.
-closeness(table(_, Close), Goal, Bs, D, k(Failing, Dist, D)) :-
-    foldl(column_closeness(Close), Goal, Bs, 0-0, Failing-Dist).
-
-column_closeness(Close, G, B, F0-D0, F-D) :-
-    get_assoc(G-B, Close, c(H, D1)),
-    F is F0 + H,
-    D is D0 + D1.

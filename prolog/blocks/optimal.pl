@@ -449,7 +449,7 @@ reduced_search(Scale, Observed, Goal, Plan, Reached) :-
     maplist(observed_belief(Scale), Observed, Bs0),
     belief_table(Scale, Goal, Bs0, Table),
     state_key(Goal, Bs0, Key0),
-    state_closeness(Table, Goal, Bs0, 0, C0),
+    table_closeness(Table, Goal, Bs0, 0, C0),
     list_to_assoc([Key0-true], Vis0),
     closeness_lower_bound(Scale, Observed, Goal, Bound),
     (   C0 = k(0, _, _)
@@ -525,20 +525,15 @@ class_representative([I-C|ICs], Seen, X, CX) :-
 search_expand([], _, _, _, _, _, Vis, Vis, Next, Next, Best, Best, none).
 search_expand([move(X,Y)|Ms], Bs, Rev, Table, Goal, D, Vis0, Vis,
               Next0, Next, Best0, Best, Found) :-
-    Table = table(Trans, _)-Bound,
-    nth1(X, Bs, BX),
-    get_assoc(BX, Trans, t(BX1, _)),
-    nth1(Y, Bs, BY),
-    get_assoc(BY, Trans, t(_, BY1)),
-    set_two(Bs, 1, X, BX1, Y, BY1, Bs1),
+    Table = Tab-Bound,
+    table_move(Tab, move(X, Y), Bs, Bs1),
     state_key(Goal, Bs1, Key),
     (   get_assoc(Key, Vis0, _)
     ->  search_expand(Ms, Bs, Rev, Table, Goal, D, Vis0, Vis,
                       Next0, Next, Best0, Best, Found)
     ;   put_assoc(Key, Vis0, true, Vis1),
         Rev1 = [move(X,Y)|Rev],
-        Table = Tab-_,
-        state_closeness(Tab, Goal, Bs1, D, C),
+        table_closeness(Tab, Goal, Bs1, D, C),
         (   C = k(0, _, _)
         ->  Found = found(Rev1), Vis = Vis1, Next = Next0, Best = Best0
         ;   C = k(F, Dist, _),
@@ -553,23 +548,3 @@ search_expand([move(X,Y)|Ms], Bs, Rev, Table, Goal, D, Vis0, Vis,
                           [Bs1-Rev1|Next0], Next, Best1, Best, Found)
         )
     ).
-
-set_two([], _, _, _, _, _, []).
-set_two([B|Bs], I, X, BX, Y, BY, [B1|Bs1]) :-
-    (   I =:= X
-    ->  B1 = BX
-    ;   I =:= Y
-    ->  B1 = BY
-    ;   B1 = B
-    ),
-    I1 is I + 1,
-    set_two(Bs, I1, X, BX, Y, BY, Bs1).
-
-%   k(Failing, Distance, Moves): smaller is closer; Failing = 0 is the goal.
-state_closeness(table(_, Close), Goal, Bs, D, k(Failing, Dist, D)) :-
-    foldl(column_distance(Close), Goal, Bs, 0-0, Failing-Dist).
-
-column_distance(Close, G, B, F0-D0, F-D) :-
-    get_assoc(G-B, Close, c(F1, D1)),
-    F is F0 + F1,
-    D is D0 + D1.

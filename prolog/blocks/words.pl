@@ -449,27 +449,7 @@ make_move(X, Y, move(X, Y)).
 %   Check: the plan replays and ends with the promised closeness
 %   ---------------------------------------------------------------
 
-replays_to(table(Trans, Close), Goal, Bs0, Plan, k(F, D, L)) :-
+replays_to(Table, Goal, Bs0, Plan, Key) :-
     length(Plan, L),
-    foldl(replay_move(Trans), Plan, Bs0, Bs),
-    foldl(column_cost(Close), Goal, Bs, 0-0, F-D).
-
-replay_move(Trans, move(X, Y), Bs0, Bs) :-
-    X =\= Y,
-    nth1(X, Bs0, BX),
-    get_assoc(BX, Trans, t(BX1, _)),
-    BX1 \== none,
-    nth1(Y, Bs0, BY),
-    get_assoc(BY, Trans, t(_, BY1)),
-    replace_nth(X, Bs0, BX1, Bs1),
-    replace_nth(Y, Bs1, BY1, Bs).
-
-replace_nth(1, [_|T], X, [X|T]) :- !.
-replace_nth(N, [H|T], X, [H|T1]) :-
-    N1 is N - 1,
-    replace_nth(N1, T, X, T1).
-
-column_cost(Close, G, B, F0-D0, F-D) :-
-    get_assoc(G-B, Close, c(F1, D1)),
-    F is F0 + F1,
-    D is D0 + D1.
+    foldl(table_move(Table), Plan, Bs0, Bs),
+    table_closeness(Table, Goal, Bs, L, Key).

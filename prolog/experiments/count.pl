@@ -2,6 +2,7 @@
           [ plan_counts/4,              % +Boxes, +Goals, +Plan, -Counts
             plan_counts_brute/4,        % +Boxes, +Goals, +Plan, -Counts
             counts_sum/3,               % +Counts1, +Counts2, -Counts
+            config_counts/4,            % +Final, +Goals, +Failed, -Counts
             box_sums/2,                 % +Boxes, -Sums
             sums_between/4,             % +Sums, +Low, +High, -Count
             box_size/2                  % +Boxes, -Size
@@ -148,9 +149,18 @@ plan_counts_brute(Boxes, Goals, Plan, Counts) :-
     findall(C, brute_counts(Boxes, Goals, Plan, C), Cs),
     foldl(counts_sum, Cs, counts(0, 0, Zeros, 0, 0), Counts).
 
-brute_counts(Boxes, Goals, Plan, counts(1, All, Columns, FailedW, Failed)) :-
+brute_counts(Boxes, Goals, Plan, Counts) :-
     maplist([L-H, X]>>between(L, H, X), Boxes, Initial),
     execute_plan(Initial, Plan, Final, Failed),
+    config_counts(Final, Goals, Failed, Counts).
+
+%!  config_counts(+Final:list(integer), +Goals:list(pair), +Failed:integer,
+%!                -Counts) is det.
+%
+%   The counts of one run of one true configuration: it ended in Final
+%   with Failed failed moves; Goals are the goal intervals Low-High.
+
+config_counts(Final, Goals, Failed, counts(1, All, Columns, FailedW, Failed)) :-
     maplist([F, GL-GH, B]>>(F >= GL, F =< GH -> B = 1 ; B = 0),
             Final, Goals, Columns),
     (   memberchk(0, Columns)

@@ -409,17 +409,8 @@ online_config(Scale, Goal, GoalBox, Initial, C0-L0-Cache0, C-L-Cache) :-
     Limit is 4 * N * Max,
     online_run(Scale, Goal, Limit, Initial, Final, 0, Moves, 0, Failed,
                Cache0, Cache),
-    maplist([F, GL-GH, B]>>(F >= GL, F =< GH -> B = 1 ; B = 0),
-            Final, GoalBox, Columns),
-    (   memberchk(0, Columns)
-    ->  All = 0
-    ;   All = 1
-    ),
-    (   Failed > 0
-    ->  FW = 1
-    ;   FW = 0
-    ),
-    counts_sum(C0, counts(1, All, Columns, FW, Failed), C),
+    config_counts(Final, GoalBox, Failed, Counts),
+    counts_sum(C0, Counts, C),
     L is L0 + Moves.
 
 online_run(Scale, Goal, Limit, Counts0, Counts, M0, M, F0, F, Cache0, Cache) :-

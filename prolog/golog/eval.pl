@@ -4,6 +4,7 @@
             holds_values/3,             % +Domain, +Cond, +Values
             condition_goal/4,           % +Domain, +Cond, +Values, -Goal
             local_goal/3,               % +Domain, +Goal0, -Goal
+            rename_local/3,             % +Vars, +Term, -Renamed
             condition_check/2,          % +Domain, +Cond
             safe_builtin/1              % ?PredicateIndicator
           ]).
@@ -226,8 +227,10 @@ term_relation(L \= R, \=, L, R).
 term_relation(L == R, ==, L, R).
 term_relation(L \== R, \==, L, R).
 
-%   rename_local(+V, +C, -C1): C1 is C with the variables of V fresh and
-%   all other variables shared.
+%!  rename_local(+V, +C, -C1) is det.
+%
+%   C1 is C with the variables of V fresh and all other variables shared
+%   (the local variable of some/all here, of pi in golog_trans).
 
 rename_local(V, C, C1) :-
     term_variables(V, Local),

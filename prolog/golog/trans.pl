@@ -60,7 +60,7 @@ trans_(ndet(P1, P2), M, Vals, A, Q, U) :-
     ;   trans_(P2, M, Vals, A, Q, U)
     ).
 trans_(pi(V, P), M, Vals, A, Q, U) :-
-    fresh(V, P, P1),
+    rename_local(V, P, P1),
     trans_(P1, M, Vals, A, Q, U).
 trans_(star(P), M, Vals, A, Q, U) :-
     trans_(P, M, Vals, A, P1, U),
@@ -93,7 +93,7 @@ final_(ndet(P1, P2), M, Vals, U) :-
     ;   final_(P2, M, Vals, U)
     ).
 final_(pi(V, P), M, Vals, U) :-
-    fresh(V, P, P1),
+    rename_local(V, P, P1),
     final_(P1, M, Vals, U).
 final_(star(_), _, _, _).
 final_(if(C, P1, P2), M, Vals, U) :-
@@ -129,23 +129,6 @@ seq([], R, Q) :- !,
 seq([P|Ps], R, Q) :- !,
     append([P|Ps], R, Q).
 seq(P, R, [P|R]).
-
-%   fresh(+V, +P, -P1): P1 is P with the variables of V renamed.
-
-fresh(V, P, P1) :-
-    term_variables(V, Local),
-    term_variables(P, All),
-    exclude_vars(All, Local, Outer),
-    copy_term(Outer+P, Outer1+P1),
-    Outer1 = Outer.
-
-exclude_vars([], _, []).
-exclude_vars([X|Xs], Local, Out) :-
-    (   member(Y, Local), Y == X
-    ->  Out = Out1
-    ;   Out = [X|Out1]
-    ),
-    exclude_vars(Xs, Local, Out1).
 
 prolog:message(error(qgolog(unfolding_loop(H)), _)) -->
     [ 'The procedure call ~p unfolds forever without doing an action.'-[H] ].
