@@ -5,6 +5,7 @@
             svg_line/6,                 % +Out, +X1, +Y1, +X2, +Y2, +Attrs
             svg_rect/6,                 % +Out, +X, +Y, +W, +H, +Attrs
             svg_polyline/3,             % +Out, +Points, +Attrs
+            svg_x_ticks/5,              % +Out, +Left, +Bottom, +Step, +Values
             svg_escaped/2,              % +Text, -Escaped
             quality_colour/2,           % +Index, -Colour
             column_colour/2,            % +Index, -Colour
@@ -62,6 +63,19 @@ svg_line(Out, X1, Y1, X2, Y2, Attrs) :-
     format(Out, '<line x1="~w" y1="~w" x2="~w" y2="~w"', [A, B, C, D]),
     write_attrs(Out, Attrs),
     format(Out, '/>~n', []).
+
+%!  svg_x_ticks(+Out, +Left, +Bottom, +Step, +Values:list(number)) is det.
+%
+%   A tick and its label under the x axis at Bottom for each value V,
+%   at x = Left + V * Step.
+
+svg_x_ticks(Out, Left, Bottom, Step, Values) :-
+    forall(member(V, Values),
+           ( X is Left + V * Step,
+             Y1 is Bottom + 5,
+             svg_line(Out, X, Bottom, X, Y1, [stroke='#333333']),
+             TY is Bottom + 18,
+             svg_text(Out, X, TY, ['text-anchor'=middle], V) )).
 
 %!  svg_rect(+Out, +X, +Y, +W, +H, +Attrs:list) is det.
 
