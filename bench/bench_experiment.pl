@@ -13,11 +13,11 @@
     runs the full setting and prints the actual time and the figures.
 */
 
-:- use_module(library(experiments/success)).
-:- use_module(library(experiments/setting)).
-:- use_module(library(experiments/count)).
-:- use_module(library(experiments/report)).
-:- use_module(library(blocks/optimal)).
+:- use_module(library(qgolog/experiments/success)).
+:- use_module(library(qgolog/experiments/setting)).
+:- use_module(library(qgolog/experiments/count)).
+:- use_module(library(qgolog/experiments/report)).
+:- use_module(library(qgolog/blocks/optimal)).
 :- use_module(library(main)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).

@@ -11,8 +11,8 @@
 
 :- use_module(library(lists)).
 :- use_module(library(apply)).
-:- use_module(library(qbelief/scale)).
-:- use_module(library(blocks/optimal)).
+:- use_module(library(qgolog/qbelief/scale)).
+:- use_module(library(qgolog/blocks/optimal)).
 
 main :-
     paper_scale(Scale),

@@ -14,8 +14,8 @@
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(random)).
-:- use_module(library(qbelief/scale)).
-:- use_module(library(blocks/robust)).
+:- use_module(library(qgolog/qbelief/scale)).
+:- use_module(library(qgolog/blocks/robust)).
 
 sizes([5, 10, 20, 30, 50]).
 

@@ -11,8 +11,8 @@
 */
 
 :- use_module(library(lists)).
-:- use_module(library(golog/domain)).
-:- use_module(library(golog/search)).
+:- use_module(library(qgolog/golog/domain)).
+:- use_module(library(qgolog/golog/search)).
 
 :- initialization(main, main).
 

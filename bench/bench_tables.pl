@@ -6,10 +6,10 @@
 
 :- use_module(library(lists)).
 :- use_module(library(apply)).
-:- use_module(library(qbelief/scale)).
-:- use_module(library(blocks/world)).
-:- use_module(library(blocks/tables)).
-:- use_module(library(blocks/search_planner)).
+:- use_module(library(qgolog/qbelief/scale)).
+:- use_module(library(qgolog/blocks/world)).
+:- use_module(library(qgolog/blocks/tables)).
+:- use_module(library(qgolog/blocks/search_planner)).
 
 :- initialization(main, main).
 

@@ -3,7 +3,7 @@
     The paper's future work names "the qualitative representation of
     moving objects".  Here a robot approaches an object whose distance it
     sees only as touching / near / far.  Distances are counted in
-    odometry steps; the scale (qbelief's "distance" scale, prolog/approach)
+    odometry steps; the scale (qbelief's "distance" scale, prolog/qgolog/approach)
     is
 
         touching  0        near  1-4        far  5-8
@@ -125,7 +125,7 @@ proc(careful, [look(cup), recalibrate(cup),
                      [forward(cup), look(cup), recalibrate(cup)]),
                grasp(cup)]).
 
-% Example queries (after golog_domain:domain_load('domains/approach.pl', D)):
+% Example queries (after qgolog_golog_domain:domain_load('domains/approach.pl', D)):
 %   ?- search_program(D, main, [], R).
 %   R = found([forward(cup), forward(cup), forward(cup), forward(cup),
 %              forward(cup), forward(cup), forward(cup), forward(cup),

@@ -48,7 +48,7 @@ proc(main, [ while(count < 7, pi(N, add(N))),
 proc(reach(T), [ star(pi(N, add(N))),
                  ?(and(count = T, neg(lamp_on))) ]).
 
-% Example queries (after golog_domain:domain_load('domains/counter.pl', D)):
+% Example queries (after qgolog_golog_domain:domain_load('domains/counter.pl', D)):
 %   ?- search_program(D, main, [], R).
 %   R = found([add(2), add(3), add(3), switch_on], _, _).
 %   (add(1),add(3),add(3) stops the loop at 7, which is odd, so the lamp

@@ -11,7 +11,7 @@ thrown away (cli_run/3).
 */
 
 :- use_module(library(readutil)).
-:- use_module(library(cli/qgolog)).
+:- use_module(library(qgolog/cli/qgolog)).
 
 %!  cli_run(+Argv, -Status, -Out:string) is det.
 %

@@ -1,7 +1,7 @@
 :- module(test_approach, []).
 
 /*  The second graded-belief domain: a robot approaching an object seen as
-    touching / near / far (domains/approach.pl, prolog/approach/).
+    touching / near / far (domains/approach.pl, prolog/qgolog/approach/).
 */
 
 :- use_module(library(plunit)).
@@ -9,14 +9,14 @@
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(readutil)).
-:- use_module(library(golog/domain)).
-:- use_module(library(golog/state)).
-:- use_module(library(golog/search)).
-:- use_module(library(golog/progress)).
-:- use_module(library(qbelief/scale)).
-:- use_module(library(qbelief/paper)).
-:- use_module(library(approach/sim)).
-:- use_module(library(cli/qgolog)).
+:- use_module(library(qgolog/golog/domain)).
+:- use_module(library(qgolog/golog/state)).
+:- use_module(library(qgolog/golog/search)).
+:- use_module(library(qgolog/golog/progress)).
+:- use_module(library(qgolog/qbelief/scale)).
+:- use_module(library(qgolog/qbelief/paper)).
+:- use_module(library(qgolog/approach/sim)).
+:- use_module(library(qgolog/cli/qgolog)).
 
 top_file(Rel, File) :-
     module_property(test_approach, file(Me)),
@@ -89,7 +89,7 @@ test(approach_grasp_needs_certainty) :-
                      assertion(action_possible(D, grasp(cup), S8)) )).
 
 test(approach_no_blocks_code) :-
-    top_file('prolog/approach', Dir),
+    top_file('prolog/qgolog/approach', Dir),
     directory_files(Dir, Entries),
     forall(( member(E, Entries), file_name_extension(_, pl, E) ),
            ( directory_file_path(Dir, E, F),

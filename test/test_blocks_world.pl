@@ -6,9 +6,9 @@
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(random)).
-:- use_module(library(qbelief/scale)).
-:- use_module(library(blocks/world)).
-:- use_module(library(blocks/scenario)).
+:- use_module(library(qgolog/qbelief/scale)).
+:- use_module(library(qgolog/blocks/world)).
+:- use_module(library(qgolog/blocks/scenario)).
 
 random_counts(N, Max, Counts) :-
     length(Counts, N),

@@ -9,7 +9,7 @@
 :- use_module(library(apply)).
 :- use_module(library(readutil)).
 :- use_module(library(http/json)).
-:- use_module(library(cli/qgolog)).
+:- use_module(library(qgolog/cli/qgolog)).
 
 run_cli(Argv, Status, Out, Err) :-
     cli_run(Argv, Status, Out, Err).

@@ -1,6 +1,6 @@
 :- module(test_device, []).
 
-/*  The device line protocol (golog_device) with the example device
+/*  The device line protocol (qgolog_golog_device) with the example device
     examples/device_sim.py and with misbehaving devices under
     test/devices/: one that exits at once, one that answers garbage, one
     that never answers, one that dies in the middle of a run.
@@ -10,10 +10,10 @@
 :- use_module(cli_capture).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
-:- use_module(library(golog/device)).
-:- use_module(library(qbelief/scale)).
-:- use_module(library(blocks/online)).
-:- use_module(library(cli/qgolog)).
+:- use_module(library(qgolog/golog/device)).
+:- use_module(library(qgolog/qbelief/scale)).
+:- use_module(library(qgolog/blocks/online)).
+:- use_module(library(qgolog/cli/qgolog)).
 
 top_dir(Top) :-
     module_property(test_device, file(File)),

@@ -1,13 +1,13 @@
 :- module(test_experiments, []).
 
 /*  Tests of the experiments: the factored counts equal brute-force
-    simulation with blocks_world:execute_plan/4 for every (observation,
+    simulation with qgolog_blocks_world:execute_plan/4 for every (observation,
     goal) pair of small settings; whole experiments agree; the bound;
     bad settings; reports; the SVG plots are well-formed XML.
     Small settings only, so that the file runs in a few seconds.
 */
 
-:- use_module(library(experiments/success)).
+:- use_module(library(qgolog/experiments/success)).
 :- use_module(library(plunit)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
@@ -15,12 +15,12 @@
 :- use_module(library(sgml)).
 :- use_module(library(readutil)).
 :- use_module(library(http/json)).
-:- use_module(library(blocks/world)).
-:- use_module(library(qbelief/scale)).
-:- use_module(library(experiments/setting)).
-:- use_module(library(experiments/count)).
-:- use_module(library(experiments/granularity)).
-:- use_module(library(experiments/report)).
+:- use_module(library(qgolog/blocks/world)).
+:- use_module(library(qgolog/qbelief/scale)).
+:- use_module(library(qgolog/experiments/setting)).
+:- use_module(library(qgolog/experiments/count)).
+:- use_module(library(qgolog/experiments/granularity)).
+:- use_module(library(qgolog/experiments/report)).
 
 %   Every pair of a setting: the factored counts equal brute force.
 pairs_agree(Options) :-

@@ -11,12 +11,12 @@
 :- use_module(library(sgml)).
 :- use_module(library(xpath)).
 :- use_module(library(filesex)).
-:- use_module(library(qbelief/scale)).
-:- use_module(library(blocks/situation_tree)).
-:- use_module(library(figures/figures)).
-:- use_module(library(figures/membership)).
-:- use_module(library(figures/tree_figure)).
-:- use_module(library(cli/qgolog)).
+:- use_module(library(qgolog/qbelief/scale)).
+:- use_module(library(qgolog/blocks/situation_tree)).
+:- use_module(library(qgolog/figures/figures)).
+:- use_module(library(qgolog/figures/membership)).
+:- use_module(library(qgolog/figures/tree_figure)).
+:- use_module(library(qgolog/cli/qgolog)).
 
 svg_dom(SVG, DOM) :-
     setup_call_cleanup(open_string(SVG, In),
@@ -161,7 +161,7 @@ test(trace_goal_and_main) :-
 
 test(text_is_escaped) :-
     with_output_to(string(S),
-                   figures_svg:svg_text(current_output, 1, 2, [], 'a<b & "c"')),
+                   qgolog_figures_svg:svg_text(current_output, 1, 2, [], 'a<b & "c"')),
     assertion(sub_string(S, _, _, _, "a&lt;b &amp; &quot;c&quot;")).
 
 test(unknown_kind, [error(domain_error(figure, pie))]) :-

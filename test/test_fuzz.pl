@@ -28,8 +28,8 @@
 :- use_module(library(uri)).
 :- use_module(library(http/json)).
 :- use_module(library(http/http_open)).
-:- use_module(library(cli/qgolog)).
-:- use_module(library(web/server)).
+:- use_module(library(qgolog/cli/qgolog)).
+:- use_module(library(qgolog/web/server)).
 
 :- dynamic fuzz_dir/1, fuzz_port/1.
 
@@ -1091,7 +1091,7 @@ random_route(Path) :-
            '/api/tree', '/api/figure/membership.svg',
            '/api/figure/membership.svg?scale=width3',
            '/api/figure/membership.svg?scale=nosuch', '/api/figure/other.svg',
-           '/..', '/../prolog/web/server.pl', '/%2e%2e/README.md', '/web/index.html',
+           '/..', '/../prolog/qgolog/web/server.pl', '/%2e%2e/README.md', '/web/index.html',
            '//etc/passwd', '/api/solve/extra', '/index.html?x=%ff', '/%00',
            '/api/beliefs?count=1&count=2', '/api/tree?initial=&goal=',
            '/api/beliefs?count=%c3%a9', '/api/beliefs?scale=%ff&count=1',

@@ -8,7 +8,7 @@
 :- use_module(library(process)).
 :- use_module(library(readutil)).
 :- use_module(library(http/json)).
-:- use_module(library(cli/qgolog)).
+:- use_module(library(qgolog/cli/qgolog)).
 
 counter_file(File) :-
     absolute_file_name(qgolog('domains/counter.pl'), File, [access(read)]).

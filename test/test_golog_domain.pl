@@ -7,10 +7,10 @@
 
 :- use_module(library(plunit)).
 :- use_module(library(lists)).
-:- use_module(library(golog/domain)).
-:- use_module(library(golog/state)).
-:- use_module(library(golog/progress)).
-:- use_module(library(golog/search)).
+:- use_module(library(qgolog/golog/domain)).
+:- use_module(library(qgolog/golog/state)).
+:- use_module(library(qgolog/golog/progress)).
+:- use_module(library(qgolog/golog/search)).
 
 counter_file(File) :-
     absolute_file_name(qgolog('domains/counter.pl'), File, [access(read)]).

@@ -5,9 +5,9 @@
 */
 
 :- use_module(library(plunit)).
-:- use_module(library(golog/domain)).
-:- use_module(library(golog/state)).
-:- use_module(library(golog/eval)).
+:- use_module(library(qgolog/golog/domain)).
+:- use_module(library(qgolog/golog/state)).
+:- use_module(library(qgolog/golog/eval)).
 
 eval_domain(D) :-
     domain_from_clauses(eval,

@@ -8,9 +8,9 @@
 :- use_module(library(plunit)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
-:- use_module(library(golog/domain)).
-:- use_module(library(golog/state)).
-:- use_module(library(golog/search)).
+:- use_module(library(qgolog/golog/domain)).
+:- use_module(library(qgolog/golog/state)).
+:- use_module(library(qgolog/golog/search)).
 
 counter(D) :-
     absolute_file_name(qgolog('domains/counter.pl'), File, [access(read)]),

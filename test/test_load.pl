@@ -15,7 +15,7 @@
 :- use_module(library(thread)).
 :- use_module(library(http/http_open)).
 :- use_module(library(http/json)).
-:- use_module(library(web/server)).
+:- use_module(library(qgolog/web/server)).
 
 :- dynamic load_port/1.
 

@@ -1,6 +1,6 @@
 :- module(test_models, []).
 
-/*  Tests of the belief models (qbelief_model and the modules behind it)
+/*  Tests of the belief models (qgolog_qbelief_model and the modules behind it)
     and of the observation noise model.  The exact models are checked
     against brute force: every true count of the observed interval is
     simulated through the moves (a take from 0 fails and moves nothing).
@@ -11,10 +11,10 @@
 :- use_module(library(apply)).
 :- use_module(library(pairs)).
 :- use_module(library(random)).
-:- use_module(library(qbelief/scale)).
-:- use_module(library(qbelief/paper)).
-:- use_module(library(qbelief/model)).
-:- use_module(library(qbelief/noise)).
+:- use_module(library(qgolog/qbelief/scale)).
+:- use_module(library(qgolog/qbelief/paper)).
+:- use_module(library(qgolog/qbelief/model)).
+:- use_module(library(qgolog/qbelief/noise)).
 
 %   Scales used below: the paper's, equal widths 2 and 3, and one with
 %   unequal widths and a one-count quality in the middle.

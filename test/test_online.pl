@@ -1,7 +1,7 @@
 :- module(test_online, []).
 
-/*  The online executor (golog_online), the moving-blocks online policy
-    (blocks_online), its simulated environment (blocks_sim_env) and the
+/*  The online executor (qgolog_golog_online), the moving-blocks online policy
+    (qgolog_blocks_online), its simulated environment (qgolog_blocks_sim_env) and the
     `qgolog online` command.
 */
 
@@ -9,13 +9,13 @@
 :- use_module(cli_capture).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
-:- use_module(library(golog/online)).
-:- use_module(library(golog/domain)).
-:- use_module(library(qbelief/scale)).
-:- use_module(library(blocks/online)).
-:- use_module(library(blocks/sim_env)).
-:- use_module(library(blocks/world)).
-:- use_module(library(cli/qgolog)).
+:- use_module(library(qgolog/golog/online)).
+:- use_module(library(qgolog/golog/domain)).
+:- use_module(library(qgolog/qbelief/scale)).
+:- use_module(library(qgolog/blocks/online)).
+:- use_module(library(qgolog/blocks/sim_env)).
+:- use_module(library(qgolog/blocks/world)).
+:- use_module(library(qgolog/cli/qgolog)).
 :- use_module(library(http/json)).
 
                  /*******************************

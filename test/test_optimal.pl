@@ -1,9 +1,9 @@
 :- module(test_optimal, []).
 
-/*  Tests of blocks_optimal: the paper's tables, the DESIGN example of a
+/*  Tests of qgolog_blocks_optimal: the paper's tables, the DESIGN example of a
     column that absorbs at the top, unreachable goals, input errors, and
     random cases on many scales against the brute-force planner
-    blocks_brute (same length, same closeness when unreachable, and
+    qgolog_blocks_brute (same length, same closeness when unreachable, and
     every plan replays validly).
 */
 
@@ -12,12 +12,12 @@
 :- use_module(library(apply)).
 :- use_module(library(assoc)).
 :- use_module(library(pairs)).
-:- use_module(library(qbelief/scale)).
-:- use_module(library(qbelief/paper)).
-:- use_module(library(blocks/optimal)).
-:- use_module(library(blocks/brute)).
-:- use_module(library(blocks/words)).
-:- use_module(library(blocks/plan_bound)).
+:- use_module(library(qgolog/qbelief/scale)).
+:- use_module(library(qgolog/qbelief/paper)).
+:- use_module(library(qgolog/blocks/optimal)).
+:- use_module(library(qgolog/blocks/brute)).
+:- use_module(library(qgolog/blocks/words)).
+:- use_module(library(qgolog/blocks/plan_bound)).
 :- use_module(library(aggregate)).
 
 %   replay(+Scale, +Beliefs0, +Plan, -Beliefs): fails on an impossible move.
@@ -231,7 +231,7 @@ test(closeness_bound_is_a_lower_bound, Bad == []) :-
 :- end_tests(optimal_random).
 
 %   ---------------------------------------------------------------
-%   The per-column words solver (blocks_words)
+%   The per-column words solver (qgolog_blocks_words)
 %   ---------------------------------------------------------------
 
 %   Makespan of a permutation of two-machine jobs First-Second.
@@ -292,7 +292,7 @@ paper_words_agree(Seed, Result) :-
     random_qualities(Names, 4, Observed),
     random_qualities(Names, 4, Goal),
     (   optimal_plan(Scale, Observed, Goal, WP, _, words)
-    ->  blocks_optimal:reduced_search(Scale, Observed, Goal, SP, _),
+    ->  qgolog_blocks_optimal:reduced_search(Scale, Observed, Goal, SP, _),
         plan_outcome(Scale, Observed, Goal, WP, WO),
         plan_outcome(Scale, Observed, Goal, SP, SO),
         (   WO == SO

@@ -8,14 +8,14 @@
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(random)).
-:- use_module(library(golog/domain)).
-:- use_module(library(golog/state)).
-:- use_module(library(golog/progress)).
-:- use_module(library(qbelief/scale)).
-:- use_module(library(qbelief/paper)).
-:- use_module(library(blocks/solve)).
-:- use_module(library(blocks/tables)).
-:- use_module(library(blocks/search_planner)).
+:- use_module(library(qgolog/golog/domain)).
+:- use_module(library(qgolog/golog/state)).
+:- use_module(library(qgolog/golog/progress)).
+:- use_module(library(qgolog/qbelief/scale)).
+:- use_module(library(qgolog/qbelief/paper)).
+:- use_module(library(qgolog/blocks/solve)).
+:- use_module(library(qgolog/blocks/tables)).
+:- use_module(library(qgolog/blocks/search_planner)).
 
 random_quality(Q) :-
     random_member(Q, [zero, small, medium, large]).

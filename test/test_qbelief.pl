@@ -7,9 +7,9 @@
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(random)).
-:- use_module(library(qbelief/scale)).
-:- use_module(library(qbelief/paper)).
-:- use_module(library(blocks/tables)).
+:- use_module(library(qgolog/qbelief/scale)).
+:- use_module(library(qgolog/qbelief/paper)).
+:- use_module(library(qgolog/blocks/tables)).
 
 %   The rows of the paper's Table 2, counts 12 down to 0, blank = 0.
 paper_table2(12, [large-[1,0.75,0.5,0.25,0,0,0,0,0,0,0,0,0],

@@ -1,10 +1,10 @@
 :- module(test_robust, []).
 
-/*  Tests of the robust planner (blocks_robust).  Probabilities are checked
+/*  Tests of the robust planner (qgolog_blocks_robust).  Probabilities are checked
     against brute force: every joint initial count of the observed
     intervals is run through the plan in a tiny world simulator (a take
     from an empty column fails and moves nothing).  The paper model's
-    plan is found by a small breadth-first search over qbelief_paper
+    plan is found by a small breadth-first search over qgolog_qbelief_paper
     beliefs written here (shortest plan, first in lexical order of moves).
 */
 
@@ -14,11 +14,11 @@
 :- use_module(library(pairs)).
 :- use_module(library(assoc)).
 :- use_module(library(random)).
-:- use_module(library(qbelief/scale)).
-:- use_module(library(qbelief/paper)).
-:- use_module(library(qbelief/model)).
-:- use_module(library(qbelief/probability)).
-:- use_module(library(blocks/robust)).
+:- use_module(library(qgolog/qbelief/scale)).
+:- use_module(library(qgolog/qbelief/paper)).
+:- use_module(library(qgolog/qbelief/model)).
+:- use_module(library(qgolog/qbelief/probability)).
+:- use_module(library(qgolog/blocks/robust)).
 
 table5(Observed, Goal) :-
     Observed = [medium, small, zero, medium, large],

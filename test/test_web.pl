@@ -15,7 +15,7 @@
 :- use_module(library(http/http_open)).
 :- use_module(library(http/http_client)).
 :- use_module(library(http/json)).
-:- use_module(library(web/server)).
+:- use_module(library(qgolog/web/server)).
 
 :- dynamic server_port/1.
 
@@ -216,7 +216,7 @@ test(unknown_routes) :-
     assertion(error_reply(404, B1)),
     get('/nope.html', 404, B2),
     assertion(error_reply(404, B2)),
-    get('/../prolog/web/server.pl', S3, _),
+    get('/../prolog/qgolog/web/server.pl', S3, _),
     assertion(between(400, 499, S3)).
 
 test(solve_needs_post) :-

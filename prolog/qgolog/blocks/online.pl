@@ -1,0 +1,682 @@
+:- module(qgolog_blocks_online,
+          [ online_solve/2,             % +Request, -Result
+            online_agent/6,             % +Scale, +Model, +Noise, +Cost, +Goal, -Agent
+            agent_decision/2,           % +Agent, -Decision
+            agent_after/4,              % +Action, +Outcome, +Agent0, -Agent
+            agent_beliefs/2,            % +Agent, -Beliefs
+            observation_gain/4,         % +Agent, +Column, -Gain, -PNow
+            online_domain/3,            % +Columns, +Scale, -Domain
+            device_step/5               % +Scale, +Action, +Device0, -Outcome, -Device
+          ]).
+
+/** <module> The moving-blocks robot online: act, sense, update, replan
+
+The robot does not know the true counts.  It keeps, per column, an exact
+belief (qgolog_qbelief_model: `interval`, the counts still possible, or
+`probability`, a distribution over counts) and runs the generic online
+executor (qgolog_golog_online) against an environment: the simulated world
+(qgolog_blocks_sim_env) or a device program (qgolog_golog_device, device_step/5).
+
+The robot's actions are declared in a small generated golog domain
+(online_domain/3): `move(X,Y)` and the sensing action `observe(X)`,
+declared with IndiGolog's `senses(observe(X), seen(X))`, so the agent
+state also holds the golog state whose fluent `seen(X)` is the quality
+last seen (qgolog_golog_online:domain_update/5).
+
+**The policy** (agent_decision/2), at every step:
+
+  1. a column not yet seen is observed (the robot starts knowing nothing;
+     columns are first observed in order);
+  2. if every column is in its goal interval with certainty (degree 1 of
+     the goal quality), stop: `goal`;
+  3. replan with the robust planner on the current beliefs
+     (qgolog_blocks_robust:robust_plan_distributions/4, the exact probability
+     that the rest of the plan succeeds); if that probability is 0 no
+     redistribution of the blocks the beliefs allow can meet the goal
+     (blocks are conserved: the possible totals miss the goal's range):
+     stop, `unreachable`;
+  4. if the plan is guaranteed (probability 1), do its first move;
+  5. otherwise compute, for every column, the expected success
+     probability of the best plan after observing it (over the qualities
+     it may be seen as) minus the probability now: the gain of the
+     observation.  If the largest gain exceeds the observation cost,
+     observe that column (ties: the lower column);
+  6. otherwise, if the plan has moves, do its first move (an informed
+     gamble; the move's outcome is fed back: a failed move proves its
+     column empty);
+  7. otherwise (nothing to move, the goal uncertain, and no observation
+     worth its cost for the success probability) settle the question:
+     observe the column whose observation most likely makes the best plan
+     guaranteed or proves the goal unreachable, if one does with positive
+     probability; else probe: find the shortest run of k equal
+     moves from a column F to a column T (k at most the widest quality
+     interval) after which observing F or T settles the question -- the
+     best plan becomes guaranteed or the goal is proven unreachable --
+     with positive probability (most likely first), commit to those
+     moves as an intention and do them (a failed move ends the probe);
+     rule 5 then chooses the observation.  This is how a column above the
+     top of the scale, which the sensor cannot tell from the top quality,
+     is brought back into view;
+  8. otherwise observe the
+     first column not observed since it last changed (the golog fluent
+     `seen(X)` is `unknown`) whose observation can change the set of
+     counts it may hold, even if the single observation is not worth its
+     cost; if there is none, stop: `uncertain` (with noise, a border
+     count can stay ambiguous however often it is observed).
+
+The executor's step bound ends the run otherwise (`bound`).
+
+Updates (agent_after/4): `observe(N)` seen as q conditions column N on
+seeing q (noise as in qgolog_qbelief_noise); `move(F,T)` that succeeded
+conditions F on holding at least one block, then takes from F and puts on
+T; a failed move conditions F on being empty and changes nothing else.
+*/
+
+:- use_module(library(error)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(pairs)).
+:- use_module(library(option)).
+:- use_module(library(aggregate)).
+:- use_module(library(http/json)).
+:- use_module(library(qgolog/qbelief/scale)).
+:- use_module(library(qgolog/qbelief/model)).
+:- use_module(library(qgolog/qbelief/noise)).
+:- use_module(library(qgolog/qbelief/interval)).
+:- use_module(library(qgolog/qbelief/probability)).
+:- use_module(library(qgolog/golog/domain)).
+:- use_module(library(qgolog/golog/state)).
+:- use_module(library(qgolog/golog/online)).
+:- use_module(library(qgolog/golog/device)).
+:- use_module(library(qgolog/blocks/robust)).
+:- use_module(library(qgolog/blocks/world)).
+:- use_module(library(qgolog/blocks/sim_env)).
+
+:- multifile prolog:message//1.
+
+                 /*******************************
+                 *            AGENT             *
+                 *******************************/
+
+%   agent(Scale, Model, E, Cost, Goal, Beliefs, GologState, Intent)
+%   Intent: the moves of a probe still to do (rule 7 of the policy).
+%   Beliefs: one entry per column, `unknown` or a belief of Model.
+
+%!  online_agent(+Scale, +Model, +Noise, +Cost, +Goal:list(atom), -Agent) is det.
+%
+%   The robot before its first observation.  Model is `interval` or
+%   `probability`; Noise the observation noise it assumes; Cost the cost
+%   of one observation, in probability of success.
+%
+%   @error qgolog(online_model(Model)) for another model;
+%   qgolog(bad_noise(Noise)); qgolog(bad_observe_cost(Cost)).
+
+online_agent(Scale, Model, Noise, Cost, Goal, Agent) :-
+    (   memberchk(Model, [interval, probability])
+    ->  true
+    ;   throw(error(qgolog(online_model(Model)), _))
+    ),
+    noise_value(Noise, E),
+    (   number(Cost), Cost >= 0
+    ->  true
+    ;   throw(error(qgolog(bad_observe_cost(Cost)), _))
+    ),
+    must_be(list, Goal),
+    maplist(goal_check(Scale), Goal),
+    length(Goal, N),
+    length(Beliefs, N),
+    maplist(=(unknown), Beliefs),
+    numlist(1, N, Columns),
+    online_domain(Columns, Scale, Domain),
+    initial_state(Domain, State),
+    Agent = agent(Scale, Model, E, Cost, Goal, Beliefs, State, []).
+
+goal_check(Scale, Q) :-
+    quality_bounds(Scale, Q, _, _).
+
+%!  agent_beliefs(+Agent, -Beliefs:list) is det.
+%
+%   The belief about each column (`unknown` before it is seen).
+
+agent_beliefs(agent(_, _, _, _, _, Beliefs, _, _), Beliefs).
+
+%!  online_domain(+Columns:list(integer), +Scale, -Domain) is det.
+%
+%   The golog domain of the online robot: `move(X,Y)` for distinct
+%   columns, the sensing action `observe(X)` with `senses(observe(X),
+%   seen(X))`, the fluent `seen(X)` (initially `unknown`).  The caller
+%   unloads it with qgolog_golog_domain:domain_unload/1.
+
+online_domain(Columns, _Scale, Domain) :-
+    must_be(list(integer), Columns),
+    findall(col(C), member(C, Columns), Cols),
+    append(Cols,
+           [ (prim_action(move(X1, Y1)) :- col(X1), col(Y1), X1 \== Y1),
+             (prim_action(observe(X2)) :- col(X2)),
+             (prim_fluent(seen(X3)) :- col(X3)),
+             poss(move(X4, Y4), neg(X4 = Y4)),
+             poss(observe(_), true),
+             senses(observe(X5), seen(X5)),
+             causal_val(move(X7, _), seen(X7), unknown, true),
+             causal_val(move(_, Y7), seen(Y7), unknown, true),
+             (initially(seen(X6), unknown) :- col(X6))
+           ],
+           Clauses),
+    domain_from_clauses(online_blocks, Clauses, Domain).
+
+%!  agent_decision(+Agent, -Decision) is det.
+%
+%   The policy (module documentation): `do(Action)` or `stop(Reason)`,
+%   Reason one of `goal`, `unreachable`, `uncertain`.
+
+agent_decision(Agent, Decision) :-
+    Agent = agent(Scale, Model, E, Cost, Goal, Beliefs, State, Intent),
+    (   nth1(I, Beliefs, unknown)
+    ->  Decision = do(observe(I))
+    ;   maplist(model_dist(Model), Beliefs, Dists),
+        maplist(certain_in_goal(Scale), Dists, Goal)
+    ->  Decision = stop(goal)
+    ;   maplist(model_dist(Model), Beliefs, Dists),
+        robust_plan_distributions(Scale, Dists, Goal, R),
+        (   R.p_success =:= 0
+        ->  Decision = stop(unreachable)
+        ;   R.guaranteed == true
+        ->  R.plan = [Move|_],
+            Decision = do(Move)
+        ;   Intent = [Next|_]
+        ->  Decision = do(Next)
+        ;   best_observation(Agent, R.p_success, Gain, Column),
+            Gain > Cost
+        ->  Decision = do(observe(Column))
+        ;   R.plan = [Move|_]
+        ->  Decision = do(Move)
+        ;   settling_observation(Agent, Column)
+        ->  Decision = do(observe(Column))
+        ;   best_probe(Agent, [Probe|Probes])
+        ->  Decision = do(Probe, agent(Scale, Model, E, Cost, Goal, Beliefs, State, [Probe|Probes]))
+        ;   informative_column(Agent, Column)
+        ->  Decision = do(observe(Column))
+        ;   Decision = stop(uncertain)
+        )
+    ).
+
+model_dist(interval, iv(L, H, _), D) :-
+    uniform_distribution(L, H, D).
+model_dist(probability, pd(D, _), D).
+
+certain_in_goal(Scale, Dist, Goal) :-
+    quality_bounds(Scale, Goal, GL, GH),
+    forall(member(N-_, Dist), ( N >= GL, N =< GH )).
+
+best_observation(Agent, PNow, Gain, Column) :-
+    Agent = agent(_, _, _, _, _, Beliefs, _, _),
+    length(Beliefs, N),
+    findall(G-C,
+            ( between(1, N, C),
+              gain_(Agent, PNow, C, G)
+            ),
+            Pairs),
+    best_gain(Pairs, Gain, Column).
+
+%   The largest gain, the lowest column among equal gains.
+best_gain([G0-C0|Pairs], Gain, Column) :-
+    foldl(better_gain, Pairs, G0-C0, Gain-Column).
+
+better_gain(G-C, G0-C0, B) :-
+    (   G > G0
+    ->  B = G-C
+    ;   B = G0-C0
+    ).
+
+%!  observation_gain(+Agent, +Column, -Gain, -PNow) is det.
+%
+%   PNow is the success probability of the best plan now; Gain the
+%   expected success probability of the best plan after observing Column,
+%   minus PNow.
+
+observation_gain(Agent, Column, Gain, PNow) :-
+    Agent = agent(Scale, Model, _, _, Goal, Beliefs, _, _),
+    maplist(model_dist(Model), Beliefs, Dists),
+    robust_plan_distributions(Scale, Dists, Goal, R),
+    PNow = R.p_success,
+    gain_(Agent, PNow, Column, Gain).
+
+gain_(Agent, PNow, Column, Gain) :-
+    Agent = agent(Scale, Model, E, _, Goal, Beliefs, _, _),
+    observation_outcomes(Agent, Column, Outcomes),
+    foldl(outcome_value(Scale, Model, E, Goal, Beliefs, Column), Outcomes, 0, Expected),
+    Gain is Expected - PNow.
+
+outcome_value(Scale, Model, _E, Goal, Beliefs, Column, PQ-B, V0, V) :-
+    replace_nth1(Column, Beliefs, B, Beliefs1),
+    maplist(model_dist(Model), Beliefs1, Dists),
+    robust_plan_distributions(Scale, Dists, Goal, R),
+    V is V0 + PQ * R.p_success.
+
+%   observation_outcomes(+Agent, +Column, -Outcomes): `P-Belief` for
+%   every quality seen with positive probability, Belief the posterior.
+observation_outcomes(Agent, Column, Outcomes) :-
+    Agent = agent(Scale, Model, E, _, _, Beliefs, _, _),
+    nth1(Column, Beliefs, B),
+    model_dist(Model, B, Dist),
+    scale_quality_names(Scale, Names),
+    findall(PQ-B1,
+            ( member(Q, Names),
+              seen_mass(Scale, E, Q, Dist, PQ),
+              PQ > 0,
+              model_observe(Model, Scale, Q, E, B, B1)
+            ),
+            Outcomes).
+
+seen_mass(Scale, E, Q, Dist, PQ) :-
+    foldl(seen_term(Scale, E, Q), Dist, 0, PQ).
+
+seen_term(Scale, E, Q, N-P, S0, S) :-
+    seen_likelihood(Scale, E, N, Q, L),
+    S is S0 + P * L.
+
+%   best_probe(+Agent, -Actions): the shortest probe, k equal moves from
+%   F to T (k up to the widest quality interval) followed by an
+%   observation of F or T, that settles the question (guaranteed plan or
+%   proven unreachable) with positive probability; among probes of one
+%   length the most likely to settle it, then the first.  Actions are the
+%   moves and the observation.
+best_probe(Agent, Actions) :-
+    Agent = agent(Scale, Model, _, _, _, Beliefs, _, _),
+    length(Beliefs, N),
+    findall(W, ( member(q(_, L, H), Scale.qualities), W is H - L + 1 ), Ws),
+    max_list(Ws, K),
+    between(1, K, Length),
+    findall(V-Probe,
+            ( between(1, N, F),
+              between(1, N, T),
+              F =\= T,
+              nth1(F, Beliefs, BF),
+              model_take_possible(Model, Scale, BF),
+              length(Ms, Length),
+              maplist(=(move(F, T)), Ms),
+              member(C, [F, T]),
+              probe_value(Agent, Ms, C, V),
+              V > 0,
+              append(Ms, [observe(C)], Probe)
+            ),
+            Pairs),
+    Pairs = [V0-P0|Rest],
+    !,
+    foldl(better_probe, Rest, V0-P0, _-Actions).
+
+better_probe(V-M, V0-M0, B) :-
+    (   V > V0
+    ->  B = V-M
+    ;   B = V0-M0
+    ).
+
+%   probe_value(+Agent, +Moves, +Column, -Value): the probability that
+%   Moves (each move's outcome seen; a failed move ends the probe) and
+%   then observing Column settle the question.
+probe_value(Agent, [], Column, Value) :-
+    resolution(Agent, Column, Value).
+probe_value(Agent, [Move|Moves], Column, Value) :-
+    Agent = agent(_, Model, _, _, _, Beliefs, _, _),
+    Move = move(F, _),
+    nth1(F, Beliefs, BF),
+    model_dist(Model, BF, DF),
+    (   DF = [0-P0|_]
+    ->  true
+    ;   P0 = 0
+    ),
+    P1 is 1 - P0,
+    (   P0 > 0
+    ->  agent_after(Move, ok(false), Agent, AgentF),
+        probe_value(AgentF, [], Column, VF)
+    ;   VF = 0
+    ),
+    (   P1 > 0
+    ->  agent_after(Move, ok(true), Agent, AgentT),
+        probe_value(AgentT, Moves, Column, VT)
+    ;   VT = 0
+    ),
+    Value is P0 * VF + P1 * VT.
+
+%   settling_observation(+Agent, -Column): the column whose observation
+%   settles the question most likely (module documentation, rule 7),
+%   if any does with positive probability.
+settling_observation(Agent, Column) :-
+    Agent = agent(_, _, _, _, _, Beliefs, _, _),
+    length(Beliefs, N),
+    findall(P-C,
+            ( between(1, N, C),
+              resolution(Agent, C, P),
+              P > 0
+            ),
+            [P0-C0|Pairs]),
+    foldl(better_gain, Pairs, P0-C0, _-Column).
+
+%   resolution(+Agent, +Column, -P): the probability that observing
+%   Column settles the question: afterwards the best plan is guaranteed
+%   or the goal is proven unreachable.
+resolution(Agent, Column, P) :-
+    Agent = agent(Scale, Model, _, _, Goal, Beliefs, _, _),
+    observation_outcomes(Agent, Column, Outcomes),
+    foldl(settled_mass(Scale, Model, Goal, Beliefs, Column), Outcomes, 0, P).
+
+settled_mass(Scale, Model, Goal, Beliefs, Column, PQ-B, P0, P) :-
+    replace_nth1(Column, Beliefs, B, Beliefs1),
+    maplist(model_dist(Model), Beliefs1, Dists),
+    robust_plan_distributions(Scale, Dists, Goal, R),
+    (   ( R.p_success =:= 0 ; R.p_success =:= 1 )
+    ->  P is P0 + PQ
+    ;   P = P0
+    ).
+
+informative_column(Agent, Column) :-
+    Agent = agent(_, Model, _, _, _, Beliefs, State, _),
+    nth1(Column, Beliefs, B),
+    state_value(State, seen(Column), unknown),
+    observation_outcomes(Agent, Column, Outcomes),
+    model_dist(Model, B, Dist),
+    member(_-B1, Outcomes),
+    model_dist(Model, B1, Dist1),
+    \+ same_support(Dist, Dist1),
+    !.
+
+same_support(D1, D2) :-
+    pairs_keys(D1, K),
+    pairs_keys(D2, K).
+
+%!  agent_after(+Action, +Outcome, +Agent0, -Agent) is det.
+%
+%   The robot's state after Action gave Outcome (`ok(Result)`; module
+%   documentation).
+%
+%   @error qgolog(inconsistent_observation(Q, B)) or
+%   qgolog(inconsistent_outcome(Action, B)) when the outcome is
+%   impossible under the belief (a device that contradicts the model).
+
+agent_after(Action, Outcome, Agent0, Agent) :-
+    Agent0 = agent(Scale, Model, E, Cost, Goal, Beliefs0, State0, Intent0),
+    beliefs_after(Action, Outcome, Scale, Model, E, Beliefs0, Beliefs),
+    State0 = state(Domain, _),
+    domain_update(Domain, Action, Outcome, State0, State),
+    intent_after(Action, Outcome, Intent0, Intent),
+    Agent = agent(Scale, Model, E, Cost, Goal, Beliefs, State, Intent).
+
+beliefs_after(observe(N), ok(Q), Scale, Model, E, Beliefs0, Beliefs) :-
+    nth1(N, Beliefs0, B0),
+    (   B0 == unknown
+    ->  prior_belief(Model, Scale, B1)
+    ;   B1 = B0
+    ),
+    model_observe(Model, Scale, Q, E, B1, B),
+    replace_nth1(N, Beliefs0, B, Beliefs).
+beliefs_after(move(F, T), ok(Moved), Scale, Model, _, Beliefs0, Beliefs) :-
+    nth1(F, Beliefs0, BF0),
+    (   Moved == true
+    ->  scale_top_count(Scale, Top),
+        Max is max(Top, 1) + 1000000,
+        restrict(Model, Scale, move(F, T), 1, Max, BF0, BF1),
+        model_take(Model, Scale, BF1, BF),
+        replace_nth1(F, Beliefs0, BF, Beliefs1),
+        nth1(T, Beliefs1, BT0),
+        model_put(Model, Scale, BT0, BT),
+        replace_nth1(T, Beliefs1, BT, Beliefs)
+    ;   restrict(Model, Scale, move(F, T), 0, 0, BF0, BF),
+        replace_nth1(F, Beliefs0, BF, Beliefs)
+    ).
+
+%   A probe goes on while its moves succeed and it is followed.
+intent_after(move(F, T), ok(true), [move(F, T)|Intent], Intent) :-
+    !.
+intent_after(observe(C), ok(_), [observe(C)|Intent], Intent) :-
+    !.
+intent_after(_, _, _, []).
+
+%   The belief of a column about which nothing is known: every count of
+%   the scale equally possible.
+prior_belief(interval, Scale, iv(0, Top, Q0)) :-
+    scale_top_count(Scale, Top),
+    scale_quality_names(Scale, [Q0|_]).
+prior_belief(probability, Scale, pd(Dist, Q0)) :-
+    scale_top_count(Scale, Top),
+    scale_quality_names(Scale, [Q0|_]),
+    uniform_distribution(0, Top, Dist).
+
+%   restrict(+Model, +Scale, +Why, +Low, +High, +B0, -B): condition the
+%   belief on the count lying in Low..High.
+restrict(interval, Scale, Why, Low, High, B0, B) :-
+    B0 = iv(L0, H0, M0),
+    L is max(L0, Low),
+    H is min(H0, High),
+    (   L =< H
+    ->  interval_degrees(Scale, iv(L, H, M0), Pairs),
+        degrees_main(Pairs, M0, M),
+        B = iv(L, H, M)
+    ;   throw(error(qgolog(inconsistent_outcome(Why, B0)), _))
+    ).
+restrict(probability, Scale, Why, Low, High, B0, B) :-
+    B0 = pd(D0, M0),
+    include(count_between(Low, High), D0, D1),
+    pairs_values(D1, Ps),
+    sum_list(Ps, Z),
+    (   Z > 0
+    ->  maplist(normalised(Z), D1, D),
+        probability_degrees(Scale, pd(D, M0), Pairs),
+        degrees_main(Pairs, M0, M),
+        B = pd(D, M)
+    ;   throw(error(qgolog(inconsistent_outcome(Why, B0)), _))
+    ).
+
+count_between(Low, High, N-_) :-
+    N >= Low,
+    N =< High.
+
+normalised(Z, N-P, N-Q) :-
+    Q is P rdiv Z.
+
+replace_nth1(I, List0, X, List) :-
+    nth1(I, List0, _, Rest),
+    nth1(I, List, X, Rest).
+
+                 /*******************************
+                 *         ENVIRONMENTS         *
+                 *******************************/
+
+%!  device_step(+Scale, +Action, +Device0, -Outcome, -Device) is det.
+%
+%   The environment of a device program (docs/ONLINE.md): `move(F,T)` is
+%   sent as `{"do":"move","from":F,"to":T}` and answered `{"ok":true}` or
+%   `{"ok":false}`; `observe(N)` as `{"do":"observe","column":N}`, answered
+%   `{"quality":Q}` with Q a quality of Scale.  Any other answer is a
+%   fault.  The device term does not change.
+
+device_step(Scale, Action, Device, Outcome, Device) :-
+    action_request(Action, Request),
+    device_request(Device, Request, Reply),
+    reply_outcome(Scale, Action, Reply, Outcome).
+
+action_request(move(F, T), _{do:move, from:F, to:T}).
+action_request(observe(N), _{do:observe, column:N}).
+
+reply_outcome(_, _, fault(Why), fault(Why)).
+reply_outcome(Scale, Action, ok(Dict), Outcome) :-
+    (   get_dict(error, Dict, Msg)
+    ->  Outcome = fault(device_error(Msg))
+    ;   action_reply(Scale, Action, Dict, Result)
+    ->  Outcome = ok(Result)
+    ;   Outcome = fault(bad_reply(Action, Dict))
+    ).
+
+action_reply(_, move(_, _), Dict, Ok) :-
+    get_dict(ok, Dict, Ok),
+    memberchk(Ok, [true, false]).
+action_reply(Scale, observe(_), Dict, Q) :-
+    get_dict(quality, Dict, Text),
+    atom(Text),
+    scale_quality_names(Scale, Names),
+    memberchk(Text, Names),
+    Q = Text.
+
+sim_step(Action, Env0, Outcome, Env) :-
+    sim_env_step(Action, Env0, Outcome, Env).
+
+                 /*******************************
+                 *             RUN              *
+                 *******************************/
+
+%!  online_solve(+Request:dict, -Result:dict) is det.
+%
+%   Run the online robot.  Request keys: `scale`, `goal` (qualities),
+%   `model` (interval|probability), `noise`, `observe_cost`, `max_steps`,
+%   and either `initial` (true counts of the simulated world) with `seed`,
+%   or `device(Command)` with `device_timeout` (seconds).  Result (plain
+%   JSON values): `events`, `final` (true counts, or null when a device
+%   does not tell them), `achieved`, `moves`, `observations`, `stopped`
+%   (goal|unreachable|bound|uncertain|device_fault), `fault` (a sentence,
+%   on a device fault), `goal`, `model`, `noise`.
+
+online_solve(Request, Result) :-
+    must_be(dict, Request),
+    Scale = Request.scale,
+    Goal = Request.goal,
+    get_dict(model, Request, Model),
+    get_dict(noise, Request, Noise),
+    get_dict(observe_cost, Request, Cost),
+    get_dict(max_steps, Request, MaxSteps),
+    online_agent(Scale, Model, Noise, Cost, Goal, Agent0),
+    Agent0 = agent(_, _, _, _, _, _, state(Domain, _), _),
+    setup_call_cleanup(
+        true,
+        run_in_environment(Request, Agent0, Domain, MaxSteps, Run, Final),
+        domain_unload(Domain)),
+    run_result(Request, Run, Final, Result).
+
+run_in_environment(Request, Agent0, Domain, MaxSteps, Run, Final) :-
+    Scale = Request.scale,
+    Options = [max_steps(MaxSteps), domain(Domain)],
+    (   get_dict(device, Request, Command)
+    ->  get_dict(device_timeout, Request, Timeout),
+        setup_call_cleanup(
+            device_open(Command, [timeout(Timeout)], Device),
+            ( online_run(agent_decision, agent_after, device_step(Scale),
+                         Agent0-Device, Options, Run),
+              device_counts(Device, Run, Final)
+            ),
+            device_close(Device))
+    ;   get_dict(seed, Request, Seed),
+        sim_env_initial(Scale, Request.initial, Request.noise, Seed, Env0),
+        online_run(agent_decision, agent_after, sim_step,
+                   Agent0-Env0, Options, Run),
+        run_environment(Run, Env),
+        sim_env_counts(Env, Final)
+    ).
+
+%   Ask the device for its true counts at the end (optional request
+%   {"do":"counts"} -> {"counts":[...]}); null when it cannot tell.
+device_counts(Device, Run, Final) :-
+    run_stopped(Run, Reason),
+    (   Reason \= fault(_),
+        device_request(Device, _{do:counts}, ok(Dict)),
+        get_dict(counts, Dict, Counts),
+        is_list(Counts),
+        maplist(integer, Counts)
+    ->  Final = Counts
+    ;   Final = null
+    ).
+
+run_result(Request, Run, Final, Result) :-
+    Scale = Request.scale,
+    Goal = Request.goal,
+    run_events(Run, Events),
+    run_stopped(Run, Reason),
+    run_agent(Run, Agent),
+    agent_beliefs(Agent, Beliefs),
+    maplist(event_json(Scale, Request.model), Events, JEvents),
+    aggregate_all(count, member(event(_, move(_, _), ok(_), _), Events), Moves),
+    aggregate_all(count, member(event(_, observe(_), sensed(_, _), _), Events), Observations),
+    aggregate_all(count, member(event(_, move(_, _), ok(false), _), Events), Failed),
+    (   is_list(Final), length(Final, N), length(Goal, N)
+    ->  columns_achieved(Scale, Final, Goal, Achieved)
+    ;   Achieved = null
+    ),
+    maplist(belief_json(Scale, Request.model), Beliefs, JBeliefs),
+    stopped_json(Reason, Stopped, Extra),
+    NoiseF is float(Request.noise),
+    Result0 = _{events:JEvents, final:Final, achieved:Achieved,
+                moves:Moves, observations:Observations, failed:Failed,
+                stopped:Stopped, goal:Goal, model:Request.model,
+                noise:NoiseF, believed:JBeliefs},
+    put_dict(Extra, Result0, Result).
+
+stopped_json(fault(Why), device_fault, _{fault:Text}) :-
+    !,
+    fault_text(Why, Text).
+stopped_json(Reason, Reason, _{}).
+
+%!  fault_text(+Why, -Text:string) is det.
+
+fault_text(timeout(T), Text) :-
+    format(string(Text), "the device did not answer within ~w s", [T]).
+fault_text(closed, "the device closed its output (it exited or died)").
+fault_text(malformed(Line), Text) :-
+    format(string(Text), "the device answered with malformed JSON: ~q", [Line]).
+fault_text(device_error(Msg), Text) :-
+    format(string(Text), "the device reported an error: ~w", [Msg]).
+fault_text(bad_reply(Action, Dict), Text) :-
+    with_output_to(string(J), json_dict_text(Dict)),
+    format(string(Text), "the device gave an unexpected answer to ~q: ~s", [Action, J]).
+
+json_dict_text(Dict) :-
+    catch(json_write_dict(current_output, Dict, [width(0)]), _, print(Dict)).
+
+event_json(Scale, Model, event(Step, Action, Outcome0, Agent), J) :-
+    (   Outcome0 = sensed(_, Outcome)
+    ->  true
+    ;   Outcome = Outcome0
+    ),
+    agent_beliefs(Agent, Beliefs),
+    maplist(belief_json(Scale, Model), Beliefs, JB),
+    action_json(Action, Outcome, J0),
+    put_dict(_{step:Step, belief:JB}, J0, J).
+
+action_json(Action, Outcome, J) :-
+    action_fields(Action, J0),
+    (   Outcome = fault(Why)
+    ->  fault_text(Why, Text),
+        J1 = _{fault:Text}
+    ;   Outcome = ok(Result),
+        Action = move(_, _)
+    ->  J1 = _{ok:Result}
+    ;   Outcome = ok(Result)
+    ->  J1 = _{seen:Result}
+    ),
+    put_dict(J1, J0, J).
+
+action_fields(move(F, T), _{action:move, from:F, to:T}).
+action_fields(observe(N), _{action:observe, column:N}).
+
+%   A column's belief as JSON: null (not seen yet), or the possible counts
+%   low..high, the main belief and the degrees (floats).
+belief_json(_, _, unknown, null) :-
+    !.
+belief_json(Scale, Model, B, _{low:L, high:H, main:Main, degrees:Degrees}) :-
+    model_dist(Model, B, Dist),
+    Dist = [L-_|_],
+    last(Dist, H-_),
+    model_main(Model, Scale, B, Main),
+    model_degrees(Model, Scale, B, Pairs),
+    include(positive_pair, Pairs, Positive),
+    maplist(float_pair, Positive, FPairs),
+    dict_pairs(Degrees, _, FPairs).
+
+positive_pair(_-D) :-
+    D > 0.
+
+float_pair(Q-D, Q-F) :-
+    F is float(D).
+
+prolog:message(error(qgolog(online_model(Model)), _)) -->
+    [ 'The online robot needs an exact belief model, interval or probability (got ~q).'-[Model] ].
+prolog:message(error(qgolog(bad_observe_cost(Cost)), _)) -->
+    [ 'Bad observation cost ~q: it must be a number at least 0.'-[Cost] ].
+prolog:message(error(qgolog(inconsistent_outcome(Action, Belief)), _)) -->
+    [ 'The outcome of ~q is impossible under the belief ~q.'-[Action, Belief] ].

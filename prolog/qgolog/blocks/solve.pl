@@ -1,0 +1,147 @@
+:- module(qgolog_blocks_solve,
+          [ solve/2,                    % +Request, -Result
+            plan_beliefs/7,             % +Model, +Scale, +Observed, +Priors, +Plan, -Beliefs, -Steps
+            belief_row/4                % +Model, +Scale, +Beliefs, -DegreeDicts
+          ]).
+
+/** <module> One moving-blocks scenario, end to end
+
+solve/2 is the pipeline behind `qgolog solve` and the web explorer's
+`/api/solve`: observe the true counts as qualities, plan on beliefs with the
+chosen planner, replay the plan through the belief model (the beliefs the
+robot ends with, and the trace), and run the plan open loop in the
+simulated world (final true counts, failed moves, achievement).
+
+The result is a dict with plain JSON values (atoms, numbers, booleans,
+lists), as documented in docs/INTERFACES.md.
+*/
+
+:- use_module(library(error)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(pairs)).
+:- use_module(library(qgolog/qbelief/scale)).
+:- use_module(library(qgolog/qbelief/model)).
+:- use_module(library(qgolog/blocks/world)).
+:- use_module(library(qgolog/blocks/scenario)).
+:- use_module(library(qgolog/blocks/planners)).
+
+%!  solve(+Request:dict, -Result:dict) is det.
+%
+%   Solve the scenario of Request (see qgolog_blocks_scenario:check_request/2).
+%
+%   @error qgolog(bad_scenario(_,_)) for bad input; the planners' errors.
+
+solve(Request0, Result) :-
+    check_request(Request0, Request),
+    _{scale:Scale, initial:Initial, goal:Goal, planner:Planner,
+      model:Model, trace:Trace} :< Request,
+    observe_counts(Scale, Initial, Observed),
+    plan_scenario(Request, Observed, Planned),
+    Plan = Planned.plan,
+    request_priors(Request, Observed, Priors),
+    plan_beliefs(Model, Scale, Observed, Priors, Plan, Final, Steps),
+    maplist(model_main(Model, Scale), Final, Believed),
+    execute_plan(Initial, Plan, Counts, Failed),
+    columns_achieved(Scale, Counts, Goal, Achieved),
+    maplist(move_pair, Plan, Pairs),
+    length(Plan, Moves),
+    Result0 = _{initial:Initial, observed:Observed, goal:Goal,
+                scale:Scale.name, model:Model, planner:Planner,
+                plan:Pairs, moves:Moves, reached:Planned.reached,
+                believed:Believed, final:Counts, failed:Failed,
+                achieved:Achieved},
+    del_dict(plan, Planned, _, Extra0),
+    del_dict(reached, Extra0, _, Extra),
+    Result1 = Result0.put(Extra),
+    (   Trace == true
+    ->  trace_steps(Model, Scale, Initial, Plan, Steps, TraceList),
+        Result = Result1.put(trace, TraceList)
+    ;   Result = Result1
+    ).
+
+move_pair(move(From, To), [From, To]).
+
+%   One prior per column: `uniform`, or Count-Weight pairs from the
+%   request's "prior" entry (checked by the model).
+request_priors(Request, Observed, Priors) :-
+    (   get_dict(prior, Request, Priors0)
+    ->  Priors = Priors0
+    ;   maplist(uniform_prior, Observed, Priors)
+    ).
+
+uniform_prior(_, uniform).
+
+%!  plan_beliefs(+Model, +Scale, +Observed, +Priors, +Plan, -Beliefs, -Steps) is det.
+%
+%   Replay Plan through belief model Model (qgolog_qbelief_model) from the
+%   observed qualities (and priors: `uniform` or Count-Weight pairs, one
+%   per column).  Beliefs are the final beliefs, Steps the list of
+%   belief vectors after each step, the start first.
+%
+%   @error domain_error(possible_move, Move) if the paper model's
+%   precondition fails for a move.
+
+plan_beliefs(Model, Scale, Observed, Priors, Plan, Beliefs, [B0|Steps]) :-
+    maplist(initial_belief(Model, Scale), Observed, Priors, B0),
+    foldl(belief_step(Model, Scale), Plan, Steps, B0, Beliefs).
+
+initial_belief(Model, Scale, Quality, Prior, Belief) :-
+    (   Prior == uniform
+    ->  Options = []
+    ;   Options = [prior(Prior)]
+    ),
+    model_initial(Model, Scale, Quality, Options, Belief).
+
+belief_step(Model, Scale, Move, Bs, Bs0, Bs) :-
+    Move = move(From, To),
+    nth1(From, Bs0, BF0),
+    (   model_take_possible(Model, Scale, BF0)
+    ->  true
+    ;   domain_error(possible_move, Move)
+    ),
+    model_take(Model, Scale, BF0, BF),
+    replace_nth1(From, Bs0, BF, Bs1),
+    nth1(To, Bs1, BT0),
+    model_put(Model, Scale, BT0, BT),
+    replace_nth1(To, Bs1, BT, Bs).
+
+replace_nth1(I, List0, X, List) :-
+    nth1(I, List0, _, Rest),
+    nth1(I, List, X, Rest).
+
+%!  belief_row(+Model, +Scale, +Beliefs, -DegreeDicts) is det.
+%
+%   One dict `quality: degree` (floats) per column.
+
+belief_row(Model, Scale, Beliefs, Dicts) :-
+    maplist(belief_dict(Model, Scale), Beliefs, Dicts).
+
+belief_dict(Model, Scale, B, Dict) :-
+    model_degrees(Model, Scale, B, Pairs0),
+    maplist(float_degree, Pairs0, Pairs),
+    dict_pairs(Dict, _, Pairs).
+
+float_degree(Q-D, Q-F) :-
+    F is float(D).
+
+trace_steps(Model, Scale, Initial, Plan, Steps, Trace) :-
+    Steps = [B0|Rest],
+    step_dict(Model, Scale, 0, null, B0, Initial, false, T0),
+    trace_rest(Plan, Rest, Model, Scale, 1, Initial, Ts),
+    Trace = [T0|Ts].
+
+trace_rest([], [], _, _, _, _, []).
+trace_rest([Move|Moves], [Bs|Bss], Model, Scale, K, Counts0, [T|Ts]) :-
+    execute_move(Move, Counts0, Counts, Ok),
+    (   Ok == true -> Failed = false ; Failed = true ),
+    move_pair(Move, Pair),
+    step_dict(Model, Scale, K, Pair, Bs, Counts, Failed, T),
+    K1 is K + 1,
+    trace_rest(Moves, Bss, Model, Scale, K1, Counts, Ts).
+
+step_dict(Model, Scale, K, Action, Bs, Counts, Failed, Dict) :-
+    maplist(model_main(Model, Scale), Bs, Believed),
+    belief_row(Model, Scale, Bs, Degrees),
+    Dict = _{step:K, action:Action, believed:Believed, degrees:Degrees,
+             counts:Counts, failed:Failed}.

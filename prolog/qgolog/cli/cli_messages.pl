@@ -1,0 +1,15 @@
+:- module(qgolog_cli_messages, []).
+
+/** <module> Messages of the command line front end
+
+Renders the errors raised by the CLI itself as one sentence each.  Errors of
+lower layers carry their own prolog:message//1 clauses beside the code that
+raises them.
+*/
+
+:- multifile prolog:message//1.
+
+prolog:message(error(qgolog(unknown_command(Cmd)), _)) -->
+    [ 'Unknown command "~w"; try "qgolog help".'-[Cmd] ].
+prolog:message(error(qgolog(cli(Message)), _)) -->
+    [ '~w'-[Message] ].

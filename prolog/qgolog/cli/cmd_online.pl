@@ -1,0 +1,330 @@
+:- module(qgolog_cli_online,
+          [ cmd_online/1                % +Argv
+          ]).
+
+/** <module> qgolog online: act, sense and replan against a world or a device
+
+    qgolog online --initial 5,3,0,7,10 --goal L,Z,S,S,L
+    qgolog online --initial 5,3,0,7,10 --goal L,Z,S,S,L --noise 0.1 --seed 7 --model probability
+    qgolog online --scenario s.json --device 'python3 examples/device_sim.py --initial 5,3,0,7,10'
+
+Exit status: 0 when the goal is reached (the robot is certain), 1 when
+the run stops otherwise (unreachable, step bound, uncertain), 2 for bad
+flags or a device fault (the run up to the fault is printed first).
+*/
+
+:- use_module(library(main)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(option)).
+:- use_module(library(http/json)).
+:- use_module(library(qgolog/qbelief/scale)).
+:- use_module(library(qgolog/qbelief/noise)).
+:- use_module(library(qgolog/blocks/scenario)).
+:- use_module(library(qgolog/blocks/online)).
+:- use_module(library(qgolog/approach/sim)).
+:- use_module(library(qgolog/cli/qgolog)).
+:- use_module(library(qgolog/cli/scenario_flags)).
+
+opt_type(initial,        initial,        atom).
+opt_type(goal,           goal,           atom).
+opt_type(goal_counts,    goal_counts,    atom).
+opt_type(scenario,       scenario,       file(read)).
+opt_type(scale,          scale,          file(read)).
+opt_type(noise,          noise,          number).
+opt_type(seed,           seed,           integer).
+opt_type(model,          model,          atom).
+opt_type(max_steps,      max_steps,      nonneg).
+opt_type(observe_cost,   observe_cost,   number).
+opt_type(format,         format,         oneof([text, json])).
+opt_type(device,         device,         atom).
+opt_type(device_timeout, device_timeout, number).
+opt_type(domain,         domain,         file(read)).
+opt_type(proc,           proc,           atom).
+opt_type(distance,       distance,       nonneg).
+opt_type(slip,           slip,           number).
+
+opt_help(help(usage), " online [--initial C1,..] --goal Q1,.. [--scenario FILE] [--device CMD] [options]").
+opt_help(initial,        "True initial counts of the simulated world, e.g. 5,3,0,7,10").
+opt_help(goal,           "Goal qualities (full names or first letters), e.g. L,Z,S,S,L").
+opt_help(goal_counts,  "A goal configuration of counts the robot observes").
+opt_help(scenario,       "A scenario JSON file (flags given as well override it)").
+opt_help(scale,          "A scale JSON file (default: the paper's zero/small/medium/large)").
+opt_help(noise,          "Observation noise E, 0 =< E < 0.5: at an interval border the neighbouring quality is seen with probability E (default 0)").
+opt_help(seed,           "Random seed of the simulated world's noisy sensor (default 1)").
+opt_help(model,          "Belief model: interval (default) or probability").
+opt_help(max_steps,    "Most actions (moves and observations) to do (default 100)").
+opt_help(observe_cost, "Cost of one observation, in probability of success (default 0.05)").
+opt_help(format,         "Output format: text (default) or json").
+opt_help(device,         "A device program to act on instead of the simulated world; split into words, no shell").
+opt_help(device_timeout, "Seconds to wait for each device answer (default 5)").
+opt_help(domain,         "Run a procedure of this domain file online against the approach simulator (e.g. domains/approach.pl)").
+opt_help(proc,           "With --domain: the procedure to run (default careful)").
+opt_help(distance,       "With --domain: the true initial distance of the object, in steps (default 8)").
+opt_help(slip,           "With --domain: probability that a step forward slips (default 0)").
+
+%!  cmd_online(+Argv:list(atom)) is det.
+%
+%   @throws qgolog_exit(1) when the run ends without reaching the goal,
+%   qgolog_exit(2) on a device fault; error terms for bad flags.
+
+cmd_online(Argv) :-
+    argv_options(Argv, Positional, Options, []),
+    (   Positional == []
+    ->  true
+    ;   format(string(Msg), "online takes no positional arguments (got ~w).", [Positional]),
+        cli_fail(Msg)
+    ),
+    option(format(Format), Options, text),
+    (   domain_run(Options, File, Proc, DOptions)
+    ->  approach_online(File, Proc, DOptions, Result),
+        print_domain_result(Format, Result),
+        domain_exit_status(Result.stopped, Status)
+    ;   request_from_options(Options, Request),
+        online_solve(Request, Result),
+        print_result(Format, Result),
+        exit_status(Result.stopped, Status)
+    ),
+    (   Status =:= 0
+    ->  true
+    ;   throw(qgolog_exit(Status))
+    ).
+
+domain_exit_status("final", 0) :- !.
+domain_exit_status(_, 1).
+
+%   domain_run(+Options, -File, -Proc, -DomainOptions): a --domain run,
+%   or a --scenario file with a "domain" entry (scenarios/approach.json).
+domain_run(Options, File, Proc, DOptions) :-
+    (   option(domain(File0), Options)
+    ->  Base = _{}
+    ;   option(scenario(SFile), Options),
+        json_file_dict(SFile, scenario, Base),
+        is_dict(Base),
+        get_dict(domain, Base, File1)
+    ->  forall(get_dict(K, Base, _), approach_key(K, SFile)),
+        file_directory_name(SFile, Dir),
+        directory_file_path(Dir, '..', Top),
+        (   exists_file(File1)
+        ->  File0 = File1
+        ;   directory_file_path(Top, File1, File0)
+        )
+    ),
+    File = File0,
+    dict_default(proc, Base, careful, Proc0),
+    option(proc(ProcText), Options, Proc0),
+    (   atom(ProcText), catch(term_to_atom(Proc, ProcText), _, fail), callable(Proc)
+    ->  true
+    ;   Proc = ProcText
+    ),
+    findall(O, domain_option(Options, Base, O), DOptions).
+
+approach_key(K, File) :-
+    (   memberchk(K, [domain, proc, distance, slip, noise, seed, max_steps, name, description])
+    ->  true
+    ;   format(string(Msg), "Scenario ~w: unknown key \"~w\" for a domain run.", [File, K]),
+        cli_fail(Msg)
+    ).
+
+domain_option(Options, Base, O) :-
+    member(K, [distance, slip, noise, seed, max_steps]),
+    Flag =.. [K, V],
+    (   option(Flag, Options)
+    ->  true
+    ;   get_dict(K, Base, V)
+    ),
+    O =.. [K, V].
+
+print_domain_result(json, Result) :-
+    json_write_dict(current_output, Result, [width(0)]),
+    nl.
+print_domain_result(text, Result) :-
+    format("~w~t~6|~w~t~26|~w~t~36|~w~n", [step, action, result, 'state after (fluents)']),
+    forall(member(E, Result.events),
+           ( state_text(E.state, ST),
+             format("~w~t~6|~w~t~26|~w~t~36|~w~n", [E.step, E.action, E.result, ST]) )),
+    format("Stopped: ~w~nTrue distance at the end: ~w; holding the object: ~w; steps: ~w~n",
+           [Result.stopped, Result.distance, Result.holding, Result.steps]).
+
+state_text(State, Text) :-
+    dict_pairs(State, _, Pairs),
+    exclude(zero_value, Pairs, Shown),
+    maplist(pair_text, Shown, Parts),
+    atomic_list_concat(Parts, ' ', Text).
+
+zero_value(_-V) :-
+    number(V),
+    V =:= 0.
+
+pair_text(K-V, T) :-
+    (   float(V)
+    ->  format(atom(T), "~w=~2f", [K, V])
+    ;   format(atom(T), "~w=~w", [K, V])
+    ).
+
+exit_status(goal, 0) :- !.
+exit_status(device_fault, 2) :- !.
+exit_status(_, 1).
+
+request_from_options(Options, Request) :-
+    (   option(scenario(File), Options)
+    ->  scenario_file_dict(File, Base)
+    ;   Base = _{}
+    ),
+    (   option(scale(ScaleFile), Options)
+    ->  scale_from_file(ScaleFile, Scale0),
+        B1 = Base.put(scale, Scale0)
+    ;   B1 = Base
+    ),
+    scenario_flags(Options, [initial, goal, goal_counts, noise, seed, model], B1, B2),
+    (   option(device(Command), Options)
+    ->  Device = device(Command)
+    ;   Device = none
+    ),
+    (   get_dict(initial, B2, _)
+    ->  true
+    ;   Device = device(_)
+    ->  true
+    ;   cli_fail("Give the initial counts with --initial C1,C2,... or a --scenario file (or a --device).")
+    ),
+    checked_request(B2, Device, R0),
+    dict_default(model, B2, interval, Model0),
+    model_atom(Model0, Model),
+    dict_default(noise, B2, 0, Noise0),
+    noise_value(Noise0, _),
+    dict_default(seed, B2, 1, Seed),
+    (   integer(Seed)
+    ->  true
+    ;   format(string(SMsg), "Bad seed ~q: it must be an integer.", [Seed]),
+        cli_fail(SMsg)
+    ),
+    option(max_steps(MaxSteps), Options, 100),
+    option(observe_cost(Cost), Options, 0.05),
+    (   Cost >= 0
+    ->  true
+    ;   format(string(CMsg), "Bad observation cost ~w: it must be at least 0.", [Cost]),
+        cli_fail(CMsg)
+    ),
+    option(device_timeout(Timeout), Options, 5),
+    (   Timeout > 0
+    ->  true
+    ;   format(string(TMsg), "Bad device timeout ~w: it must be a positive number of seconds.", [Timeout]),
+        cli_fail(TMsg)
+    ),
+    R1 = R0.put(_{model:Model, noise:Noise0, seed:Seed, max_steps:MaxSteps,
+                  observe_cost:Cost}),
+    (   Device = device(Cmd)
+    ->  Request = R1.put(_{device:Cmd, device_timeout:Timeout})
+    ;   Request = R1
+    ).
+
+dict_default(Key, Dict, Default, Value) :-
+    (   get_dict(Key, Dict, V)
+    ->  Value = V
+    ;   Value = Default
+    ).
+
+model_atom(Model0, Model) :-
+    (   atomic(Model0),
+        atom_string(Model, Model0),
+        memberchk(Model, [interval, probability])
+    ->  true
+    ;   format(string(Msg), "Unknown model ~w for online: use interval or probability.", [Model0]),
+        cli_fail(Msg)
+    ).
+
+%   The scenario check (qgolog_blocks_scenario) wants initial counts; with a
+%   device and none given, the goal alone is checked (the device holds
+%   the truth).
+checked_request(B, Device, Request) :-
+    B1 = B.put(model, paper),
+    (   get_dict(initial, B1, _)
+    ->  scenario_from_json(B1, Request)
+    ;   Device = device(_),
+        (   get_dict(goal, B1, Goal)
+        ->  is_list(Goal),
+            length(Goal, N)
+        ;   get_dict(goal_counts, B1, GC),
+            is_list(GC),
+            length(GC, N)
+        )
+    ->  length(Zeros, N),
+        maplist(=(0), Zeros),
+        scenario_from_json(B1.put(initial, Zeros), Request0),
+        del_dict(initial, Request0, _, Request)
+    ;   cli_fail("Give the goal with --goal Q1,Q2,... or a --scenario file.")
+    ).
+
+                 /*******************************
+                 *            OUTPUT            *
+                 *******************************/
+
+print_result(json, Result) :-
+    json_write_dict(current_output, Result, [width(0)]),
+    nl.
+print_result(text, Result) :-
+    atomic_list_concat(Result.goal, ' ', GoalText),
+    format("Online run (~w model, noise ~w); goal: ~w~n", [Result.model, Result.noise, GoalText]),
+    format("~w~t~6|~w~t~20|~w~t~30|~w~n", [step, action, result, 'belief after (possible counts, main belief, degrees)']),
+    forall(member(E, Result.events), print_event(E)),
+    fault_suffix(Result, Suffix),
+    format("Stopped: ~w~w~n", [Result.stopped, Suffix]),
+    (   Result.final == null
+    ->  format("Final true counts: unknown (the device did not tell them)~n", [])
+    ;   atomic_list_concat(Result.final, ' ', FinalText),
+        maplist(yes_no, Result.achieved, YN),
+        atomic_list_concat(YN, ' ', AchText),
+        format("Final true counts: ~w~nAchieved: ~w~n", [FinalText, AchText])
+    ),
+    format("Moves: ~w (failed: ~w), observations: ~w~n",
+           [Result.moves, Result.failed, Result.observations]).
+
+fault_suffix(Result, Text) :-
+    (   get_dict(fault, Result, F)
+    ->  format(string(Text), " (~w)", [F])
+    ;   Text = ""
+    ).
+
+yes_no(true, yes).
+yes_no(false, no).
+
+print_event(E) :-
+    (   E.action == move
+    ->  format(atom(A), "move(~w,~w)", [E.from, E.to]),
+        (   get_dict(ok, E, Ok)
+        ->  ( Ok == true -> Res = ok ; Res = failed )
+        ;   Res = fault
+        )
+    ;   format(atom(A), "observe(~w)", [E.column]),
+        (   get_dict(seen, E, Seen)
+        ->  Res = Seen
+        ;   Res = fault
+        )
+    ),
+    maplist(belief_text, E.belief, Texts),
+    atomic_list_concat(Texts, ' | ', Line),
+    format("~w~t~6|~w~t~20|~w~t~30|~w~n", [E.step, A, Res, Line]).
+
+belief_text(null, '?') :-
+    !.
+belief_text(B, Text) :-
+    (   B.low =:= B.high
+    ->  format(atom(Range), "~w", [B.low])
+    ;   format(atom(Range), "~w..~w", [B.low, B.high])
+    ),
+    dict_pairs(B.degrees, _, Pairs),
+    (   Pairs = [_]
+    ->  initial_upper(B.main, M),
+        format(atom(Text), "~w ~w", [Range, M])
+    ;   maplist(degree_text, Pairs, DTs),
+        atomic_list_concat(DTs, ' ', DT),
+        format(atom(Text), "~w ~w", [Range, DT])
+    ).
+
+degree_text(Q-D, T) :-
+    initial_upper(Q, U),
+    format(atom(T), "~w ~2f", [U, D]).
+
+initial_upper(Q, U) :-
+    sub_atom(Q, 0, 1, _, L),
+    upcase_atom(L, U).

@@ -1,0 +1,124 @@
+:- module(qgolog_cli,
+          [ qgolog_main/2,              % +Argv, -ExitStatus
+            cli_fail/1,                 % +Message
+            cli_output_file/1           % +File
+          ]).
+
+/** <module> The qgolog command line: one clause per subcommand
+
+Each subcommand lives in a module of its own under `prolog/qgolog/cli/` and exports
+`cmd_<name>(+Argv)`.  A subcommand returns normally for exit status 0, throws
+`qgolog_exit(Status)` to end with another status, or throws an error term,
+which is printed as one sentence (via print_message/2) with exit status 2.
+*/
+
+:- use_module(library(lists)).
+:- use_module(library(qgolog/cli/help)).
+:- use_module(library(qgolog/cli/cli_messages)).
+
+%!  qgolog_main(+Argv:list(atom), -Status:integer) is det.
+%
+%   Run the subcommand named by the head of Argv.  Errors never escape:
+%   they are printed and turned into exit status 2.
+
+qgolog_main(Argv, Status) :-
+    catch(dispatch(Argv), Caught, caught_status(Caught, Status)),
+    (   var(Status)
+    ->  Status = 0
+    ;   true
+    ).
+
+caught_status(qgolog_exit(Status), Status) :-
+    !.
+caught_status(unwind(halt(Status)), Status) :-
+    !.
+caught_status(E, 2) :-
+    print_message(error, E).
+
+dispatch([]) :-
+    !,
+    usage(user_error),
+    throw(qgolog_exit(2)).
+dispatch([Cmd|Args]) :-
+    (   command(Cmd, Module, Pred)
+    ->  load_command_module(Module),
+        (   Args = [Flag],
+            help_flag(Flag)
+        ->  command_help(current_output, Cmd, Module)
+        ;   call(Module:Pred, Args)
+        )
+    ;   help_word(Cmd)
+    ->  usage(user_output)
+    ;   throw(error(qgolog(unknown_command(Cmd)), _))
+    ).
+
+%   argv_options/4 answers these (alone) with usage and halt(0), which
+%   would end the whole process when qgolog_main/2 runs in-process.
+help_flag('--help').
+help_flag('-h').
+help_flag('-?').
+
+help_word(help).
+help_word('--help').
+help_word('-h').
+
+%!  command(?Name, ?Module, ?Predicate) is nondet.
+%
+%   The subcommands.  Modules are loaded when the command is used.
+
+command(run,        qgolog_cli_run,        cmd_run).
+command(paper,      qgolog_cli_paper,      cmd_paper).
+command(beliefs,    qgolog_cli_beliefs,    cmd_beliefs).
+command(solve,      qgolog_cli_solve,      cmd_solve).
+command(online,     qgolog_cli_online,     cmd_online).
+command(serve,      qgolog_cli_serve,      cmd_serve).
+command(figure,     qgolog_cli_figure,     cmd_figure).
+command(experiment, qgolog_cli_experiment, cmd_experiment).
+
+load_command_module(Module) :-
+    atom_concat(qgolog_cli_, Base, Module),
+    atom_concat('qgolog/cli/cmd_', Base, Path),
+    use_module(library(Path)).
+
+usage(Stream) :-
+    format(Stream, "usage: qgolog COMMAND [OPTIONS]   (qgolog COMMAND --help for its options)~n~n", []),
+    forall(command_summary(Cmd, Text),
+           format(Stream, "  ~w~t~14|~w~n", [Cmd, Text])).
+
+command_summary(run,        "run a procedure of a domain file offline").
+command_summary(paper,      "the paper's Tables 1-5, recomputed").
+command_summary(beliefs,    "belief degrees for a column first seen with N blocks").
+command_summary(solve,      "plan one moving-blocks scenario and run it in the world").
+command_summary(online,     "act, sense and replan against a world or a device").
+command_summary(serve,      "the web explorer").
+command_summary(figure,     "write the paper's figures as SVG").
+command_summary(experiment, "exact success rates over all scenarios").
+
+%!  cli_fail(+Message) is det.
+%
+%   End the command with exit status 2 and the one-line Message, a
+%   string or `format(Format, Args)`.
+
+cli_fail(format(Format, Args)) :-
+    !,
+    format(string(Message), Format, Args),
+    throw(error(qgolog(cli(Message)), _)).
+cli_fail(Message) :-
+    throw(error(qgolog(cli(Message)), _)).
+
+%!  cli_output_file(+File) is det.
+%
+%   Check that File can be written: not a directory, in a directory
+%   that exists and is writable; else end with exit status 2 and one
+%   sentence.
+
+cli_output_file(File) :-
+    (   exists_directory(File)
+    ->  cli_fail(format("Cannot write ~w: it is a directory.", [File]))
+    ;   file_directory_name(File, Dir),
+        \+ exists_directory(Dir)
+    ->  cli_fail(format("Cannot write ~w: there is no directory ~w.", [File, Dir]))
+    ;   access_file(File, write)
+    ->  true
+    ;   cli_fail(format("Cannot write ~w: permission denied.", [File]))
+    ).
