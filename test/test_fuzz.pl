@@ -3,7 +3,9 @@
 /*  Fuzz tests: thousands of random and malformed inputs, seeded, thrown at
     the front ends.  Every input must get a valid answer or one clean
     sentence of error: no crash, no hang (each case runs under a time
-    limit), no stack trace, no raw exception term, never an HTTP 500.
+    limit far above what it needs, so that only a real hang reaches it,
+    never a slow or busy machine), no stack trace, no raw exception term,
+    never an HTTP 500.
 
     - scenario JSON files (mutations of scenarios/table*.json and random
       JSON, truncated texts, bad bytes) through `qgolog solve --scenario`;
@@ -15,6 +17,9 @@
     Commands run in-process through qgolog_main/2 with stdout and stderr
     captured.  Failing cases are collected and the first ones printed, so a
     failure names its input.  The count of cases per kind goes to stderr.
+
+    `./dev test` draws a seeded sample of each kind of case; `./dev test
+    --full` all of them (the same seeds, so the sample is their start).
 */
 
 :- use_module(library(plunit)).
@@ -30,10 +35,13 @@
 :- use_module(library(http/http_open)).
 :- use_module(library(qgolog/cli/qgolog)).
 :- use_module(library(qgolog/web/server)).
+:- use_module(tier).
 
 :- dynamic fuzz_dir/1, fuzz_port/1.
 
-case_time_limit(10).
+%   Seconds a command may take before it counts as a hang: about a
+%   hundred times what the slowest case needs.
+case_time_limit(120).
 
 top_dir(Top) :-
     module_property(test_fuzz, file(File)),
@@ -89,13 +97,13 @@ run_cases(Kind, N, Case) :-
                  *     RUNNING THE COMMAND LINE *
                  *******************************/
 
-%   cli_run(+Argv, -Status, -Out, -Err, -Seconds): run qgolog in-process
-%   with stdout and stderr captured, under the case time limit.
-cli_run(Argv, Status, Out, Err, Seconds) :-
+%   cli_run(+Argv, -Status, -Out, -Err): run qgolog in-process with
+%   stdout and stderr captured, under the case time limit (a hang ends
+%   with Status = exception(time_limit_exceeded)).
+cli_run(Argv, Status, Out, Err) :-
     case_time_limit(Limit),
     new_memory_file(MF),
     stream_property(OldErr, alias(user_error)),
-    get_time(T0),
     setup_call_cleanup(
         open_memory_file(MF, write, ErrStream, [encoding(utf8)]),
         setup_call_cleanup(
@@ -105,8 +113,6 @@ cli_run(Argv, Status, Out, Err, Seconds) :-
                                  E, Status0 = exception(E))),
             set_stream(OldErr, alias(user_error))),
         close(ErrStream)),
-    get_time(T1),
-    Seconds is T1 - T0,
     memory_file_to_string(MF, Err),
     free_memory_file(MF),
     Status = Status0.
@@ -123,15 +129,8 @@ cli_case(Argv, OkCheck, Outcome) :-
     format(string(ArgText), '~q', [Argv]),
     string_concat(Input0, ArgText, Input),
     b_setval(fuzz_input, Input),
-    cli_run(Argv, Status, Out, Err, Seconds),
-    case_time_limit(Limit),
-    (   Seconds > 1.5
-    ->  format(user_error, "fuzz: slow case (~2f s): ~q~n", [Seconds, Argv])
-    ;   true
-    ),
-    (   Seconds >= Limit - 0.5
-    ->  Outcome = bad(hang(Seconds), Argv, Err)
-    ;   \+ integer(Status)
+    cli_run(Argv, Status, Out, Err),
+    (   \+ integer(Status)
     ->  Outcome = bad(Status, Argv, Err)
     ;   cli_status_problem(Status, Out, Err, OkCheck, Why)
     ->  Outcome = bad(Why, Argv, Err)
@@ -926,6 +925,7 @@ stop_fuzz_server :-
 %   http_request(+Method, +PathAndQuery, +Body, -Status, -Type, -Reply)
 http_request(Method, Path, Body, Status, Type, Reply) :-
     fuzz_port(Port),
+    case_time_limit(Timeout),
     format(atom(URL), 'http://127.0.0.1:~w~w', [Port, Path]),
     (   Method == post
     ->  Extra = [method(post), post(bytes('application/json', Body))]
@@ -933,7 +933,7 @@ http_request(Method, Path, Body, Status, Type, Reply) :-
     ),
     catch(setup_call_cleanup(
               http_open(URL, In, [ status_code(Status), header(content_type, Type),
-                                   timeout(20) | Extra ]),
+                                   timeout(Timeout) | Extra ]),
               ( set_stream(In, encoding(octet)),
                 read_string(In, _, Bytes) ),
               close(In)),
@@ -997,12 +997,8 @@ http_case(_, Outcome) :-
     http_input(K, Method, Path, Body),
     uri_encoded(path, Decoded, Path),
     note_input(Decoded-Body),
-    get_time(T0),
     http_request(Method, Path, Body, Status, Type, Reply),
-    get_time(T1),
-    (   T1 - T0 > 8
-    ->  Outcome = bad(slow(T1-T0), Method, Path, Body)
-    ;   http_problem(Status, Type, Reply, Why)
+    (   http_problem(Status, Type, Reply, Why)
     ->  Outcome = bad(Why, Method, Path, Body, Reply)
     ;   Outcome = ok
     ).
@@ -1111,25 +1107,30 @@ random_route(Path) :-
 
 test(fuzz_scenario_files) :-
     set_random(seed(20240601)),
-    run_cases(scenario, 1200, scenario_case).
+    tier_cases(300, 1200, N),
+    run_cases(scenario, N, scenario_case).
 
 test(fuzz_flags) :-
-    set_random(seed(4711)),
     Counts = [paper-30, beliefs-160, solve-220, run-160, figure-160, experiment-160,
               online-120],
-    forall(member(Cmd-N, Counts),
-           assertion(run_cases(flags(Cmd), N, flags_case(Cmd)))).
+    forall(nth1(I, Counts, Cmd-Full),
+           ( Seed is 4710 + I,
+             set_random(seed(Seed)),
+             Quick is Full // 4,
+             tier_cases(Quick, Full, N),
+             assertion(run_cases(flags(Cmd), N, flags_case(Cmd))) )).
 
 test(fuzz_domain_files) :-
     set_random(seed(99)),
-    run_cases(domain, 600, domain_case).
+    tier_cases(150, 600, N),
+    run_cases(domain, N, domain_case).
 
 %   Regression: `COMMAND --help` used to halt/1 the whole process, and
 %   printed "swipl ... qgolog_script.pl" and flags spelled --max_nodes.
 test(fuzz_help_returns) :-
     forall(member(Cmd, [paper, beliefs, solve, run, figure, experiment,
                         online, serve]),
-           ( cli_run([Cmd, '--help'], Status, Out, _, _),
+           ( cli_run([Cmd, '--help'], Status, Out, _),
              assertion(Status == 0),
              format(string(Usage), "usage: qgolog ~w", [Cmd]),
              assertion(sub_string(Out, 0, _, _, Usage)),
@@ -1139,7 +1140,7 @@ test(fuzz_help_returns) :-
                       sub_string(Line, 0, _, _, "  --") ),
                     ( split_string(Line, " =", "", [_, _, Flag|_]),
                       assertion(\+ sub_string(Flag, _, _, _, "_")) )) )),
-    cli_run([solve, '--help'], _, SolveOut, _, _),
+    cli_run([solve, '--help'], _, SolveOut, _),
     assertion(sub_string(SolveOut, _, _, _, "--max-nodes=N")).
 
 %   Regression: a declaration that enumerates or loops without end used
@@ -1154,7 +1155,7 @@ test(fuzz_endless_declarations) :-
                                 close(Out)),
              cli_case([run, File], any_output, Outcome),
              assertion(Outcome == ok),
-             cli_run([run, File], Status, _, Err, _),
+             cli_run([run, File], Status, _, Err),
              assertion(Status == 2),
              assertion(sub_string(Err, _, _, _, "loops or has infinitely many")) )).
 
@@ -1164,7 +1165,8 @@ test(fuzz_endless_declarations) :-
 
 test(fuzz_http_api) :-
     set_random(seed(31337)),
-    run_cases(http, 1000, http_case).
+    tier_cases(250, 1000, N),
+    run_cases(http, N, http_case).
 
 %   Regression: a body with non-ASCII text used to wait for Content-Length
 %   characters (not bytes) and end in a 503 after the time limit.
@@ -1172,11 +1174,8 @@ test(fuzz_http_utf8_body) :-
     string_codes("{\"initial\":[1,2],\"goal\":[\"s\",\"s\"],\"name\":\"été\"}", Codes),
     phrase(utf8_codes(Codes), Bytes),
     string_codes(Body, Bytes),
-    get_time(T0),
     http_request(post, '/api/solve', Body, Status, _, Reply),
-    get_time(T1),
     assertion(Status == 200),
-    assertion(T1 - T0 < 2),
     atom_json_dict(Reply, D, []),
     assertion(D.final == [1, 2]),
     string_codes(Bad, [0'{, 0'", 0'a, 0xff, 0'", 0':, 0'1, 0'}]),

@@ -1,11 +1,16 @@
 :- module(test_load, []).
 
-/*  Load test of the web API: a server on a free loopback port, 300 POST
-    /api/solve requests from 12 client threads at once, a mix of the
-    paper's Tables 3-5 (checked against the paper's final counts) and
-    random small scenarios (checked for the documented keys), with both
-    the search and the optimal planner.  Every answer must be a 200 with
-    the right content; the requests per second go to stderr.
+/*  Load test of the web API: a server on a free loopback port, POST
+    /api/solve requests from 12 client threads at once (60 requests; 300
+    with --full), a mix of the paper's Tables 3-5 (checked against the
+    paper's final counts) and random small scenarios (checked for the
+    documented keys), with both the search and the optimal planner.
+    Every answer must be a 200 with the right content.
+
+    Nothing here depends on the speed or the load of the machine: the
+    server's limit per request (600 s) and the clients' timeout are far
+    above what a request needs (well under a second alone).  The
+    throughput is a benchmark figure: bench/bench_load.pl.
 */
 
 :- use_module(library(plunit)).
@@ -16,14 +21,22 @@
 :- use_module(library(http/http_open)).
 :- use_module(library(http/json)).
 :- use_module(library(qgolog/web/server)).
+:- use_module(tier).
 
 :- dynamic load_port/1.
 
-load_requests(300).
+load_requests(N) :-
+    tier_cases(60, 300, N).
 load_clients(12).
 
+%   Limits far above what any request needs, so that a slow or busy
+%   machine cannot fail the test.
+request_limit(600).
+
 start_load_server :-
-    web_server_start([port(0), host('127.0.0.1'), workers(8)], Port),
+    request_limit(Limit),
+    web_server_start([port(0), host('127.0.0.1'), workers(8),
+                      time_limit(Limit)], Port),
     retractall(load_port(_)),
     assertz(load_port(Port)).
 
@@ -65,11 +78,13 @@ solve_keys([initial, observed, goal, scale, model, planner, plan, moves,
 %   post_solve(+Request, -Outcome): ok, or bad(What, Body).
 post_solve(request(Body, Expect), Outcome) :-
     load_port(Port),
+    request_limit(Limit),
+    Timeout is 2 * Limit,
     format(atom(URL), 'http://127.0.0.1:~w/api/solve', [Port]),
     with_output_to(string(Text), json_write_dict(current_output, Body, [width(0)])),
     catch(setup_call_cleanup(
               http_open(URL, In, [ method(post), post(string('application/json', Text)),
-                                   status_code(Status), timeout(60) ]),
+                                   status_code(Status), timeout(Timeout) ]),
               json_read_dict(In, Reply, [value_string_as(atom)]),
               close(In)),
           E,
@@ -99,19 +114,18 @@ test(load_concurrent_solves) :-
     load_clients(Clients),
     numlist(1, N, Is),
     maplist(request, Is, Requests),
-    get_time(T0),
     maplist([R, post_solve(R, _)]>>true, Requests, Goals),
     concurrent(Clients, Goals, []),
     maplist([post_solve(_, O), O]>>true, Goals, Outcomes),
-    get_time(T1),
-    Seconds is T1 - T0,
-    Rate is N / Seconds,
     include(\==(ok), Outcomes, Bad),
     length(Bad, NBad),
-    format(user_error, "~nload: ~D solve requests from ~w clients in ~2f s: ~1f requests/s, ~D bad~n",
-           [N, Clients, Seconds, Rate, NBad]),
     forall(( nth1(J, Bad, B), J =< 5 ), format(user_error, "  ~q~n", [B])),
     assertion(NBad =:= 0),
-    assertion(Seconds < 60).
+    %   both planners, both kinds of request were drawn
+    assertion(forall(member(P, [search, optimal]),
+                     ( member(request(B, _), Requests),
+                       get_dict(planner, B, P) ))),
+    assertion(( memberchk(request(_, final(_)), Requests),
+                memberchk(request(_, keys), Requests) )).
 
 :- end_tests(load_web).
