@@ -5,6 +5,9 @@
     random cases on many scales against the brute-force planner
     qgolog_blocks_brute (same length, same closeness when unreachable, and
     every plan replays validly).
+
+    The random cases are seeded; `./dev test` checks the first ones of
+    each range, `./dev test --full` all of them (test/tier.pl).
 */
 
 :- use_module(library(plunit)).
@@ -19,6 +22,13 @@
 :- use_module(library(qgolog/blocks/words)).
 :- use_module(library(qgolog/blocks/plan_bound)).
 :- use_module(library(aggregate)).
+:- use_module(tier).
+
+%   seeds(+From, +Quick, +Full, -To): the last seed of a range starting
+%   at From, in this tier.
+seeds(From, Quick, Full, To) :-
+    tier_cases(Quick, Full, N),
+    To is From + N - 1.
 
 %   replay(+Scale, +Beliefs0, +Plan, -Beliefs): fails on an impossible move.
 replay(Scale, Bs0, Plan, Bs) :-
@@ -199,11 +209,14 @@ paper_case_agrees(Seed, Result) :-
 :- begin_tests(optimal_random).
 
 test(scales_1_to_1000, Bad == []) :-
-    random_failures(1, 1000, Bad).
+    seeds(1, 100, 1000, To),
+    random_failures(1, To, Bad).
 test(scales_1001_to_2000, Bad == []) :-
-    random_failures(1001, 2000, Bad).
+    seeds(1001, 100, 1000, To),
+    random_failures(1001, To, Bad).
 test(paper_scale_500, Bad == []) :-
-    findall(R, ( between(1, 500, Seed),
+    seeds(1, 80, 500, To),
+    findall(R, ( between(1, To, Seed),
                  paper_case_agrees(Seed, R),
                  R \== ok ),
             Bad).
@@ -223,7 +236,8 @@ bound_is_below_brute(Seed, Result) :-
     ).
 
 test(closeness_bound_is_a_lower_bound, Bad == []) :-
-    findall(R, ( between(3001, 3400, Seed),
+    seeds(3001, 100, 400, To),
+    findall(R, ( between(3001, To, Seed),
                  bound_is_below_brute(Seed, R),
                  R \== ok ),
             Bad).
@@ -307,28 +321,35 @@ paper_words_agree(Seed, Result) :-
 test(johnson_examples, Js == [0, 5, 3, 8]) :-
     maplist(johnson_makespan, [[], [3-2], [1-1, 1-1], [1-4, 3-1, 2-2]], Js).
 test(johnson_is_the_best_permutation, Bad == []) :-
-    findall(R, ( between(1, 300, Seed),
+    seeds(1, 100, 300, To),
+    findall(R, ( between(1, To, Seed),
                  johnson_agrees(Seed, R),
                  R \== ok ),
             Bad).
+%   Many: words answer enough of the cases (a quarter; 40 of 150 on the
+%   paper's scale) that the comparison is not vacuous.
 test(words_against_brute_force, Bad-Many == []-true) :-
-    findall(R, ( between(5001, 6200, Seed), words_agree(Seed, R) ), Rs),
+    seeds(5001, 150, 1200, To),
+    findall(R, ( between(5001, To, Seed), words_agree(Seed, R) ), Rs),
     exclude(==(ok(words)), Rs, Rest),
     exclude(==(ok(none)), Rest, Bad),
     include(==(ok(words)), Rs, Ws),
+    length(Rs, Cases),
     length(Ws, Words),
-    (   Words > 300
+    (   Words * 4 > Cases
     ->  Many = true
-    ;   Many = Words
+    ;   Many = Words/Cases
     ).
 test(words_against_search_paper_4_columns, Bad-Many == []-true) :-
-    findall(R, ( between(7001, 7150, Seed), paper_words_agree(Seed, R) ), Rs),
+    seeds(7001, 30, 150, To),
+    findall(R, ( between(7001, To, Seed), paper_words_agree(Seed, R) ), Rs),
     exclude([R]>>( R = ok(_) ), Rs, Bad),
     include(==(ok(words)), Rs, Ws),
+    length(Rs, Cases),
     length(Ws, Words),
-    (   Words > 40
+    (   Words * 15 > Cases * 4          % 40 of 150
     ->  Many = true
-    ;   Many = Words
+    ;   Many = Words/Cases
     ).
 test(one_turn_words_closest, [Method-R-N-C == words-false-14-(1-0)]) :-
     paper_scale(S),

@@ -8,6 +8,7 @@
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(random)).
+:- use_module(tier).
 :- use_module(library(qgolog/golog/domain)).
 :- use_module(library(qgolog/golog/state)).
 :- use_module(library(qgolog/golog/progress)).
@@ -131,7 +132,7 @@ lockstep_move(DF, DG, A, SF0-SG0, SF-SG) :-
 
 :- begin_tests(paper_domain_file).
 
-test(file_equals_generated_laws, forall(between(1, 60, Seed))) :-
+test(file_equals_generated_laws, forall(( tier_cases(15, 60, N), between(1, N, Seed) ))) :-
     paper_scale(Scale),
     Observed = [medium, small, zero, large, medium],
     Goal = [small, small, medium, medium, small],
@@ -148,7 +149,7 @@ test(file_equals_generated_laws, forall(between(1, 60, Seed))) :-
     domain_unload(DF),
     domain_unload(DG).
 
-test(search_plans_replay, forall(between(1, 10, Seed))) :-
+test(search_plans_replay, forall(( tier_cases(5, 10, N), between(1, N, Seed) ))) :-
     paper_scale(Scale),
     set_random(seed(Seed)),
     scale_quality_names(Scale, Qs),

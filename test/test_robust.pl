@@ -14,6 +14,7 @@
 :- use_module(library(pairs)).
 :- use_module(library(assoc)).
 :- use_module(library(random)).
+:- use_module(tier).
 :- use_module(library(qgolog/qbelief/scale)).
 :- use_module(library(qgolog/qbelief/paper)).
 :- use_module(library(qgolog/qbelief/model)).
@@ -273,7 +274,7 @@ test(respects_preconditions, forall(between(1, 120, Seed))) :-
     ;   true
     ).
 
-test(never_worse_than_paper, forall(between(1, 200, Seed))) :-
+test(never_worse_than_paper, forall(( tier_cases(50, 200, N), between(1, N, Seed) ))) :-
     random_case(Seed, S, Obs, Goal),
     robust_plan(S, Obs, Goal, [], R),
     (   paper_plan(S, Obs, Goal, 10, Plan)
