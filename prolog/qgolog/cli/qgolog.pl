@@ -40,7 +40,9 @@ dispatch([]) :-
     usage(user_error),
     throw(qgolog_exit(2)).
 dispatch([Cmd|Args]) :-
-    (   command(Cmd, Module, Pred)
+    (   version_word(Cmd)
+    ->  print_version(Args)
+    ;   command(Cmd, Module, Pred)
     ->  load_command_module(Module),
         (   Args = [Flag],
             help_flag(Flag)
@@ -51,6 +53,19 @@ dispatch([Cmd|Args]) :-
     ->  usage(user_output)
     ;   throw(error(qgolog(unknown_command(Cmd)), _))
     ).
+
+version_word(version).
+version_word('--version').
+
+%   `qgolog version` and `qgolog --version`: the version of pack.pl.
+print_version([]) :-
+    !,
+    use_module(library(qgolog), [qgolog_version/1]),
+    qgolog_version(Version),
+    format("qgolog ~w~n", [Version]).
+print_version(Args) :-
+    format(string(Message), "version takes no arguments (got ~w).", [Args]),
+    cli_fail(Message).
 
 %   argv_options/4 answers these (alone) with usage and halt(0), which
 %   would end the whole process when qgolog_main/2 runs in-process.
@@ -83,7 +98,8 @@ load_command_module(Module) :-
 usage(Stream) :-
     format(Stream, "usage: qgolog COMMAND [OPTIONS]   (qgolog COMMAND --help for its options)~n~n", []),
     forall(command_summary(Cmd, Text),
-           format(Stream, "  ~w~t~14|~w~n", [Cmd, Text])).
+           format(Stream, "  ~w~t~14|~w~n", [Cmd, Text])),
+    format(Stream, "  ~w~t~14|~w~n", [version, "print the version (also --version)"]).
 
 command_summary(run,        "run a procedure of a domain file offline").
 command_summary(paper,      "the paper's Tables 1-5, recomputed").
