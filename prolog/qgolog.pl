@@ -45,6 +45,11 @@ documents the terms they take and give.
 */
 
 :- use_module(library(error)).
+:- use_module(library(qgolog/pack/info)).
+
+%   Before anything else: is this SWI-Prolog recent enough (pack.pl)?
+:- prolog_version_check.
+
 :- use_module(library(qgolog/golog/domain)).
 :- use_module(library(qgolog/golog/search)).
 :- use_module(library(qgolog/blocks/scenario)).
@@ -138,46 +143,6 @@ solve_scenario(Scenario, Result) :-
 %
 %   Version is the version of this QGolog, as `version/1` of the
 %   pack's `pack.pl` (read as data, never loaded).
-%
-%   @error qgolog(no_version(File)) if pack.pl has no version.
 
 qgolog_version(Version) :-
-    pack_file(File),
-    (   pack_term(File, version(V)),
-        atom(V)
-    ->  Version = V
-    ;   throw(error(qgolog(no_version(File)), _))
-    ).
-
-%   The pack's top directory: the parent of the directory of this file.
-pack_dir(Top) :-
-    module_property(qgolog, file(This)),
-    file_directory_name(This, Prolog),
-    file_directory_name(Prolog, Top).
-
-pack_file(File) :-
-    pack_dir(Top),
-    directory_file_path(Top, 'pack.pl', File).
-
-%   pack_term(+File, ?Term): Term is a term of File, read (never called).
-pack_term(File, Term) :-
-    catch(setup_call_cleanup(
-              open(File, read, In),
-              read_pack_term(In, Term),
-              close(In)),
-          error(_, _),
-          fail).
-
-read_pack_term(In, Term) :-
-    repeat,
-    read_term(In, T, [syntax_errors(fail)]),
-    (   T == end_of_file
-    ->  !,
-        fail
-    ;   T = Term
-    ->  !
-    ;   fail
-    ).
-
-prolog:message(error(qgolog(no_version(File)), _)) -->
-    [ 'There is no version(V) in ~w.'-[File] ].
+    pack_version(Version).

@@ -60,8 +60,8 @@ version_word('--version').
 %   `qgolog version` and `qgolog --version`: the version of pack.pl.
 print_version([]) :-
     !,
-    use_module(library(qgolog), [qgolog_version/1]),
-    qgolog_version(Version),
+    use_module(library(qgolog/pack/info), [pack_version/1]),
+    pack_version(Version),
     format("qgolog ~w~n", [Version]).
 print_version(Args) :-
     format(string(Message), "version takes no arguments (got ~w).", [Args]),
