@@ -1,4 +1,4 @@
-/*  All benchmarks, one after the other (./dev bench, make bench).
+/*  All benchmarks, one after the other (./dev bench).
 
     Benchmarks are not tests: they print figures and check nothing.
 */
