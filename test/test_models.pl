@@ -11,6 +11,7 @@
 :- use_module(library(apply)).
 :- use_module(library(pairs)).
 :- use_module(library(random)).
+:- use_module(tier).
 :- use_module(library(qgolog/qbelief/scale)).
 :- use_module(library(qgolog/qbelief/paper)).
 :- use_module(library(qgolog/qbelief/model)).
@@ -33,9 +34,18 @@ test_scale(S) :-
 
 %   Every sequence of take/put of length 0..5.
 op_sequence(Ops) :-
-    between(0, 5, L),
+    op_sequence(5, Ops).
+
+op_sequence(MaxLength, Ops) :-
+    between(0, MaxLength, L),
     length(Ops, L),
     maplist([O]>>member(O, [take, put]), Ops).
+
+%   The sweeps that also range over observations: sequences of length
+%   0..4 in the quick tier, 0..5 with --full.
+observed_op_sequence(Ops) :-
+    tier_cases(4, 5, MaxLength),
+    op_sequence(MaxLength, Ops).
 
 world_op(take, N0, N) :-
     N is max(0, N0 - 1).
@@ -164,7 +174,7 @@ test(observe_noisy_widens) :-
 test(observe_brute_force,
      forall(( test_scale(S), scale_quality_names(S, Qs), member(Q, Qs),
               member(Seen, Qs), member(E, [0, 1r10, 1r4]),
-              op_sequence(Ops) ))) :-
+              observed_op_sequence(Ops) ))) :-
     model_initial(interval, S, Q, [], B0),
     foldl(model_op(interval, S), Ops, B0, B1),
     brute_finals(S, Q, Ops, Finals),
@@ -225,7 +235,7 @@ test(degrees_and_main,
 test(bayes_brute_force,
      forall(( test_scale(S), scale_quality_names(S, Qs), member(Q, Qs),
               member(Seen, Qs), member(E, [0, 1r10, 0.25]),
-              op_sequence(Ops) ))) :-
+              observed_op_sequence(Ops) ))) :-
     model_initial(probability, S, Q, [], B0),
     foldl(model_op(probability, S), Ops, B0, B1),
     brute_finals(S, Q, Ops, Finals),

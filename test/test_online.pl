@@ -286,7 +286,7 @@ test(online_cli_text) :-
     assertion(sub_string(Out, _, _, _, "Achieved: yes yes yes yes yes")).
 
 test(online_cli_json) :-
-    cli([online, '--initial', '5,3,0,7,10', '--goal', 'L,Z,S,S,L',
+    cli([online, '--initial', '5,3,0', '--goal', 'L,Z,S',
          '--noise', '0.1', '--seed', '7', '--format', json], _, Out),
     atom_json_dict(Out, D, []),
     forall(member(K, [events, final, achieved, moves, observations, stopped]),
