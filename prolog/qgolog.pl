@@ -55,8 +55,6 @@ documents the terms they take and give.
 :- use_module(library(qgolog/blocks/scenario)).
 :- use_module(library(qgolog/blocks/solve)).
 
-:- multifile prolog:message//1.
-
 %!  load_domain(+File, -Domain:atom) is det.
 %
 %   Load the domain file File into a fresh module Domain and validate
