@@ -97,13 +97,15 @@ run_cases(Kind, N, Case) :-
                  *     RUNNING THE COMMAND LINE *
                  *******************************/
 
-%   cli_run(+Argv, -Status, -Out, -Err): run qgolog in-process with
-%   stdout and stderr captured, under the case time limit (a hang ends
-%   with Status = exception(time_limit_exceeded)).
-cli_run(Argv, Status, Out, Err) :-
+%   cli_run(+Argv, -Status, -Out, -Err, -Seconds): run qgolog in-process
+%   with stdout and stderr captured, under the case time limit (a hang
+%   ends with Status = exception(time_limit_exceeded)).  Seconds is the
+%   wall time it took, for information only: no test asserts it.
+cli_run(Argv, Status, Out, Err, Seconds) :-
     case_time_limit(Limit),
     new_memory_file(MF),
     stream_property(OldErr, alias(user_error)),
+    get_time(T0),
     setup_call_cleanup(
         open_memory_file(MF, write, ErrStream, [encoding(utf8)]),
         setup_call_cleanup(
@@ -113,6 +115,8 @@ cli_run(Argv, Status, Out, Err) :-
                                  E, Status0 = exception(E))),
             set_stream(OldErr, alias(user_error))),
         close(ErrStream)),
+    get_time(T1),
+    Seconds is T1 - T0,
     memory_file_to_string(MF, Err),
     free_memory_file(MF),
     Status = Status0.
@@ -129,7 +133,7 @@ cli_case(Argv, OkCheck, Outcome) :-
     format(string(ArgText), '~q', [Argv]),
     string_concat(Input0, ArgText, Input),
     b_setval(fuzz_input, Input),
-    cli_run(Argv, Status, Out, Err),
+    cli_run(Argv, Status, Out, Err, _Seconds),
     (   \+ integer(Status)
     ->  Outcome = bad(Status, Argv, Err)
     ;   cli_status_problem(Status, Out, Err, OkCheck, Why)
@@ -1130,7 +1134,7 @@ test(fuzz_domain_files) :-
 test(fuzz_help_returns) :-
     forall(member(Cmd, [paper, beliefs, solve, run, figure, experiment,
                         online, serve]),
-           ( cli_run([Cmd, '--help'], Status, Out, _),
+           ( cli_run([Cmd, '--help'], Status, Out, _, _),
              assertion(Status == 0),
              format(string(Usage), "usage: qgolog ~w", [Cmd]),
              assertion(sub_string(Out, 0, _, _, Usage)),
@@ -1140,7 +1144,7 @@ test(fuzz_help_returns) :-
                       sub_string(Line, 0, _, _, "  --") ),
                     ( split_string(Line, " =", "", [_, _, Flag|_]),
                       assertion(\+ sub_string(Flag, _, _, _, "_")) )) )),
-    cli_run([solve, '--help'], _, SolveOut, _),
+    cli_run([solve, '--help'], _, SolveOut, _, _),
     assertion(sub_string(SolveOut, _, _, _, "--max-nodes=N")).
 
 %   Regression: a declaration that enumerates or loops without end used
@@ -1155,7 +1159,7 @@ test(fuzz_endless_declarations) :-
                                 close(Out)),
              cli_case([run, File], any_output, Outcome),
              assertion(Outcome == ok),
-             cli_run([run, File], Status, _, Err),
+             cli_run([run, File], Status, _, Err, _),
              assertion(Status == 2),
              assertion(sub_string(Err, _, _, _, "loops or has infinitely many")) )).
 

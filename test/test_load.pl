@@ -10,7 +10,7 @@
     Nothing here depends on the speed or the load of the machine: the
     server's limit per request (600 s) and the clients' timeout are far
     above what a request needs (well under a second alone).  The
-    throughput is a benchmark figure: bench/bench_load.pl.
+    throughput is a benchmark figure: bench/bench_web_load.pl.
 */
 
 :- use_module(library(plunit)).

@@ -40,9 +40,7 @@ dispatch([]) :-
     usage(user_error),
     throw(qgolog_exit(2)).
 dispatch([Cmd|Args]) :-
-    (   version_word(Cmd)
-    ->  print_version(Args)
-    ;   command(Cmd, Module, Pred)
+    (   command(Cmd, Module, Pred)
     ->  load_command_module(Module),
         (   Args = [Flag],
             help_flag(Flag)
@@ -53,19 +51,6 @@ dispatch([Cmd|Args]) :-
     ->  usage(user_output)
     ;   throw(error(qgolog(unknown_command(Cmd)), _))
     ).
-
-version_word(version).
-version_word('--version').
-
-%   `qgolog version` and `qgolog --version`: the version of pack.pl.
-print_version([]) :-
-    !,
-    use_module(library(qgolog/pack/info), [pack_version/1]),
-    pack_version(Version),
-    format("qgolog ~w~n", [Version]).
-print_version(Args) :-
-    format(string(Message), "version takes no arguments (got ~w).", [Args]),
-    cli_fail(Message).
 
 %   argv_options/4 answers these (alone) with usage and halt(0), which
 %   would end the whole process when qgolog_main/2 runs in-process.
@@ -89,6 +74,8 @@ command(online,     qgolog_cli_online,     cmd_online).
 command(serve,      qgolog_cli_serve,      cmd_serve).
 command(figure,     qgolog_cli_figure,     cmd_figure).
 command(experiment, qgolog_cli_experiment, cmd_experiment).
+command(version,    qgolog_cli_version,    cmd_version).
+command('--version', qgolog_cli_version,   cmd_version).
 
 load_command_module(Module) :-
     atom_concat(qgolog_cli_, Base, Module),
@@ -98,8 +85,7 @@ load_command_module(Module) :-
 usage(Stream) :-
     format(Stream, "usage: qgolog COMMAND [OPTIONS]   (qgolog COMMAND --help for its options)~n~n", []),
     forall(command_summary(Cmd, Text),
-           format(Stream, "  ~w~t~14|~w~n", [Cmd, Text])),
-    format(Stream, "  ~w~t~14|~w~n", [version, "print the version (also --version)"]).
+           format(Stream, "  ~w~t~14|~w~n", [Cmd, Text])).
 
 command_summary(run,        "run a procedure of a domain file offline").
 command_summary(paper,      "the paper's Tables 1-5, recomputed").
@@ -109,6 +95,7 @@ command_summary(online,     "act, sense and replan against a world or a device")
 command_summary(serve,      "the web explorer").
 command_summary(figure,     "write the paper's figures as SVG").
 command_summary(experiment, "exact success rates over all scenarios").
+command_summary(version,    "print the version (also --version)").
 
 %!  cli_fail(+Message) is det.
 %

@@ -1,6 +1,6 @@
 /*  Benchmark: throughput of the web API under concurrent load.
 
-    swipl -p library=prolog bench/bench_load.pl [REQUESTS [CLIENTS]]
+    swipl -p library=prolog bench/bench_web_load.pl [REQUESTS [CLIENTS]]
 
     A server on a free loopback port (8 workers), REQUESTS (default 300)
     POST /api/solve requests from CLIENTS (default 12) client threads at
