@@ -123,8 +123,8 @@ test(load_concurrent_solves) :-
     assertion(NBad =:= 0),
     %   both planners, both kinds of request were drawn
     assertion(forall(member(P, [search, optimal]),
-                     ( member(request(B, _), Requests),
-                       get_dict(planner, B, P) ))),
+                     ( member(request(Body, _), Requests),
+                       get_dict(planner, Body, P) ))),
     assertion(( memberchk(request(_, final(_)), Requests),
                 memberchk(request(_, keys), Requests) )).
 
