@@ -42,17 +42,19 @@ fills in defaults, so the planners can trust what they get.
 
 json_file_dict(File, Kind, Dict) :-
     must_be(atomic, File),
-    (   exists_file(File)
-    ->  true
-    ;   throw(error(qgolog(bad_file(Kind, File, no_file)), _))
+    (   data_file_problem(File, Problem)
+    ->  throw(error(qgolog(bad_file(Kind, File, Problem)), _))
+    ;   true
     ),
     (   utf8_file_text(File, Text)
     ->  true
     ;   throw(error(qgolog(bad_file(Kind, File, not_utf8)), _))
     ),
-    catch(atom_json_dict(Text, Dict, [value_string_as(atom)]),
-          error(syntax_error(What), _),
-          throw(error(qgolog(bad_file(Kind, File, json(What))), _))).
+    json_text_dict(Text, Dict, Why),
+    (   Why == ok
+    ->  true
+    ;   throw(error(qgolog(bad_file(Kind, File, Why)), _))
+    ).
 
 %!  scenario_from_file(+File, -Request) is det.
 %
@@ -311,6 +313,10 @@ prolog:message(error(qgolog(bad_scenario(Where, Why0)), _)) -->
     scenario_why(Why).
 
 file_why(no_file) --> [ 'no such file.' ].
+file_why(directory) --> [ 'it is a directory, not a file.' ].
+file_why(not_regular) --> [ 'it is not a regular file.' ].
+file_why(no_permission) --> [ 'permission denied.' ].
+file_why(duplicate_key(K)) --> [ 'malformed JSON (the key "~w" appears twice in one object).'-[K] ].
 file_why(json(What)) --> [ 'malformed JSON (~w).'-[What] ].
 file_why(not_utf8) --> [ 'it is not valid UTF-8 text.' ].
 

@@ -46,14 +46,15 @@ solve(Request0, Result) :-
     columns_achieved(Scale, Counts, Goal, Achieved),
     maplist(move_pair, Plan, Pairs),
     length(Plan, Moves),
+    model_goal_belief(Model, Scale, Final, Goal, Reached, Belief),
     Result0 = _{initial:Initial, observed:Observed, goal:Goal,
                 scale:Scale.name, model:Model, planner:Planner,
-                plan:Pairs, moves:Moves, reached:Planned.reached,
+                plan:Pairs, moves:Moves, reached:Reached,
                 believed:Believed, final:Counts, failed:Failed,
                 achieved:Achieved},
     del_dict(plan, Planned, _, Extra0),
     del_dict(reached, Extra0, _, Extra),
-    Result1 = Result0.put(Extra),
+    Result1 = Result0.put(Extra).put(Belief),
     (   Trace == true
     ->  trace_steps(Model, Scale, Initial, Plan, Steps, TraceList),
         Result = Result1.put(trace, TraceList)
@@ -61,6 +62,46 @@ solve(Request0, Result) :-
     ).
 
 move_pair(move(From, To), [From, To]).
+
+%   What the chosen model believes of the goal after the plan.  The
+%   paper model: every goal quality has degree > 1/2 (the paper's goal
+%   test).  The exact models: the degree of a goal quality is the
+%   chance that the column lies in it, so the goal is reached when every
+%   column is certainly in its goal; the chances are reported as
+%   p_column, their product as p_success (columns are independent), and
+%   p_success_exact as a fraction "N/D".
+model_goal_belief(Model, Scale, Final, Goal, Reached, Belief) :-
+    maplist(goal_degree(Model, Scale), Final, Goal, Degrees),
+    (   Model == paper
+    ->  (   forall(member(D, Degrees), D > 1r2)
+        ->  Reached = true
+        ;   Reached = false
+        ),
+        Belief = _{}
+    ;   foldl([D, P0, P]>>(P is P0 * D), Degrees, 1, PSuccess),
+        (   PSuccess =:= 1
+        ->  Reached = true
+        ;   Reached = false
+        ),
+        maplist([D, F]>>(F is float(D)), Degrees, PColumn),
+        PFloat is float(PSuccess),
+        fraction_text(PSuccess, Exact),
+        Belief = _{p_success:PFloat, p_column:PColumn,
+                   p_success_exact:Exact, guaranteed:Reached}
+    ).
+
+goal_degree(Model, Scale, Belief, Quality, Degree) :-
+    model_degrees(Model, Scale, Belief, Pairs),
+    memberchk(Quality-Degree, Pairs).
+
+fraction_text(P, Text) :-
+    R is rationalize(P),
+    N is numerator(R),
+    D is denominator(R),
+    (   D =:= 1
+    ->  format(atom(Text), '~w', [N])
+    ;   format(atom(Text), '~w/~w', [N, D])
+    ).
 
 %   One prior per column: `uniform`, or Count-Weight pairs from the
 %   request's "prior" entry (checked by the model).

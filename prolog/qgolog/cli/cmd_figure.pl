@@ -81,6 +81,7 @@ figure(Kind, _, _) :-
 
 %   A request dict from --scenario and the flags (flags win).
 request_from_options(Options, NeedGoal, Request) :-
+    one_goal_flag(Options),
     (   option(scenario(SFile), Options)
     ->  scenario_from_file(SFile, R0)
     ;   R0 = _{}

@@ -76,9 +76,19 @@ request_from_options(Options, Request) :-
                    R0, R),
     (   get_dict(initial, R, _)
     ->  true
+    ;   option(scenario(File), Options)
+    ->  missing_initial(File, R)
     ;   cli_fail("Give the initial counts with --initial C1,C2,... or a --scenario file.")
     ),
     scenario_from_json(R, Request).
+
+%   A scenario file without "initial": say what is wrong with that file
+%   (an unknown key, when it is no scenario at all, e.g. a scale file).
+missing_initial(File, R) :-
+    catch(scenario_from_json(R, _),
+          error(qgolog(bad_scenario(_, Why)), _),
+          throw(error(qgolog(bad_scenario(File, Why)), _))),
+    cli_fail(format("Scenario ~w has no \"initial\" counts; give them there or with --initial C1,C2,....", [File])).
 
 %!  scale_option(+Options, -Scale) is det.
 %
@@ -94,9 +104,15 @@ print_result(json, Result) :-
     json_write_dict(current_output, Result, [width(0)]),
     nl.
 print_result(text, Result) :-
-    result_table('Solved scenario.', Result, Table),
-    render_table(text, 1, Table, current_output),
-    plan_text(Result.plan, PlanText),
+    format(atom(Caption), 'Scenario solved by the ~w planner, run in the world.',
+           [Result.planner]),
+    result_table(Caption, Result, Table),
+    render_table(text, none, Table, current_output),
+    plan_text(Result.plan, PlanText0),
+    (   PlanText0 == ''
+    ->  PlanText = '(no moves)'
+    ;   PlanText = PlanText0
+    ),
     format("Plan (~w planner, ~w model): ~w~n", [Result.planner, Result.model, PlanText]),
     format("Moves: ~w, failed in the world: ~w.~n", [Result.moves, Result.failed]),
     print_outcome(Result),
@@ -105,22 +121,41 @@ print_result(text, Result) :-
     ;   true
     ).
 
+%   What the model believes at the end: for the paper model whether the
+%   believed goal is reached (or the closest situation), for the exact
+%   models the chance of success, as a decimal with the exact fraction.
 print_outcome(Result) :-
-    get_dict(p_success, Result, P),
+    Result.model \== paper,
     !,
-    (   Result.guaranteed == true
-    ->  Note = " (guaranteed)"
-    ;   Note = ""
-    ),
-    format("Probability of success: ~4f = ~w~w; per column: ~w.~n",
-           [P, Result.p_success_exact, Note, Result.p_column]).
+    probability_text(Result.p_success, Result.p_success_exact, PText),
+    maplist(cell_text, Result.p_column, Cols),
+    atomic_list_concat(Cols, ', ', ColText),
+    (   Result.reached == true
+    ->  format("Under the ~w model the goal is certainly reached: probability of success ~w.~n",
+               [Result.model, PText])
+    ;   format("Under the ~w model the goal is not certain: probability of success ~w; per column: ~w.~n",
+               [Result.model, PText, ColText])
+    ).
 print_outcome(Result) :-
+    (   get_dict(p_success, Result, P)
+    ->  probability_text(P, Result.p_success_exact, PText),
+        format("Probability of success (uniform prior over the observed intervals): ~w.~n", [PText])
+    ;   true
+    ),
     (   Result.reached == true
     ->  format("The believed goal is reached.~n")
     ;   Result.get(exhaustive) == false
     ->  format("No plan reaching the believed goal was found within the search bound; this is the closest situation among the ~w explored (raise --closest-nodes to search further).~n",
                [Result.nodes])
     ;   format("The believed goal cannot be reached; this is the closest situation.~n")
+    ).
+
+%   0.25 (exactly 1/4); an exact decimal needs no fraction beside it.
+probability_text(P, Exact, Text) :-
+    cell_text(P, Dec),
+    (   ( Exact == Dec ; \+ sub_atom(Exact, _, _, _, '/') )
+    ->  Text = Dec
+    ;   format(atom(Text), '~w (exactly ~w)', [Dec, Exact])
     ).
 
 print_trace(Trace) :-

@@ -35,7 +35,7 @@ command_help(Stream, Command, Module) :-
             Flags0),
     keysort_flags(Flags0, Flags),
     maplist(flag_line(Module), Flags, Lines),
-    Lines1 = ["--help"-"Show this help and exit"|Lines],
+    Lines1 = ["--help, -h"-"Show this help and exit"|Lines],
     aggregate_width(Lines1, Width),
     format(Stream, "~noptions:~n", []),
     forall(member(Left-Help, Lines1),

@@ -42,18 +42,49 @@ dispatch([]) :-
 dispatch([Cmd|Args]) :-
     (   command(Cmd, Module, Pred)
     ->  load_command_module(Module),
-        (   Args = [Flag],
-            help_flag(Flag)
+        (   asks_help(Args)
         ->  command_help(current_output, Cmd, Module)
         ;   call(Module:Pred, Args)
         )
     ;   help_word(Cmd)
-    ->  usage(user_output)
+    ->  help_topic(Args)
     ;   throw(error(qgolog(unknown_command(Cmd)), _))
     ).
 
-%   argv_options/4 answers these (alone) with usage and halt(0), which
-%   would end the whole process when qgolog_main/2 runs in-process.
+%   `qgolog help` lists the commands; `qgolog help solve` is `qgolog
+%   solve --help`.
+help_topic([]) :-
+    usage(user_output).
+help_topic([Cmd|_]) :-
+    (   command(Cmd, Module, _)
+    ->  load_command_module(Module),
+        command_help(current_output, Cmd, Module)
+    ;   throw(error(qgolog(unknown_command(Cmd)), _))
+    ).
+
+%   A help flag anywhere before `--` asks for the command's help, also
+%   after a positional word (`qgolog figure tree --help`).  argv_options/4
+%   answers these with usage and halt(0), which would end the whole
+%   process when qgolog_main/2 runs in-process, or rejects them.
+asks_help(Args) :-
+    append(Before, After, Args),
+    (   After = ['--'|_]
+    ->  !,
+        fail
+    ;   After = [Flag|_],
+        help_flag(Flag)
+    ),
+    \+ option_value_slot(Before),
+    !.
+
+%   The argument after a bare `--flag` may be its value (`--proc -h`
+%   names a procedure -h); do not read that as a help flag.
+option_value_slot(Before) :-
+    last(Before, Prev),
+    sub_atom(Prev, 0, _, _, '--'),
+    \+ sub_atom(Prev, _, _, _, '='),
+    \+ sub_atom(Prev, 0, _, _, '--no-'),
+    Prev \== '--help'.
 help_flag('--help').
 help_flag('-h').
 help_flag('-?').

@@ -21,7 +21,8 @@ text (as the paper prints `Medium`).
 %!  render_table(+Format, +Number, +Table, +Stream) is det.
 %
 %   Print Table with the caption "Table Number." in Format, one of
-%   `text`, `markdown`, `latex`.
+%   `text`, `markdown`, `latex`; Number `none` prints the caption alone
+%   (text).
 
 render_table(Format, Number, Table, Out) :-
     must_be(oneof([text, markdown, latex]), Format),
@@ -48,7 +49,10 @@ label_text(blocks, 'Blocks in col.') :- !.
 label_text(Label, Label).
 
 render(text, Number, Caption, Header, Rows, Out) :-
-    format(Out, "Table ~w. ~w~n", [Number, Caption]),
+    (   Number == none
+    ->  format(Out, "~w~n", [Caption])
+    ;   format(Out, "Table ~w. ~w~n", [Number, Caption])
+    ),
     belief_layout(Header, Rows, Lines),
     column_widths(Lines, Widths),
     forall(member(Line, Lines), text_line(Out, Widths, Line)),

@@ -78,20 +78,22 @@ width_quality(Width, Name, q(Name, Low, High), Low, Next) :-
 
 scale_from_file(File, Scale) :-
     must_be(atomic, File),
-    (   exists_file(File)
-    ->  true
-    ;   throw(error(qgolog(bad_scale(File, no_file)), _))
+    (   data_file_problem(File, Problem)
+    ->  throw(error(qgolog(bad_scale(File, Problem)), _))
+    ;   true
     ),
     (   utf8_file_text(File, Text)
     ->  true
     ;   throw(error(qgolog(bad_scale(File, not_utf8)), _))
     ),
-    catch(atom_json_dict(Text, Dict, [value_string_as(atom)]),
-          error(syntax_error(What), _),
-          throw(error(qgolog(bad_scale(File, json(What))), _))),
+    json_text_dict(Text, Dict, Why),
+    (   Why == ok
+    ->  true
+    ;   throw(error(qgolog(bad_scale(File, Why)), _))
+    ),
     catch(scale_from_json(Dict, Scale),
-          error(qgolog(bad_scale(_, Why)), _),
-          throw(error(qgolog(bad_scale(File, Why)), _))).
+          error(qgolog(bad_scale(_, Bad)), _),
+          throw(error(qgolog(bad_scale(File, Bad)), _))).
 
 %!  scale_from_json(+Dict, -Scale) is det.
 %
@@ -139,7 +141,23 @@ check_scale(Scale, Scale) :-
     ->  true
     ;   bad_scale(duplicate_names(Names))
     ),
-    check_intervals(Qs, 0).
+    check_intervals(Qs, 0),
+    last(Qs, q(_, _, Top)),
+    scale_count_limit(Limit),
+    (   Top =< Limit
+    ->  true
+    ;   bad_scale(too_large(Top, Limit))
+    ).
+
+%!  scale_count_limit(-Limit:integer) is det.
+%
+%   The largest top count a scale may have.  Belief tables and figures
+%   have one entry per count, the exact models one per possible count,
+%   and plans grow with the width of the qualities; a scale of
+%   1,000,000,000 counts would exhaust memory or run for hours, so it is
+%   refused when it is read, with this limit in the message.
+
+scale_count_limit(10_000).
 
 check_quality_name(q(Name, _, _)) :-
     (   atom(Name), atom_codes(Name, [C|Cs]), code_type(C, lower),
@@ -291,6 +309,12 @@ dicts_as_json(T0, T) :-
     ).
 
 scale_why(no_file) --> [ 'no such file.' ].
+scale_why(directory) --> [ 'it is a directory, not a file.' ].
+scale_why(not_regular) --> [ 'it is not a regular file.' ].
+scale_why(no_permission) --> [ 'permission denied.' ].
+scale_why(duplicate_key(K)) --> [ 'malformed JSON (the key "~w" appears twice in one object).'-[K] ].
+scale_why(too_large(Top, Limit)) -->
+    [ 'its top count ~D is above the limit of ~D (tables, figures and plans grow with the number of counts).'-[Top, Limit] ].
 scale_why(not_utf8) --> [ 'it is not valid UTF-8 text.' ].
 scale_why(json(What)) --> [ 'malformed JSON (~w).'-[What] ].
 scale_why(missing_qualities) --> [ 'expected an object with a "qualities" list.' ].
