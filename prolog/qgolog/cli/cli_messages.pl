@@ -13,3 +13,7 @@ prolog:message(error(qgolog(unknown_command(Cmd)), _)) -->
     [ 'Unknown command "~w"; try "qgolog help".'-[Cmd] ].
 prolog:message(error(qgolog(cli(Message)), _)) -->
     [ '~w'-[Message] ].
+%   Raised by the engine's front ends (run, online --domain); the clause
+%   lives here, loaded by every command, so each of them renders it.
+prolog:message(error(qgolog(no_procedure(Text)), _)) -->
+    [ 'The domain has no procedure ~w.'-[Text] ].

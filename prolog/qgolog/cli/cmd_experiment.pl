@@ -51,7 +51,7 @@ opt_help(seed,     "Seed of the goal sample (default 1)").
 opt_help(jobs,     "Worker threads (default 2)").
 opt_help(format,   "Output: text (default), json or csv").
 opt_help(plot,     "Also write an SVG chart to this file").
-opt_help(progress, "Progress lines on stderr (default true; --no-progress to silence)").
+opt_help(progress, "Show progress on stderr (default: on a terminal, or when the run takes over 10 s; --no-progress never)").
 
 %!  cmd_experiment(+Argv:list(atom)) is det.
 %
@@ -71,7 +71,10 @@ cmd_experiment(Argv) :-
     ->  true
     ;   fail_with("Unknown format ~q (known: text, json, csv).", [Format])
     ),
-    option(progress(Progress), Options, true),
+    (   option(progress(P), Options)
+    ->  Progress = P
+    ;   Progress = auto
+    ),
     run_experiment(Name, Format, [progress(Progress)], Options).
 
 run_experiment(success, Format, RunOptions, Options) :-

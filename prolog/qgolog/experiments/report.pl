@@ -56,7 +56,7 @@ granularity_report(text, Results, Out) :-
     S = First.setting,
     format(Out, "Granularity: ~w columns, counts 0..~w, ~w model, ~w planner, goals: ~w.~n~n",
            [S.columns, S.max, S.model, S.planner, S.goals]),
-    format(Out, "  ~w~t~7|~w~t~10+~w~t~10+~w~t~10+~w~t~10+~w~t~10+~w~t~10+~w~t~10+~w~n",
+    format(Out, "  ~w~t~9|~w~t~10+~w~t~10+~w~t~10+~w~t~10+~w~t~10+~w~t~10+~w~t~10+~w~n",
            ['Width', 'Quals', 'All', 'Cols', 'Reached', 'Failed', 'Bound', 'Length', 'Seconds']),
     forall(member(R, Results), granularity_line(Out, R)),
     format(Out, "~nAll: all columns achieved; Cols: mean per-column achievement; Reached: the plan reaches the believed goal;~n", []),
@@ -123,7 +123,7 @@ granularity_line(Out, R) :-
     sum_list(R.columns, Sum),
     length(R.columns, N),
     Mean is Sum / N,
-    format(Out, "  ~w~t~7|~w~t~10+~4f~t~10+~4f~t~10+~4f~t~10+~4f~t~10+~4f~t~10+~3f~t~10+~2f~n",
+    format(Out, "  ~w~t~9|~w~t~10+~4f~t~10+~4f~t~10+~4f~t~10+~4f~t~10+~4f~t~10+~3f~t~10+~2f~n",
            [S.width, K, R.all, Mean, R.reached, R.failed, R.bound,
             R.plan_length, R.seconds]).
 

@@ -42,8 +42,10 @@ Result is a dict
 with F fractions of the pairs, M the mean number of failed moves and L
 the mean plan length (per pair), all rationals; T wall-clock seconds.
 
-Options: `progress(Bool)` (default false: a line on user_error every few
-percent), `method(factored|brute)` (default factored; brute runs every
+Options: `progress(When)` (default false): `true` shows progress on
+user_error, `auto` only when user_error is a terminal or the run takes
+more than 10 seconds; on a terminal it is one bar that rewrites itself
+and is cleared at the end, elsewhere a line every few percent; `method(factored|brute)` (default factored; brute runs every
 configuration with qgolog_blocks_world:execute_plan/4, for the tests).
 */
 
@@ -83,7 +85,8 @@ max_plans(50_000_000).
 
 success_experiment(Setting, Options, Result) :-
     must_be(dict, Setting),
-    option(progress(Progress), Options, false),
+    option(progress(ProgressWhen), Options, false),
+    must_be(oneof([true, false, auto]), ProgressWhen),
     option(method(Method), Options, factored),
     must_be(oneof([factored, brute]), Method),
     setting_observations(Setting, Observations),
@@ -100,17 +103,19 @@ success_experiment(Setting, Options, Result) :-
     Scale = Setting.scale,
     maplist(goal_entry(Scale), Goals0, Goals),
     get_time(T0),
+    progress_mode(ProgressWhen, T0, Progress),
     symmetric_plans(Planner0, Observations, Goals0, Setting.jobs, Progress,
                     Planner),
     chunks(Observations, Setting.jobs, Chunks),
-    (   Progress == true
-    ->  progress_start(Plans, T0, Queue, Printer)
+    (   Progress \== none
+    ->  progress_start(Plans, Progress, Queue, Printer)
     ;   Queue = none
     ),
     Ctx = ctx(Scale, Planner, Method, Goals, Queue),
     maplist(chunk_goal(Ctx, Setting.columns), Chunks, Counts, Work),
     call_cleanup(concurrent(Setting.jobs, Work, []),
-                 progress_stop(Queue, Printer)),
+                 ( progress_stop(Queue, Printer),
+                   progress_clear(Progress) )),
     empty_acc(Setting.columns, Acc0),
     foldl(acc_sum, Counts, Acc0, Acc),
     get_time(T1),
@@ -275,10 +280,7 @@ symmetric_plans(optimal(Scale), Observations, Goals, Jobs, Progress,
     foldl(observation_keys(Goals), Observations, Keys0, KeySet),
     assoc_to_keys(KeySet, Keys),
     length(Keys, NK),
-    (   Progress == true
-    ->  format(user_error, "planning ~D distinct column multisets~n", [NK])
-    ;   true
-    ),
+    progress_line(Progress, "planning ~D distinct column multisets", [NK]),
     Size is max(1, NK // 20),
     chunks_of(Keys, Size, KeyChunks),
     foldl(plan_key_chunk(Scale, Jobs, Progress, NK), KeyChunks, PlanChunks,
@@ -295,11 +297,8 @@ plan_key_chunk(Scale, Jobs, Progress, NK, Keys, Plans, Done0, Done) :-
     ),
     length(Keys, N),
     Done is Done0 + N,
-    (   Progress == true
-    ->  Percent is 100 * Done // NK,
-        format(user_error, "planned ~D of ~D multisets (~w%)~n", [Done, NK, Percent])
-    ;   true
-    ).
+    Percent is 100 * Done // NK,
+    progress_line(Progress, "planned ~D of ~D multisets (~w%)", [Done, NK, Percent]).
 
 observation_keys(Goals, Observed, Keys0, Keys) :-
     foldl(pair_key(Observed), Goals, Keys0, Keys).
@@ -473,9 +472,53 @@ result_fraction(Result, Key, F) :-
 
 %   Progress: workers send done(Plans) to a queue; a printer thread
 %   keeps the count in its arguments and prints every 5 percent.
-progress_start(Total, T0, Queue, Printer) :-
+progress_start(Total, Progress, Queue, Printer) :-
     message_queue_create(Queue),
-    thread_create(progress_loop(Queue, Total, T0, 0, 5), Printer, []).
+    thread_create(progress_loop(Queue, Total, Progress, 0, 1), Printer, []).
+
+%   progress_mode(+When, +T0, -Progress): `none`, or show(Tty, Always, T0).
+progress_mode(false, _, none).
+progress_mode(true, T0, show(Tty, true, T0)) :-
+    stderr_tty(Tty).
+progress_mode(auto, T0, show(Tty, Tty, T0)) :-
+    stderr_tty(Tty).
+
+stderr_tty(Tty) :-
+    (   stream_property(user_error, tty(true))
+    ->  Tty = true
+    ;   Tty = false
+    ).
+
+%   One progress report: on a terminal it rewrites the bar line; else
+%   a line of its own, if progress was asked for or the run is long.
+progress_line(none, _, _) :-
+    !.
+progress_line(show(Tty, Always, T0), Format, Args) :-
+    format(string(Text), Format, Args),
+    (   Tty == true
+    ->  format(user_error, "\r~w\e[K", [Text]),
+        flush_output(user_error)
+    ;   (   Always == true
+        ;   get_time(T), T - T0 > 10
+        )
+    ->  format(user_error, "~w~n", [Text])
+    ;   true
+    ).
+
+%   The bar is cleared when the run ends, so results start on a clean line.
+progress_clear(show(true, _, _)) :-
+    !,
+    format(user_error, "\r\e[K", []),
+    flush_output(user_error).
+progress_clear(_).
+
+progress_bar(Pct, Bar) :-
+    Filled is min(20, Pct // 5),
+    Empty is 20 - Filled,
+    length(Fs, Filled), maplist(=(0'#), Fs),
+    length(Es, Empty), maplist(=(0'-), Es),
+    append(Fs, Es, Codes),
+    atom_codes(Bar, Codes).
 
 progress_stop(none, _) :-
     !.
@@ -490,21 +533,26 @@ progress_done(Queue, Work) :-
     N is Work,
     thread_send_message(Queue, done(N)).
 
-progress_loop(Queue, Total, T0, Done0, Next) :-
+progress_loop(Queue, Total, Progress, Done0, Next) :-
     thread_get_message(Queue, Message),
     (   Message = done(N)
     ->  Done is Done0 + N,
         Pct is Done * 100 // Total,
         (   Pct >= Next
         ->  get_time(T),
+            arg(3, Progress, T0),
             Elapsed is T - T0,
             Left is Elapsed * (Total - Done) / max(1, Done),
-            format(user_error, "experiment: ~w% (~D of ~D plans), ~1f s, ~1f s left~n",
-                   [Pct, Done, Total, Elapsed, Left]),
-            Next1 is Pct - Pct mod 5 + 5
+            progress_bar(Pct, Bar),
+            progress_line(Progress, "experiment [~w] ~w% (~D of ~D plans), ~1f s, ~1f s left",
+                          [Bar, Pct, Done, Total, Elapsed, Left]),
+            (   arg(1, Progress, true)
+            ->  Next1 is Pct + 1
+            ;   Next1 is Pct - Pct mod 5 + 5
+            )
         ;   Next1 = Next
         ),
-        progress_loop(Queue, Total, T0, Done, Next1)
+        progress_loop(Queue, Total, Progress, Done, Next1)
     ;   true
     ).
 
