@@ -54,7 +54,7 @@ dispatch([Cmd|Args]) :-
 %   `qgolog help` lists the commands; `qgolog help solve` is `qgolog
 %   solve --help`.
 help_topic([]) :-
-    usage(user_output).
+    usage(current_output).
 help_topic([Cmd|_]) :-
     (   command(Cmd, Module, _)
     ->  load_command_module(Module),
