@@ -98,8 +98,8 @@ test(solve_unreachable_closest) :-
     assertion(D.plan == []).
 
 test(errors, forall(member(Argv-Text,
-        [ [solve, '--initial', '7,2,-1', '--goal', 'S,S,S']-"count -1 is negative",
-          [solve, '--initial', '7,2,1.5', '--goal', 'S,S,S']-"1.5 is not a count",
+        [ [solve, '--initial', '7,2,-1', '--goal', 'S,S,S']-"\"-1\" is not a count",
+          [solve, '--initial', '7,2,1.5', '--goal', 'S,S,S']-"\"1.5\" is not a count",
           [solve, '--initial', '7,2,13', '--goal', 'S,S,S']-"above the top",
           [solve, '--initial', '7,2', '--goal', 'S,S,S']-"the goal has 3 columns",
           [solve, '--initial', '7,2', '--goal', 'S,Q']-"Unknown quality \"Q\"",
