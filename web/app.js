@@ -16,7 +16,20 @@ const state = {
   result: null,   // the last solve result
   step: 0,
   focus: null,    // path text of the expanded tree node
+  treeSvg: null,  // the markup of the tree shown
 };
+
+// Only the latest request of a kind may update the page: starting one
+// aborts the one before (a late answer, even an error, is dropped).
+const pending = {};
+function freshSignal(kind) {
+  if (pending[kind]) pending[kind].abort();
+  const c = new AbortController();
+  pending[kind] = c;
+  return c;
+}
+function isLatest(kind, c) { return pending[kind] === c; }
+const aborted = (e) => e && e.name === 'AbortError';
 
 const $ = (id) => document.getElementById(id);
 const SVG_NS = 'http://www.w3.org/2000/svg';
@@ -69,6 +82,41 @@ function parseCounts(text) {
     .map((s) => (/^\d+$/.test(s) ? Number(s) : s));
 }
 
+// The server's checks of the scenario (qgolog_blocks_scenario), with its
+// wording, so that a bad input gets one message before any request.
+// Returns null when the input is fine.
+function scenarioProblem(scale) {
+  const raw = $('initial').value.split(',').map((s) => s.trim());
+  if (raw.length === 1 && raw[0] === '') return 'the initial is missing.';
+  const top = topCount(scale);
+  for (const s of raw) {
+    if (s === '') return 'initial: a count is empty; write counts as digits separated by commas, e.g. 7,2,0,11,6.';
+    if (!/^\d+$/.test(s)) return `initial: "${s}" is not a count (a non-negative integer).`;
+    if (s.replace(/^0+(?=\d)/, '').length > 15 || Number(s) > top) {
+      return `initial: count ${s} is above the top of the scale (${top}).`;
+    }
+  }
+  const goal = parseGoal($('goal').value);
+  if (goal.length === 0) return 'the goal is missing.';
+  const names = qualityNames(scale);
+  for (const g of goal) {
+    const a = g.toLowerCase();
+    const ok = names.includes(a) || (a.length === 1 && names.filter((n) => n[0] === a).length === 1);
+    if (!ok) return `Unknown quality "${g}" (the scale has: ${names.join(', ')}).`;
+  }
+  if (goal.length !== raw.length) {
+    return `the goal has ${goal.length} columns but the initial configuration has ${raw.length}.`;
+  }
+  return null;
+}
+
+// Counts to draw: the valid ones, and null for a piece that is no count.
+function drawableCounts(scale) {
+  const top = topCount(scale);
+  return $('initial').value.split(',').map((s) => s.trim()).filter((s) => s !== '')
+    .map((s) => (/^\d+$/.test(s) && s.length <= 15 && Number(s) <= top ? Number(s) : null));
+}
+
 function parseGoal(text) {
   return text.split(',').map((s) => s.trim()).filter((s) => s !== '');
 }
@@ -85,7 +133,7 @@ function showError(message) {
 }
 
 async function api(path, options) {
-  const response = await fetch(path, options);
+  const response = await fetch(path, options || {});
   const type = response.headers.get('content-type') || '';
   const body = type.includes('json') ? await response.json() : await response.text();
   if (!response.ok) {
@@ -111,11 +159,14 @@ function drawWorld() {
     action = s.action; failed = s.failed; goal = r.goal;
     if (state.step === r.trace.length - 1) achieved = r.achieved;
   } else {
-    counts = parseCounts($('initial').value).map((c) => (typeof c === 'number' ? c : 0));
-    believed = counts.map((c) => countQuality(scale, c));
+    counts = drawableCounts(scale);
+    believed = counts.map((c) => (c === null ? null : countQuality(scale, c)));
     degrees = believed.map((q) => Object.fromEntries(names.map((n) => [n, n === q ? 1 : 0])));
   }
-  const top = Math.max(topCount(scale), ...counts);
+  // At most MAX_BLOCKS blocks are drawn one by one; a taller column is
+  // drawn compressed (a solid stack with a break) with its count written.
+  const MAX_BLOCKS = 24;
+  const top = Math.min(MAX_BLOCKS, Math.max(topCount(scale), ...counts.map((c) => c || 0)));
   const block = Math.max(10, Math.min(22, Math.floor(300 / top)));
   const barW = Math.max(8, Math.min(14, Math.floor(64 / names.length)));
   const colW = 26 + 8 + names.length * (barW + 2) + 30;
@@ -138,20 +189,33 @@ function drawWorld() {
       g.append(svgEl('rect', { x: x - 5, y: 30, width: colW - 14, height: tableY - 30 + 4,
                                fill: isFrom ? (failed ? '#ffebee' : '#fff8e1') : '#e8f5e9', rx: 6 }));
     }
-    const trueQ = countQuality(scale, count);
-    for (let k = 0; k < count; k++) {
-      g.append(svgEl('rect', { x, y: tableY - (k + 1) * block, width: 26, height: block - 1,
-                               fill: trueQ ? qualityColour(scale, trueQ) : '#bdbdbd',
+    const trueQ = count === null ? null : countQuality(scale, count);
+    const fill = trueQ ? qualityColour(scale, trueQ) : '#bdbdbd';
+    const shown = count === null ? 0 : Math.min(count, top);
+    if (count !== null && count > top) {
+      const h = top * block;
+      g.append(svgEl('rect', { x, y: tableY - h, width: 26, height: h - 1, fill,
                                stroke: '#37474f', 'stroke-width': 0.8, rx: 2,
-                               class: 'block' }));
+                               class: 'block compressed' }));
+      const yb = tableY - h / 2;
+      g.append(svgEl('path', { d: `M ${x - 2} ${yb + 3} l 10 -6 l 10 6 l 10 -6`,
+                               fill: 'none', stroke: '#fff', 'stroke-width': 3 }));
+      g.append(svgEl('text', { x: x + 13, y: yb + 16, 'text-anchor': 'middle',
+                               class: 'compressed-label' }, `\u00d7${count}`));
+    } else {
+      for (let k = 0; k < shown; k++) {
+        g.append(svgEl('rect', { x, y: tableY - (k + 1) * block, width: 26, height: block - 1,
+                                 fill, stroke: '#37474f', 'stroke-width': 0.8, rx: 2,
+                                 class: 'block' }));
+      }
     }
     // click target for editing the initial counts
     const hit = svgEl('rect', { x: x - 4, y: 30, width: 34, height: tableY - 30,
                                 fill: 'transparent', class: 'edit-target' });
     hit.addEventListener('click', (ev) => editColumn(i, ev, hit));
     g.append(hit);
-    g.append(svgEl('text', { x: x + 13, y: tableY - count * block - 5, 'text-anchor': 'middle',
-                             class: 'count-label' }, String(count)));
+    g.append(svgEl('text', { x: x + 13, y: tableY - shown * block - 5, 'text-anchor': 'middle',
+                             class: 'count-label' }, count === null ? '?' : String(count)));
     // belief bars
     const bx0 = x + 34;
     const barH = tableY - 40;
@@ -172,8 +236,8 @@ function drawWorld() {
     g.append(svgEl('text', { x: cx, y: tableY + 20, 'text-anchor': 'middle', class: 'col-number' },
                    `column ${i + 1}`));
     g.append(svgEl('text', { x: cx, y: tableY + 36, 'text-anchor': 'middle', class: 'believed',
-                             fill: q === names[0] ? '#616161' : qualityColour(scale, q) },
-                   `believes ${cap(q)}`));
+                             fill: q === names[0] || q === null ? '#616161' : qualityColour(scale, q) },
+                   q === null ? 'not a count' : `believes ${cap(q)}`));
     if (goal) {
       let mark = '';
       let cls = 'goal-label';
@@ -208,7 +272,7 @@ function drawWorld() {
 }
 
 function editColumn(i, ev, hit) {
-  const counts = parseCounts($('initial').value).map((c) => (typeof c === 'number' ? c : 0));
+  const counts = drawableCounts(currentScale()).map((c) => (c === null ? 0 : c));
   const box = hit.getBoundingClientRect();
   const up = ev.clientY < box.top + box.height / 2;
   const top = topCount(currentScale());
@@ -218,8 +282,10 @@ function editColumn(i, ev, hit) {
 }
 
 function clearResult() {
+  if (pending.solve) pending.solve.abort();
   state.result = null;
   state.step = 0;
+  showError(scenarioProblem(currentScale()));
   drawAll();
 }
 
@@ -267,8 +333,11 @@ function drawPlan() {
     b.addEventListener('click', () => setStep(step));
     return b;
   });
-  const head = el('span', { class: 'label' },
-                  r.moves === 0 ? 'Plan: no moves needed.' : `Plan (${r.moves} moves, ${r.planner}):`);
+  let headText;
+  if (r.moves > 0) headText = `Plan (${r.moves} move${r.moves === 1 ? '' : 's'}, ${r.planner}):`;
+  else if (r.reached) headText = 'Plan: no moves needed.';
+  else headText = 'Plan: no moves; no plan reaches the goal in belief, and moving brings it no closer.';
+  const head = el('span', { class: 'label', id: 'plan-head' }, headText);
   box.replaceChildren(head, ...items);
 }
 
@@ -351,20 +420,129 @@ function drawResult() {
   }
   table.append(body);
   const ok = r.achieved.filter((a) => a).length;
+  const moves = ` after ${r.moves} move${r.moves === 1 ? '' : 's'}` +
+    `${r.failed ? `, ${r.failed} of them failed in the world` : ''}`;
+  let belief;
+  if (r.model === 'paper') {
+    belief = r.reached ? `The robot believes the goal is reached${moves}.`
+      : `No plan reaches the goal in belief; this is the closest situation${moves}.`;
+  } else {
+    belief = r.reached
+      ? `Under the ${r.model} model the goal is certainly reached${moves}: probability of success 1.`
+      : `Under the ${r.model} model the goal is not certain${moves}: probability of success ${probabilityText(r)}.`;
+  }
+  if (r.model === 'paper' && r.p_success !== undefined) {
+    belief += ` Probability of success (uniform prior): ${probabilityText(r)}.`;
+  }
   const summary = el('p', { class: 'summary', id: 'result-summary' },
-    `${r.reached ? 'The robot believes the goal is reached' : 'No plan reaches the goal in belief; this is the closest situation'}` +
-    ` after ${r.moves} move${r.moves === 1 ? '' : 's'}` +
-    `${r.failed ? `, ${r.failed} of them failed in the world` : ''}. ` +
-    `In the world, ${ok} of ${n} columns reached their goal.`);
-  box.replaceChildren(table, summary);
+    `${belief} In the world, ${ok} of ${n} columns reached their goal.`);
+  const why = el('ul', { class: 'why', id: 'result-why' });
+  r.achieved.forEach((a, i) => { if (!a) why.append(el('li', { 'data-col': i + 1 }, failureText(r, i))); });
+  box.replaceChildren(table, summary, ...(why.children.length ? [why] : []), downloadBar());
+}
+
+function probabilityText(r) {
+  const dec = String(Math.round(r.p_success * 10000) / 10000);
+  const exact = r.p_success_exact;
+  return exact && exact.includes('/') ? `${dec} (exactly ${exact})` : dec;
+}
+
+// Why column i failed in the world, from the counts and what the robot
+// assumed: "3 blocks added, but it held 5, not 8: it ends with 8 blocks,
+// still medium, not large".
+function failureText(r, i) {
+  const scale = currentScale();
+  const put = r.plan.filter(([, t]) => t === i + 1).length;
+  const failedTakes = r.trace ? r.trace.filter((s) => s.failed && s.action && s.action[0] === i + 1).length : 0;
+  const take = r.plan.filter(([f]) => f === i + 1).length - failedTakes;
+  const net = put - take;
+  let moved;
+  if (net > 0) moved = `${net} block${net === 1 ? '' : 's'} added`;
+  else if (net < 0) moved = `${-net} block${net === -1 ? '' : 's'} taken`;
+  else moved = put + take > 0 ? 'as many blocks added as taken' : 'no blocks moved';
+  const idx = qualityNames(scale).indexOf(r.observed[i]);
+  const proto = scale.granularity ? scale.granularity * idx : null;
+  let held = `it held ${r.initial[i]}`;
+  if (r.model === 'paper' && proto !== null && proto !== r.initial[i]) {
+    held += `, not ${proto} (the prototype of ${r.observed[i]} it assumed)`;
+  }
+  const finalQ = countQuality(scale, r.final[i]);
+  const still = finalQ === r.observed[i] ? `still ${finalQ}` : `${finalQ}`;
+  const q = scale.qualities.find((x) => x.name === r.goal[i]);
+  const range = q.min === q.max ? `${q.min}` : `${q.min}\u2013${q.max}`;
+  const fails = failedTakes ? `; ${failedTakes} move${failedTakes === 1 ? '' : 's'} from it failed, as it was truly empty` : '';
+  return `Column ${i + 1}: ${moved}, but ${held}: it ends with ${r.final[i]} block${r.final[i] === 1 ? '' : 's'}, ` +
+    `${still}, not ${r.goal[i]} (${range})${fails}.`;
+}
+
+// Downloads: the plan and trace as JSON, each figure as SVG, and a link
+// that reproduces the scenario.
+function download(name, type, text) {
+  const url = URL.createObjectURL(new Blob([text], { type }));
+  const a = el('a', { href: url, download: name });
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 1000);
+}
+
+function svgText(node) {
+  const clone = node.cloneNode(true);
+  clone.setAttribute('xmlns', SVG_NS);
+  return '<?xml version="1.0" encoding="UTF-8"?>\n' + new XMLSerializer().serializeToString(clone);
+}
+
+function downloadBar() {
+  const r = state.result;
+  const bar = el('div', { class: 'downloads', id: 'downloads' }, el('span', { class: 'label' }, 'Download:'));
+  const button = (id, text, fn) => {
+    const b = el('button', { type: 'button', id, class: 'download' }, text);
+    b.addEventListener('click', fn);
+    bar.append(b);
+  };
+  button('download-json', 'plan and trace (JSON)', () =>
+    download('qgolog-result.json', 'application/json', JSON.stringify(r, null, 2)));
+  button('download-world', 'world picture (SVG)', () => {
+    const svg = $('world').querySelector('svg');
+    if (svg) download('qgolog-world.svg', 'image/svg+xml', svgText(svg));
+  });
+  button('download-tree', 'tree (SVG)', () => {
+    if (state.treeSvg) download('qgolog-tree.svg', 'image/svg+xml', state.treeSvg);
+  });
+  bar.append(el('a', { id: 'download-membership', class: 'download',
+    href: `/api/figure/membership.svg?scale=${encodeURIComponent(currentScale().name)}`,
+    download: `membership-${currentScale().name}.svg` }, 'membership functions (SVG)'));
+  bar.append(el('a', { id: 'scenario-link', class: 'download', href: scenarioUrl() }, 'link to this scenario'));
+  return bar;
+}
+
+function scenarioParams() {
+  return new URLSearchParams({ initial: $('initial').value, goal: $('goal').value,
+                               scale: $('scale').value, planner: $('planner').value,
+                               model: $('model').value });
+}
+
+function scenarioUrl() {
+  return `${location.origin}${location.pathname}?${scenarioParams()}`;
 }
 
 async function drawTable1() {
   const scale = currentScale();
-  const count = $('table1-count').value;
+  const input = $('table1-count');
+  const top = topCount(scale);
+  input.max = top;
+  const count = input.value.trim();
   const box = $('table1');
+  const c = freshSignal('table1');
+  if (!/^\d+$/.test(count) || count.length > 15 || Number(count) > top) {
+    box.replaceChildren(el('p', { class: 'error' },
+      `Give a count from 0 to ${top}, the top of the ${scale.name} scale.`));
+    return;
+  }
   try {
-    const t = await api(`/api/beliefs?count=${encodeURIComponent(count)}&scale=${encodeURIComponent(scale.name)}`);
+    const t = await api(`/api/beliefs?count=${encodeURIComponent(count)}&scale=${encodeURIComponent(scale.name)}`,
+                        { signal: c.signal });
+    if (!isLatest('table1', c)) return;
     const names = t.qualities.slice().reverse();
     const table = el('table', { class: 'data table1' });
     const qrow = el('tr', {}, el('th', {}, 'Qualities'));
@@ -393,6 +571,7 @@ async function drawTable1() {
     table.append(body);
     box.replaceChildren(table);
   } catch (e) {
+    if (aborted(e) || !isLatest('table1', c)) return;
     box.replaceChildren(el('p', { class: 'error' }, e.message));
   }
 }
@@ -410,6 +589,12 @@ async function drawTree() {
   const box = $('tree');
   const scale = currentScale();
   const r = state.result;
+  const c = freshSignal('tree');
+  if (!r && scenarioProblem(scale)) {
+    state.treeSvg = null;
+    box.replaceChildren(el('p', { class: 'hint' }, 'Correct the scenario above to see its tree.'));
+    return;
+  }
   const initial = r ? r.initial.join(',') : $('initial').value;
   const goal = r ? r.goal.join(',') : $('goal').value;
   const params = new URLSearchParams({ initial, goal, scale: scale.name,
@@ -421,7 +606,9 @@ async function drawTree() {
   }
   if (state.focus !== null) params.set('focus', state.focus);
   try {
-    const svg = await api(`/api/tree?${params}`);
+    const svg = await api(`/api/tree?${params}`, { signal: c.signal });
+    if (!isLatest('tree', c)) return;
+    state.treeSvg = svg;
     box.innerHTML = svg.replace(/^<\?xml[^>]*>\s*/, '');
     box.querySelectorAll('g.situation').forEach((g) => {
       g.addEventListener('click', () => {
@@ -430,6 +617,8 @@ async function drawTree() {
       });
     });
   } catch (e) {
+    if (aborted(e) || !isLatest('tree', c)) return;
+    state.treeSvg = null;
     box.replaceChildren(el('p', { class: 'error' }, e.message));
   }
 }
@@ -438,6 +627,16 @@ async function drawTree() {
 
 async function solve(ev) {
   if (ev) ev.preventDefault();
+  const c = freshSignal('solve');
+  if (pending.tree) pending.tree.abort();
+  const problem = scenarioProblem(currentScale());
+  if (problem) {
+    state.result = null;
+    showError(problem);
+    $('status').textContent = '';
+    drawAll();
+    return;
+  }
   showError(null);
   const body = {
     initial: parseCounts($('initial').value),
@@ -448,11 +647,11 @@ async function solve(ev) {
     trace: true,
   };
   $('status').textContent = 'Solving\u2026';
-  $('solve').disabled = true;
   try {
     const t0 = performance.now();
     const r = await api('/api/solve', { method: 'POST', headers: { 'Content-Type': 'application/json' },
-                                        body: JSON.stringify(body) });
+                                        body: JSON.stringify(body), signal: c.signal });
+    if (!isLatest('solve', c)) return;
     state.result = r;
     state.focus = null;
     const slider = $('slider');
@@ -461,14 +660,14 @@ async function solve(ev) {
     drawResult();
     drawTree();
     $('status').textContent = `Solved in ${Math.round(performance.now() - t0)} ms.`;
+    history.replaceState(null, '', `?${scenarioParams()}`);
     document.body.dataset.solved = 'true';
   } catch (e) {
+    if (aborted(e) || !isLatest('solve', c)) return;
     state.result = null;
     showError(e.message);
     $('status').textContent = '';
     drawAll();
-  } finally {
-    $('solve').disabled = false;
   }
 }
 
@@ -501,6 +700,17 @@ async function init() {
     select.append(el('option', { value: sc.name, title: ranges }, sc.name));
   }
   select.value = 'paper';
+  // A URL made by "link to this scenario" fills the form and solves it.
+  const q = new URLSearchParams(location.search);
+  const fromUrl = q.has('initial');
+  if (fromUrl) {
+    $('initial').value = q.get('initial');
+    if (q.has('goal')) $('goal').value = q.get('goal');
+    for (const key of ['scale', 'planner', 'model']) {
+      const v = q.get(key);
+      if (v !== null && [...$(key).options].some((o) => o.value === v)) $(key).value = v;
+    }
+  }
   $('solve-form').addEventListener('submit', solve);
   document.querySelectorAll('button.preset').forEach((b) =>
     b.addEventListener('click', () => loadPreset(b.dataset.table)));
@@ -511,7 +721,12 @@ async function init() {
   $('slider').addEventListener('input', (e) => setStep(Number(e.target.value)));
   $('initial').addEventListener('change', clearResult);
   $('goal').addEventListener('change', clearResult);
-  $('scale').addEventListener('change', () => { clearResult(); drawMembership(); drawTable1(); });
+  $('scale').addEventListener('change', () => {
+    const top = topCount(currentScale());
+    const t1 = $('table1-count');
+    if (/^\d+$/.test(t1.value) && Number(t1.value) > top) t1.value = top;
+    clearResult(); drawMembership(); drawTable1();
+  });
   $('tree-depth').addEventListener('change', drawTree);
   $('table1-count').addEventListener('change', drawTable1);
   document.addEventListener('keydown', (e) => {
@@ -523,6 +738,7 @@ async function init() {
   drawMembership();
   drawTable1();
   document.body.dataset.ready = 'true';
+  if (fromUrl) solve();
 }
 
 init();

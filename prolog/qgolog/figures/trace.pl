@@ -96,25 +96,28 @@ write_trace_svg(Out, Result0, Options) :-
     result_qualities(Result, Qualities),
     length(Result.trace, NSteps),
     Steps is NSteps - 1,
-    Left = 70, PlotTop = 56, PlotH = 240,
+    Left = 92, PlotTop = 56, PlotH = 240,
     PlotW = 560,
     Step is PlotW / max(1, Steps),
-    W is Left + PlotW + 200,
+    W is Left + PlotW + 210,
     H is PlotTop + PlotH + 70,
     Bottom is PlotTop + PlotH,
     (   Of == goal
     ->  Title = 'Degree of belief in each column''s goal quality, step by step',
-        length(Qualities, _),
-        YTicks = [0-'0', 0.25-'0.25', 0.5-'0.5', 0.75-'0.75', 1-'1'],
+        YTitle = 'degree of the goal quality',
+        YTicks = [0-'0'-'#444444', 0.25-'0.25'-'#444444', 0.5-'0.5'-'#444444',
+                  0.75-'0.75'-'#444444', 1-'1'-'#444444'],
         YMax = 1
     ;   Title = 'Main belief of each column, step by step',
+        YTitle = 'main belief',
         length(Qualities, NQ),
         YMax is max(1, NQ - 1),
-        findall(I-L, ( nth0(I, Qualities, Q), quality_label(Q, L) ), YTicks)
+        findall(I-L-C, ( nth0(I, Qualities, Q), quality_label(Q, L),
+                         quality_colour(I, C) ), YTicks)
     ),
     svg_begin(Out, W, H, Title),
     svg_text(Out, Left, 28, ['font-size'=15, 'font-weight'=bold], Title),
-    forall(member(V-L, YTicks),
+    forall(member(V-L-C, YTicks),
            ( Y is Bottom - V / YMax * PlotH,
              X1 is Left + PlotW,
              (   Of == goal, V =:= 0.5
@@ -123,7 +126,11 @@ write_trace_svg(Out, Result0, Options) :-
              ),
              svg_line(Out, Left, Y, X1, Y, Attrs),
              LX is Left - 8, LY is Y + 4,
-             svg_text(Out, LX, LY, ['text-anchor'=end, fill='#444444'], L) )),
+             (   Of == main
+             ->  TA = ['text-anchor'=end, fill=C, 'font-weight'=bold]
+             ;   TA = ['text-anchor'=end, fill=C]
+             ),
+             svg_text(Out, LX, LY, TA, L) )),
     RightX is Left + PlotW,
     svg_line(Out, Left, PlotTop, Left, Bottom, [stroke='#333333']),
     svg_line(Out, Left, Bottom, RightX, Bottom, [stroke='#333333']),
@@ -132,17 +139,28 @@ write_trace_svg(Out, Result0, Options) :-
     svg_x_ticks(Out, Left, Bottom, Step, Ticks),
     XL is Left + PlotW / 2, YL is Bottom + 40,
     svg_text(Out, XL, YL, ['text-anchor'=middle, fill='#333333'], 'step of the plan'),
+    YTX = 22, YTY is PlotTop + PlotH / 2,
+    format(atom(Rotate), 'rotate(-90 ~w ~w)', [YTX, YTY]),
+    svg_text(Out, YTX, YTY, ['text-anchor'=middle, fill='#333333', transform=Rotate], YTitle),
     length(Series, NS),
+    % Lines lie exactly on their values; where columns share a value the
+    % earlier column is drawn wider below the later ones, so every line
+    % stays visible without being shifted off its value.
     forall(member(series(I, Values), Series),
            ( column_colour(I, C),
-             Jitter is (I - (NS + 1) / 2) * 2.5,
+             Width is 2 + 1.4 * (NS - I),
              findall(X-Y,
                      ( nth0(S, Values, V),
                        X is Left + S * Step,
-                       Y is Bottom - V / YMax * PlotH + Jitter ),
+                       Y is Bottom - V / YMax * PlotH ),
                      Points),
-             svg_polyline(Out, Points, [stroke=C, 'stroke-width'=2.2,
-                                        'stroke-linejoin'=round]),
+             (   Of == main
+             ->  step_points(Points, Drawn)
+             ;   Drawn = Points
+             ),
+             svg_polyline(Out, Drawn, [stroke=C, 'stroke-width'=Width,
+                                       'stroke-linejoin'=round,
+                                       'stroke-opacity'=0.9]),
              forall(member(X-Y, Points),
                     format(Out, '<circle cx="~2f" cy="~2f" r="2.6" fill="~w"/>~n',
                            [X, Y, C])),
@@ -152,7 +170,25 @@ write_trace_svg(Out, Result0, Options) :-
              svg_line(Out, LgX, LgY, LgX2, LgY, [stroke=C, 'stroke-width'=3]),
              nth1(I, Result.goal, G),
              quality_label(G, GL),
-             format(atom(Lab), 'column ~w, goal ~w', [I, GL]),
+             (   nth0(GI, Qualities, G)
+             ->  quality_colour(GI, GC)
+             ;   GC = '#333333'
+             ),
+             format(atom(Lab), 'column ~w, goal', [I]),
              TX is LgX2 + 6, TY is LgY + 4,
-             svg_text(Out, TX, TY, [], Lab) )),
+             svg_text(Out, TX, TY, [], Lab),
+             atom_length(Lab, LabLen),
+             GX is TX + LabLen * 5.6 + 4,
+             svg_text(Out, GX, TY, [fill=GC, 'font-weight'=bold], GL) )),
     svg_end(Out).
+
+%   A step plot: the main belief holds its value until the next action
+%   changes it, so each point is reached by a horizontal, then a
+%   vertical segment (no diagonals that overshoot a quality).
+step_points([], []).
+step_points([P|Ps], [P|Drawn]) :-
+    step_points_(Ps, P, Drawn).
+
+step_points_([], _, []).
+step_points_([X-Y|Ps], _-Y0, [X-Y0, X-Y|Drawn]) :-
+    step_points_(Ps, X-Y, Drawn).

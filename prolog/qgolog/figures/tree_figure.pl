@@ -65,11 +65,13 @@ write_tree_svg(Out, Scale, Tree) :-
     tree_levels(Tree, Levels),
     length(Tree.beliefs, N),
     NodeW is max(70, 14 + N*14),
-    NodeH = 46, RowH = 54, LevelGap = 110, Top = 84, Left = 24,
+    % 48 px a row: the 20 moves of 5 columns, three levels deep, make a
+    % figure of about 760 x 1060, the proportions of a page.
+    NodeH = 40, RowH = 48, LevelGap = 110, Top = 102, Left = 34,
     maplist(length, Levels, Counts),
     max_list(Counts, MaxRows),
     length(Levels, NLevels),
-    W is Left + NLevels * NodeW + (NLevels-1) * LevelGap + 70,
+    W0 is Left + NLevels * NodeW + (NLevels-1) * LevelGap + 70,
     H is max(Top + MaxRows * RowH + 20, 200),
     Geo = geo(NodeW, NodeH, RowH, LevelGap, Top, Left, MaxRows),
     node_positions(Levels, Geo, Positions),
@@ -82,9 +84,16 @@ write_tree_svg(Out, Scale, Tree) :-
                [SeenText, GoalText])
     ;   format(atom(Title), 'Tree of situations from ~w', [SeenText])
     ),
+    % wide enough for the title and the legend, also when only the root
+    % is expanded
+    atom_length(Title, TL),
+    legend_width(Scale, LW),
+    W is max(W0, max(Left + TL * 8 + 20, Left + LW + 20)),
     svg_begin(Out, W, H, Title),
     svg_text(Out, Left, 24, ['font-size'=15, 'font-weight'=bold], Title),
     legend(Out, Scale, Left, 46),
+    format(atom(Note), 'Bars: the degrees of columns 1 to ~w, left to right; +k: k more possible moves, not drawn (expand to see them).', [N]),
+    svg_text(Out, Left, 66, ['font-size'=11, fill='#546e7a'], Note),
     % edges first, plan edges last so they lie on top
     forall(( member(P-pos(X, Y), Positions),
              edge_of(P, Positions, PX, PY),
@@ -100,6 +109,12 @@ write_tree_svg(Out, Scale, Tree) :-
            ( node_at(Tree, P, Node),
              situation_box(Out, Scale, Geo, X, Y, Node) )),
     svg_end(Out).
+
+%   The width of the legend line, as legend/4 lays it out.
+legend_width(Scale, W) :-
+    scale_quality_names(Scale, Names),
+    foldl([Q, X0, X]>>(atom_length(Q, L), X is X0 + 16 + L*7 + 14), Names, 0, X1),
+    W is X1 + 10 + 24 + 6 + 70 + 14 + 120.
 
 legend(Out, Scale, X0, Y) :-
     scale_quality_names(Scale, Names),
@@ -179,18 +194,25 @@ situation_box(Out, Scale, geo(NodeW, NodeH, _, _, _, _, _), X, Y, Node) :-
     Pad is (NodeW - N*14 + 4) / 2,
     forall(nth1(I, Node.degrees, Pairs),
            ( BX is X + Pad + (I-1)*14,
-             column_bar(Out, Scale, BX, Y + 5, 10, 24, Pairs),
+             column_bar(Out, Scale, BX, Y + 4, 10, 20, Pairs),
              nth1(I, Node.believed, Q),
              nth1(I, Node.goal_met, Met),
              quality_letter(Q, Letter),
-             LX is BX + 5, LY is Y + 42,
+             LX is BX + 5, LY is Y + 36,
+             (   Node.path == []
+             ->  NY is Y - 4,
+                 svg_text(Out, LX, NY, ['text-anchor'=middle, 'font-size'=9,
+                                        fill='#546e7a'], I)
+             ;   true
+             ),
              (   Met == true
              ->  A = ['text-anchor'=middle, 'font-size'=11, fill='#2e7d32', 'font-weight'=bold]
              ;   A = ['text-anchor'=middle, 'font-size'=11, fill='#37474f']
              ),
              svg_text(Out, LX, LY, A, Letter) )),
     (   Node.path == []
-    ->  svg_text(Out, X, Y - 6, ['font-weight'=bold], 'S0')
+    ->  SX is X - 4, SY is Y + NodeH/2 + 5,
+        svg_text(Out, SX, SY, ['font-weight'=bold, 'text-anchor'=end], 'S0')
     ;   true
     ),
     (   Node.elided > 0

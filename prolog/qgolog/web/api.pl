@@ -7,7 +7,8 @@
             api_tree/4,                 % +Params, +Scales, -Scale, -Tree
             tree_json/2,                % +Tree, -JSON
             scale_json/2,               % +Scale, -JSON
-            error_json/3                % +Error, -Status, -JSON
+            error_json/3,               % +Error, -Status, -JSON
+            count_parameter/3           % +Key, +Text, -Count
           ]).
 
 /** <module> The web explorer's JSON API, as pure predicates
@@ -29,6 +30,7 @@ their "name" entry.
 :- use_module(library(qgolog/qbelief/paper)).
 :- use_module(library(qgolog/blocks/scenario)).
 :- use_module(library(qgolog/blocks/situation_tree)).
+:- use_module(library(qgolog/blocks/world), [observe_counts/3]).
 :- autoload(library(qgolog/blocks/solve), [solve/2]).
 
 :- multifile prolog:message//1.
@@ -193,8 +195,47 @@ api_tree(Params, Scales, Scale, Tree) :-
     ),
     path_option(Params, focus, focus, O1),
     path_option(Params, plan, plan, O2),
+    check_request(R, Checked),
+    observe_counts(Scale, Checked.initial, Observed),
+    maplist(check_path_option(Scale, Observed), O1),
+    maplist(check_path_option(Scale, Observed), O2),
     append([[depth(D)], O1, O2], Options),
     scenario_situation_tree(R, Options, Scale, Tree).
+
+%   A plan or focus path must be a sequence of moves the robot can make:
+%   columns that exist, From \== To, and a From it does not believe
+%   empty (the paper model's precondition), in order from the observed
+%   beliefs.
+check_path_option(Scale, Observed, Option) :-
+    Option =.. [Key, Path],
+    length(Observed, N),
+    maplist(observed_belief(Scale), Observed, B0),
+    foldl(path_move(Scale, Key, N), Path, 1-B0, _).
+
+path_move(Scale, Key, N, [F, T], I-B0, I1-B) :-
+    (   between(1, N, F), between(1, N, T)
+    ->  true
+    ;   throw(error(qgolog(bad_path(Key, I, [F, T], no_column(N))), _))
+    ),
+    (   F =\= T
+    ->  true
+    ;   throw(error(qgolog(bad_path(Key, I, [F, T], same_column)), _))
+    ),
+    nth1(F, B0, BF0),
+    (   take_possible(Scale, BF0)
+    ->  true
+    ;   throw(error(qgolog(bad_path(Key, I, [F, T], believed_empty)), _))
+    ),
+    belief_after_take(Scale, BF0, BF),
+    replace_nth1(F, B0, BF, B1),
+    nth1(T, B1, BT0),
+    belief_after_put(Scale, BT0, BT),
+    replace_nth1(T, B1, BT, B),
+    I1 is I + 1.
+
+replace_nth1(I, List0, X, List) :-
+    nth1(I, List0, _, Rest),
+    nth1(I, List, X, Rest).
 
 required(Params, Key, Value) :-
     (   get_dict(Key, Params, Value)
@@ -215,9 +256,22 @@ split_list(Key, Text, Parts) :-
     ).
 
 count_part(Key, A, N) :-
-    (   atom_number(A, N), integer(N), N >= 0
-    ->  true
-    ;   throw(error(qgolog(bad_parameter(Key, A)), _))
+    count_parameter(Key, A, N).
+
+%!  count_parameter(+Key, +Text, -Count:nonneg) is det.
+%
+%   Count written in Text with decimal digits only (no 0x5, 5_000 or
+%   1.0e3, which Prolog's number syntax would accept).
+%
+%   @error qgolog(bad_parameter(Key, Text)) otherwise.
+
+count_parameter(Key, Text, N) :-
+    (   atomic(Text),
+        atom_codes(Text, Codes),
+        Codes = [_|_],
+        forall(member(C, Codes), between(0'0, 0'9, C))
+    ->  number_codes(N, Codes)
+    ;   throw(error(qgolog(bad_parameter(Key, Text)), _))
     ).
 
 path_option(Params, Key, Name, Options) :-
@@ -300,8 +354,18 @@ message_text(E, Msg) :-
 prolog:message(error(qgolog(unknown_scale(Name, Names)), _)) -->
     { atomic_list_concat(Names, ', ', List) },
     [ 'Unknown scale "~w" (known: ~w).'-[Name, List] ].
+prolog:message(error(qgolog(bad_path(Key, I, [F, T], Why)), _)) -->
+    [ 'Bad value for the parameter "~w": move ~w, ~w-~w, '-[Key, I, F, T] ],
+    path_why(Why, F).
 prolog:message(error(qgolog(bad_parameter(Key, missing)), _)) -->
     !,
     [ 'The parameter "~w" is missing.'-[Key] ].
 prolog:message(error(qgolog(bad_parameter(Key, Value)), _)) -->
     [ 'Bad value for the parameter "~w": ~q.'-[Key, Value] ].
+
+path_why(no_column(N), _) -->
+    [ 'names a column that does not exist (there are ~w).'-[N] ].
+path_why(same_column, _) -->
+    [ 'moves a block from a column to itself.' ].
+path_why(believed_empty, F) -->
+    [ 'is impossible: the robot believes column ~w is empty then.'-[F] ].

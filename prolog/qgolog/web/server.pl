@@ -36,6 +36,7 @@ limit.  The server binds 127.0.0.1 unless told otherwise.
 :- use_module(library(http/json)).
 :- use_module(library(time)).
 :- use_module(library(qgolog/qbelief/scale)).
+:- use_module(library(qgolog/qbelief/json_text)).
 :- use_module(library(qgolog/web/api)).
 :- use_module(library(qgolog/figures/membership)).
 :- use_module(library(qgolog/figures/tree_figure)).
@@ -176,8 +177,11 @@ read_json_body(Request, Dict) :-
     ->  string_codes(Text, Codes)
     ;   throw(error(qgolog(web(not_utf8)), _))
     ),
-    (   catch(atom_json_dict(Text, Dict, [value_string_as(atom)]), _, fail)
+    json_text_dict(Text, Dict, Why),
+    (   Why == ok
     ->  true
+    ;   Why = duplicate_key(Key)
+    ->  throw(error(qgolog(web(duplicate_key(Key))), _))
     ;   throw(error(qgolog(web(malformed_json)), _))
     ).
 
@@ -188,10 +192,7 @@ beliefs_handler(Request) :-
 beliefs_reply(ctx(_, ScaleDir), Request, json(Reply)) :-
     query_dict(Request, Params),
     (   get_dict(count, Params, C0)
-    ->  (   atom_number(C0, Count), integer(Count), Count >= 0
-        ->  true
-        ;   throw(error(qgolog(bad_parameter(count, C0)), _))
-        )
+    ->  count_parameter(count, C0, Count)
     ;   throw(error(qgolog(bad_parameter(count, missing)), _))
     ),
     known_scales(ScaleDir, Scales),
@@ -293,3 +294,5 @@ prolog:message(error(qgolog(web(malformed_json)), _)) -->
     [ 'The request body is not well-formed JSON.' ].
 prolog:message(error(qgolog(web(not_utf8)), _)) -->
     [ 'The request body is not valid UTF-8.' ].
+prolog:message(error(qgolog(web(duplicate_key(Key))), _)) -->
+    [ 'The request body is not well-formed JSON: the key "~w" appears twice in one object.'-[Key] ].
