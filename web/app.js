@@ -110,11 +110,15 @@ function scenarioProblem(scale) {
   return null;
 }
 
-// Counts to draw: the valid ones, and null for a piece that is no count.
-function drawableCounts(scale) {
-  const top = topCount(scale);
+// Counts to draw: numbers (a count above the scale too, drawn
+// compressed), and null for a piece that is no count.
+function drawableCounts() {
+  return countTexts().map((s) => (/^\d+$/.test(s) ? Number(s) : null));
+}
+
+function countTexts() {
   return $('initial').value.split(',').map((s) => s.trim()).filter((s) => s !== '')
-    .map((s) => (/^\d+$/.test(s) && s.length <= 15 && Number(s) <= top ? Number(s) : null));
+    .map((s) => (/^\d+$/.test(s) ? s.replace(/^0+(?=\d)/, '') : s));
 }
 
 function parseGoal(text) {
@@ -151,7 +155,7 @@ function drawWorld() {
   const scale = currentScale();
   const names = qualityNames(scale);
   let counts; let degrees; let believed; let action = null; let failed = false;
-  let goal = null; let achieved = null;
+  let goal = null; let achieved = null; let labels = null;
   const r = state.result;
   if (r && r.trace) {
     const s = r.trace[state.step];
@@ -159,14 +163,15 @@ function drawWorld() {
     action = s.action; failed = s.failed; goal = r.goal;
     if (state.step === r.trace.length - 1) achieved = r.achieved;
   } else {
-    counts = drawableCounts(scale);
+    counts = drawableCounts();
+    labels = countTexts();
     believed = counts.map((c) => (c === null ? null : countQuality(scale, c)));
     degrees = believed.map((q) => Object.fromEntries(names.map((n) => [n, n === q ? 1 : 0])));
   }
   // At most MAX_BLOCKS blocks are drawn one by one; a taller column is
   // drawn compressed (a solid stack with a break) with its count written.
   const MAX_BLOCKS = 24;
-  const top = Math.min(MAX_BLOCKS, Math.max(topCount(scale), ...counts.map((c) => c || 0)));
+  const top = Math.min(MAX_BLOCKS, Math.max(topCount(scale), ...counts.map((c) => Math.min(c || 0, MAX_BLOCKS))));
   const block = Math.max(10, Math.min(22, Math.floor(300 / top)));
   const barW = Math.max(8, Math.min(14, Math.floor(64 / names.length)));
   const colW = 26 + 8 + names.length * (barW + 2) + 30;
@@ -174,7 +179,7 @@ function drawWorld() {
   const tableY = 40 + top * block + 6;
   const width = left + counts.length * colW + 10;
   const height = tableY + 78;
-  const svg = svgEl('svg', { viewBox: `0 0 ${width} ${height}`,
+  const svg = svgEl('svg', { viewBox: `0 0 ${width} ${height}`, style: `max-width:${Math.round(width * 1.5)}px`,
                             class: 'world-svg', role: 'img',
                             'aria-label': 'columns of blocks and belief degrees' });
   svg.append(svgEl('rect', { x: 8, y: tableY, width: width - 16, height: 6,
@@ -200,8 +205,6 @@ function drawWorld() {
       const yb = tableY - h / 2;
       g.append(svgEl('path', { d: `M ${x - 2} ${yb + 3} l 10 -6 l 10 6 l 10 -6`,
                                fill: 'none', stroke: '#fff', 'stroke-width': 3 }));
-      g.append(svgEl('text', { x: x + 13, y: yb + 16, 'text-anchor': 'middle',
-                               class: 'compressed-label' }, `\u00d7${count}`));
     } else {
       for (let k = 0; k < shown; k++) {
         g.append(svgEl('rect', { x, y: tableY - (k + 1) * block, width: 26, height: block - 1,
@@ -214,8 +217,12 @@ function drawWorld() {
                                 fill: 'transparent', class: 'edit-target' });
     hit.addEventListener('click', (ev) => editColumn(i, ev, hit));
     g.append(hit);
-    g.append(svgEl('text', { x: x + 13, y: tableY - shown * block - 5, 'text-anchor': 'middle',
-                             class: 'count-label' }, count === null ? '?' : String(count)));
+    const full = count === null ? '?' : (labels ? labels[i] : String(count));
+    const label = svgEl('text', { x: x + 13, y: tableY - shown * block - 5, 'text-anchor': 'middle',
+                                  class: 'count-label' + (count !== null && count > top ? ' tall' : '') },
+                        full.length > 9 ? Number(full).toExponential(2) : full);
+    g.append(label);
+    g.append(svgEl('title', {}, count === null ? `"${full}" is not a count` : `column ${i + 1}: ${full} blocks`));
     // belief bars
     const bx0 = x + 34;
     const barH = tableY - 40;
@@ -237,7 +244,7 @@ function drawWorld() {
                    `column ${i + 1}`));
     g.append(svgEl('text', { x: cx, y: tableY + 36, 'text-anchor': 'middle', class: 'believed',
                              fill: q === names[0] || q === null ? '#616161' : qualityColour(scale, q) },
-                   q === null ? 'not a count' : `believes ${cap(q)}`));
+                   q === null ? (count === null ? 'not a count' : 'above the scale') : `believes ${cap(q)}`));
     if (goal) {
       let mark = '';
       let cls = 'goal-label';
@@ -272,7 +279,7 @@ function drawWorld() {
 }
 
 function editColumn(i, ev, hit) {
-  const counts = drawableCounts(currentScale()).map((c) => (c === null ? 0 : c));
+  const counts = drawableCounts().map((c) => (c === null ? 0 : Math.min(c, topCount(currentScale()) + 1)));
   const box = hit.getBoundingClientRect();
   const up = ev.clientY < box.top + box.height / 2;
   const top = topCount(currentScale());
@@ -285,6 +292,7 @@ function clearResult() {
   if (pending.solve) pending.solve.abort();
   state.result = null;
   state.step = 0;
+  $('status').textContent = '';
   showError(scenarioProblem(currentScale()));
   drawAll();
 }

@@ -86,13 +86,14 @@ write_tree_svg(Out, Scale, Tree) :-
     ),
     % wide enough for the title and the legend, also when only the root
     % is expanded
+    format(atom(Note), 'Bars: the degrees of columns 1 to ~w, left to right; +k: k more possible moves, not drawn (expand to see them).', [N]),
     atom_length(Title, TL),
+    atom_length(Note, NL),
     legend_width(Scale, LW),
-    W is max(W0, max(Left + TL * 8 + 20, Left + LW + 20)),
+    W is max(W0, max(Left + TL * 8.5 + 20, max(Left + NL * 6 + 20, Left + LW + 20))),
     svg_begin(Out, W, H, Title),
     svg_text(Out, Left, 24, ['font-size'=15, 'font-weight'=bold], Title),
     legend(Out, Scale, Left, 46),
-    format(atom(Note), 'Bars: the degrees of columns 1 to ~w, left to right; +k: k more possible moves, not drawn (expand to see them).', [N]),
     svg_text(Out, Left, 66, ['font-size'=11, fill='#546e7a'], Note),
     % edges first, plan edges last so they lie on top
     forall(( member(P-pos(X, Y), Positions),
