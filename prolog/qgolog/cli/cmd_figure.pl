@@ -8,6 +8,11 @@
     qgolog figure tree --initial 5,3,0,7,10 --goal L,Z,S,S,L --depth 2 --out tree.svg
     qgolog figure trace --scenario scenarios/table5.json --out trace.svg [--of main]
     qgolog figure scenario --initial 7,2,0,11,6 --out scenario.svg
+    qgolog figure tree --scenario scenarios/table5.json --out tree.pdf
+
+The format follows the extension of --out: SVG is written directly, PNG
+and PDF are converted from it by rsvg-convert or inkscape
+(library(qgolog/figures/convert)).
 */
 
 :- use_module(library(main)).
@@ -16,6 +21,7 @@
 :- use_module(library(option)).
 :- use_module(library(qgolog/blocks/scenario)).
 :- use_module(library(qgolog/figures/figures)).
+:- use_module(library(qgolog/figures/convert)).
 :- use_module(library(qgolog/cli/qgolog)).
 :- use_module(library(qgolog/cli/cmd_solve)).
 :- use_module(library(qgolog/cli/scenario_flags)).
@@ -31,7 +37,7 @@ opt_type(depth,       depth,       between(1, 3)).
 opt_type(of,          of,          oneof([goal, main])).
 
 opt_help(help(usage), " figure membership|tree|trace|scenario --out FILE [options]").
-opt_help(out,         "The SVG file to write (required)").
+opt_help(out,         "The file to write (required): .svg, or .png/.pdf with rsvg-convert or inkscape installed").
 opt_help(scale,       "A scale JSON file (default: the paper's)").
 opt_help(initial,     "True initial counts, e.g. 5,3,0,7,10").
 opt_help(goal,        "Goal qualities, e.g. L,Z,S,S,L (tree, trace; optional for scenario)").
@@ -53,9 +59,22 @@ cmd_figure(Argv) :-
     ),
     (   option(out(File), Options)
     ->  cli_output_file(File)
-    ;   cli_fail("Give the output file with --out FILE.svg.")
+    ;   cli_fail("Give the output file with --out FILE.svg (or .png, .pdf).")
     ),
-    figure(Kind, Options, File),
+    figure_file_format(File, Format),
+    (   Format == svg
+    ->  figure(Kind, Options, File)
+    ;   svg_converter(_)
+    ->  setup_call_cleanup(
+            tmp_file_stream(utf8, Tmp0, S0),
+            ( close(S0),
+              file_name_extension(Tmp0, svg, Tmp),
+              call_cleanup(( figure(Kind, Options, Tmp),
+                             svg_convert(Tmp, Format, File) ),
+                           catch(delete_file(Tmp), _, true)) ),
+            delete_file(Tmp0))
+    ;   throw(error(qgolog(no_svg_converter(Format)), _))
+    ),
     format(user_error, "Wrote ~w~n", [File]).
 
 figure(membership, Options, File) :-

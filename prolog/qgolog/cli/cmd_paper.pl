@@ -27,7 +27,7 @@ opt_type(figures, figures, atom).
 opt_help(help(usage), " paper [--format text|json|markdown|latex] [--planner search|optimal] [--figures DIR]").
 opt_help(format,  "Output format (default text)").
 opt_help(planner, "Planner for Tables 3-5 (default search, the paper's)").
-opt_help(figures, "Also write the paper's figures as SVG files into DIR (made if missing)").
+opt_help(figures, "Also write the paper's figures into DIR (made if missing): SVG, and PNG and PDF beside them when rsvg-convert or inkscape is installed").
 
 %!  cmd_paper(+Argv:list(atom)) is det.
 
@@ -49,9 +49,26 @@ cmd_paper(Argv) :-
         ),
         use_module(library(qgolog/figures/figures)),
         qgolog_figures:write_paper_figures(Dir),
-        format(user_error, "Figures written to ~w~n", [Dir])
+        use_module(library(qgolog/figures/convert)),
+        (   qgolog_figures_convert:svg_converter(Tool)
+        ->  convert_figures(Dir),
+            format(user_error, "Figures written to ~w (SVG; PNG and PDF made by ~w)~n", [Dir, Tool])
+        ;   format(user_error, "Figures written to ~w (SVG only: install rsvg-convert, Debian package librsvg2-bin, for PNG and PDF)~n", [Dir])
+        )
     ;   true
     ).
+
+%   A PNG and a PDF beside every SVG of Dir.
+convert_figures(Dir) :-
+    directory_files(Dir, Entries0),
+    msort(Entries0, Entries),
+    forall(( member(E, Entries),
+             file_name_extension(Base, svg, E) ),
+           ( directory_file_path(Dir, E, Svg),
+             forall(member(Ext, [png, pdf]),
+                    ( file_name_extension(Base, Ext, Name),
+                      directory_file_path(Dir, Name, Out),
+                      qgolog_figures_convert:svg_convert(Svg, Ext, Out) )) )).
 
 print_tables(json, [T1, table2(T2s), T3, T4, T5]) :-
     !,
