@@ -90,7 +90,8 @@ test(missing_file_still_named) :-
 test(both_goal_flags) :-
     refused([solve, '--initial', '1,2', '--goal', 'S,S', '--goal-counts', '2,1'],
             "not both"),
-    tmp_file(fig, Out),
+    tmp_file(fig, Out0),
+    file_name_extension(Out0, svg, Out),
     refused([figure, tree, '--initial', '1,2', '--goal', 'S,S', '--goal-counts', '2,1',
              '--out', Out],
             "not both").
@@ -225,5 +226,48 @@ test(non_utf8_argument_checked_by_script) :-
     process_wait(P, exit(Status)),
     assertion(Status == 2),
     assertion(sub_string(Err, 0, _, _, "ERROR: Argument 3 (\"a?b\") is not valid UTF-8 text")).
+
+%   Arithmetic errors of a domain file's own clauses: the file, the line
+%   where the goal is found, never the engine's module names.
+domain_text(counter_div, Text) :-
+    read_file_to_string('domains/counter.pl', T0, []),
+    replace_once(T0, "V is count + N).", "V is count + N / 0).", Text).
+domain_text(static_div, "prim_fluent(x).\ninitially(x, 0).\nprim_action(a).\nlim(L) :- L is 1/0.\nposs(a, lim(_)).\nproc(main, [a]).\n").
+domain_text(approach_div, Text) :-
+    read_file_to_string('domains/approach.pl', T0, []),
+    replace_once(T0, "V is far(O) - 0.25, far(O) > 0.0", "V is far(O) - 0.25/0, far(O) > 0.0", Text).
+
+replace_once(T0, Old, New, T) :-
+    sub_string(T0, B, _, A, Old),
+    !,
+    sub_string(T0, 0, B, _, Before),
+    sub_string(T0, _, A, 0, After),
+    string_concat(Before, New, T1),
+    string_concat(T1, After, T).
+
+with_domain(Kind, File, Goal) :-
+    domain_text(Kind, Text),
+    tmp_file(dom, F0),
+    file_name_extension(F0, pl, File),
+    setup_call_cleanup(open(File, write, S), write(S, Text), close(S)),
+    call_cleanup(Goal, delete_file(File)).
+
+test(domain_arithmetic_error_located) :-
+    with_domain(counter_div, File,
+                ( cli_run([run, File], Status, _, Err),
+                  assertion(Status == 2),
+                  format(string(Part), "ERROR: Domain file ~w, line 34: division by zero in V is count+N/0.", [File]),
+                  assertion(sub_string(Err, 0, _, _, Part)),
+                  assertion(\+ sub_string(Err, _, _, _, "golog_")) )).
+
+test(domain_arithmetic_error_static_predicate) :-
+    with_domain(static_div, File,
+                ( format(string(Part), "Domain file ~w: division by zero", [File]),
+                  refused([run, File], Part) )).
+
+test(domain_arithmetic_error_online) :-
+    with_domain(approach_div, File,
+                ( format(string(Part), "Domain file ~w, line 63: division by zero in V is far(O)-0.25/0.", [File]),
+                  refused([online, '--domain', File], Part) )).
 
 :- end_tests(cli_hardening).

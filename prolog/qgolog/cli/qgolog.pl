@@ -10,11 +10,16 @@ Each subcommand lives in a module of its own under `prolog/qgolog/cli/` and expo
 `cmd_<name>(+Argv)`.  A subcommand returns normally for exit status 0, throws
 `qgolog_exit(Status)` to end with another status, or throws an error term,
 which is printed as one sentence (via print_message/2) with exit status 2.
+Errors are caught with their backtrace only to locate an arithmetic error
+in a domain file's clauses (library(qgolog/cli/domain_errors)); the
+backtrace itself is never printed.
 */
 
 :- use_module(library(lists)).
 :- use_module(library(qgolog/cli/help)).
 :- use_module(library(qgolog/cli/cli_messages)).
+:- use_module(library(qgolog/cli/domain_errors)).
+:- use_module(library(prolog_stack)).
 
 %!  qgolog_main(+Argv:list(atom), -Status:integer) is det.
 %
@@ -22,7 +27,15 @@ which is printed as one sentence (via print_message/2) with exit status 2.
 %   they are printed and turned into exit status 2.
 
 qgolog_main(Argv, Status) :-
-    catch(dispatch(Argv), Caught, caught_status(Caught, Status)),
+    % The backtrace must be deep enough to reach the engine's frames that
+    % name the domain file (20 frames by default); the flag is the
+    % calling thread's own and is restored.
+    current_prolog_flag(backtrace_depth, Depth0),
+    Depth is max(Depth0, 60),
+    setup_call_cleanup(set_prolog_flag(backtrace_depth, Depth),
+                       catch_with_backtrace(dispatch(Argv), Caught,
+                                            caught_status(Caught, Status)),
+                       set_prolog_flag(backtrace_depth, Depth0)),
     (   var(Status)
     ->  Status = 0
     ;   true
@@ -32,7 +45,11 @@ caught_status(qgolog_exit(Status), Status) :-
     !.
 caught_status(unwind(halt(Status)), Status) :-
     !.
-caught_status(E, 2) :-
+caught_status(E0, 2) :-
+    (   domain_runtime_error(E0, E1)
+    ->  E = E1
+    ;   error_without_backtrace(E0, E)
+    ),
     print_message(error, E).
 
 dispatch([]) :-
