@@ -373,7 +373,7 @@ function drawBeliefTable() {
       const d = s.degrees[i][q];
       const td = el('td', { class: 'degree' }, fmt(d));
       if (d > 0) td.style.background = shade(qualityColour(scale, q), d);
-      if (r.goal[i] === q && d > 0.5) td.classList.add('goal-held');
+      if (r.goal[i] === q && (r.model === 'paper' ? d > 0.5 : d >= 1)) td.classList.add('goal-held');
       row.append(td);
     }
     body.append(row);
@@ -388,8 +388,9 @@ function drawBeliefTable() {
   s.counts.forEach((c) => crow.append(el('td', {}, c)));
   body.append(crow);
   table.append(body);
-  box.replaceChildren(table, el('p', { class: 'hint' },
-    'Outlined: the goal quality has degree above 0.5 (the goal test).'));
+  box.replaceChildren(table, el('p', { class: 'hint', id: 'goal-test-hint' },
+    r.model === 'paper' ? 'Outlined: the goal quality has degree above 0.5 (the goal test).'
+      : `Degrees of the ${r.model} model: the chance that the column is in the quality. Outlined: the column is certainly in its goal quality.`));
 }
 
 function shade(hex, d) {

@@ -255,6 +255,11 @@ async function resultAndDownloads(browser, problems) {
   check(summary.includes('Under the probability model the goal is not certain') &&
         summary.includes('probability of success 0.25 (exactly 1/4)'),
         `p_success is shown and "reached" is the model's: "${summary}"`);
+  await page.click('#last');
+  const hint = await page.textContent('#goal-test-hint');
+  check(hint.includes('probability model'), `the belief table says which model's degrees it shows: "${hint}"`);
+  const held = await page.$$eval('#beliefs-now td.goal-held', (tds) => tds.length);
+  check(held === 4, `only the 4 columns certainly in their goal are outlined (${held})`);
   const link = await page.getAttribute('#scenario-link', 'href');
   const page2 = await fresh(browser, problems);
   await ready(page2, link);
