@@ -103,6 +103,17 @@ test(tree_column_numbers_and_legend) :-
     assertion(( xpath(DOM, //text(text), T),
                 sub_atom(T, _, _, _, '+k: k more possible moves') )).
 
+%   The plan's red edges are drawn before every move label, so none
+%   hides a label (Table 5's "4->1" under the red "2->1" edge).
+test(tree_labels_over_edges) :-
+    table5(R),
+    figure_svg(tree, R-[depth(2)], SVG),
+    sub_string(SVG, LastPath, _, _, "<path"),
+    \+ ( sub_string(SVG, P2, _, _, "<path"), P2 > LastPath ),
+    sub_string(SVG, FirstLabel, _, _, "\u2192"),
+    !,
+    assertion(FirstLabel > LastPath).
+
 %   Before a plan is marked only the root is expanded; the figure is
 %   still as wide as its title and its note.
 test(tree_wide_enough_without_plan) :-

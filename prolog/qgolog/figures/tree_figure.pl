@@ -106,6 +106,12 @@ write_tree_svg(Out, Scale, Tree) :-
              node_at(Tree, P, Node),
              Node.on_plan == true ),
            edge(Out, Geo, PX, PY, X, Y, true, Node.action)),
+    % move labels last, so that no edge (the plan's red one in
+    % particular) is drawn over a label
+    forall(( member(P-pos(X, Y), Positions),
+             edge_of(P, Positions, _, _),
+             node_at(Tree, P, Node) ),
+           edge_label(Out, Geo, X, Y, Node.on_plan, Node.action)),
     forall(member(P-pos(X, Y), Positions),
            ( node_at(Tree, P, Node),
              situation_box(Out, Scale, Geo, X, Y, Node) )),
@@ -164,7 +170,7 @@ node_at(Tree, Path, Node) :-
     Node.path == Path,
     !.
 
-edge(Out, geo(NodeW, NodeH, _, _, _, _, _), PX, PY, X, Y, OnPlan, [F,T]) :-
+edge(Out, geo(NodeW, NodeH, _, _, _, _, _), PX, PY, X, Y, OnPlan, _Action) :-
     X1 is PX + NodeW, Y1 is PY + NodeH/2,
     Y2 is Y + NodeH/2,
     XM is X1 + (X - X1) * 0.45,
@@ -173,8 +179,14 @@ edge(Out, geo(NodeW, NodeH, _, _, _, _, _), PX, PY, X, Y, OnPlan, [F,T]) :-
     ;   Stroke = '#b0bec5', SW = 1
     ),
     format(Out, '<path d="M ~w ~w C ~w ~w, ~w ~w, ~w ~w" fill="none" stroke="~w" stroke-width="~w"/>~n',
-           [X1, Y1, XM, Y1, XM, Y2, X, Y2, Stroke, SW]),
+           [X1, Y1, XM, Y1, XM, Y2, X, Y2, Stroke, SW]).
+
+%   The move's label left of the situation box, on a white ground.
+edge_label(Out, geo(_, NodeH, _, _, _, _, _), X, Y, OnPlan, [F,T]) :-
+    Y2 is Y + NodeH/2,
     LX is X - 4, LY is Y2 - 4,
+    RX is LX - 26, RY is LY - 10,
+    svg_rect(Out, RX, RY, 25, 13, [fill='#ffffff', 'fill-opacity'=0.85]),
     format(atom(Label), '~w\u2192~w', [F, T]),
     (   OnPlan == true
     ->  Attrs = ['text-anchor'=end, 'font-size'=11, fill='#d62728', 'font-weight'=bold]
