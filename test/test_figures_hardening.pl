@@ -110,7 +110,7 @@ test(tree_labels_over_edges) :-
     figure_svg(tree, R-[depth(2)], SVG),
     sub_string(SVG, LastPath, _, _, "<path"),
     \+ ( sub_string(SVG, P2, _, _, "<path"), P2 > LastPath ),
-    sub_string(SVG, FirstLabel, _, _, "\u2192"),
+    sub_string(SVG, FirstLabel, _, _, "&#8594;"),
     !,
     assertion(FirstLabel > LastPath).
 
