@@ -45,6 +45,15 @@ huge_scale(membership, File) :-
             "above the limit of 10,000"),
     assertion(\+ exists_file(Out)).
 
+broken_pipe(File, Out, Err) :-
+    format(atom(Cmd), 'bin/qgolog beliefs --count 10000 --scale ~w | head -n 1 >/dev/null; echo "${PIPESTATUS[0]}"', [File]),
+    process_create(path(bash), ['-c', Cmd],
+                   [stdout(pipe(O)), stderr(pipe(E)), process(P)]),
+    read_string(O, _, Out),
+    read_string(E, _, Err),
+    close(O), close(E),
+    process_wait(P, _).
+
 :- begin_tests(cli_hardening).
 
 %   Refused when the file is read, before any table or plan is built.
@@ -100,6 +109,33 @@ test(prolog_number_syntax_is_no_count,
      [forall(member(Text, ['0x5', '5_000', '1.0e1', '0b11', '0''a', '-1', '+3', '1.5']))]) :-
     atomic_list_concat(['"', Text, '" is not a count'], Part),
     refused([solve, '--initial', Text, '--goal', 'S'], Part).
+
+test(integer_flags_are_digits,
+     [forall(member(Argv-Name,
+                    [ [beliefs, '--count', '0x5']-count,
+                      [beliefs, '--count=5_0']-count,
+                      [solve, '--initial', '1,2', '--goal', 'S,S', '--max-nodes', '0x10']-'max-nodes',
+                      [figure, tree, '--initial', '1', '--goal', 'S', '--depth', '0b1', '--out', '/tmp/qgolog-x.svg']-depth,
+                      [experiment, granularity, '--columns', '1.0e0']-columns
+                    ]))]) :-
+    format(string(Part), "--~w: \"", [Name]),
+    refused(Argv, Part),
+    refused(Argv, "is not a whole number written with digits").
+
+test(integer_flags_digits_accepted) :-
+    cli_run([beliefs, '--count', '05', '--format', json], 0, Out),
+    atom_json_dict(Out, D, []),
+    assertion(D.name == "beliefs_5"),
+    assertion(sub_string(D.caption, _, _, _, "5 blocks")).
+
+%   The table of a 10,000-count scale is far larger than a pipe's
+%   buffer, so the writer surely meets the closed pipe.
+test(broken_pipe_is_quiet) :-
+    Json = '{"qualities":[{"name":"zero","min":0,"max":0},{"name":"small","min":1,"max":5000},{"name":"large","min":5001,"max":10000}]}',
+    with_tmp_file(Json, File, broken_pipe(File, Out, Err)),
+    assertion(Err == ""),
+    assertion(split_string(Out, "", "\n", ["141"])).
+
 
 test(spaces_are_no_separator) :-
     refused([solve, '--initial', '5 3 0 7 10', '--goal', 'L,Z,S,S,L'],

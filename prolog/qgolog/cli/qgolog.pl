@@ -43,6 +43,10 @@ qgolog_main(Argv, Status) :-
 
 caught_status(qgolog_exit(Status), Status) :-
     !.
+%   The reader of the output went away (`qgolog paper | head`): stop
+%   quietly, as command-line tools do on SIGPIPE.
+caught_status(error(io_error(write, user_output), context(_, 'Broken pipe')), 141) :-
+    !.
 caught_status(unwind(halt(Status)), Status) :-
     !.
 caught_status(E0, 2) :-
@@ -61,11 +65,76 @@ dispatch([Cmd|Args]) :-
     ->  load_command_module(Module),
         (   asks_help(Args)
         ->  command_help(current_output, Cmd, Module)
-        ;   call(Module:Pred, Args)
+        ;   plain_integer_flags(Module, Args),
+            call(Module:Pred, Args)
         )
     ;   help_word(Cmd)
     ->  help_topic(Args)
     ;   throw(error(qgolog(unknown_command(Cmd)), _))
+    ).
+
+%   argv_options/4 reads integer flags with Prolog's number syntax, so
+%   `--count 0x5` would be 5 and `--max-nodes 5_000` 5000: a number
+%   flag must be written with decimal digits (and a sign for integers).
+plain_integer_flags(Module, Args) :-
+    plain_integer_flags_(Args, Module).
+
+plain_integer_flags_([], _).
+plain_integer_flags_(['--'|_], _) :-
+    !.
+plain_integer_flags_([Arg|Args], Module) :-
+    (   atom(Arg),
+        atom_concat('--', Spelled, Arg),
+        Spelled \== ''
+    ->  (   sub_atom(Spelled, B, _, A, '=')
+        ->  sub_atom(Spelled, 0, B, _, Name0),
+            sub_atom(Spelled, _, A, 0, Value),
+            Rest = Args
+        ;   Name0 = Spelled,
+            Args = [Value0|Rest0],
+            flag_type(Module, Name0, Type),
+            \+ Type == boolean
+        ->  Value = Value0,
+            Rest = Rest0
+        ;   Value = none,
+            Rest = Args
+        ),
+        (   Value \== none,
+            flag_type(Module, Name0, Type1),
+            integer_type(Type1, Signed)
+        ->  check_plain_integer(Spelled, Name0, Value, Signed)
+        ;   true
+        ),
+        plain_integer_flags_(Rest, Module)
+    ;   plain_integer_flags_(Args, Module)
+    ).
+
+flag_type(Module, Spelled, Type) :-
+    atomic_list_concat(Parts, '-', Spelled),
+    atomic_list_concat(Parts, '_', Name),
+    catch(Module:opt_type(Name, _, Type), error(existence_error(_, _), _), fail),
+    !.
+
+integer_type(integer, signed).
+integer_type(nonneg, unsigned).
+integer_type(natural, unsigned).
+integer_type(positive_integer, unsigned).
+integer_type(between(L, H), unsigned) :-
+    integer(L),
+    integer(H).
+
+check_plain_integer(_, Name, Value, Signed) :-
+    atom_codes(Value, Codes0),
+    (   Signed == signed,
+        Codes0 = [0'-|Codes]
+    ->  true
+    ;   Codes = Codes0
+    ),
+    (   Codes = [_|_],
+        forall(member(C, Codes), between(0'0, 0'9, C))
+    ->  true
+    ;   format(string(M), "--~w: \"~w\" is not a whole number written with digits, e.g. 12.", [Name, Value]),
+        throw(error(qgolog(cli(M)), _))
     ).
 
 %   `qgolog help` lists the commands; `qgolog help solve` is `qgolog
