@@ -225,6 +225,20 @@ test(interval_model_search_plan) :-
     assertion(DP.reached == true),
     assertion(\+ get_dict(p_success, DP, _)).
 
+%   The robust planner under the paper model: the fraction, and no
+%   claim of a "closest situation" the robust planner never looked for.
+test(robust_planner_paper_model) :-
+    cli_run([solve, '--scenario', 'scenarios/table5.json', '--planner', robust,
+             '--model', paper, '--format', json], 0, Out),
+    atom_json_dict(Out, D, [value_string_as(atom)]),
+    assertion(D.p_success_exact == '1/4'),
+    assertion(D.reached == false),
+    cli_run([solve, '--scenario', 'scenarios/table5.json', '--planner', robust,
+             '--model', paper], 0, Text),
+    assertion(sub_string(Text, _, _, _, "0.25 (exactly 1/4)")),
+    assertion(sub_string(Text, _, _, _, "The paper model does not believe the goal reached after this plan")),
+    assertion(\+ sub_string(Text, _, _, _, "closest situation")).
+
 test(certain_success_reached) :-
     cli_run([solve, '--initial', '5,3,0,7,10', '--goal', 'M,S,Z,M,L',
              '--model', probability, '--format', json], 0, Out),

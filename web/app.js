@@ -433,8 +433,10 @@ function drawResult() {
     `${r.failed ? `, ${r.failed} of them failed in the world` : ''}`;
   let belief;
   if (r.model === 'paper') {
-    belief = r.reached ? `The robot believes the goal is reached${moves}.`
-      : `No plan reaches the goal in belief; this is the closest situation${moves}.`;
+    if (r.reached) belief = `The robot believes the goal is reached${moves}.`;
+    else if (r.planner === 'robust') {
+      belief = `The paper model does not believe the goal reached${moves} (the robust planner maximises the probability of success instead).`;
+    } else belief = `No plan reaches the goal in belief; this is the closest situation${moves}.`;
   } else {
     belief = r.reached
       ? `Under the ${r.model} model the goal is certainly reached${moves}: probability of success 1.`

@@ -54,7 +54,8 @@ solve(Request0, Result) :-
                 achieved:Achieved},
     del_dict(plan, Planned, _, Extra0),
     del_dict(reached, Extra0, _, Extra),
-    Result1 = Result0.put(Extra).put(Belief),
+    fraction_key(Extra, Extra1),
+    Result1 = Result0.put(Extra1).put(Belief),
     (   Trace == true
     ->  trace_steps(Model, Scale, Initial, Plan, Steps, TraceList),
         Result = Result1.put(trace, TraceList)
@@ -93,6 +94,17 @@ model_goal_belief(Model, Scale, Final, Goal, Reached, Belief) :-
 goal_degree(Model, Scale, Belief, Quality, Degree) :-
     model_degrees(Model, Scale, Belief, Pairs),
     memberchk(Quality-Degree, Pairs).
+
+%   A planner's exact probability (robust: "1r4", SWI-Prolog's rational
+%   syntax) as the fraction "1/4".
+fraction_key(Extra0, Extra) :-
+    (   get_dict(p_success_exact, Extra0, E0),
+        atom(E0),
+        atomic_list_concat([N, D], r, E0)
+    ->  atomic_list_concat([N, D], /, E),
+        put_dict(p_success_exact, Extra0, E, Extra)
+    ;   Extra = Extra0
+    ).
 
 fraction_text(P, Text) :-
     R is rationalize(P),

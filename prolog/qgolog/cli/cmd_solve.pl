@@ -144,6 +144,8 @@ print_outcome(Result) :-
     ),
     (   Result.reached == true
     ->  format("The believed goal is reached.~n")
+    ;   Result.planner == robust
+    ->  format("The paper model does not believe the goal reached after this plan (the robust planner maximises the probability of success instead).~n")
     ;   Result.get(exhaustive) == false
     ->  format("No plan reaching the believed goal was found within the search bound; this is the closest situation among the ~w explored (raise --closest-nodes to search further).~n",
                [Result.nodes])
