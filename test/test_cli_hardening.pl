@@ -283,6 +283,8 @@ domain_text(counter_div, Text) :-
     read_file_to_string('domains/counter.pl', T0, []),
     replace_once(T0, "V is count + N).", "V is count + N / 0).", Text).
 domain_text(static_div, "prim_fluent(x).\ninitially(x, 0).\nprim_action(a).\nlim(L) :- L is 1/0.\nposs(a, lim(_)).\nproc(main, [a]).\n").
+domain_text(unknown_constant, "prim_fluent(x).\ninitially(x, 0).\nprim_action(a).\nposs(a, x < y).\nproc(main, [a]).\n").
+domain_text(unbound, "prim_fluent(x).\ninitially(x, 0).\nprim_action(a).\nlim(L) :- L is Y + 1.\nposs(a, lim(_)).\nproc(main, [a]).\n").
 domain_text(approach_div, Text) :-
     read_file_to_string('domains/approach.pl', T0, []),
     replace_once(T0, "V is far(O) - 0.25, far(O) > 0.0", "V is far(O) - 0.25/0, far(O) > 0.0", Text).
@@ -312,8 +314,23 @@ test(domain_arithmetic_error_located) :-
 
 test(domain_arithmetic_error_static_predicate) :-
     with_domain(static_div, File,
-                ( format(string(Part), "Domain file ~w: division by zero", [File]),
+                ( format(string(Part), "Domain file ~w, line 4: division by zero in L is 1/0.", [File]),
                   refused([run, File], Part) )).
+
+%   An unknown constant in a precondition, its goal lost on the way: the
+%   clause with the constant in its arithmetic is named.
+test(domain_arithmetic_error_unknown_constant) :-
+    with_domain(unknown_constant, File,
+                ( format(string(Part), "Domain file ~w, line 4: y is no number", [File]),
+                  refused([run, File], Part) )).
+
+%   Nothing in the file can be pointed at: the file alone, no module names.
+test(domain_arithmetic_error_file_only) :-
+    with_domain(unbound, File,
+                ( format(string(Part), "Domain file ~w: a variable has no value while evaluating", [File]),
+                  refused([run, File], Part),
+                  cli_run([run, File], _, _, Err),
+                  assertion(\+ sub_string(Err, _, _, _, "golog_")) )).
 
 test(domain_arithmetic_error_online) :-
     with_domain(approach_div, File,

@@ -18,7 +18,10 @@ domain's module (it knows its file, qgolog_golog_domain:domain_source/2)
 and the arithmetic goal that raised, and finds the clause of the file
 that holds that goal: the goal is the clause's text with fluents replaced
 by their values, so it is matched with fluents (atoms and terms in
-argument places) standing for any value.  The result renders as one
+argument places) standing for any value.  Where the engine re-throws
+the error without the goal, the clauses whose arithmetic can only raise
+it are named (a literal division by zero, an unknown constant in an
+expression); failing that, the file alone.  The result renders as one
 sentence:
 
     Domain file d.pl, line 34: division by zero in V is count+N/0.
@@ -43,6 +46,8 @@ domain_runtime_error(error(Formal, context(prolog_stack(Frames), _)), Located) :
     frames_domain_file(Frames, File),
     (   frames_goal(Frames, Goal)
     ->  goal_lines(File, Goal, Lines, Text)
+    ;   culprit_lines(File, Why, Lines, Text)
+    ->  true
     ;   Lines = [],
         Text = unknown
     ),
@@ -148,6 +153,37 @@ goal_lines(File, Goal, Lines, Text) :-
     ->  format(atom(Text), '~q', [Goal])
     ;   Text = FirstText
     ).
+
+%   The goal was lost on the way (the engine re-throws some errors):
+%   look for the clauses whose arithmetic can only raise this error, a
+%   literal division by zero or an unknown constant in an expression.
+culprit_lines(File, Why, Lines, Text) :-
+    catch(file_terms(File, Items), _, Items = []),
+    findall(Line-Shown,
+            ( member(item(Term, Line, Names), Items),
+              sub_term(Sub, Term),
+              compound(Sub),
+              compound_name_arity(Sub, N, A),
+              arithmetic(N/A),
+              culprit(Why, Sub),
+              term_text(Sub, Term, Names, Shown) ),
+            Found0),
+    Found0 \== [],
+    sort(1, @<, Found0, Found),
+    pairs_keys_first(Found, Lines, Text).
+
+culprit(evaluation(zero_divisor), Goal) :-
+    sub_term(E, Goal),
+    compound(E),
+    E =.. [Op, _, Z],
+    memberchk(Op, [/, //, mod, rem, div]),
+    number(Z),
+    Z =:= 0,
+    !.
+culprit(not_evaluable(Name/0), Goal) :-
+    sub_term(E, Goal),
+    E == Name,
+    !.
 
 pairs_keys_first([], [], none).
 pairs_keys_first([L-T|Rest], [L|Ls], T) :-
