@@ -1,6 +1,7 @@
 /*  test/indigolog_diff: QGolog next to a real IndiGolog, run by run.
 
-    swipl test/indigolog/support/diff.pl INDIGOLOG_DIR [--qgolog-only] [Id ...]
+    swipl test/indigolog/support/diff.pl INDIGOLOG_DIR [--qgolog-only]
+          [--examples-2015 DIR] [Id ...]
 
     For every vector of test/indigolog/vectors.pl, under each interpreter it
     names: runs it under IndiGolog (indigolog_runner.pl) and under QGolog
@@ -9,7 +10,10 @@
     elevator examples (examples/elevator_simple/elevator_01.pl and
     elevator_02.pl, which run without a terminal once the runner answers
     for the environment) under both interpreters and under QGolog, and
-    compares QGolog with IndiGolog.  Prints one line per difference and
+    compares QGolog with IndiGolog.  With --examples-2015 DIR (the
+    Examples/ folder of IndiGolog commit 70c2ada, Levesque's originals),
+    also runs Examples/Elevator-Vanilla/example1-5.pl the same way, with
+    the sensing outcomes and exogenous events written below.  Prints one line per difference and
     ends with `N runs, N differences`.  Exit 0 when there are none.
 */
 :- initialization(main, main).
@@ -20,19 +24,23 @@
 :- use_module(library(apply)).
 :- use_module(vectors_io).
 
-:- dynamic counted/1.
+:- dynamic counted/1, examples_2015/1.
 
 main([Dir0|Args]) :-
     absolute_file_name(Dir0, Dir),
-    (   select('--qgolog-only', Args, Ids) -> QOnly = true ; Ids = Args, QOnly = false ),
+    (   select('--qgolog-only', Args, Args1) -> QOnly = true ; Args1 = Args, QOnly = false ),
+    (   append(Pre, ['--examples-2015', Ex0|Post], Args1)
+    ->  absolute_file_name(Ex0, Ex), assertz(examples_2015(Ex)), append(Pre, Post, Ids)
+    ;   Ids = Args1
+    ),
     assertz(counted(runs(0))), assertz(counted(diffs(0))),
     forall(( vector_run(Id, Mode, File, Proc, Sensing, Exog),
              ( Ids == [] -> true ; memberchk(Id, Ids) ) ),
            compare_vector(QOnly, Dir, Id, Mode, File, Proc, Sensing, Exog)),
     (   Ids == []
-    ->  forall(own_example(Dir, Name, File, Proc, Modes, Sensing),
+    ->  forall(own_example(Dir, Name, File, Proc, Modes, Sensing, Exog),
                forall(member(Mode, Modes),
-                      compare_own(Dir, Name, Mode, File, Proc, Sensing)))
+                      compare_own(Dir, Name, Mode, File, Proc, Sensing, Exog)))
     ;   true
     ),
     counted(runs(R)), counted(diffs(D)),
@@ -59,10 +67,10 @@ compare_vector(QOnly, Dir, Id, Mode, File, Proc, Sensing, Exog) :-
     qgolog_run(Mode, File, Proc, Sensing, Exog, QLines, QStatus),
     report(Id, Mode, 'QGolog', QLines-QStatus, 'expected', Want-WantStatus).
 
-compare_own(Dir, Name, Mode, File, Proc, Sensing) :-
+compare_own(Dir, Name, Mode, File, Proc, Sensing, Exog) :-
     bump(runs),
-    indigolog_run(Dir, Mode, File, Proc, Sensing, none, ILines, IStatus),
-    qgolog_run(Mode, File, Proc, Sensing, none, QLines, QStatus),
+    indigolog_run(Dir, Mode, File, Proc, Sensing, Exog, ILines, IStatus),
+    qgolog_run(Mode, File, Proc, Sensing, Exog, QLines, QStatus),
     report(Name, Mode, 'QGolog', QLines-QStatus, 'IndiGolog', ILines-IStatus).
 
 report(_, _, _, Lines-Status, _, Lines-Status) :- !.
@@ -120,17 +128,44 @@ exit_status(exit(4), timeout) :- !.
 exit_status(exit(124), timeout) :- !.
 exit_status(E, error(E)).
 
-%   IndiGolog's own examples that run without a terminal
-own_example(Dir, Name, File, control(C), [main, vanilla], none) :-
+%   IndiGolog's own examples that run without a terminal:
+%   own_example(+Dir, -Name, -File, -Proc, -Modes, -Sensing, -Exog)
+own_example(Dir, Name, File, control(C), [main, vanilla], none, none) :-
     directory_file_path(Dir, 'examples/elevator_simple/elevator_01.pl', File),
     exists_file(File),
     member(C, [basic, smart, dumb]),
     format(atom(Name), 'indigolog:elevator_01:~w', [C]).
-own_example(Dir, 'indigolog:elevator_02:basic(1)', File, control(basic(1)), [vanilla], Sensing) :-
+own_example(Dir, 'indigolog:elevator_02:basic(1)', File, control(basic(1)), [vanilla],
+            Sensing, none) :-
     directory_file_path(Dir, 'examples/elevator_simple/elevator_02.pl', File),
     exists_file(File),
     %  the outcomes of the run its README shows
-    tmp_file(sensing, Sensing),
-    setup_call_cleanup(open(Sensing, write, S),
-                       forall(member(O, [off, on, off, on, off, off]), format(S, "~w.~n", [O])),
+    lines_file([off, on, off, on, off, off], Sensing).
+own_example(_, Name, File, Proc, [main, vanilla], Sensing, Exog) :-
+    examples_2015(Ex),
+    example_2015(N, Proc, SensingLines, ExogLines),
+    format(atom(Base), 'Elevator-Vanilla/example~d.pl', [N]),
+    directory_file_path(Ex, Base, File),
+    exists_file(File),
+    format(atom(Name), '70c2ada:example~d:~w', [N, Proc]),
+    lines_file(SensingLines, Sensing),
+    lines_file(ExogLines, Exog).
+
+%   example_2015(N, Proc, SensingOutcomes, ExogLines)
+example_2015(1, control, [], []).
+example_2015(2, smart_control, [], []).
+example_2015(2, dumb_control, [], []).
+example_2015(3, control, [], [after(0, on(2)), after(1, heat), after(2, heat),
+                             after(4, smoke), after(6, reset), after(7, on(5))]).
+example_2015(4, control, S, []) :-
+    length(Off, 40), maplist(=(off), Off),
+    append([off, on, off, off, on, off], Off, S).
+example_2015(5, control, [[0,1,0,0,1,0], [0,0,0,0,0,0], [0,0,0,0,0,0],
+                          [0,0,0,0,0,0], [0,0,0,0,0,0], [0,0,0,0,0,0]], []).
+
+lines_file([], none) :- !.
+lines_file(Terms, File) :-
+    tmp_file(vector, File),
+    setup_call_cleanup(open(File, write, S),
+                       forall(member(T, Terms), format(S, "~q.~n", [T])),
                        close(S)).
