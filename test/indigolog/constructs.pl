@@ -125,3 +125,9 @@ proc(is_zero, count = 0).
 
 % --- fluents inside an action's arguments (the main interpreter evaluates them)
 proc(p(fluent_arg), [inc, say(count)]).
+
+% --- abort: abort/0 ends the run, abort(P) makes the process flag P false
+prim_fluent(running).
+initially(running, true).
+proc(p(abort), [say(a), abort, say(b)]).
+proc(p(abort_process), [abort(running), if(running = false, say(stopped), say(going))]).

@@ -65,3 +65,12 @@ proc(control(robot),
 % sim/1: an exogenous action the program supposes; the online main
 % interpreter drops it from the history, so the test after it fails
 proc(control(suppose), [sim(fire), ?(burning = yes), extinguish]).
+
+% an interrupt whose body ends all interrupts: the robot paces between
+% rooms 1 and 2 until a fire, puts it out and stops
+proc(control(until_fire),
+     prioritized_interrupts(
+         [ interrupt(burning = yes, [extinguish, stop_interrupts]),
+           interrupt(at = 1, goto(2)),
+           interrupt(at = 2, goto(1))
+         ])).

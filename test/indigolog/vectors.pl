@@ -28,6 +28,15 @@ vector(lift_dumb,  'lift.pl', control(dumb),  [main, vanilla], []).
 vector(robot,   'reactive.pl', control(robot),   [main, vanilla], [exog('robot.exog')]).
 vector(robot_quiet, 'reactive.pl', control(robot), [main, vanilla], []).
 vector(suppose, 'reactive.pl', control(suppose), [main, vanilla], []).
+vector(until_fire, 'reactive.pl', control(until_fire), [main, vanilla], [exog('fire.exog')]).
+
+% plain Golog (what QGolog ran before issue 10)
+vector(plain_main,      'plain.pl', main,      [main, vanilla], []).
+vector(plain_recursive, 'plain.pl', recursive, [main, vanilla], []).
+vector(plain_stuck,     'plain.pl', stuck,     [main, vanilla], []).
+
+% causal_val/4, the paper's name of causes_val/4
+vector(paper_names, 'paper_names.pl', main, [main, vanilla], [paper_names]).
 
 % program constructs (constructs.pl)
 vector(Id, 'constructs.pl', p(C), Modes, []) :-
@@ -81,6 +90,8 @@ construct(or_and_lists,         [main, vanilla]).
 construct(impl,                 [main]).
 construct(neg_proc,             [main, vanilla]).
 construct(fluent_arg,           [main, vanilla]).
+construct(abort,                [main]).
+construct(abort_process,        [main]).
 
 % the main interpreter's basic action theories (bat.pl)
 vector(Id, 'bat.pl', q(C), [main], []) :-
@@ -113,6 +124,12 @@ documented(c_search_message_empty, main, ['say(after)'], ended,
            "final(search(E, M)) only holds when M is unbound, and trans(search(E, M)) needs a step, so search([], M) blocks").
 documented(c_wait, main, ['say(a)', 'say(b)'], ended,
            "wait is a meta action, yet the main interpreter sends it to the environment for execution like a domain action").
+documented(c_abort, main, ['say(a)'], no_execution,
+           "abort is documented to abort the execution, yet the main interpreter sends it to the environment as an action and goes on").
+documented(c_abort_process, main, ['say(stopped)'], ended,
+           "abort(P) records e(P, false) in the history, which the main cycle then sends to the environment as if it were an action").
+documented(until_fire, main, ['goto(2)', 'goto(1)', 'goto(2)', 'goto(1)', 'goto(2)', 'extinguish'], ended,
+           "a stop_interrupts inside an interrupt retracts interrupts_running, so the stop_interrupts prioritized_interrupts/1 puts last can neither step nor end").
 documented(b_some_sort, main, ['say(work_left)', 'take(red)', 'paint(chair,red)', 'paint(table,red)', 'say(all_done)'], ended,
            "holds(some(V, P)) is tried before holds(some((V, Sort), P)), so the sort form substitutes nothing").
 documented(b_all_sort, main, ['say(not_all)'], ended,

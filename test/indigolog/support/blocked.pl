@@ -1,21 +1,29 @@
 /*  Vectors the engine of main 18598e4 does not run (measured with
     test/test_indigolog_vectors.pl): blocked_vector(Id, Interpreter, What).
     What names the construct the vector exercises, then why the present
-    engine stops.  Delete a fact when its vector passes.
+    engine stops (`now: ...`).  Delete a fact when its vector passes.
 */
 
-blocked_vector(lift_basic, main, 'elevator control(basic); now: directive rejected').
-blocked_vector(lift_basic, vanilla, 'elevator control(basic); now: no --vanilla').
-blocked_vector(lift_smart, main, 'elevator control(smart); now: directive rejected').
-blocked_vector(lift_smart, vanilla, 'elevator control(smart); now: no --vanilla').
-blocked_vector(lift_dumb, main, 'elevator control(dumb); now: directive rejected').
-blocked_vector(lift_dumb, vanilla, 'elevator control(dumb); now: no --vanilla').
-blocked_vector(robot, main, 'prioritized_interrupts with exogenous events; now: no --exog').
-blocked_vector(robot, vanilla, 'prioritized_interrupts with exogenous events; now: no --vanilla').
-blocked_vector(robot_quiet, main, 'prioritized_interrupts with exogenous events; now: execute/2 clause rejected').
-blocked_vector(robot_quiet, vanilla, 'prioritized_interrupts with exogenous events; now: no --vanilla').
+blocked_vector(lift_basic, main, 'pi/some over atom variables, procedures as conditions; now: directive rejected').
+blocked_vector(lift_basic, vanilla, 'pi/some over atom variables, procedures as conditions; now: no --vanilla').
+blocked_vector(lift_smart, main, 'search/1 (depth-first, first execution); now: directive rejected').
+blocked_vector(lift_smart, vanilla, 'search/1 (depth-first, first execution); now: no --vanilla').
+blocked_vector(lift_dumb, main, 'online commitment (no backtracking over executed steps); now: directive rejected').
+blocked_vector(lift_dumb, vanilla, 'online commitment (no backtracking over executed steps); now: no --vanilla').
+blocked_vector(robot, main, 'prioritized_interrupts, interrupt/2, interrupt/3 with --exog; now: no --exog').
+blocked_vector(robot, vanilla, 'prioritized_interrupts, interrupt/2, interrupt/3 with --exog; now: no --vanilla').
+blocked_vector(robot_quiet, main, 'prioritized_interrupts ending in stop_interrupts; now: execute/2 clause rejected').
+blocked_vector(robot_quiet, vanilla, 'prioritized_interrupts ending in stop_interrupts; now: no --vanilla').
 blocked_vector(suppose, main, 'sim/1; now: execute/2 clause rejected').
 blocked_vector(suppose, vanilla, 'sim/1; now: no --vanilla').
+blocked_vector(until_fire, main, 'stop_interrupts inside an interrupt, --exog; now: no --exog').
+blocked_vector(until_fire, vanilla, 'stop_interrupts inside an interrupt, --exog; now: no --vanilla').
+blocked_vector(plain_main, vanilla, 'plain Golog; now: no --vanilla').
+blocked_vector(plain_recursive, vanilla, 'plain Golog; now: no --vanilla').
+blocked_vector(plain_stuck, main, 'online execution (prints what was executed, then no execution); now: wrong output (exit 1)').
+blocked_vector(plain_stuck, vanilla, 'online execution (prints what was executed, then no execution); now: no --vanilla').
+blocked_vector(paper_names, main, 'causal_val/4, prim_action with an unbound argument; now: non-ground action declaration rejected').
+blocked_vector(paper_names, vanilla, 'causal_val/4, prim_action with an unbound argument; now: no --vanilla').
 blocked_vector(c_seq, main, 'seq; now: execute/2 clause rejected').
 blocked_vector(c_seq, vanilla, 'seq; now: no --vanilla').
 blocked_vector(c_seq_improper, main, 'seq_improper; now: execute/2 clause rejected').
@@ -87,22 +95,24 @@ blocked_vector(c_neg_proc, main, 'neg_proc; now: execute/2 clause rejected').
 blocked_vector(c_neg_proc, vanilla, 'neg_proc; now: no --vanilla').
 blocked_vector(c_fluent_arg, main, 'fluent_arg; now: execute/2 clause rejected').
 blocked_vector(c_fluent_arg, vanilla, 'fluent_arg; now: no --vanilla').
-blocked_vector(b_rel, main, 'bat rel; now: execute/2 clause rejected').
-blocked_vector(b_causes_false, main, 'bat causes_false; now: execute/2 clause rejected').
-blocked_vector(b_unknown, main, 'bat unknown; now: execute/2 clause rejected').
-blocked_vector(b_some_sort, main, 'bat some_sort; now: execute/2 clause rejected').
-blocked_vector(b_pi_sort, main, 'bat pi_sort; now: execute/2 clause rejected').
-blocked_vector(b_done, main, 'bat done; now: execute/2 clause rejected').
-blocked_vector(b_cache, main, 'bat cache; now: execute/2 clause rejected').
-blocked_vector(b_all_sort, main, 'bat all_sort; now: execute/2 clause rejected').
-blocked_vector(s_door_open, main, 'sensing door_open; now: no --sensing').
-blocked_vector(s_door_closed, main, 'sensing door_closed; now: no --sensing').
-blocked_vector(s_thermo_hot, main, 'sensing thermo_hot; now: no --sensing').
-blocked_vector(s_thermo_mild, main, 'sensing thermo_mild; now: no --sensing').
-blocked_vector(s_know, main, 'sensing know; now: no --sensing').
-blocked_vector(s_kwhether, main, 'sensing kwhether; now: no --sensing').
-blocked_vector(s_case, main, 'sensing case; now: no --sensing').
-blocked_vector(sp_once, main, 'senses/2 once; now: no --sensing').
-blocked_vector(sp_once, vanilla, 'senses/2 once; now: no --vanilla').
-blocked_vector(sp_until_open, main, 'senses/2 until_open; now: no --sensing').
-blocked_vector(sp_until_open, vanilla, 'senses/2 until_open; now: no --vanilla').
+blocked_vector(c_abort, main, 'abort; now: execute/2 clause rejected').
+blocked_vector(c_abort_process, main, 'abort_process; now: execute/2 clause rejected').
+blocked_vector(b_rel, main, 'eval_bat rel; now: execute/2 clause rejected').
+blocked_vector(b_causes_false, main, 'eval_bat causes_false; now: execute/2 clause rejected').
+blocked_vector(b_unknown, main, 'eval_bat unknown; now: execute/2 clause rejected').
+blocked_vector(b_some_sort, main, 'eval_bat some_sort; now: execute/2 clause rejected').
+blocked_vector(b_pi_sort, main, 'eval_bat pi_sort; now: execute/2 clause rejected').
+blocked_vector(b_done, main, 'eval_bat done; now: execute/2 clause rejected').
+blocked_vector(b_cache, main, 'eval_bat cache; now: execute/2 clause rejected').
+blocked_vector(b_all_sort, main, 'eval_bat all_sort; now: execute/2 clause rejected').
+blocked_vector(s_door_open, main, 'sensing, door_open; now: no --sensing').
+blocked_vector(s_door_closed, main, 'sensing, door_closed; now: no --sensing').
+blocked_vector(s_thermo_hot, main, 'sensing, thermo_hot; now: no --sensing').
+blocked_vector(s_thermo_mild, main, 'sensing, thermo_mild; now: no --sensing').
+blocked_vector(s_know, main, 'sensing, know; now: no --sensing').
+blocked_vector(s_kwhether, main, 'sensing, kwhether; now: no --sensing').
+blocked_vector(s_case, main, 'sensing, case; now: no --sensing').
+blocked_vector(sp_once, main, 'senses/2, once; now: no --sensing').
+blocked_vector(sp_once, vanilla, 'senses/2, once; now: no --vanilla').
+blocked_vector(sp_until_open, main, 'senses/2, until_open; now: no --sensing').
+blocked_vector(sp_until_open, vanilla, 'senses/2, until_open; now: no --vanilla').

@@ -57,7 +57,8 @@ compare_vector(QOnly, Dir, Id, Mode, File, Proc, Sensing, Exog) :-
     read_expected(Path, Want, WantStatus),
     (   documented_run(Id, Mode, _, _, _) -> Doc = true ; Doc = false ),
     (   QOnly == false
-    ->  indigolog_run(Dir, Mode, File, Proc, Sensing, Exog, ILines, IStatus),
+    ->  indigolog_domain(Id, File, IFile),
+        indigolog_run(Dir, Mode, IFile, Proc, Sensing, Exog, ILines, IStatus),
         (   Doc == false
         ->  report(Id, Mode, 'IndiGolog now', ILines-IStatus, 'expected', Want-WantStatus)
         ;   true

@@ -55,7 +55,8 @@ code_status(4, timeout) :- !.
 code_status(_, error).
 
 record(Dir, Commit, Id, Mode, File, Proc, Sensing, Exog) :-
-    run_indigolog(Dir, Mode, File, Proc, Sensing, Exog, Lines, Status),
+    indigolog_domain(Id, File, IFile),
+    run_indigolog(Dir, Mode, IFile, Proc, Sensing, Exog, Lines, Status),
     expected_file(Id, Mode, Path),
     file_base_name(File, Base),
     interpreter_files(Mode, Files),

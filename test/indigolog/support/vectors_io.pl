@@ -7,7 +7,9 @@
             expected_file/3,            % +Id, +Mode, -Path
             read_expected/3,            % +Path, -Lines, -Status
             output_lines/2,             % +String, -Lines
-            documented_run/5            % ?Id, ?Mode, -Actions, -Status, -Why
+            documented_run/5,           % ?Id, ?Mode, -Actions, -Status, -Why
+            vector_option/2,            % ?Id, ?Option
+            indigolog_domain/3          % +Id, +File, -IndiGologFile
           ]).
 
 :- use_module(library(readutil)).
@@ -79,3 +81,22 @@ output_lines(S, Lines) :-
     ->  Lines = L1
     ;   Lines = L0
     ).
+
+%!  vector_option(?Id, ?Option) is nondet.
+vector_option(Id, Opt) :-
+    vectors_data:vector(Id, _, _, _, Opts),
+    member(Opt, Opts).
+
+%!  indigolog_domain(+Id, +File, -IndiGologFile) is det.
+%   The file IndiGolog runs for vector Id: File itself, or with option
+%   paper_names a temporary copy with causal_val renamed causes_val.
+indigolog_domain(Id, File, File) :-
+    \+ vector_option(Id, paper_names),
+    !.
+indigolog_domain(_, File, Copy) :-
+    read_file_to_string(File, S0, []),
+    atomic_list_concat(Parts, 'causal_val(', S0),
+    atomic_list_concat(Parts, 'causes_val(', S),
+    tmp_file(paper_names, Copy0),
+    atom_concat(Copy0, '.pl', Copy),
+    setup_call_cleanup(open(Copy, write, Out), write(Out, S), close(Out)).
