@@ -74,3 +74,8 @@ proc(control(until_fire),
            interrupt(at = 1, goto(2)),
            interrupt(at = 2, goto(1))
          ])).
+
+% search/1 then follows its plan; an exogenous event that takes the run off
+% the planned path makes it plan again from where it is, for what is left
+proc(control(replan), [search([goto(2), ?(burning = no), deliver(2)]), goto(1)]).
+proc(control(replan_ok), [search([goto(2), deliver(2)]), goto(1)]).

@@ -28,6 +28,8 @@ vector(lift_dumb,  'lift.pl', control(dumb),  [main, vanilla], []).
 vector(robot,   'reactive.pl', control(robot),   [main, vanilla], [exog('robot.exog')]).
 vector(robot_quiet, 'reactive.pl', control(robot), [main, vanilla], []).
 vector(suppose, 'reactive.pl', control(suppose), [main, vanilla], []).
+vector(replan,    'reactive.pl', control(replan),    [main, vanilla], [exog('fire_on_the_way.exog')]).
+vector(replan_ok, 'reactive.pl', control(replan_ok), [main, vanilla], [exog('fire_on_the_way.exog')]).
 vector(until_fire, 'reactive.pl', control(until_fire), [main, vanilla], [exog('fire.exog')]).
 
 % plain Golog (what QGolog ran before issue 10)

@@ -116,3 +116,7 @@ blocked_vector(sp_once, main, 'senses/2, once; now: no --sensing').
 blocked_vector(sp_once, vanilla, 'senses/2, once; now: no --vanilla').
 blocked_vector(sp_until_open, main, 'senses/2, until_open; now: no --sensing').
 blocked_vector(sp_until_open, vanilla, 'senses/2, until_open; now: no --vanilla').
+blocked_vector(replan, main, 'search/1 replanning when an exogenous event leaves the path; now: no --exog').
+blocked_vector(replan, vanilla, 'search/1 replanning when an exogenous event leaves the path; now: no --vanilla').
+blocked_vector(replan_ok, main, 'search/1 following its plan with exogenous events; now: no --exog').
+blocked_vector(replan_ok, vanilla, 'search/1 following its plan with exogenous events; now: no --vanilla').
