@@ -34,3 +34,4 @@ proc(steps_to(T), if(temp = T, beep, [if(temp < T, warm, cool), steps_to(T)])).
 proc(main, [set_to(21), beep, set_to(19)]).
 proc(recursive, [steps_to(16), ?(temp = 16)]).
 proc(stuck, [set_to(20), beep, beep]).
+proc(nothing, []).      % start-up time in bench/bench_indigolog.pl
