@@ -22,6 +22,8 @@
     test/indigolog/support/indigolog_runner.pl) and under `bin/qgolog run`
     (--vanilla for the vanilla column).  Every run has a time limit
     (default 60 s).  A benchmark: it prints figures and checks nothing.
+    Not in run_bench.pl: it needs an IndiGolog checkout (see
+    test/indigolog/README.md).
 */
 
 :- use_module(library(main)).
@@ -137,14 +139,19 @@ row(Name, Sys, Status-Wall, N, Cpu) :-
 timed(Exe, Args, Limit, Status-Wall, N, Err) :-
     Kill is Limit + 5,
     atom_number(K, Kill),
+    %  standard error goes to a file: IndiGolog logs a lot, and a pipe
+    %  read after standard output would fill up and block it
+    tmp_file_stream(text, ErrFile, ES),
     get_time(T0),
     process_create(path(timeout), [K, Exe|Args],
-                   [stdout(pipe(O)), stderr(pipe(E)), process(Pid)]),
+                   [stdout(pipe(O)), stderr(stream(ES)), process(Pid)]),
+    close(ES),
     read_string(O, _, Out),
-    read_string(E, _, Err),
-    close(O), close(E),
+    close(O),
     process_wait(Pid, Exit),
     get_time(T1),
+    read_file_to_string(ErrFile, Err, []),
+    delete_file(ErrFile),
     Wall is T1 - T0,
     split_string(Out, "\n", "", Ls0),
     exclude(==(""), Ls0, Ls),

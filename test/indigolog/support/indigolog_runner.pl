@@ -67,6 +67,7 @@ main(Argv) :-
     halt(Code).
 
 error_status(time_limit_exceeded, timeout) :- !.
+error_status(no_sensing_outcome(_), error) :- !.     % already said
 error_status(E, error) :-
     print_message(error, E).
 
