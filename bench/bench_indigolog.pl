@@ -1,7 +1,7 @@
 /*  Benchmark: QGolog next to a real IndiGolog, same machine, same run.
 
     swipl -p library=prolog bench/bench_indigolog.pl INDIGOLOG_DIR
-          [--timeout=S] [--requests=N]
+          [--cpu=S] [--requests=N]
 
     Times, each in a fresh process (wall-clock, start-up included, and the
     start-up of an empty run printed apart so that it can be subtracted):
@@ -20,8 +20,9 @@
 
     under IndiGolog's main and vanilla interpreters (through
     test/indigolog/support/indigolog_runner.pl) and under `bin/qgolog run`
-    (--vanilla for the vanilla column).  Every run has a time limit
-    (default 60 s).  A benchmark: it prints figures and checks nothing.
+    (--vanilla for the vanilla column).  Every run has a limit of S seconds
+    of CPU time (default 60; `ulimit -t`, so that a loaded machine does not
+    cut a run short) and of 20 S seconds of wall-clock time.  A benchmark: it prints figures and checks nothing.
     Not in run_bench.pl: it needs an IndiGolog checkout (see
     test/indigolog/README.md).
 */
@@ -37,20 +38,22 @@
 
 :- initialization(main, main).
 
-opt_type(timeout,  timeout,  integer).
+opt_type(cpu,      cpu,      integer).
 opt_type(requests, requests, integer).
 
 main(Argv) :-
     argv_options(Argv, Pos, Options, []),
     (   Pos = [Dir0]
     ->  absolute_file_name(Dir0, Dir), assertz(bench_dir(Dir))
-    ;   format(user_error, "usage: bench_indigolog.pl INDIGOLOG_DIR [--timeout=S] [--requests=N]~n", []),
+    ;   format(user_error, "usage: bench_indigolog.pl INDIGOLOG_DIR [--cpu=S] [--requests=N]~n", []),
         halt(2)
     ),
-    option(timeout(Limit), Options, 60),
+    option(cpu(Limit), Options, 60),
     option(requests(N), Options, 150),
     top_dir(Top),
     describe(Dir),
+    format("~nLimits: ~d s of CPU time, ~d s of wall-clock time per run.~n", [Limit, 20 * Limit]),
+    format("wall s: the whole process, start-up included; in-run CPU s: IndiGolog's run after loading.~n"),
     format("~n| workload | system | status | actions | wall s | in-run CPU s |~n|---|---|---|---|---|---|~n"),
     directory_file_path(Top, 'test/indigolog/plain.pl', Plain),
     bench_all('start-up (empty program)', Plain, nothing, [], Limit),
@@ -106,7 +109,8 @@ bench_indigolog(Name, Mode, File, Proc, Extra, Limit) :-
     directory_file_path(Top, 'test/indigolog/support/indigolog_runner.pl', Runner),
     bench_args(Dir),
     format(atom(P), '~q', [Proc]),
-    atom_number(L, Limit),
+    Wall is 20 * Limit,
+    atom_number(L, Wall),
     append([[Runner, Dir, Mode, File, P], Extra, ['--timeout', L]], Args),
     absolute_file_name(path(swipl), Swipl, [access(execute)]),
     timed(Swipl, Args, Limit, Status, N, Err),
@@ -137,13 +141,14 @@ row(Name, Sys, Status-Wall, N, Cpu) :-
 
 %   timed(+Exe, +Args, +Limit, -Status-Wall, -Actions, -Err)
 timed(Exe, Args, Limit, Status-Wall, N, Err) :-
-    Kill is Limit + 5,
+    Kill is 20 * Limit + 5,
     atom_number(K, Kill),
+    format(atom(Ulimit), 'ulimit -t ~d; exec "$0" "$@"', [Limit]),
     %  standard error goes to a file: IndiGolog logs a lot, and a pipe
     %  read after standard output would fill up and block it
     tmp_file_stream(text, ErrFile, ES),
     get_time(T0),
-    process_create(path(timeout), [K, Exe|Args],
+    process_create(path(timeout), [K, sh, '-c', Ulimit, Exe|Args],
                    [stdout(pipe(O)), stderr(stream(ES)), process(Pid)]),
     close(ES),
     read_string(O, _, Out),
@@ -163,6 +168,10 @@ exit_status(exit(1), no_execution) :- !.
 exit_status(exit(2), bad_input) :- !.
 exit_status(exit(4), timeout) :- !.
 exit_status(exit(124), timeout) :- !.
+exit_status(exit(137), cpu_limit) :- !.        % SIGKILL after SIGXCPU
+exit_status(exit(152), cpu_limit) :- !.        % SIGXCPU
+exit_status(killed(9), cpu_limit) :- !.
+exit_status(killed(24), cpu_limit) :- !.
 exit_status(E, E).
 
 %   N requests to rooms 1-3, two actions apart, a fire every 25 and a
