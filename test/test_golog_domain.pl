@@ -169,8 +169,9 @@ test(syntax_error_message) :-
 test(directive_rejected, error(qgolog(at(src(_, 2), directive(initialization(_)))))) :-
     load_text("prim_action(a).\n:- initialization(halt).\n", _).
 
-test(shell_not_called, error(qgolog(at(src(_, 1), unknown_predicate(shell/1))))) :-
-    load_text("prim_action(a) :- shell('touch /tmp/qgolog_pwned').\n", _).
+test(shell_not_called, error(qgolog(at(src(_, 1), refused(shell(_, _)))))) :-
+    load_text("prim_action(a) :- shell('touch /tmp/qgolog_pwned').\n", _),
+    assertion(\+ exists_file('/tmp/qgolog_pwned')).
 
 test(undeclared_action, error(qgolog(at(src(clauses(t), 3), undeclared_action(jump))))) :-
     domain_from_clauses(t, [prim_action(a), poss(a, true), poss(jump, true)], _).
@@ -183,38 +184,58 @@ test(undeclared_fluent_in_condition,
      error(qgolog(at(src(clauses(t), 2), unknown_condition(doen/0))))) :-
     domain_from_clauses(t, [prim_action(a), poss(a, doen)], _).
 
-test(missing_procedure,
-     error(qgolog(at(src(clauses(t), 3), missing_procedure(helper/1, proc(main/0)))))) :-
+%   A faulty procedure is noted when loading (the domain stays) and is
+%   an error only when it is run.
+test(missing_procedure_noted_then_raised) :-
     domain_from_clauses(t, [prim_action(a), poss(a, true),
-                            proc(main, [a, helper(3)])], _).
+                            proc(main, [a, helper(3)]), proc(ok, [a])], D),
+    domain_notes(D, Notes),
+    assertion(Notes == [note(src(clauses(t), 3),
+                             missing_procedure(helper/1, proc(main/0)))]),
+    search_program(D, ok, [], R),
+    assertion(R = found([a], _, _)),
+    catch(search_program(D, main, [], _), E, true),
+    assertion(E = error(qgolog(at(src(clauses(t), 3),
+                                  missing_procedure(helper/1, proc(main/0)))), _)),
+    domain_unload(D).
 
-test(unknown_construct,
-     error(qgolog(at(src(clauses(t), 3), unknown_construct(while(true)))))) :-
+test(unknown_construct_noted) :-
     domain_from_clauses(t, [prim_action(a), poss(a, true),
-                            proc(main, [a, while(true)])], _).
+                            proc(main, [a, while(true)])], D),
+    domain_notes(D, Notes),
+    assertion(Notes = [note(src(clauses(t), 3), unknown_construct(while(true)))]),
+    domain_unload(D).
 
-test(no_initial_value,
-     error(qgolog(at(src(clauses(t), 2), no_initial_value(h(2)))))) :-
+test(condition_procedure_not_noted) :-
+    domain_from_clauses(t, [prim_action(a), poss(a, true), prim_fluent(f),
+                            initially(f, 1), proc(small(N), f < N)], D),
+    domain_notes(D, Notes),
+    assertion(Notes == []),
+    domain_unload(D).
+
+%   A fluent without an initial value is unknown (IndiGolog: no value).
+test(no_initial_value_is_unknown) :-
     domain_from_clauses(t, [ (col(N) :- N = 1 ; N = 2),
                              (prim_fluent(h(N)) :- col(N)),
                              initially(h(1), 0),
-                             prim_action(a), poss(a, true) ], _).
+                             prim_action(a), poss(a, true) ], D),
+    initial_state(D, S),
+    assertion(state_value(S, h(1), 0)),
+    assertion(\+ state_value(S, h(2), _)),
+    state_pairs(S, Pairs),
+    assertion(Pairs == [h(1)-0]),
+    domain_unload(D).
 
-test(no_initial_value_file_line) :-
-    catch(load_text("prim_action(a).\nposs(a, true).\nprim_fluent(f).\n", _),
-          E, true),
-    assertion(E = error(qgolog(at(src(_, 3), no_initial_value(f))), _)),
-    message_text(E, Text),
-    assertion(sub_string(Text, _, _, _, ":3: the fluent f has no initial value")).
-
-test(no_precondition, error(qgolog(no_precondition(a)))) :-
-    domain_from_clauses(t, [prim_action(a)], _).
+%   An action without poss/2 is never possible (IndiGolog's trans fails).
+test(no_precondition_never_possible) :-
+    domain_from_clauses(t, [prim_action(a), prim_action(b), poss(b, true)], D),
+    initial_state(D, S),
+    findall(A, action_possible(D, A, S), As),
+    assertion(As == [b]),
+    domain_unload(D).
 
 test(no_file, error(qgolog(no_domain_file('/nonexistent/x.pl')))) :-
     domain_load('/nonexistent/x.pl', _).
-
-test(nonground_fluent, error(qgolog(at(src(clauses(t), 1), nonground_fluent(pos(_)))))) :-
-    domain_from_clauses(t, [prim_fluent(pos(_)), prim_action(a), poss(a, true)], _).
 
 test(every_error_one_sentence, forall(bad_clauses(Clauses))) :-
     catch(domain_from_clauses(t, Clauses, _), E, true),
@@ -225,13 +246,20 @@ test(every_error_one_sentence, forall(bad_clauses(Clauses))) :-
 
 bad_clauses([prim_action(a), poss(jump, true)]).
 bad_clauses([prim_action(a), poss(a, true), prim_fluent(f), causes_val(a, g, 1, true)]).
-bad_clauses([prim_action(a), poss(a, true), proc(main, helper)]).
-bad_clauses([prim_action(a), poss(a, true), proc(main, while(x))]).
-bad_clauses([prim_action(a), poss(a, true), prim_fluent(f)]).
 bad_clauses([prim_action(a), poss(a, nofluent)]).
-bad_clauses([prim_action(a)]).
 bad_clauses([(prim_action(a) :- shell(ls))]).
+bad_clauses([(prim_action(a) :- call(_))]).
+bad_clauses([(prim_action(a) :- no_such_predicate)]).
+bad_clauses([(prim_action(a) :- assertz(user:x))]).
+bad_clauses([(prim_action(a) :- open('/etc/passwd', read, _))]).
+bad_clauses([prim_action(a), poss(a, shell(ls))]).
+bad_clauses([prim_action(a), poss(a, true), (:- initialization(main))]).
 bad_clauses([prim_action(a), poss(a, all(X, X > 1))]).
+bad_clauses([prim_action(a), poss(a, some((X, nosort), X > 1))]).
+bad_clauses([prim_action(a), poss(a, know(nofluent))]).
+bad_clauses([prim_fluent(f), initially(f, _), prim_action(a), poss(a, true)]).
+bad_clauses([rel_fluent(f), prim_fluent(f), prim_action(a), poss(a, true)]).
+bad_clauses([prim_action(a), poss(a, true), '$golog_x'(1)]).
 
 :- end_tests(golog_domain_errors).
 

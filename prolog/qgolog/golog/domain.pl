@@ -8,38 +8,64 @@
             domain_actions/2,           % +Domain, -Actions
             domain_action/2,            % +Domain, ?Action
             domain_procedure/3,         % +Domain, ?Head, -Body
+            domain_procedure_source/3,  % +Domain, ?Head, -Src
             domain_senses/3,            % +Domain, ?Action, ?Fluent
-            domain_exog_action/2        % +Domain, ?Action
+            domain_sensing_action/2,    % +Domain, +Action
+            domain_exog_action/2,       % +Domain, ?Action
+            domain_notes/2              % +Domain, -Notes
           ]).
 
 /** <module> Domain files: loading and validation
 
-A domain is a module of its own holding the declarations of one domain
-file (or clause list) in IndiGolog syntax:
+A domain is a module of its own holding the clauses of one domain file
+(or clause list) in IndiGolog syntax, every declaration of the header of
+IndiGolog's eval/eval_bat.pl:
 
-    prim_action(A)              (rules allowed: prim_action(move(X,Y)) :- col(X), col(Y).)
-    prim_fluent(F)  fun_fluent(F)  rel_fluent(F)
-    causal_val(A, F, V, C)      the paper's spelling; causes_val/4 is IndiGolog's
+    prim_action(A)  exog_action(A)   rules allowed: prim_action(move(X,Y)) :- col(X), col(Y).
+    prim_fluent(F)  fun_fluent(F)  rel_fluent(F)  cache(F)
+    causes_val(A, F, V, C)      causal_val/4 is the paper's spelling
     causes_true(A, F, C)  causes_false(A, F, C)
     poss(A, C)                  or the paper's rule form  poss(A) :- C.
     initially(F, V)
-    proc(Head, Body)
-    senses(A, F)  exog_action(A)   kept for the online executor
+    senses(A, F)  senses(A, Outcome, F, V, C)  forget(A, F)
+    proc(Head, Body)            a program, or a condition (proc(below(N), floor < N))
+    sort(Values)                a sort: color([red, blue]); domain(X, color) ranges over it
     any other clause            a static predicate (col/1 ...)
 
-Loading reads the file with read_term/3 and asserts the clauses into a
-fresh module; nothing from the file is called except the declarations
-themselves and the static predicates they use, and their bodies may only
-call predicates of the file and the safe builtins of
-qgolog_golog_eval:safe_builtin/1.  Directives are rejected, except
-`:- discontiguous ...`, which is accepted and ignored.
+The declarations are predicates of the domain module like any other, so
+rule bodies may call them (`\+ initially(light(N), on)`,
+`prim_action(A) :- exog_action(A)`).  Loading reads the file with
+read_term/3 and asserts its clauses into a fresh module (never `user`);
+every clause body is checked with SWI-Prolog's library(sandbox), the
+checker of SWISH: what it proves safe may run (arithmetic, list and atom
+predicates, format/3 to a string, random/3, ...), what it refuses is an
+error naming file, line and goal.  Nothing is called while loading but
+the fluent declarations (enumerated once), initially/2 (once per fluent)
+and the heads of prim_action/1; actions are never enumerated when
+loading, and their laws are compiled on first use (qgolog_golog_laws).
 
-Declarations must enumerate finitely many ground fluents and actions.  At
-load time the loader numbers the fluents (standard order), numbers the
-actions (solution order of prim_action/1), compiles every precondition and
-causal law per ground action into clauses of the domain module, and builds
-the initial state.  The compiled tables live in the domain module under
-names starting with `$golog_`, which domain files may not use.
+Also accepted:
+
+  - directives `:- dynamic`, `:- multifile`, `:- discontiguous`,
+    `:- use_module(library(...))`, `:- ensure_loaded(library(...))`,
+    `:- set_prolog_flag(...)`, `:- style_check(...)`: ignored (the
+    domain's predicates are dynamic clauses of its module, libraries are
+    autoloaded and checked by the sandbox).  Other directives are errors.
+  - clauses of IndiGolog's environments and main files (`execute/2`,
+    `exog_occurs/1`, `main/0`, `indigolog/1`, and any clause whose body
+    calls `ask_execute/2` or `indigolog/1`): noted with a warning naming
+    file and line, and ignored.
+  - a procedure that names an undeclared action or is no program: a
+    warning naming file and line; the procedure is an error only if it
+    is run (qgolog_golog_program raises it then).
+
+Fluent declarations are enumerated when loading: a ground solution is a
+fluent of the state's value vector; a solution with unbound arguments
+(`prim_fluent(said(_))`) declares an open fluent family, whose instances
+are made when laws or programs name them.  A fluent without an initial
+value is unknown (qgolog_golog_state).  The tables the loader builds live
+in the domain module under names starting with `$golog_`, which domain
+files may not use.
 */
 
 :- use_module(library(error)).
@@ -47,8 +73,11 @@ names starting with `$golog_`, which domain files may not use.
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(pairs)).
+:- use_module(library(sandbox), [safe_goal/1]).
+:- use_module(library(solution_sequences), [distinct/2]).
 :- use_module(library(qgolog/golog/state)).
 :- use_module(library(qgolog/golog/eval)).
+:- use_module(library(qgolog/golog/laws)).
 :- use_module(library(qgolog/golog/program)).
 
 :- multifile prolog:message//1.
@@ -85,9 +114,10 @@ domain_load(File, Domain) :-
     ;   true
     ).
 
-%   Loading calls the file's declarations and static predicates; one that
-%   loops or enumerates without end must end the load with an error, not
-%   hang it or overflow the stacks.  The shipped domains need < 100,000.
+%   Loading calls the fluent declarations, initially/2 and the static
+%   predicates they use; one that loops or enumerates without end must
+%   end the load with an error, not hang it or overflow the stacks.  The
+%   shipped domains need < 100,000.
 load_inference_limit(5_000_000).
 
 read_items(In, File, Items) :-
@@ -172,13 +202,19 @@ domain_unload(Domain) :-
 %!  domain_actions(+Domain, -Actions:list) is det.
 %!  domain_action(+Domain, ?Action) is nondet.
 %!  domain_procedure(+Domain, ?Head, -Body) is nondet.
+%!  domain_procedure_source(+Domain, ?Head, -Src) is nondet.
 %!  domain_senses(+Domain, ?Action, ?Fluent) is nondet.
+%!  domain_sensing_action(+Domain, +Action) is semidet.
 %!  domain_exog_action(+Domain, ?Action) is nondet.
 %
-%   Accessors: the file (or `clauses(Name)`) of Domain, its ground fluents
-%   in standard order, its ground actions in declaration order, its
-%   procedures (Body as written), and the sensing and exogenous action
-%   declarations kept for an online executor.
+%   Accessors: the file (or `clauses(Name)`) of Domain; its ground
+%   fluents in standard order (open fluent families are not listed); its
+%   ground primitive actions in declaration order (domain_actions/2
+%   enumerates them all; domain_action/2 checks a ground Action with its
+%   declaration and enumerates a partial one lazily, never all actions
+%   at once); its procedures (Body as written) and where each is
+%   declared (`src(File, Line)`); the senses/2 declarations; whether an
+%   action senses anything (senses/2 or senses/5); the exogenous actions.
 
 domain_source(Domain, Source) :-
     must_be(atom, Domain),
@@ -190,26 +226,39 @@ domain_fluents(Domain, Fluents) :-
 
 domain_actions(Domain, Actions) :-
     must_be(atom, Domain),
-    findall(A, Domain:'$golog_action'(A, _), Actions).
+    pattern_actions(Domain, _, Actions).
 
 domain_action(Domain, Action) :-
     must_be(atom, Domain),
-    Domain:'$golog_action'(Action, _).
+    (   ground(Action)
+    ->  once(bounded_call(Domain, prim_action(Action)))
+    ;   pattern_actions(Domain, Action, Actions),
+        member(Action, Actions)
+    ).
 
 domain_procedure(Domain, Head, Body) :-
     must_be(atom, Domain),
-    Domain:'$golog_proc_decl'(_, Head, Body, B),
-    call(Domain:B).
+    bounded_call(Domain, proc(Head, Body)).
+
+domain_procedure_source(Domain, Head, Src) :-
+    must_be(atom, Domain),
+    clause(Domain:proc(Head, _), _, Ref),
+    Domain:'$golog_src'(Ref, Src).
 
 domain_senses(Domain, Action, Fluent) :-
     must_be(atom, Domain),
-    Domain:'$golog_senses'(_, Action, Fluent, B),
-    call(Domain:B).
+    bounded_call(Domain, senses(Action, Fluent)).
+
+domain_sensing_action(Domain, Action) :-
+    must_be(atom, Domain),
+    (   \+ \+ bounded_call(Domain, senses(Action, _))
+    ->  true
+    ;   \+ \+ bounded_call(Domain, senses(Action, _, _, _, _))
+    ).
 
 domain_exog_action(Domain, Action) :-
     must_be(atom, Domain),
-    Domain:'$golog_exog'(_, Action, B),
-    call(Domain:B).
+    distinct(Action, bounded_call(Domain, exog_action(Action))).
 
                  /*******************************
                  *            BUILD             *
@@ -235,67 +284,94 @@ fresh_domain_name(Base0, Domain) :-
     ;   Domain = Domain0
     ).
 
-build_domain_(M, _Base, Items0) :-
+build_domain_(M, _Base, Items) :-
     set_module(M:base(system)),
     (   module_property(M, class(temporary))
     ->  true
     ;   set_module(M:class(user))
     ),
     forall(table_predicate(N/A), dynamic(M:N/A)),
-    items_source(Items0, Source),
-    exclude(ignored_directive, Items0, Items),
-    maplist(classify, Items, Classified),
-    statics(Classified, Statics),
-    forall(member(N/A, Statics), assertz(M:'$golog_static'(N, A))),
-    maplist(check_bodies(M), Classified),
-    maplist(assert_item(M), Classified, Refs0),
-    exclude(==(none), Refs0, Refs),
+    forall(declaration_predicate(N/A), dynamic(M:N/A)),
+    items_source(Items, Source),
     assertz(M:'$golog_source'(Source)),
-    enumerate_fluents(M, Refs),
-    enumerate_actions(M, Refs),
+    maplist(classify, Items, Classified),
+    forall(member(note(Src, What), Classified), domain_note(M, Src, What)),
+    include(is_clause, Classified, Clauses),
+    statics(M, Clauses),
+    maplist(assert_item(M), Clauses),
+    sort_helpers(M),
+    maplist(check_body(M), Clauses),
+    fluents(M),
+    action_functors(M),
+    proc_functors(M),
     check_declarations(M),
     procedures(M),
-    compile_actions(M),
-    initial_values(M, Source).
+    initial_values(M).
+
+%   The declarations are predicates of the domain module (so rule bodies
+%   may call them: \+ initially(light(N), on), prim_action(A) :-
+%   exog_action(A)); declared dynamic so that one a file does not use
+%   simply has no clauses.
+
+declaration_predicate(prim_action/1).
+declaration_predicate(exog_action/1).
+declaration_predicate(prim_fluent/1).
+declaration_predicate(fun_fluent/1).
+declaration_predicate(rel_fluent/1).
+declaration_predicate(cache/1).
+declaration_predicate(senses/2).
+declaration_predicate(senses/5).
+declaration_predicate(forget/2).
+declaration_predicate(poss/2).
+declaration_predicate(initially/2).
+declaration_predicate(causes_val/4).
+declaration_predicate(causal_val/4).
+declaration_predicate(causes_true/3).
+declaration_predicate(causes_false/3).
+declaration_predicate(proc/2).
 
 table_predicate('$golog_static'/2).
-table_predicate('$golog_decl_src'/2).
+table_predicate('$golog_src'/2).
 table_predicate('$golog_source'/1).
+table_predicate('$golog_note'/2).
 table_predicate('$golog_fluents'/1).
 table_predicate('$golog_fluent'/2).
 table_predicate('$golog_fluent_functor'/3).
+table_predicate('$golog_open_fluent'/2).
+table_predicate('$golog_open_initial'/2).
+table_predicate('$golog_maybe_unknown'/1).
 table_predicate('$golog_action'/2).
+table_predicate('$golog_next_action'/1).
+table_predicate('$golog_pattern'/2).
 table_predicate('$golog_action_functor'/2).
-table_predicate('$golog_law'/6).
-table_predicate('$golog_poss_decl'/4).
-table_predicate('$golog_init'/4).
-table_predicate('$golog_proc_decl'/4).
+table_predicate('$golog_exog_functor'/2).
 table_predicate('$golog_proc_functor'/2).
 table_predicate('$golog_proc'/2).
-table_predicate('$golog_senses'/4).
-table_predicate('$golog_exog'/3).
 table_predicate('$golog_poss'/2).
 table_predicate('$golog_effects'/3).
+table_predicate('$golog_pattern_ids'/2).
 table_predicate('$golog_initial'/1).
 table_predicate('$golog_cond'/3).
 table_predicate('$golog_cond_known'/2).
+table_predicate('$golog_safe_pred'/2).
 
 items_source([item(_, src(clauses(Name), _))|_], clauses(Name)) :- !.
 items_source([item(_, src(File, _))|_], File) :- !.
 items_source([], none).
 
-ignored_directive(item((:- discontiguous(_)), _)).
+is_clause(clause(_, _, _)).
 
-%   classify(+Item, -Classified): decl(Kind, Clause, Src) or static(Clause, Src).
+%   classify(+Item, -Classified): clause(Head, Body, Src), note(Src, What)
+%   for what is ignored with a note, or nothing (an accepted directive).
 
 classify(item(T, Src), _) :-
     var(T),
     !,
     at(Src, bad_clause(T)).
-classify(item((:- D), Src), _) :- !,
-    at(Src, directive(D)).
-classify(item((?- D), Src), _) :- !,
-    at(Src, directive(D)).
+classify(item((:- D), Src), C) :- !,
+    directive(D, Src, C).
+classify(item((?- D), Src), C) :- !,
+    directive(D, Src, C).
 classify(item((_ --> _), Src), _) :- !,
     at(Src, grammar_rule).
 classify(item(T, Src), C) :-
@@ -307,68 +383,90 @@ classify(item(T, Src), C) :-
     ;   functor(H, N, _),
         sub_atom(N, 0, _, _, '$golog')
     ->  at(Src, reserved(N))
+    ;   interface_clause(H, B)
+    ->  functor(H, N, A),
+        C = note(Src, interface_clause(N/A))
     ;   H = poss(A), B \== true
-    ->  C = decl(poss, poss(A, B), true, Src)
-    ;   declaration(H)
-    ->  C = decl(H, H, B, Src)
-    ;   C = static(H, B, Src)
+    ->  C = clause(poss(A, B), true, Src)
+    ;   C = clause(H, B, Src)
     ).
 
 clause_parts((H :- B), H, B) :- !.
 clause_parts(H, H, true).
 
-declaration(prim_action(_)).
-declaration(prim_fluent(_)).
-declaration(fun_fluent(_)).
-declaration(rel_fluent(_)).
-declaration(causal_val(_, _, _, _)).
-declaration(causes_val(_, _, _, _)).
-declaration(causes_true(_, _, _)).
-declaration(causes_false(_, _, _)).
-declaration(poss(_, _)).
-declaration(initially(_, _)).
-declaration(proc(_, _)).
-declaration(senses(_, _)).
-declaration(exog_action(_)).
+%   Directives users put in domain files.  They are accepted and ignored:
+%   predicates of a domain are dynamic clauses of its module anyway
+%   (dynamic, multifile, discontiguous), library predicates are reached
+%   through autoloading and checked by library(sandbox) (use_module,
+%   ensure_loaded of a library), and flags and style checks do not
+%   change how QGolog reads the file.
 
-statics(Classified, Statics) :-
-    findall(N/A, ( member(static(H, _, _), Classified),
-                   functor(H, N, A) ),
-            Statics0),
-    findall(N/1, ( member(decl(D, _, _, _), Classified),
-                   member(D-N, [ prim_action(_)-prim_action,
-                                 prim_fluent(_)-prim_fluent,
-                                 fun_fluent(_)-fun_fluent,
-                                 rel_fluent(_)-rel_fluent ]) ),
-            Decls),
-    append(Statics0, Decls, All),
-    sort(All, Statics).
-
-%   Bodies may only call predicates of the domain and safe builtins.
-
-check_bodies(M, Classified) :-
-    classified_body(Classified, B, Src),
-    in_src(Src, body_check(M, B)).
-
-classified_body(decl(_, _, B, Src), B, Src).
-classified_body(static(_, B, Src), B, Src).
-
-body_check(_, G) :-
-    var(G),
+directive(D, Src, _) :-
+    var(D),
     !,
-    throw(error(qgolog(variable_goal), _)).
-body_check(M, G) :-
-    control(G, Goals),
-    !,
-    maplist(body_check(M), Goals).
-body_check(M, G) :-
-    functor(G, N, A),
-    (   M:'$golog_static'(N, A)
-    ->  true
-    ;   safe_builtin(N/A)
-    ->  true
-    ;   throw(error(qgolog(unknown_predicate(N/A)), _))
+    at(Src, directive(D)).
+directive(D, Src, C) :-
+    (   accepted_directive(D)
+    ->  C = none
+    ;   at(Src, directive(D))
     ).
+
+accepted_directive(dynamic(_)).
+accepted_directive(multifile(_)).
+accepted_directive(discontiguous(_)).
+accepted_directive(use_module(library(_))).
+accepted_directive(use_module(library(_), _)).
+accepted_directive(ensure_loaded(library(_))).
+accepted_directive(set_prolog_flag(_, _)).
+accepted_directive(style_check(_)).
+
+%   Clauses of IndiGolog's environments and main files: QGolog runs the
+%   program itself, so these are noted and ignored.
+
+interface_clause(H, _) :-
+    functor(H, N, A),
+    interface_predicate(N/A),
+    !.
+interface_clause(_, B) :-
+    body_calls(B, G),
+    functor(G, N, A),
+    interface_call(N/A),
+    !.
+
+interface_predicate(execute/2).
+interface_predicate(exog_occurs/1).
+interface_predicate(indigolog/0).
+interface_predicate(indigolog/1).
+interface_predicate(main/0).
+interface_predicate(main/1).
+interface_predicate(initialize/1).
+interface_predicate(finalize/1).
+interface_predicate(simulator/2).
+interface_predicate(actionNum/2).
+interface_predicate(simulate_sensing/1).
+interface_predicate(translate_sensing/3).
+interface_predicate(translate_exog/2).
+interface_predicate(progress_params/3).
+interface_predicate(sensing/2).
+
+interface_call(ask_execute/2).
+interface_call(ask_exog/1).
+interface_call(indigolog/0).
+interface_call(indigolog/1).
+interface_call(indixeq/3).
+interface_call(exog_occurs/1).
+interface_call(execute/2).
+
+body_calls(B, _) :-
+    var(B),
+    !,
+    fail.
+body_calls(B, G) :-
+    control(B, Gs),
+    !,
+    member(B1, Gs),
+    body_calls(B1, G).
+body_calls(B, B).
 
 control((A, B), [A, B]).
 control((A ; B), [A, B]).
@@ -377,68 +475,98 @@ control((A *-> B), [A, B]).
 control(\+ A, [A]).
 control(findall(_, G, _), [G]).
 control(forall(A, B), [A, B]).
-control(aggregate_all(_, G, _), [G]).
+control(call(G), [G]).
+control(once(G), [G]).
 
-%   assert_item(+M, +Classified, -Ref): store the clause; Ref-Src for the
-%   enumerating declarations, none otherwise.
+%   The static predicates of the domain: every predicate it defines, and
+%   the declarations.
 
-assert_item(M, Classified, Ref) :-
-    item_store(Classified, Stored, Enumerating, Src),
-    in_src(Src, assert_clause(M, Stored, Ref0)),
-    (   Enumerating == true
-    ->  Ref = Ref0-Src,
-        assertz(M:'$golog_decl_src'(Ref0, Src))
-    ;   Ref = none
+statics(M, Clauses) :-
+    findall(N/A, ( member(clause(H, _, _), Clauses),
+                   functor(H, N, A) ),
+            Own),
+    findall(PI, declaration_predicate(PI), Decls),
+    append(Own, Decls, All0),
+    sort(All0, All),
+    forall(member(N/A, All), assertz(M:'$golog_static'(N, A))).
+
+assert_item(M, clause(H, B, Src)) :-
+    catch(assertz(M:(H :- B), Ref),
+          error(permission_error(_, _, PI), _),
+          at(Src, builtin_redefined(PI))),
+    assertz(M:'$golog_src'(Ref, Src)).
+
+%   IndiGolog's eval_bat defines domain/2 and getdomain/2 for sorts;
+%   domain files call them in bodies (prim_action(clean(C)) :-
+%   domain(C, country)).  They are added unless the file defines them.
+
+sort_helpers(M) :-
+    (   M:'$golog_static'(domain, 2)
+    ->  true
+    ;   assertz(M:(domain(V, D) :- qgolog_golog_eval:sort_values(M, D, L),
+                                   member(V, L))),
+        assertz(M:'$golog_static'(domain, 2))
+    ),
+    (   M:'$golog_static'(getdomain, 2)
+    ->  true
+    ;   assertz(M:(getdomain(D, L) :- qgolog_golog_eval:sort_values(M, D, L))),
+        assertz(M:'$golog_static'(getdomain, 2))
     ).
 
-item_store(static(H, B, Src), (H :- B), false, Src).
-item_store(decl(Decl, H, B, Src), Stored, Enumerating, Src) :-
-    decl_store(Decl, H, B, Src, Stored, Enumerating).
+%   Bodies may call what library(sandbox) proves safe: predicates of the
+%   domain, and builtins and library predicates without side effects
+%   outside the domain.
 
-assert_clause(M, Clause, Ref) :-
-    catch(assertz(M:Clause, Ref),
-          error(permission_error(_, _, PI), _),
-          throw(error(qgolog(builtin_redefined(PI)), _))).
+check_body(M, clause(_, B, Src)) :-
+    (   B == true
+    ->  true
+    ;   in_src(Src, body_safe(M, B))
+    ).
 
-decl_store(prim_action(_), H, B, _, (H :- B), true).
-decl_store(prim_fluent(_), H, B, _, (H :- B), true).
-decl_store(fun_fluent(_), H, B, _, (H :- B), true).
-decl_store(rel_fluent(_), H, B, _, (H :- B), true).
-decl_store(causal_val(_,_,_,_), causal_val(A, F, V, C), B, Src,
-           '$golog_law'(Src, A, F, V, C, B), false).
-decl_store(causes_val(_,_,_,_), causes_val(A, F, V, C), B, Src,
-           '$golog_law'(Src, A, F, V, C, B), false).
-decl_store(causes_true(_,_,_), causes_true(A, F, C), B, Src,
-           '$golog_law'(Src, A, F, true, C, B), false).
-decl_store(causes_false(_,_,_), causes_false(A, F, C), B, Src,
-           '$golog_law'(Src, A, F, false, C, B), false).
-decl_store(poss, poss(A, C), B, Src, '$golog_poss_decl'(Src, A, C, B), false).
-decl_store(poss(_,_), poss(A, C), B, Src, '$golog_poss_decl'(Src, A, C, B), false).
-decl_store(initially(_,_), initially(F, V), B, Src,
-           '$golog_init'(Src, F, V, B), false).
-decl_store(proc(_,_), proc(H, P), B, Src, '$golog_proc_decl'(Src, H, P, B), false).
-decl_store(senses(_,_), senses(A, F), B, Src, '$golog_senses'(Src, A, F, B), false).
-decl_store(exog_action(_), exog_action(A), B, Src, '$golog_exog'(Src, A, B), false).
+body_safe(M, B) :-
+    catch(safe_goal(M:B), E, true),
+    (   var(E)
+    ->  true
+    ;   sandbox_error(E, What),
+        throw(error(qgolog(What), _))
+    ).
+
+sandbox_error(error(existence_error(procedure, PI0), _), unknown_predicate(PI)) :- !,
+    missing_predicate(PI0, PI).
+sandbox_error(error(instantiation_error, _), variable_goal) :- !.
+sandbox_error(error(permission_error(call, sandboxed, G0), _), refused(G)) :- !,
+    strip_module(G0, _, G).
+sandbox_error(error(Formal, _), refused(Formal)) :- !.
+sandbox_error(E, refused(E)).
 
                  /*******************************
-                 *     FLUENTS AND ACTIONS      *
+                 *           FLUENTS            *
                  *******************************/
 
-enumerate_fluents(M, Refs) :-
+%   The fluent declarations are enumerated once: their ground solutions
+%   are the fluents of the value vector (standard order), a solution
+%   with unbound arguments declares an open fluent family.
+
+fluents(M) :-
     findall(F-(Kind-Src),
-            ( member(Ref-Src, Refs),
+            ( fluent_declaration(Head, F, Kind),
               clause(M:Head, Body, Ref),
-              fluent_declaration(Head, F, Kind),
-              in_src(Src, call_declaration(M, Body))
+              M:'$golog_src'(Ref, Src),
+              in_src(Src, bounded_call(M, Body))
             ),
             Pairs0),
-    forall(( member(F-(_-Src), Pairs0), \+ ground(F) ),
-           at(Src, nonground_fluent(F))),
-    sort(1, @<, Pairs0, Pairs),
+    partition(ground_fluent_pair, Pairs0, Ground, Open),
+    sort(1, @<, Ground, Pairs),
     pairs_keys(Pairs, Fluents),
     assertz(M:'$golog_fluents'(Fluents)),
     forall(nth1(I, Fluents, F), assertz(M:'$golog_fluent'(F, I))),
-    forall(( member(F-(Kind-_), Pairs),
+    forall(member(F-(Kind-_), Open),
+           (   M:'$golog_open_fluent'(P, _), P =@= F
+           ->  true
+           ;   assertz(M:'$golog_open_fluent'(F, Kind))
+           )),
+    append(Pairs, Open, All),
+    forall(( member(F-(Kind-_), All),
              functor(F, N, A)
            ),
            (   M:'$golog_fluent_functor'(N, A, _)
@@ -452,182 +580,229 @@ enumerate_fluents(M, Refs) :-
            ),
            at(Src, fluent_kinds(N/A))).
 
+ground_fluent_pair(F-_) :-
+    ground(F).
+
 fluent_declaration(prim_fluent(F), F, fun).
 fluent_declaration(fun_fluent(F), F, fun).
 fluent_declaration(rel_fluent(F), F, rel).
 
-call_declaration(M, Body) :-
-    call(M:Body).
+                 /*******************************
+                 *      ACTIONS, PROCEDURES     *
+                 *******************************/
 
-enumerate_actions(M, Refs) :-
-    findall(A-Src,
-            ( member(Ref-Src, Refs),
-              clause(M:prim_action(A), Body, Ref),
-              in_src(Src, call_declaration(M, Body))
+%   Action functors come from the heads of prim_action/1 (a head with an
+%   unbound action, prim_action(A) :- exog_action(A), is enumerated).
+
+action_functors(M) :-
+    declared_functors(M, prim_action, '$golog_action_functor'),
+    declared_functors(M, exog_action, '$golog_exog_functor').
+
+declared_functors(M, Decl, Table) :-
+    Head =.. [Decl, A],
+    findall(N/Ar,
+            ( clause(M:Head, Body, Ref),
+              M:'$golog_src'(Ref, Src),
+              (   nonvar(A)
+              ->  true
+              ;   in_src(Src, bounded_call(M, Body)),
+                  nonvar(A)
+              ),
+              (   callable(A)
+              ->  functor(A, N, Ar)
+              ;   at(Src, bad_action(A))
+              )
             ),
-            Pairs0),
-    forall(( member(A-Src, Pairs0), \+ ground(A) ),
-           at(Src, nonground_action(A))),
-    pairs_keys(Pairs0, Actions0),
-    list_to_set(Actions0, Actions),
-    forall(nth1(I, Actions, A), assertz(M:'$golog_action'(A, I))),
-    forall(( member(A, Actions), functor(A, N, Ar) ),
-           (   M:'$golog_action_functor'(N, Ar)
-           ->  true
-           ;   assertz(M:'$golog_action_functor'(N, Ar))
+            PIs0),
+    sort(PIs0, PIs),
+    forall(member(N/Ar, PIs),
+           ( Fact =.. [Table, N, Ar],
+             assertz(M:Fact) )).
+
+proc_functors(M) :-
+    forall(( clause(M:proc(H, _), _, Ref),
+             M:'$golog_src'(Ref, Src)
+           ),
+           (   callable(H)
+           ->  functor(H, N, A),
+               (   M:'$golog_proc_functor'(N, A)
+               ->  true
+               ;   assertz(M:'$golog_proc_functor'(N, A))
+               )
+           ;   at(Src, bad_procedure_head(H))
            )).
 
 %   Every law, precondition, initial value and sensing declaration must
-%   speak of declared actions and fluents, with well-formed conditions.
+%   speak of declared actions and fluents, with conditions that compile.
+%   Checked on the clauses as written (nothing is grounded).
 
 check_declarations(M) :-
-    forall(M:'$golog_law'(Src, A, F, _, C, _),
-           in_src(Src, ( action_declared(M, A),
-                         fluent_declared(M, F),
-                         condition_check(M, C) ))),
-    forall(M:'$golog_poss_decl'(Src, A, C, _),
-           in_src(Src, ( action_declared(M, A),
-                         condition_check(M, C) ))),
-    forall(M:'$golog_init'(Src, F, _, _),
-           in_src(Src, fluent_declared(M, F))),
-    forall(M:'$golog_senses'(Src, A, F, _),
-           in_src(Src, ( action_declared(M, A),
-                         fluent_declared(M, F) ))).
+    forall(declaration_clause(M, Head, Src),
+           in_src(Src, check_declaration(M, Head))).
+
+declaration_clause(M, Head, Src) :-
+    member(Head, [ causes_val(_, _, _, _), causal_val(_, _, _, _),
+                   causes_true(_, _, _), causes_false(_, _, _),
+                   poss(_, _), initially(_, _), senses(_, _),
+                   senses(_, _, _, _, _), forget(_, _), cache(_) ]),
+    clause(M:Head, _, Ref),
+    M:'$golog_src'(Ref, Src).
+
+check_declaration(M, causes_val(A, F, _, C)) :-
+    law_check(M, A, F, C).
+check_declaration(M, causal_val(A, F, _, C)) :-
+    law_check(M, A, F, C).
+check_declaration(M, causes_true(A, F, C)) :-
+    law_check(M, A, F, C).
+check_declaration(M, causes_false(A, F, C)) :-
+    law_check(M, A, F, C).
+check_declaration(M, poss(A, C)) :-
+    action_declared(M, A),
+    condition_check(M, C).
+check_declaration(M, initially(F, _)) :-
+    fluent_declared(M, F),
+    (   ground(F),
+        \+ M:'$golog_fluent'(F, _),
+        \+ open_family(M, F)
+    ->  throw(error(qgolog(undeclared_fluent(F)), _))
+    ;   true
+    ).
+check_declaration(M, senses(A, F)) :-
+    action_declared(M, A),
+    fluent_declared(M, F).
+check_declaration(M, senses(A, _, F, _, C)) :-
+    action_declared(M, A),
+    fluent_declared(M, F),
+    condition_check(M, C).
+check_declaration(M, forget(A, F)) :-
+    action_declared(M, A),
+    fluent_declared(M, F).
+check_declaration(M, cache(F)) :-
+    fluent_declared(M, F).
+
+law_check(M, A, F, C) :-
+    action_declared(M, A),
+    fluent_declared(M, F),
+    condition_check(M, C).
 
 action_declared(M, A) :-
-    (   callable(A),
+    (   var(A)
+    ->  true
+    ;   callable(A),
         functor(A, N, Ar),
-        M:'$golog_action_functor'(N, Ar)
+        (   M:'$golog_action_functor'(N, Ar)
+        ;   M:'$golog_exog_functor'(N, Ar)
+        ),
+        !
     ->  true
     ;   throw(error(qgolog(undeclared_action(A)), _))
     ).
 
 fluent_declared(M, F) :-
-    (   callable(F),
+    (   var(F)
+    ->  true
+    ;   callable(F),
         functor(F, N, A),
         M:'$golog_fluent_functor'(N, A, _)
     ->  true
     ;   throw(error(qgolog(undeclared_fluent(F)), _))
     ).
 
+open_family(M, F) :-
+    M:'$golog_open_fluent'(P, _),
+    \+ F \= P,
+    !.
+
+%   Procedures: the body of each is translated as a program once, to
+%   report what is wrong with it (a warning naming file and line); a
+%   faulty procedure stays in the domain and is an error only if it is
+%   run.  A procedure whose body is a condition (proc(below(N), floor <
+%   N)) is used as a condition and needs no program translation.
+
 procedures(M) :-
-    forall(M:'$golog_proc_decl'(Src, H, _, _),
-           in_src(Src, proc_head(M, H))),
-    forall(M:'$golog_proc_decl'(Src, H, P, B),
-           in_src(Src, proc_body(M, H, P, B))).
-
-proc_head(M, H) :-
-    (   callable(H)
-    ->  functor(H, N, A),
-        (   M:'$golog_proc_functor'(N, A)
-        ->  true
-        ;   assertz(M:'$golog_proc_functor'(N, A))
-        )
-    ;   throw(error(qgolog(bad_procedure_head(H)), _))
-    ).
-
-proc_body(M, H, P, B) :-
-    functor(H, N, A),
-    program_internal(M, P, proc(N/A), I),
-    assertz(M:('$golog_proc'(H, I) :- B)).
-
-                 /*******************************
-                 *     COMPILE PER ACTION       *
-                 *******************************/
-
-compile_actions(M) :-
-    forall(M:'$golog_action'(A, Id),
-           compile_action(M, A, Id)).
-
-compile_action(M, A, Id) :-
-    findall(law(Src, F0, V0, C0, B), M:'$golog_law'(Src, A, F0, V0, C0, B), Laws),
-    findall(Src-C, ( M:'$golog_poss_decl'(Src, A, C, B), call(M:B) ), Poss),
-    (   Poss == []
-    ->  throw(error(qgolog(no_precondition(A)), _))
-    ;   true
-    ),
-    forall(member(Src-C, Poss),
-           in_src(Src, compile_poss(M, Id, C))),
-    findall(I-(K-law(Src, V, C)),
-            ( nth1(K, Laws, law(Src, F0, V0, C0, B)),
-              call(M:B),
-              law_instance(M, Src, F0, V0, C0, I, V, C)
-            ),
-            Instances0),
-    msort(Instances0, Instances1),
-    pairs_values(Instances1, Instances2),
-    pairs_values(Instances2, Instances),
-    pairs_keys(Instances1, Is),
-    maplist(compile_law(M, Vals), Is, Instances, Steps),
-    effects_body(Steps, Effects, Body0),
-    local_goal(M, Body0, Body),
-    assertz(M:('$golog_effects'(Id, Vals, Effects) :- Body)).
-law_instance(M, Src, F0, V0, C0, I, V, C) :-
-    (   ground(F0)
-    ->  (   M:'$golog_fluent'(F0, I)
-        ->  V = V0,
-            C = C0
-        ;   at(Src, undeclared_fluent(F0))
-        )
-    ;   copy_term(F0-V0-C0, F-V-C),
-        M:'$golog_fluent'(F, I)
-    ).
-
-compile_poss(M, Id, C) :-
-    condition_goal(M, C, Vals, G0),
-    local_goal(M, G0, G),
-    assertz(M:('$golog_poss'(Id, Vals) :- G)).
-
-%   All laws of one ground action become one clause
-%
-%       '$golog_effects'(Id, Vals, Effects) :-
-%           ( G1 -> E0 = [I1-(V1-Src1)|E1] ; E0 = E1 ), ..., En = [].
-%
-%   with the laws in order of fluent index (then file order), so Effects
-%   comes out sorted by fluent and progression needs no findall or sort.
-
-compile_law(M, Vals, I, law(Src, V, C), step(G, I-(V-Src))) :-
-    in_src(Src, condition_goal(M, C, Vals, G)).
-
-effects_body([], [], true).
-effects_body([step(G, E)|Steps], Effects0, (Step, Body)) :-
-    Step = (   G
-           ->  Effects0 = [E|Effects1]
-           ;   Effects0 = Effects1
+    forall(( clause(M:proc(H, P), B, Ref),
+             M:'$golog_src'(Ref, Src)
            ),
-    effects_body(Steps, Effects1, Body).
+           procedure(M, H, P, B, Src)).
+
+procedure(M, H, P, B, Src) :-
+    functor(H, N, A),
+    catch(( program_internal(M, P, proc(N/A), I),
+            Error = none
+          ),
+          error(qgolog(What), C),
+          located(Src, What, C, Error)),
+    (   Error == none
+    ->  assertz(M:('$golog_proc'(H, I) :- B))
+    ;   catch(condition_check(M, P), error(qgolog(_), _), fail)
+    ->  assertz(M:('$golog_proc'(H, _) :- B, throw(Error)))
+    ;   Error = error(qgolog(at(Src1, What1)), _),
+        domain_note(M, Src1, What1),
+        assertz(M:('$golog_proc'(H, _) :- B, throw(Error)))
+    ).
+
+located(_, at(Src1, What), C, error(qgolog(at(Src1, What)), C)) :- !.
+located(Src, What, C, error(qgolog(at(Src, What)), C)).
 
                  /*******************************
                  *        INITIAL STATE         *
                  *******************************/
 
-initial_values(M, Source) :-
-    forall(( M:'$golog_init'(Src, F, _, _), ground(F),
-             \+ M:'$golog_fluent'(F, _) ),
-           at(Src, undeclared_fluent(F))),
+initial_values(M) :-
     M:'$golog_fluents'(Fluents),
-    maplist(initial_value(M, Source), Fluents, Vs),
-    Values =.. [v|Vs],
-    assertz(M:'$golog_initial'(Values)).
+    maplist(initial_value(M), Fluents, Vs),
+    unknown_value(U),
+    forall(( nth1(I, Fluents, F),
+             nth1(I, Vs, V),
+             (   V == U
+             ;   forgettable(M, F)
+             )
+           ),
+           assertz(M:'$golog_maybe_unknown'(I))),
+    append(Vs, [[]], Vs1),
+    Values =.. [v|Vs1],
+    assertz(M:'$golog_initial'(Values)),
+    assertz(M:('$golog_open_initial'(F, V) :-
+                  '$golog_open_fluent'(P, _),
+                  \+ F \= P,
+                  !,
+                  qgolog_golog_eval:bounded_call(M, initially(F, V)),
+                  ground(F-V),
+                  \+ '$golog_fluent'(F, _))).
 
-initial_value(M, Source, F, V) :-
-    (   M:'$golog_init'(Src, F, V0, B),
-        in_src(Src, call(M:B))
+%   The first initially/2 that gives F a value; none: F is unknown.
+
+initial_value(M, F, V) :-
+    unknown_value(U),
+    (   clause(M:initially(F, V0), B, Ref),
+        M:'$golog_src'(Ref, Src),
+        in_src(Src, bounded_call(M, B))
     ->  (   ground(V0)
         ->  V = V0
         ;   at(Src, nonground_value(F, V0))
         )
-    ;   declaration_src(M, F, Src)
-    ->  at(Src, no_initial_value(F))
-    ;   throw(error(qgolog(at(src(Source, '?'), no_initial_value(F))), _))
+    ;   V = U
     ).
 
-declaration_src(M, F, Src) :-
-    member(Head, [prim_fluent(F), fun_fluent(F), rel_fluent(F)]),
-    clause(M:Head, Body, Ref),
-    M:'$golog_decl_src'(Ref, Src),
-    call(M:Body),
+forgettable(M, F) :-
+    clause(M:forget(_, F0), _),
+    \+ F0 \= F,
     !.
+
+%!  domain_notes(+Domain, -Notes:list) is det.
+%
+%   Notes are `note(Src, What)` for what loading Domain noted and ignored
+%   (interface clauses of IndiGolog environments) or found wrong in a
+%   procedure that stays in the domain, in file order.  Each was also
+%   printed as a warning when the domain was loaded.
+
+domain_notes(Domain, Notes) :-
+    must_be(atom, Domain),
+    findall(note(Src, What), Domain:'$golog_note'(Src, What), Notes).
+
+domain_note(M, Src, What) :-
+    assertz(M:'$golog_note'(Src, What)),
+    print_message(warning, qgolog_note(at(Src, What))).
 
                  /*******************************
                  *            ERRORS            *
@@ -667,9 +842,6 @@ prolog:message(error(qgolog(load_exhausted(File, How)), _)) -->
     [ ': a declaration or static predicate loops or has infinitely many solutions.' ].
 prolog:message(error(qgolog(no_domain_file(File)), _)) -->
     [ 'Cannot read the domain file ~w.'-[File] ].
-prolog:message(error(qgolog(no_precondition(A)), _)) -->
-    [ 'Action ~q has no precondition; write poss(~q, true) if it is always possible.'-[A, A] ].
-
 exhausted(inferences(Limit)) -->
     [ 'did not end within ~D inferences'-[Limit] ].
 exhausted(resource(Which)) -->
@@ -680,24 +852,40 @@ src_prefix(src(clauses(Name), I)) --> !,
 src_prefix(src(File, Line)) -->
     [ '~w:~w: '-[File, Line] ].
 
+prolog:message(qgolog_note(at(Src, What0))) -->
+    { copy_term(What0, What),
+      numbervars(What, 0, _, [singletons(true)]) },
+    src_prefix(Src),
+    (   note_message(What)
+    ->  []
+    ;   domain_message(What)
+    ->  []
+    ;   prolog:message(error(qgolog(What), _))
+    ->  []
+    ;   [ '~p'-[What] ]
+    ).
+
+note_message(interface_clause(PI)) -->
+    [ 'ignored the clause of ~q: it belongs to an IndiGolog environment or main file, and QGolog runs the program itself.'-[PI] ].
+
 domain_message(directive(D)) -->
-    [ 'the directive :- ~q is not allowed in a domain file (only :- discontiguous is).'-[D] ].
+    [ 'the directive :- ~q is not allowed in a domain file (only dynamic, multifile, discontiguous, use_module or ensure_loaded of a library, set_prolog_flag and style_check are).'-[D] ].
+domain_message(refused(G)) -->
+    { callable(G) }, !,
+    { functor(G, N, A) },
+    [ 'library(sandbox) does not prove the goal ~p safe (~q), so a domain may not call it.'-[G, N/A] ].
+domain_message(refused(Why)) -->
+    [ 'library(sandbox) refuses the clause body (~p).'-[Why] ].
+domain_message(bad_action(A)) -->
+    [ '~p is not an action name.'-[A] ].
 domain_message(grammar_rule) -->
     [ 'grammar rules are not allowed in a domain file.' ].
 domain_message(bad_clause(T)) -->
     [ '~p is not a clause.'-[T] ].
 domain_message(reserved(N)) -->
     [ 'names starting with $golog are reserved (~q).'-[N] ].
-domain_message(variable_goal) -->
-    [ 'a clause body calls a variable; domain files may only call their own predicates.' ].
-domain_message(unknown_predicate(PI)) -->
-    [ 'the body calls ~q, which is neither defined in the domain nor a safe builtin.'-[PI] ].
 domain_message(builtin_redefined(PI)) -->
     [ 'the clause redefines the builtin ~q.'-[PI] ].
-domain_message(nonground_fluent(F)) -->
-    [ 'the fluent declaration gives the non-ground fluent ~p; declarations must enumerate ground fluents.'-[F] ].
-domain_message(nonground_action(A)) -->
-    [ 'the action declaration gives the non-ground action ~p; declarations must enumerate ground actions.'-[A] ].
 domain_message(fluent_kinds(PI)) -->
     [ 'the fluent ~q is declared both relational and functional.'-[PI] ].
 domain_message(undeclared_action(A)) -->
@@ -708,5 +896,3 @@ domain_message(bad_procedure_head(H)) -->
     [ '~p is not a procedure name.'-[H] ].
 domain_message(nonground_value(F, V)) -->
     [ 'the initial value ~p of fluent ~p is not ground.'-[V, F] ].
-domain_message(no_initial_value(F)) -->
-    [ 'the fluent ~p has no initial value (add initially(~p, Value)).'-[F, F] ].

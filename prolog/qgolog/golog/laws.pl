@@ -1,0 +1,259 @@
+:- module(qgolog_golog_laws,
+          [ action_compiled/3,          % +Domain, +Action, -Id
+            domain_action_declared/2,   % +Domain, +Action
+            pattern_actions/3,          % +Domain, +Pattern, -Actions
+            pattern_action_ids/3        % +Domain, +Pattern, -Pairs
+          ]).
+
+/** <module> Preconditions and causal laws, compiled per action on first use
+
+Nothing is grounded when a domain is loaded: a domain may declare
+hundreds of thousands of ground actions (`prim_action(play(C, D)) :-
+card(C), card(D)`).  The first time a ground action is used (its
+precondition tested or its effects applied), its declaration is checked,
+it gets a number, and its preconditions and causal laws are compiled
+into clauses of the domain module:
+
+    '$golog_action'(Action, Id)
+    '$golog_poss'(Id, Values) :- Cond1.        % one clause per poss/2
+    '$golog_effects'(Id, Values, Effects) :- Body.
+
+These are caches of compiled code (like `$golog_cond/3`), not world or
+search state; compiling is done under a mutex, so threads may share a
+domain.  Actions declared with unbound arguments (`prim_action(say(_))`)
+are instantiated when a program names them: any ground instance that
+unifies with the declaration is an action.
+*/
+
+:- use_module(library(error)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(pairs)).
+:- use_module(library(solution_sequences), [distinct/2]).
+:- use_module(library(qgolog/golog/eval)).
+:- use_module(library(qgolog/golog/state)).
+
+:- multifile prolog:message//1.
+
+%!  action_compiled(+Domain, +Action, -Id) is det.
+%
+%   Id is the number of the ground Action (a primitive or exogenous
+%   action of Domain), whose laws are compiled.
+%
+%   @error qgolog(undeclared_action(A)) if Action is no action of Domain;
+%   qgolog(at(Src, What)) for a law or precondition that cannot be
+%   compiled for Action.
+
+action_compiled(M, A, Id) :-
+    (   M:'$golog_action'(A, Id0)
+    ->  Id = Id0
+    ;   with_mutex(golog_action_compile, new_action(M, A, Id))
+    ).
+
+new_action(M, A, Id) :-
+    (   M:'$golog_action'(A, Id0)
+    ->  Id = Id0
+    ;   domain_action_declared(M, A)
+    ->  (   retract(M:'$golog_next_action'(Id))
+        ->  true
+        ;   Id = 1
+        ),
+        Id1 is Id + 1,
+        assertz(M:'$golog_next_action'(Id1)),
+        compile_action(M, A, Id),
+        assertz(M:'$golog_action'(A, Id))
+    ;   throw(error(qgolog(undeclared_action(A)), _))
+    ).
+
+%!  domain_action_declared(+Domain, +Action) is semidet.
+%
+%   The ground Action is declared by prim_action/1 or exog_action/1.
+
+domain_action_declared(M, A) :-
+    (   once(bounded_call(M, prim_action(A)))
+    ->  true
+    ;   once(bounded_call(M, exog_action(A)))
+    ).
+
+%!  pattern_actions(+Domain, +Pattern, -Actions:list) is det.
+%
+%   Actions are the ground primitive actions that unify with Pattern, in
+%   the order prim_action/1 gives them, without repetitions.  Instances
+%   left non-ground by the declaration (prim_action(say(_))) are not
+%   enumerated: a program must name their arguments.  The list is kept
+%   per variant of Pattern.
+
+pattern_actions(M, P, As) :-
+    copy_term(P, K),
+    numbervars(K, 0, _),
+    (   M:'$golog_pattern'(K, As0)
+    ->  As = As0
+    ;   findall(P, distinct(P, ( bounded_call(M, prim_action(P)),
+                                 ground(P) )),
+                As0),
+        with_mutex(golog_action_compile,
+                   (   M:'$golog_pattern'(K, _)
+                   ->  true
+                   ;   assertz(M:'$golog_pattern'(K, As0))
+                   )),
+        As = As0
+    ).
+
+%!  pattern_action_ids(+Domain, +Pattern, -Pairs:list(pair)) is det.
+%
+%   Pairs are `Action-Id` for the actions of pattern_actions/3, all
+%   compiled (the form the interpreter enumerates for pi(A, A)).
+
+pattern_action_ids(M, P, Pairs) :-
+    copy_term(P, K),
+    numbervars(K, 0, _),
+    (   M:'$golog_pattern_ids'(K, Pairs0)
+    ->  Pairs = Pairs0
+    ;   pattern_actions(M, P, As),
+        findall(A-Id, ( member(A, As), action_compiled(M, A, Id) ), Pairs0),
+        with_mutex(golog_action_compile,
+                   (   M:'$golog_pattern_ids'(K, _)
+                   ->  true
+                   ;   assertz(M:'$golog_pattern_ids'(K, Pairs0))
+                   )),
+        Pairs = Pairs0
+    ).
+
+                 /*******************************
+                 *        COMPILE ACTION        *
+                 *******************************/
+
+compile_action(M, A, Id) :-
+    poss_instances(M, A, Poss),
+    forall(member(Src-C, Poss),
+           in_src(Src, compile_poss(M, Id, C))),
+    law_instances(M, A, Laws),
+    maplist(compile_law(M, Vals), Laws, Steps),
+    forget_keys(M, A, Keys),
+    (   Keys == []
+    ->  Tail = []
+    ;   Tail = [forget(Keys)]
+    ),
+    effects_body(Steps, Tail, Effects, Body0),
+    local_goal(M, Body0, Body),
+    assertz(M:('$golog_effects'(Id, Vals, Effects) :- Body)).
+
+poss_instances(M, A, Poss) :-
+    findall(Src-C,
+            ( clause(M:poss(A, C), B, Ref),
+              M:'$golog_src'(Ref, Src),
+              in_src(Src, bounded_call(M, B))
+            ),
+            Poss).
+
+compile_poss(M, Id, C) :-
+    condition_goal(M, C, Vals, G0),
+    local_goal(M, G0, G),
+    assertz(M:('$golog_poss'(Id, Vals) :- G)).
+
+%   law_instances(+M, +A, -Laws): law(Key, Src, V, C) for every instance
+%   of a causal law of A, sorted by fluent key (index, then open(F)) and
+%   then file order, so effects come out sorted and merging needs no sort.
+
+law_instances(M, A, Laws) :-
+    findall(Key-(Pos-law(Key, Src, V, C)),
+            ( law_clause(M, A, F0, V0, C0, Src),
+              src_position(Src, Pos),
+              law_instance(M, Src, F0, V0, C0, Key, V, C)
+            ),
+            Keyed),
+    msort(Keyed, Sorted),
+    pairs_values(Sorted, Pairs),
+    pairs_values(Pairs, Laws).
+
+law_clause(M, A, F, V, C, Src) :-
+    law_head(A, F, V, C, Head),
+    clause(M:Head, B, Ref),
+    M:'$golog_src'(Ref, Src),
+    in_src(Src, bounded_call(M, B)).
+
+law_head(A, F, V, C, causes_val(A, F, V, C)).
+law_head(A, F, V, C, causal_val(A, F, V, C)).
+law_head(A, F, true, C, causes_true(A, F, C)).
+law_head(A, F, false, C, causes_false(A, F, C)).
+
+src_position(src(_, Pos), Pos).
+
+law_instance(M, Src, F0, V0, C0, Key, V, C) :-
+    (   ground(F0)
+    ->  (   M:'$golog_fluent'(F0, I)
+        ->  Key = I
+        ;   open_family(M, F0)
+        ->  Key = open(F0)
+        ;   at(Src, undeclared_fluent(F0))
+        ),
+        V = V0,
+        C = C0
+    ;   open_family(M, F0)
+    ->  at(Src, open_law(F0))
+    ;   copy_term(F0-V0-C0, F-V-C),
+        M:'$golog_fluent'(F, Key)
+    ).
+
+open_family(M, F) :-
+    M:'$golog_open_fluent'(P, _),
+    \+ F \= P,
+    !.
+
+compile_law(M, Vals, law(Key, Src, V, C), step(G, Key-(V-Src))) :-
+    in_src(Src, condition_goal(M, C, Vals, G)).
+
+%   All laws of one ground action become one clause
+%
+%       '$golog_effects'(Id, Vals, Effects) :-
+%           ( G1 -> E0 = [K1-(V1-Src1)|E1] ; E0 = E1 ), ..., En = Tail.
+%
+%   Tail is [] or, for an action that forgets fluents, [forget(Keys)].
+
+effects_body([], Tail, Tail, true).
+effects_body([step(G, E)|Steps], Tail, Effects0, (Step, Body)) :-
+    Step = (   G
+           ->  Effects0 = [E|Effects1]
+           ;   Effects0 = Effects1
+           ),
+    effects_body(Steps, Tail, Effects1, Body).
+
+%   forget(A, F): the keys of the fluents A makes unknown.
+
+forget_keys(M, A, Keys) :-
+    findall(Key,
+            ( clause(M:forget(A, F0), B, Ref),
+              M:'$golog_src'(Ref, Src),
+              in_src(Src, bounded_call(M, B)),
+              forget_key(M, Src, F0, Key)
+            ),
+            Keys0),
+    sort(Keys0, Keys).
+
+forget_key(M, Src, F0, Key) :-
+    (   ground(F0)
+    ->  (   M:'$golog_fluent'(F0, I)
+        ->  Key = I
+        ;   open_family(M, F0)
+        ->  Key = open(F0)
+        ;   at(Src, undeclared_fluent(F0))
+        )
+    ;   open_family(M, F0)
+    ->  at(Src, open_law(F0))
+    ;   copy_term(F0, F),
+        M:'$golog_fluent'(F, Key)
+    ).
+
+at(Src, What) :-
+    throw(error(qgolog(at(Src, What)), _)).
+
+in_src(Src, Goal) :-
+    catch(Goal, error(qgolog(What), C), relocate(Src, What, C)).
+
+relocate(_, at(Src, What), C) :- !,
+    throw(error(qgolog(at(Src, What)), C)).
+relocate(Src, What, C) :-
+    throw(error(qgolog(at(Src, What)), C)).
+
+prolog:message(error(qgolog(open_law(F)), _)) -->
+    [ 'the law changes every instance of the open fluent ~p; name the instances (bind its arguments in the law''s body or action).'-[F] ].
