@@ -128,7 +128,10 @@ compile_action(M, A, Id) :-
     forall(member(Src-C, Poss),
            in_src(Src, compile_poss(M, Id, C))),
     law_instances(M, A, Laws),
-    maplist(compile_law(M, Vals), Laws, Steps),
+    shared_tests(Laws, Shared),
+    maplist(shared_test_goal(M, Vals, Laws), Shared, Flags, Pre),
+    maplist(compile_law(M, Vals, Shared-Flags), Laws, Steps0),
+    append(Pre, Steps0, Steps),
     forget_keys(M, A, Keys),
     (   Keys == []
     ->  Tail = []
@@ -200,8 +203,107 @@ open_family(M, F) :-
     \+ F \= P,
     !.
 
-compile_law(M, Vals, law(Key, Src, V, C), step(G, Key-(V-Src))) :-
-    in_src(Src, condition_goal(M, C, Vals, G)).
+compile_law(M, Vals, Shared-Flags, law(Key, Src, V, C0), step(G, Key-(V-Src))) :-
+    law_parts(C0, Tests, Values),
+    (   ground(Tests),
+        nth1(I, Shared, T),
+        T == Tests
+    ->  nth1(I, Flags, Flag),
+        (   Values == []
+        ->  G = (Flag == true)
+        ;   conjunction(Values, CV),
+            in_src(Src, condition_goal(M, CV, Vals, GV)),
+            G = (Flag == true, GV)
+        )
+    ;   tests_first(C0, C),
+        in_src(Src, condition_goal(M, C, Vals, G))
+    ).
+
+%   Laws of one action often share their tests (the moving-blocks laws
+%   come in threes under one guard): a ground test part shared by two
+%   or more laws is evaluated once, at the start of the effects clause,
+%   into a flag.  Conditions are pure, so this changes no result.
+
+shared_tests(Laws, Shared) :-
+    findall(Tests,
+            ( member(law(_, _, _, C), Laws),
+              law_parts(C, Tests, _),
+              Tests \== [],
+              ground(Tests)
+            ),
+            All),
+    msort(All, Sorted),
+    clumped_pairs(Sorted, Counts),
+    findall(T, ( member(T-N, Counts), N >= 2 ), Shared).
+
+clumped_pairs([], []).
+clumped_pairs([T|Ts], [T-N|Ps]) :-
+    same_prefix(Ts, T, 1, N, Rest),
+    clumped_pairs(Rest, Ps).
+
+same_prefix([T1|Ts], T, N0, N, Rest) :-
+    T1 == T,
+    !,
+    N1 is N0 + 1,
+    same_prefix(Ts, T, N1, N, Rest).
+same_prefix(Rest, _, N, N, Rest).
+
+shared_test_goal(M, Vals, Laws, Tests, Flag, step(Pre, none)) :-
+    once(( member(law(_, Src, _, C), Laws),
+           law_parts(C, T, _),
+           T == Tests )),
+    conjunction(Tests, CT),
+    in_src(Src, condition_goal(M, CT, Vals, GT)),
+    Pre = (GT -> Flag = true ; Flag = false).
+
+%   law_parts(+C, -Tests, -Values): the conjuncts of C split as
+%   tests_first/2 orders them.
+
+law_parts(C, Tests, Values) :-
+    conjuncts(C, Cs),
+    partition(value_conjunct(Cs), Cs, Values, Tests).
+
+%   tests_first(+C0, -C): a law's condition with the conjuncts that only
+%   compute a value (`N is large(X) - 0.25`, whose N nothing else uses)
+%   moved after the tests, so the value is computed only when the law
+%   fires.  Conditions are pure, so the meaning is the same.
+
+tests_first(C0, C) :-
+    conjuncts(C0, Cs),
+    partition(value_conjunct(Cs), Cs, Values, Tests),
+    (   Values == []
+    ->  C = C0
+    ;   Tests == []
+    ->  C = C0
+    ;   append(Tests, Values, All),
+        conjunction(All, C)
+    ).
+
+conjuncts(C, Cs) :-
+    (   nonvar(C),
+        ( C = and(A, B) ; C = (A, B) )
+    ->  conjuncts(A, As),
+        conjuncts(B, Bs),
+        append(As, Bs, Cs)
+    ;   Cs = [C]
+    ).
+
+value_conjunct(Cs, C) :-
+    nonvar(C),
+    C = (X is _),
+    var(X),
+    forall(( member(C1, Cs), C1 \== C ),
+           \+ occurs_var(X, C1)).
+
+occurs_var(X, T) :-
+    term_variables(T, Vs),
+    member(V, Vs),
+    V == X,
+    !.
+
+conjunction([C], C) :- !.
+conjunction([C|Cs], and(C, C1)) :-
+    conjunction(Cs, C1).
 
 %   All laws of one ground action become one clause
 %
@@ -211,6 +313,8 @@ compile_law(M, Vals, law(Key, Src, V, C), step(G, Key-(V-Src))) :-
 %   Tail is [] or, for an action that forgets fluents, [forget(Keys)].
 
 effects_body([], Tail, Tail, true).
+effects_body([step(Pre, none)|Steps], Tail, Effects0, (Pre, Body)) :- !,
+    effects_body(Steps, Tail, Effects0, Body).
 effects_body([step(G, E)|Steps], Tail, Effects0, (Step, Body)) :-
     Step = (   G
            ->  Effects0 = [E|Effects1]
