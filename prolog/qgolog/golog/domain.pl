@@ -294,6 +294,9 @@ build_domain_(M, _Base, Items) :-
     forall(declaration_predicate(N/A), dynamic(M:N/A)),
     items_source(Items, Source),
     assertz(M:'$golog_source'(Source)),
+    atom_concat(M, '$golog_action_ids', IdFlag),
+    flag(IdFlag, _, 0),
+    assertz(M:'$golog_id_flag'(IdFlag)),
     maplist(classify, Items, Classified),
     forall(member(note(Src, What), Classified), domain_note(M, Src, What)),
     include(is_clause, Classified, Clauses),
@@ -341,7 +344,7 @@ table_predicate('$golog_open_fluent'/2).
 table_predicate('$golog_open_initial'/2).
 table_predicate('$golog_maybe_unknown'/1).
 table_predicate('$golog_action'/2).
-table_predicate('$golog_next_action'/1).
+table_predicate('$golog_id_flag'/1).
 table_predicate('$golog_pattern'/2).
 table_predicate('$golog_action_functor'/2).
 table_predicate('$golog_exog_functor'/2).

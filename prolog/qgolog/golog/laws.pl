@@ -54,12 +54,9 @@ new_action(M, A, Id) :-
     (   M:'$golog_action'(A, Id0)
     ->  Id = Id0
     ;   domain_action_declared(M, A)
-    ->  (   retract(M:'$golog_next_action'(Id))
-        ->  true
-        ;   Id = 1
-        ),
-        Id1 is Id + 1,
-        assertz(M:'$golog_next_action'(Id1)),
+    ->  M:'$golog_id_flag'(Key),
+        flag(Key, Id0, Id0 + 1),
+        Id is Id0 + 1,
         compile_action(M, A, Id),
         assertz(M:'$golog_action'(A, Id))
     ;   throw(error(qgolog(undeclared_action(A)), _))
