@@ -148,7 +148,8 @@ cli_status_problem(_, _, Err, _, raw(Sign)) :-
 cli_status_problem(_, _, Err, _, warning(Line)) :-
     split_string(Err, "\n", "\r", Lines),
     member(Line, Lines),
-    sub_string(Line, _, _, _, "Warning:").
+    sub_string(Line, _, _, _, "Warning:"),
+    \+ domain_note_line(Line).
 
 cli_status_problem(Status, _, Err, _, error_lines(N)) :-
     error_lines(Err, Lines),
@@ -159,6 +160,19 @@ cli_status_problem(Status, _, Err, _, error_lines(N)) :-
     ).
 cli_status_problem(0, Out, _, OkCheck, bad_output) :-
     \+ catch(call(OkCheck, Out), _, fail).
+
+%   The loader's own notes (issue 10: an ignored interface clause, a
+%   faulty procedure kept in the domain) are one warning sentence naming
+%   the file and line: "Warning: FILE:LINE: Sentence."
+domain_note_line(Line) :-
+    sub_string(Line, 0, _, _, "Warning: "),
+    sub_string(Line, B, _, A, ".pl:"),
+    sub_string(Line, _, A, 0, Rest),
+    split_string(Rest, ":", "", [Digits|_]),
+    Digits \== "",
+    number_string(_, Digits),
+    B > 9,
+    sub_string(Line, _, 1, 0, ".").
 
 error_lines(Err, Lines) :-
     split_string(Err, "\n", "\r", All),
@@ -1143,20 +1157,28 @@ test(fuzz_help_returns) :-
     assertion(sub_string(SolveOut, _, _, _, "--max-nodes=N")).
 
 %   Regression: a declaration that enumerates or loops without end used
-%   to overflow the stacks (with a stack trace) or hang the load.
+%   to overflow the stacks (with a stack trace) or hang the load.  Fluent
+%   declarations are enumerated when loading; actions only when a program
+%   uses them (issue 10), and then one evaluation is bounded.
 test(fuzz_endless_declarations) :-
-    forall(member(Text, [ "prim_action(a(X)) :- between(1, inf, X).",
-                          "loop :- loop.\nprim_action(a) :- loop.",
-                          "deep(X) :- deep(s(X)).\nprim_action(a) :- deep(0)." ]),
+    forall(member(Text-Main-Expected,
+                  [ "prim_fluent(g(X)) :- between(1, inf, X)."-"a"-"loops or has infinitely many",
+                    "loop :- loop.\nprim_fluent(g) :- loop."-"a"-"loops or has infinitely many",
+                    "prim_action(b(X)) :- between(1, inf, X).\nposs(b(_), true)."-"pi(A, A)"-"loops",
+                    "loop :- loop.\nprim_action(b) :- loop.\nposs(b, true)."-"b"-"loops",
+                    "deep(X) :- deep(s(X)).\nprim_action(b) :- deep(0).\nposs(b, true)."-"b"-"loops" ]),
            ( tmp_path('endless.pl', File),
              setup_call_cleanup(open(File, write, Out),
-                                format(Out, "~s~nposs(a, true).~nprim_fluent(f).~ninitially(f, 0).~nproc(main, a).~n", [Text]),
+                                format(Out, "~s~nprim_action(a).~nposs(a, true).~nprim_fluent(f).~ninitially(f, 0).~nproc(main, ~s).~n", [Text, Main]),
                                 close(Out)),
              cli_case([run, File], any_output, Outcome),
              assertion(Outcome == ok),
              cli_run([run, File], Status, _, Err, _),
              assertion(Status == 2),
-             assertion(sub_string(Err, _, _, _, "loops or has infinitely many")) )).
+             %  "never ends": the search's own step bound (qgolog_golog_search)
+             %  may stop it first
+             assertion(( sub_string(Err, _, _, _, Expected)
+                       ; sub_string(Err, _, _, _, "never ends") )) )).
 
 :- end_tests(fuzz_cli).
 

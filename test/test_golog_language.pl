@@ -178,6 +178,12 @@ test(open_fluents_and_unbound_actions) :-
 
 :- begin_tests(golog_language_conditions).
 
+%   The expected truth values of atoms_/2, lists_/2, procs_/2, binds_/2
+%   and unknown_/2 were also obtained by running IndiGolog's own
+%   eval/eval_bat.pl (commit a3e443e of ai-krml-uoft/indigolog, under
+%   SWI-Prolog 9.0.4) on the same declarations with holds(C, []): they
+%   agree on every condition (kwhether/1 included, as no sensing is in
+%   the history there).
 test(atom_variables_substituted) :-
     with_lift(atoms_).
 atoms_(D, S) :-

@@ -383,6 +383,8 @@ classify(item(T, Src), C) :-
     ->  at(Src, bad_clause(T))
     ;   \+ callable(B)
     ->  at(Src, bad_clause(T))
+    ;   H = _:_
+    ->  at(Src, qualified_head(H))
     ;   functor(H, N, _),
         sub_atom(N, 0, _, _, '$golog')
     ->  at(Src, reserved(N))
@@ -881,6 +883,8 @@ domain_message(refused(Why)) -->
     [ 'library(sandbox) refuses the clause body (~p).'-[Why] ].
 domain_message(bad_action(A)) -->
     [ '~p is not an action name.'-[A] ].
+domain_message(qualified_head(H)) -->
+    [ 'the clause head ~p names a module; a domain file may only define its own predicates.'-[H] ].
 domain_message(grammar_rule) -->
     [ 'grammar rules are not allowed in a domain file.' ].
 domain_message(bad_clause(T)) -->

@@ -78,16 +78,26 @@ domain_action_declared(M, A) :-
 %   the order prim_action/1 gives them, without repetitions.  Instances
 %   left non-ground by the declaration (prim_action(say(_))) are not
 %   enumerated: a program must name their arguments.  The list is kept
-%   per variant of Pattern.
+%   per variant of Pattern.  Enumerating it may take at most the
+%   inferences of the flag `qgolog_eval_inferences` in all (a declaration
+%   with infinitely many solutions is stopped, naming prim_action/1).
 
 pattern_actions(M, P, As) :-
     copy_term(P, K),
     numbervars(K, 0, _),
     (   M:'$golog_pattern'(K, As0)
     ->  As = As0
-    ;   findall(P, distinct(P, ( bounded_call(M, prim_action(P)),
-                                 ground(P) )),
-                As0),
+    ;   current_prolog_flag(qgolog_eval_inferences, Limit),
+        call_with_inference_limit(
+            findall(P, distinct(P, ( bounded_call(M, prim_action(P)),
+                                     ground(P) )),
+                    As0),
+            Limit, R),
+        (   R == inference_limit_exceeded
+        ->  copy_term(P, P1),
+            throw(error(qgolog(eval_exhausted(prim_action(P1), Limit)), _))
+        ;   true
+        ),
         with_mutex(golog_action_compile,
                    (   M:'$golog_pattern'(K, _)
                    ->  true
