@@ -206,6 +206,18 @@ test(unknown_construct_noted) :-
     assertion(Notes = [note(src(clauses(t), 3), unknown_construct(while(true)))]),
     domain_unload(D).
 
+%   A body calling a predicate the file does not define (one an IndiGolog
+%   main file would declare dynamic) is noted; the predicate has no
+%   solutions.
+test(undefined_body_predicate_noted) :-
+    domain_from_clauses(t, [ (prim_action(a) :- chosen(a)), prim_action(b),
+                             poss(a, true), poss(b, true) ], D),
+    domain_notes(D, Notes),
+    assertion(Notes == [note(src(clauses(t), 1), undefined_predicate(chosen/1))]),
+    assertion(\+ domain_action(D, a)),
+    assertion(domain_actions(D, [b])),
+    domain_unload(D).
+
 test(condition_procedure_not_noted) :-
     domain_from_clauses(t, [prim_action(a), poss(a, true), prim_fluent(f),
                             initially(f, 1), proc(small(N), f < N)], D),
@@ -249,7 +261,6 @@ bad_clauses([prim_action(a), poss(a, true), prim_fluent(f), causes_val(a, g, 1, 
 bad_clauses([prim_action(a), poss(a, nofluent)]).
 bad_clauses([(prim_action(a) :- shell(ls))]).
 bad_clauses([(prim_action(a) :- call(_))]).
-bad_clauses([(prim_action(a) :- no_such_predicate)]).
 bad_clauses([(prim_action(a) :- assertz(user:x))]).
 bad_clauses([(prim_action(a) :- open('/etc/passwd', read, _))]).
 bad_clauses([prim_action(a), poss(a, shell(ls))]).

@@ -60,6 +60,13 @@ test(interface_clauses_noted) :-
     assertion(memberchk(note(src(File, 61), missing_procedure(fly/0, proc(broken/0))),
                         Notes)).
 
+test(interface_clauses_counted) :-
+    domain_from_clauses(t, [ actionNum(up, 1), actionNum(down, 2), actionNum(open, 3),
+                             prim_action(up), poss(up, true) ], D),
+    domain_notes(D, Notes),
+    domain_unload(D),
+    assertion(Notes == [note(src(clauses(t), 1), interface_clauses(actionNum/2, 3))]).
+
 test(note_printed_as_warning_with_line) :-
     lift_file(File),
     message_text(error(qgolog(at(src(File, 14), interface_clause(execute/2))), _), _),

@@ -73,6 +73,7 @@ files may not use.
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(pairs)).
+:- use_module(library(aggregate), [aggregate_all/3]).
 :- use_module(library(sandbox), [safe_goal/1]).
 :- use_module(library(solution_sequences), [distinct/2]).
 :- use_module(library(qgolog/golog/state)).
@@ -298,7 +299,7 @@ build_domain_(M, _Base, Items) :-
     flag(IdFlag, _, 0),
     assertz(M:'$golog_id_flag'(IdFlag)),
     maplist(classify, Items, Classified),
-    forall(member(note(Src, What), Classified), domain_note(M, Src, What)),
+    interface_notes(M, Classified),
     include(is_clause, Classified, Clauses),
     statics(M, Clauses),
     maplist(assert_item(M), Clauses),
@@ -525,16 +526,50 @@ sort_helpers(M) :-
 check_body(M, clause(_, B, Src)) :-
     (   B == true
     ->  true
-    ;   in_src(Src, body_safe(M, B))
+    ;   in_src(Src, body_safe(M, B, Src))
     ).
 
-body_safe(M, B) :-
+%   A body calling a predicate the file does not define is noted (a
+%   warning naming file, line and predicate) and the predicate has no
+%   clauses, as for a predicate an IndiGolog main file declares dynamic
+%   (controller/1 in `proc(main, mainControl(N)) :- controller(N), !.`).
+
+body_safe(M, B, Src) :-
     catch(safe_goal(M:B), E, true),
     (   var(E)
     ->  true
+    ;   E = error(existence_error(procedure, PI0), _),
+        missing_predicate(PI0, N/A),
+        atom(N),
+        \+ M:'$golog_static'(N, A),
+        \+ current_predicate(M:N/A)
+    ->  dynamic(M:N/A),
+        assertz(M:'$golog_static'(N, A)),
+        domain_note(M, Src, undefined_predicate(N/A)),
+        body_safe(M, B, Src)
     ;   sandbox_error(E, What),
         throw(error(qgolog(What), _))
     ).
+
+%   One note per interface predicate, at its first clause.
+
+interface_notes(M, Classified) :-
+    findall(What-Src, member(note(Src, What), Classified), Pairs),
+    forall(( member(What-Src, Pairs),
+             \+ ( member(What-Src0, Pairs), Src0 \== Src,
+                   src_before(Src0, Src) )
+           ),
+           (   aggregate_all(count, member(What-_, Pairs), K),
+               (   K =:= 1
+               ->  domain_note(M, Src, What)
+               ;   What = interface_clause(PI)
+               ->  domain_note(M, Src, interface_clauses(PI, K))
+               ;   domain_note(M, Src, What)
+               )
+           )).
+
+src_before(src(_, L0), src(_, L)) :-
+    L0 @< L.
 
 sandbox_error(error(existence_error(procedure, PI0), _), unknown_predicate(PI)) :- !,
     missing_predicate(PI0, PI).
@@ -870,6 +905,10 @@ prolog:message(qgolog_note(at(Src, What0))) -->
     ;   [ '~p'-[What] ]
     ).
 
+note_message(interface_clauses(PI, K)) -->
+    [ 'ignored the ~D clauses of ~q (this is the first): they belong to an IndiGolog environment or main file, and QGolog runs the program itself.'-[K, PI] ].
+note_message(undefined_predicate(PI)) -->
+    [ 'the clause calls ~q, which the file does not define; it has no solutions here.'-[PI] ].
 note_message(interface_clause(PI)) -->
     [ 'ignored the clause of ~q: it belongs to an IndiGolog environment or main file, and QGolog runs the program itself.'-[PI] ].
 
