@@ -89,7 +89,10 @@ ground condition once and keep the compiled clause in the domain module
 
 holds(Domain, Cond, State) :-
     state_values(State, Values),
-    (   condition_free_variables(Cond, [])
+    (   (   ground(Cond)
+        ->  true
+        ;   condition_free_variables(Cond, [])
+        )
     ->  once(holds_values(Domain, Cond, Values))
     ;   holds_values(Domain, Cond, Values)
     ).

@@ -105,8 +105,11 @@ values_after(Domain, Action, Id, Values0, Values) :-
     ).
 
 merge_effects([], _, _, [], []).
-merge_effects([forget(Ks)], _, _, [], Ks) :- !.
-merge_effects([K-(V-Src)|Es0], M, A, [K-V|Es], Ks) :-
+merge_effects([E|Es0], M, A, Es, Ks) :-
+    merge_effect(E, Es0, M, A, Es, Ks).
+
+merge_effect(forget(Ks), _, _, _, [], Ks).
+merge_effect(K-(V-Src), Es0, M, A, [K-V|Es], Ks) :-
     (   ground(V)
     ->  true
     ;   key_fluent(M, K, F),
