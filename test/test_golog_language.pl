@@ -13,6 +13,7 @@
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(yall)).
+:- use_module(library(solution_sequences)).
 :- use_module(library(qgolog/golog/domain)).
 :- use_module(library(qgolog/golog/state)).
 :- use_module(library(qgolog/golog/eval)).
@@ -152,6 +153,14 @@ test(big_domain_loads_lazily) :-
     assertion(\+ domain_action(D, swap(c(hearts, 12), c(hearts, 12), 1))),
     findall(K, domain_action(D, swap(c(clubs, 1), c(clubs, 2), K)), Ks),
     assertion(length(Ks, 110)),
+    %  an unbound action streams the 291,720 actions one at a time: the
+    %  first three possible ones come without compiling all of them
+    call_with_inference_limit(findall(A3, limit(3, action_possible(D, A3, S)), As3),
+                              5_000_000, R3),
+    assertion(R3 \== inference_limit_exceeded),
+    assertion(As3 == [swap(c(clubs, 1), c(clubs, 2), 1),
+                      swap(c(clubs, 1), c(clubs, 2), 2),
+                      swap(c(clubs, 1), c(clubs, 2), 3)]),
     domain_unload(D).
 
 test(open_fluents_and_unbound_actions) :-

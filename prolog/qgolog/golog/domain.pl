@@ -233,8 +233,7 @@ domain_action(Domain, Action) :-
     must_be(atom, Domain),
     (   ground(Action)
     ->  once(bounded_call(Domain, prim_action(Action)))
-    ;   pattern_actions(Domain, Action, Actions),
-        member(Action, Actions)
+    ;   pattern_action(Domain, Action)
     ).
 
 domain_procedure(Domain, Head, Body) :-
@@ -354,6 +353,7 @@ table_predicate('$golog_proc'/2).
 table_predicate('$golog_poss'/2).
 table_predicate('$golog_effects'/3).
 table_predicate('$golog_pattern_ids'/2).
+table_predicate('$golog_pattern_large'/1).
 table_predicate('$golog_initial'/1).
 table_predicate('$golog_cond'/3).
 table_predicate('$golog_cond_known'/2).
@@ -382,6 +382,8 @@ classify(item(T, Src), C) :-
     clause_parts(T, H, B),
     (   \+ callable(H)
     ->  at(Src, bad_clause(T))
+    ;   var(B)
+    ->  at(Src, variable_goal)
     ;   \+ callable(B)
     ->  at(Src, bad_clause(T))
     ;   H = _:_

@@ -1,8 +1,9 @@
 :- module(qgolog_golog_laws,
           [ action_compiled/3,          % +Domain, +Action, -Id
             domain_action_declared/2,   % +Domain, +Action
+            pattern_action/2,           % +Domain, ?Action
             pattern_actions/3,          % +Domain, +Pattern, -Actions
-            pattern_action_ids/3        % +Domain, +Pattern, -Pairs
+            pattern_action_id/3         % +Domain, ?Action, -Id
           ]).
 
 /** <module> Preconditions and causal laws, compiled per action on first use
@@ -29,7 +30,7 @@ unifies with the declaration is an action.
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(pairs)).
-:- use_module(library(solution_sequences), [distinct/2]).
+:- use_module(library(solution_sequences), [distinct/2, limit/2]).
 :- use_module(library(qgolog/golog/eval)).
 :- use_module(library(qgolog/golog/state)).
 
@@ -72,58 +73,92 @@ domain_action_declared(M, A) :-
     ;   once(bounded_call(M, exog_action(A)))
     ).
 
-%!  pattern_actions(+Domain, +Pattern, -Actions:list) is det.
+%!  pattern_action(+Domain, ?Action) is nondet.
 %
-%   Actions are the ground primitive actions that unify with Pattern, in
-%   the order prim_action/1 gives them, without repetitions.  Instances
-%   left non-ground by the declaration (prim_action(say(_))) are not
-%   enumerated: a program must name their arguments.  The list is kept
-%   per variant of Pattern.  Enumerating it may take at most the
-%   inferences of the flag `qgolog_eval_inferences` in all (a declaration
-%   with infinitely many solutions is stopped, naming prim_action/1).
+%   Action is a ground primitive action of Domain, in the order
+%   prim_action/1 gives them, without repetitions.  Instances left
+%   non-ground by the declaration (prim_action(say(_))) are not
+%   enumerated: a program must name their arguments.  For a pattern with
+%   at most 20,000 actions the list is kept (per variant of the pattern);
+%   a larger one is enumerated anew each time, one action at a time, so
+%   that nothing grounds all the actions of a big domain at once.
+%   Counting a pattern may take at most the inferences of the flag
+%   `qgolog_eval_inferences` (a declaration with infinitely many
+%   solutions is stopped, naming prim_action/1).
 
-pattern_actions(M, P, As) :-
-    copy_term(P, K),
-    numbervars(K, 0, _),
-    (   M:'$golog_pattern'(K, As0)
-    ->  As = As0
-    ;   current_prolog_flag(qgolog_eval_inferences, Limit),
-        call_with_inference_limit(
-            findall(P, distinct(P, ( bounded_call(M, prim_action(P)),
-                                     ground(P) )),
-                    As0),
-            Limit, R),
-        (   R == inference_limit_exceeded
-        ->  copy_term(P, P1),
-            throw(error(qgolog(eval_exhausted(prim_action(P1), Limit)), _))
-        ;   true
-        ),
-        with_mutex(golog_action_compile,
-                   (   M:'$golog_pattern'(K, _)
-                   ->  true
-                   ;   assertz(M:'$golog_pattern'(K, As0))
-                   )),
-        As = As0
+pattern_action(M, P) :-
+    pattern_key(P, K),
+    (   M:'$golog_pattern'(K, As)
+    ->  member(P, As)
+    ;   M:'$golog_pattern_large'(K)
+    ->  streamed_action(M, P)
+    ;   counted_pattern(M, P, K),
+        pattern_action(M, P)
     ).
 
-%!  pattern_action_ids(+Domain, +Pattern, -Pairs:list(pair)) is det.
-%
-%   Pairs are `Action-Id` for the actions of pattern_actions/3, all
-%   compiled (the form the interpreter enumerates for pi(A, A)).
-
-pattern_action_ids(M, P, Pairs) :-
+pattern_key(P, K) :-
     copy_term(P, K),
-    numbervars(K, 0, _),
-    (   M:'$golog_pattern_ids'(K, Pairs0)
-    ->  Pairs = Pairs0
-    ;   pattern_actions(M, P, As),
-        findall(A-Id, ( member(A, As), action_compiled(M, A, Id) ), Pairs0),
+    numbervars(K, 0, _).
+
+streamed_action(M, P) :-
+    distinct(P, ( bounded_call(M, prim_action(P)),
+                  ground(P) )).
+
+pattern_cache_limit(20_000).
+
+counted_pattern(M, P, K) :-
+    pattern_cache_limit(Cap),
+    Cap1 is Cap + 1,
+    current_prolog_flag(qgolog_eval_inferences, Limit),
+    call_with_inference_limit(
+        findall(P, limit(Cap1, streamed_action(M, P)), As),
+        Limit, R),
+    (   R == inference_limit_exceeded
+    ->  copy_term(P, P1),
+        throw(error(qgolog(eval_exhausted(prim_action(P1), Limit)), _))
+    ;   true
+    ),
+    length(As, N),
+    with_mutex(golog_action_compile,
+               (   (   M:'$golog_pattern'(K, _)
+                   ;   M:'$golog_pattern_large'(K)
+                   )
+               ->  true
+               ;   N =< Cap
+               ->  assertz(M:'$golog_pattern'(K, As))
+               ;   assertz(M:'$golog_pattern_large'(K))
+               )).
+
+%!  pattern_actions(+Domain, +Pattern, -Actions:list) is det.
+%
+%   Actions are all the solutions of pattern_action/2 for Pattern.
+
+pattern_actions(M, P, As) :-
+    findall(P, pattern_action(M, P), As).
+
+%!  pattern_action_id(+Domain, ?Action, -Id) is nondet.
+%
+%   Action is as for pattern_action/2, with its number Id (compiled).  For
+%   a pattern whose list is kept, the numbered list is kept too (the form
+%   the interpreter enumerates for pi(A, A)).
+
+pattern_action_id(M, P, Id) :-
+    pattern_key(P, K),
+    (   M:'$golog_pattern_ids'(K, Pairs)
+    ->  member(P-Id, Pairs)
+    ;   M:'$golog_pattern'(K, As)
+    ->  findall(A-I, ( member(A, As), action_compiled(M, A, I) ), Pairs),
         with_mutex(golog_action_compile,
                    (   M:'$golog_pattern_ids'(K, _)
                    ->  true
-                   ;   assertz(M:'$golog_pattern_ids'(K, Pairs0))
+                   ;   assertz(M:'$golog_pattern_ids'(K, Pairs))
                    )),
-        Pairs = Pairs0
+        member(P-Id, Pairs)
+    ;   M:'$golog_pattern_large'(K)
+    ->  streamed_action(M, P),
+        action_compiled(M, P, Id)
+    ;   counted_pattern(M, P, K),
+        pattern_action_id(M, P, Id)
     ).
 
                  /*******************************

@@ -59,8 +59,7 @@ action_possible(Domain, Action, State) :-
 action_id(Domain, Action, Id) :-
     (   ground(Action)
     ->  action_compiled(Domain, Action, Id)
-    ;   pattern_action_ids(Domain, Action, Pairs),
-        member(Action-Id, Pairs)
+    ;   pattern_action_id(Domain, Action, Id)
     ).
 
 %!  values_possible(+Domain, +Id, +Values) is semidet.
@@ -214,9 +213,11 @@ prolog:message(error(qgolog(conflicting_effects(A, F, V1, Src1, V2, Src2)), _)) 
     [ 'Action ~q gives fluent ~q two values: ~q by the law at ~w and ~q by the law at ~w.'-
       [A, F, V1, Where1, V2, Where2] ],
     { src_text(Src1, Where1), src_text(Src2, Where2) }.
-prolog:message(error(qgolog(nonground_effect(A, F, V, Src)), _)) -->
-    [ 'The law at ~w gives fluent ~q the unbound value ~p for action ~q.'-[Where, F, V, A] ],
-    { src_text(Src, Where) }.
+prolog:message(error(qgolog(nonground_effect(A, F, V0, Src)), _)) -->
+    { copy_term(V0, V),
+      numbervars(V, 0, _, [singletons(true)]),
+      src_text(Src, Where) },
+    [ 'The law at ~w gives fluent ~q the unbound value ~p for action ~q.'-[Where, F, V, A] ].
 prolog:message(error(qgolog(nonground_sensed(A, F, V)), _)) -->
     [ 'Sensing with ~q gives ~p the unbound value ~p.'-[A, F, V] ].
 prolog:message(error(qgolog(undeclared_action(A)), _)) -->
