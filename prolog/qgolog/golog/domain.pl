@@ -294,9 +294,6 @@ build_domain_(M, _Base, Items) :-
     forall(declaration_predicate(N/A), dynamic(M:N/A)),
     items_source(Items, Source),
     assertz(M:'$golog_source'(Source)),
-    atom_concat(M, '$golog_action_ids', IdFlag),
-    flag(IdFlag, _, 0),
-    assertz(M:'$golog_id_flag'(IdFlag)),
     maplist(classify, Items, Classified),
     interface_notes(M, Classified),
     include(is_clause, Classified, Clauses),
@@ -344,7 +341,7 @@ table_predicate('$golog_open_fluent'/2).
 table_predicate('$golog_open_initial'/2).
 table_predicate('$golog_maybe_unknown'/1).
 table_predicate('$golog_action'/2).
-table_predicate('$golog_id_flag'/1).
+table_predicate('$golog_next_action'/1).
 table_predicate('$golog_pattern'/2).
 table_predicate('$golog_action_functor'/2).
 table_predicate('$golog_exog_functor'/2).

@@ -55,9 +55,12 @@ new_action(M, A, Id) :-
     (   M:'$golog_action'(A, Id0)
     ->  Id = Id0
     ;   domain_action_declared(M, A)
-    ->  M:'$golog_id_flag'(Key),
-        flag(Key, Id0, Id0 + 1),
-        Id is Id0 + 1,
+    ->  (   retract(M:'$golog_next_action'(Id0))
+        ->  Id = Id0
+        ;   Id = 1
+        ),
+        Id1 is Id + 1,
+        assertz(M:'$golog_next_action'(Id1)),
         compile_action(M, A, Id),
         assertz(M:'$golog_action'(A, Id))
     ;   throw(error(qgolog(undeclared_action(A)), _))
