@@ -226,6 +226,9 @@ cond_goal(C, M, Vals, G) :-
 cond_goal(true, _, _, true) :- !.
 cond_goal(false, _, _, fail) :- !.
 cond_goal(fail, _, _, fail) :- !.
+%   '$golog_flag'(F, C): the comparison C, evaluated once for all laws of
+%   an action into F (true or false) by qgolog_golog_laws.
+cond_goal('$golog_flag'(F, _), _, _, F == true) :- !.
 cond_goal(know(F), M, Vals, G) :- !,
     known_goal(F, M, Vals, G).
 cond_goal(kwhether(F), M, Vals, G) :- !,

@@ -172,10 +172,11 @@ compile_action(M, A, Id) :-
     poss_instances(M, A, Poss),
     forall(member(Src-C, Poss),
            in_src(Src, compile_poss(M, Id, C))),
-    law_instances(M, A, Laws),
-    shared_tests(Laws, Shared),
-    maplist(shared_test_goal(M, Vals, Laws), Shared, Flags, Pre),
-    maplist(compile_law(M, Vals, Shared-Flags), Laws, Steps0),
+    law_instances(M, A, Laws0),
+    shared_atoms(Laws0, Atoms),
+    maplist(atom_flag_step(M, Vals, Laws0), Atoms, Flags, Pre),
+    maplist(flagged_law(Atoms-Flags), Laws0, Laws),
+    maplist(compile_law(M, Vals), Laws, Steps0),
     append(Pre, Steps0, Steps),
     forget_keys(M, A, Keys),
     (   Keys == []
@@ -248,38 +249,76 @@ open_family(M, F) :-
     \+ F \= P,
     !.
 
-compile_law(M, Vals, Shared-Flags, law(Key, Src, V, C0), step(G, Key-(V-Src))) :-
-    law_parts(C0, Tests, Values),
-    (   ground(Tests),
-        nth1(I, Shared, T),
-        T == Tests
-    ->  nth1(I, Flags, Flag),
-        (   Values == []
-        ->  G = (Flag == true)
-        ;   conjunction(Values, CV),
-            in_src(Src, condition_goal(M, CV, Vals, GV)),
-            G = (Flag == true, GV)
-        )
-    ;   tests_first(C0, C),
-        in_src(Src, condition_goal(M, C, Vals, G))
-    ).
+compile_law(M, Vals, law(Key, Src, V, C0), step(G, Key-(V-Src))) :-
+    tests_first(C0, C),
+    in_src(Src, condition_goal(M, C, Vals, G)).
 
-%   Laws of one action often share their tests (the moving-blocks laws
-%   come in threes under one guard): a ground test part shared by two
-%   or more laws is evaluated once, at the start of the effects clause,
-%   into a flag.  Conditions are pure, so this changes no result.
+%   Laws of one action often test the same things (the moving-blocks laws
+%   come in threes under one guard, and the guards test large(X) > 0.0
+%   both ways): a ground comparison that occurs twice or more in the
+%   laws of the action, and is the first test of one of them, is
+%   evaluated once, at the start of the effects clause, into a flag.
+%   Conditions are pure, so this changes no result.
 
-shared_tests(Laws, Shared) :-
-    findall(Tests,
+shared_atoms(Laws, Shared) :-
+    findall(At,
             ( member(law(_, _, _, C), Laws),
-              law_parts(C, Tests, _),
-              Tests \== [],
-              ground(Tests)
+              cond_atom(C, At)
             ),
             All),
     msort(All, Sorted),
     clumped_pairs(Sorted, Counts),
-    findall(T, ( member(T-N, Counts), N >= 2 ), Shared).
+    findall(At, ( member(At-N, Counts),
+                  N >= 2,
+                  first_test(Laws, At)
+                ),
+            Shared).
+
+%   first_test(+Laws, +Atom): Atom is the first test of some law, so it
+%   is evaluated whenever the action is (evaluating it first for all the
+%   laws raises no error the laws would not raise themselves).
+
+first_test(Laws, At) :-
+    member(law(_, _, _, C), Laws),
+    law_parts(C, [T|_], _),
+    T == At,
+    !.
+
+%   cond_atom(+C, -Atom): a ground comparison of C outside quantifiers.
+
+cond_atom(C, _) :-
+    var(C),
+    !,
+    fail.
+cond_atom(C, At) :-
+    connective_parts(C, Parts),
+    !,
+    member(P, Parts),
+    cond_atom(P, At).
+cond_atom(C, C) :-
+    comparison_atom(C),
+    ground(C).
+
+connective_parts(and(A, B), [A, B]).
+connective_parts((A, B), [A, B]).
+connective_parts(or(A, B), [A, B]).
+connective_parts((A ; B), [A, B]).
+connective_parts(impl(A, B), [A, B]).
+connective_parts(equiv(A, B), [A, B]).
+connective_parts(neg(A), [A]).
+connective_parts(not(A), [A]).
+connective_parts(\+ A, [A]).
+
+comparison_atom(_ < _).
+comparison_atom(_ > _).
+comparison_atom(_ =< _).
+comparison_atom(_ >= _).
+comparison_atom(_ =:= _).
+comparison_atom(_ =\= _).
+comparison_atom(_ = _).
+comparison_atom(_ \= _).
+comparison_atom(_ == _).
+comparison_atom(_ \== _).
 
 clumped_pairs([], []).
 clumped_pairs([T|Ts], [T-N|Ps]) :-
@@ -293,13 +332,48 @@ same_prefix([T1|Ts], T, N0, N, Rest) :-
     same_prefix(Ts, T, N1, N, Rest).
 same_prefix(Rest, _, N, N, Rest).
 
-shared_test_goal(M, Vals, Laws, Tests, Flag, step(Pre, none)) :-
+atom_flag_step(M, Vals, Laws, At, Flag, step(Pre, none)) :-
     once(( member(law(_, Src, _, C), Laws),
-           law_parts(C, T, _),
-           T == Tests )),
-    conjunction(Tests, CT),
-    in_src(Src, condition_goal(M, CT, Vals, GT)),
-    Pre = (GT -> Flag = true ; Flag = false).
+           cond_atom(C, At0),
+           At0 == At )),
+    in_src(Src, condition_goal(M, At, Vals, GA)),
+    Pre = (   GA
+          ->  Flag = true
+          ;   Flag = false
+          ).
+
+%   flagged_law(+Atoms-Flags, +Law0, -Law): the shared comparisons of
+%   Law0's condition replaced by '$golog_flag'(Flag, Atom).
+
+flagged_law(AF, law(Key, Src, V, C0), law(Key, Src, V, C)) :-
+    flagged(C0, AF, C).
+
+flagged(C, _, C) :-
+    var(C),
+    !.
+flagged(C0, AF, C) :-
+    connective_parts(C0, Parts0),
+    !,
+    flagged_parts(Parts0, AF, Parts),
+    C0 =.. [Op|_],
+    C =.. [Op|Parts].
+flagged(C0, Atoms-Flags, C) :-
+    flagged_atom(C0, Atoms, Flags, C).
+
+flagged_parts([], _, []).
+flagged_parts([P0|Ps0], AF, [P|Ps]) :-
+    flagged(P0, AF, P),
+    flagged_parts(Ps0, AF, Ps).
+
+flagged_atom(C0, Atoms, Flags, C) :-
+    (   comparison_atom(C0),
+        ground(C0),
+        nth1(I, Atoms, At),
+        At == C0
+    ->  nth1(I, Flags, F),
+        C = '$golog_flag'(F, C0)
+    ;   C = C0
+    ).
 
 %   law_parts(+C, -Tests, -Values): the conjuncts of C split as
 %   tests_first/2 orders them.
@@ -315,14 +389,18 @@ law_parts(C, Tests, Values) :-
 
 tests_first(C0, C) :-
     conjuncts(C0, Cs),
-    partition(value_conjunct(Cs), Cs, Values, Tests),
-    (   Values == []
-    ->  C = C0
-    ;   Tests == []
+    partition(value_conjunct(Cs), Cs, Values, Tests0),
+    partition(is_flag, Tests0, Flagged, Tests1),
+    append(Flagged, Tests1, Tests),
+    (   Tests == []
     ->  C = C0
     ;   append(Tests, Values, All),
         conjunction(All, C)
     ).
+
+is_flag(C) :-
+    nonvar(C),
+    C = '$golog_flag'(_, _).
 
 conjuncts(C, Cs) :-
     (   nonvar(C),
