@@ -391,6 +391,21 @@ test(looping_rule_stopped_naming_it) :-
     assertion(sub_string(Text, _, _, _, "spin/1")),
     assertion(sub_string(Text, _, _, _, "qgolog_eval_inferences")).
 
+test(endless_action_declaration_stopped) :-
+    domain_from_clauses(endless,
+                        [ (prim_action(b(X)) :- between(1, inf, X)),
+                          poss(b(_), true) ],
+                        D),
+    initial_state(D, S),
+    current_prolog_flag(qgolog_max_actions, Old),
+    setup_call_cleanup(set_prolog_flag(qgolog_max_actions, 5_000),
+                       catch(forall(action_possible(D, _, S), true), E, true),
+                       set_prolog_flag(qgolog_max_actions, Old)),
+    domain_unload(D),
+    assertion(E = error(qgolog(too_many_actions(_, 5_000)), _)),
+    message_text(E, Text),
+    assertion(sub_string(Text, _, _, _, "qgolog_max_actions")).
+
 test(long_but_correct_rule_runs) :-
     domain_from_clauses(long,
                         [ (big(N) :- numlist(1, 200_000, L), sum_list(L, N)),

@@ -84,7 +84,9 @@ domain_action_declared(M, A) :-
 %   enumerated: a program must name their arguments.  For a pattern with
 %   at most 20,000 actions the list is kept (per variant of the pattern);
 %   a larger one is enumerated anew each time, one action at a time, so
-%   that nothing grounds all the actions of a big domain at once.
+%   that nothing grounds all the actions of a big domain at once (at most
+%   the Prolog flag `qgolog_max_actions` of them, default 1,000,000: a
+%   declaration with infinitely many solutions is stopped).
 %   Counting a pattern may take at most the inferences of the flag
 %   `qgolog_eval_inferences` (a declaration with infinitely many
 %   solutions is stopped, naming prim_action/1).
@@ -104,8 +106,21 @@ pattern_key(P, K) :-
     numbervars(K, 0, _).
 
 streamed_action(M, P) :-
+    copy_term(P, P0),
+    current_prolog_flag(qgolog_max_actions, Max),
+    Count = count(0),
     distinct(P, ( bounded_call(M, prim_action(P)),
-                  ground(P) )).
+                  ground(P) )),
+    arg(1, Count, N0),
+    N is N0 + 1,
+    nb_setarg(1, Count, N),
+    (   N > Max
+    ->  throw(error(qgolog(too_many_actions(P0, Max)), _))
+    ;   true
+    ).
+
+:- create_prolog_flag(qgolog_max_actions, 1_000_000,
+                      [type(integer), keep(true)]).
 
 pattern_cache_limit(20_000).
 
@@ -482,5 +497,9 @@ relocate(_, at(Src, What), C) :- !,
 relocate(Src, What, C) :-
     throw(error(qgolog(at(Src, What)), C)).
 
+prolog:message(error(qgolog(too_many_actions(P0, Max)), _)) -->
+    { copy_term(P0, P),
+      numbervars(P, 0, _, [singletons(true)]) },
+    [ 'The declarations of prim_action/1 give more than ~D actions matching ~p (maybe infinitely many); raise the limit with the Prolog flag qgolog_max_actions.'-[Max, P] ].
 prolog:message(error(qgolog(open_law(F)), _)) -->
     [ 'the law changes every instance of the open fluent ~p; name the instances (bind its arguments in the law''s body or action).'-[F] ].
