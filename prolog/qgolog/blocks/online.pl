@@ -1,6 +1,11 @@
 :- module(qgolog_blocks_online,
           [ online_solve/2,             % +Request, -Result
             online_agent/6,             % +Scale, +Model, +Noise, +Cost, +Goal, -Agent
+            online_agent/7,             % +Scale, +Model, +Noise, +Cost, +Confidence, +Goal, -Agent
+            confidence_value/2,         % +Confidence, -Conf
+            online_default_model/2,     % +Request, -Model
+            online_simulation/3,        % +Request, +Domain, -Summary
+            achievable_mass/4,          % +Scale, +Goal, +Dists, -Mass
             agent_decision/2,           % +Agent, -Decision
             agent_after/4,              % +Action, +Outcome, +Agent0, -Agent
             agent_beliefs/2,            % +Agent, -Beliefs
@@ -98,20 +103,27 @@ T; a failed move conditions F on being empty and changes nothing else.
                  *            AGENT             *
                  *******************************/
 
-%   agent(Scale, Model, E, Cost, Goal, Beliefs, GologState, Intent)
+%   agent(Scale, Model, E, Cost, Conf, Goal, Beliefs, GologState, Intent)
 %   Intent: the moves of a probe still to do (rule 7 of the policy).
 %   Beliefs: one entry per column, `unknown` or a belief of Model.
 
 %!  online_agent(+Scale, +Model, +Noise, +Cost, +Goal:list(atom), -Agent) is det.
+%!  online_agent(+Scale, +Model, +Noise, +Cost, +Confidence, +Goal:list(atom), -Agent) is det.
 %
 %   The robot before its first observation.  Model is `interval` or
 %   `probability`; Noise the observation noise it assumes; Cost the cost
-%   of one observation, in probability of success.
+%   of one observation, in probability of success; Confidence (default
+%   0.99) the probability of its goal quality that every column must
+%   have for the robot to stop at the goal (rule 2 of the policy).
 %
 %   @error qgolog(online_model(Model)) for another model;
-%   qgolog(bad_noise(Noise)); qgolog(bad_observe_cost(Cost)).
+%   qgolog(bad_noise(Noise)); qgolog(bad_observe_cost(Cost));
+%   qgolog(bad_confidence(Confidence)) unless 0 < Confidence =< 1.
 
 online_agent(Scale, Model, Noise, Cost, Goal, Agent) :-
+    online_agent(Scale, Model, Noise, Cost, 0.99, Goal, Agent).
+
+online_agent(Scale, Model, Noise, Cost, Confidence, Goal, Agent) :-
     (   memberchk(Model, [interval, probability])
     ->  true
     ;   throw(error(qgolog(online_model(Model)), _))
@@ -121,15 +133,38 @@ online_agent(Scale, Model, Noise, Cost, Goal, Agent) :-
     ->  true
     ;   throw(error(qgolog(bad_observe_cost(Cost)), _))
     ),
+    confidence_value(Confidence, Conf),
     must_be(list, Goal),
     maplist(goal_check(Scale), Goal),
     length(Goal, N),
-    length(Beliefs, N),
-    maplist(=(unknown), Beliefs),
     numlist(1, N, Columns),
     online_domain(Columns, Scale, Domain),
+    agent_in_domain(Scale, Model, E, Cost, Conf, Goal, Domain, Agent).
+
+agent_in_domain(Scale, Model, E, Cost, Conf, Goal, Domain, Agent) :-
+    length(Goal, N),
+    length(Beliefs, N),
+    maplist(=(unknown), Beliefs),
     initial_state(Domain, State),
-    Agent = agent(Scale, Model, E, Cost, Goal, Beliefs, State, []).
+    Agent = agent(Scale, Model, E, Cost, Conf, Goal, Beliefs, State, []).
+
+%!  confidence_value(+Confidence, -Conf) is det.
+%
+%   Conf is Confidence as an exact rational (floats via rationalize/1).
+%
+%   @error qgolog(bad_confidence(Confidence)) unless 0 < Confidence =< 1.
+
+confidence_value(Confidence, Conf) :-
+    (   number(Confidence),
+        (   float(Confidence)
+        ->  Conf0 is rationalize(Confidence)
+        ;   Conf0 = Confidence
+        ),
+        Conf0 > 0,
+        Conf0 =< 1
+    ->  Conf = Conf0
+    ;   throw(error(qgolog(bad_confidence(Confidence)), _))
+    ).
 
 goal_check(Scale, Q) :-
     quality_bounds(Scale, Q, _, _).
@@ -138,7 +173,7 @@ goal_check(Scale, Q) :-
 %
 %   The belief about each column (`unknown` before it is seen).
 
-agent_beliefs(agent(_, _, _, _, _, Beliefs, _, _), Beliefs).
+agent_beliefs(agent(_, _, _, _, _, _, Beliefs, _, _), Beliefs).
 
 %!  online_domain(+Columns:list(integer), +Scale, -Domain) is det.
 %
@@ -170,14 +205,22 @@ online_domain(Columns, _Scale, Domain) :-
 %   Reason one of `goal`, `unreachable`, `uncertain`.
 
 agent_decision(Agent, Decision) :-
-    Agent = agent(Scale, Model, E, Cost, Goal, Beliefs, State, Intent),
+    Agent = agent(Scale, Model, _, _, _, Goal, Beliefs, _, _),
     (   nth1(I, Beliefs, unknown)
     ->  Decision = do(observe(I))
     ;   maplist(model_dist(Model), Beliefs, Dists),
-        maplist(certain_in_goal(Scale), Dists, Goal)
+        maplist(goal_mass(Scale), Goal, Dists, Masses),
+        known_decision(Agent, Dists, Masses, Decision)
+    ).
+
+known_decision(Agent, Dists, Masses, Decision) :-
+    Agent = agent(Scale, Model, E, Cost, Conf, Goal, Beliefs, State, Intent),
+    (   forall(member(M, Masses), M >= Conf)
     ->  Decision = stop(goal)
-    ;   maplist(model_dist(Model), Beliefs, Dists),
-        robust_plan_distributions(Scale, Dists, Goal, R),
+    ;   achievable_mass(Scale, Goal, Dists, A),
+        A =< 1 - Conf
+    ->  Decision = stop(unreachable)
+    ;   robust_plan_distributions(Scale, Dists, Goal, R),
         (   R.p_success =:= 0
         ->  Decision = stop(unreachable)
         ;   R.guaranteed == true
@@ -190,26 +233,82 @@ agent_decision(Agent, Decision) :-
         ->  Decision = do(observe(Column))
         ;   R.plan = [Move|_]
         ->  Decision = do(Move)
+        ;   confidence_observation(Agent, Masses, Column)
+        ->  Decision = do(observe(Column))
         ;   settling_observation(Agent, Column)
         ->  Decision = do(observe(Column))
         ;   best_probe(Agent, [Probe|Probes])
-        ->  Decision = do(Probe, agent(Scale, Model, E, Cost, Goal, Beliefs, State, [Probe|Probes]))
+        ->  Decision = do(Probe, agent(Scale, Model, E, Cost, Conf, Goal, Beliefs, State, [Probe|Probes]))
         ;   informative_column(Agent, Column)
         ->  Decision = do(observe(Column))
         ;   Decision = stop(uncertain)
         )
     ).
 
+%   goal_mass(+Scale, +Goal, +Dist, -Mass): the probability that the
+%   column's count lies in its goal quality's interval.
+goal_mass(Scale, Goal, Dist, Mass) :-
+    quality_bounds(Scale, Goal, GL, GH),
+    distribution_mass_between(Dist, GL, GH, Mass).
+
+%!  achievable_mass(+Scale, +Goal:list(atom), +Dists:list, -Mass) is det.
+%
+%   Mass is the probability, under the column distributions Dists, that
+%   the goal is achievable by a redistribution of the blocks: that the
+%   total count lies between the sums of the goal intervals' lows and
+%   highs (blocks are conserved).
+
+achievable_mass(Scale, Goal, Dists, Mass) :-
+    foldl(goal_range(Scale), Goal, 0-0, Low-High),
+    foldl(convolve, Dists, [0-1], Total),
+    distribution_mass_between(Total, Low, High, Mass).
+
+goal_range(Scale, G, L0-H0, L-H) :-
+    quality_bounds(Scale, G, GL, GH),
+    L is L0 + GL,
+    H is H0 + GH.
+
+%   convolve(+Dist, +Total0, -Total): the distribution of the sum.
+convolve(Dist, Total0, Total) :-
+    findall(S-P,
+            ( member(N-P1, Dist),
+              member(T-P2, Total0),
+              S is N + T,
+              P is P1 * P2
+            ),
+            Pairs0),
+    keysort(Pairs0, Pairs1),
+    group_pairs_by_key(Pairs1, Groups),
+    maplist(sum_group, Groups, Total).
+
+sum_group(S-Ps, S-P) :-
+    sum_list(Ps, P).
+
+%   confidence_observation(+Agent, +Masses, -Column): the column least
+%   likely in its goal, among those below the confidence whose
+%   observation can change that probability (rule 7 of the policy); the
+%   lowest column among equals.
+confidence_observation(Agent, Masses, Column) :-
+    Agent = agent(Scale, Model, _, _, Conf, Goal, _, _, _),
+    findall(M-C,
+            ( nth1(C, Masses, M),
+              M < Conf,
+              nth1(C, Goal, G),
+              observation_outcomes(Agent, C, Outcomes),
+              member(_-B1, Outcomes),
+              model_dist(Model, B1, D1),
+              goal_mass(Scale, G, D1, M1),
+              M1 =\= M
+            ),
+            Pairs0),
+    sort(Pairs0, [_-Column|_]).
+
 model_dist(interval, iv(L, H, _), D) :-
     uniform_distribution(L, H, D).
 model_dist(probability, pd(D, _), D).
 
-certain_in_goal(Scale, Dist, Goal) :-
-    quality_bounds(Scale, Goal, GL, GH),
-    forall(member(N-_, Dist), ( N >= GL, N =< GH )).
-
 best_observation(Agent, PNow, Gain, Column) :-
-    Agent = agent(_, _, _, _, _, Beliefs, _, _),
+    Agent = agent(_, _, _, _, _, _, Beliefs, _, _),
     length(Beliefs, N),
     findall(G-C,
             ( between(1, N, C),
@@ -235,28 +334,34 @@ better_gain(G-C, G0-C0, B) :-
 %   minus PNow.
 
 observation_gain(Agent, Column, Gain, PNow) :-
-    Agent = agent(Scale, Model, _, _, Goal, Beliefs, _, _),
+    Agent = agent(Scale, Model, _, _, _, Goal, Beliefs, _, _),
     maplist(model_dist(Model), Beliefs, Dists),
     robust_plan_distributions(Scale, Dists, Goal, R),
     PNow = R.p_success,
     gain_(Agent, PNow, Column, Gain).
 
 gain_(Agent, PNow, Column, Gain) :-
-    Agent = agent(Scale, Model, E, _, Goal, Beliefs, _, _),
+    Agent = agent(Scale, Model, _, _, _, Goal, Beliefs, _, _),
     observation_outcomes(Agent, Column, Outcomes),
-    foldl(outcome_value(Scale, Model, E, Goal, Beliefs, Column), Outcomes, 0, Expected),
+    foldl(outcome_value(Scale, Model, PNow, Goal, Beliefs, Column), Outcomes, 0, Expected),
     Gain is Expected - PNow.
 
-outcome_value(Scale, Model, _E, Goal, Beliefs, Column, PQ-B, V0, V) :-
-    replace_nth1(Column, Beliefs, B, Beliefs1),
-    maplist(model_dist(Model), Beliefs1, Dists),
-    robust_plan_distributions(Scale, Dists, Goal, R),
-    V is V0 + PQ * R.p_success.
+outcome_value(Scale, Model, PNow, Goal, Beliefs, Column, PQ-B, V0, V) :-
+    nth1(Column, Beliefs, B0),
+    model_dist(Model, B0, D0),
+    model_dist(Model, B, D1),
+    (   D0 == D1
+    ->  V is V0 + PQ * PNow
+    ;   replace_nth1(Column, Beliefs, B, Beliefs1),
+        maplist(model_dist(Model), Beliefs1, Dists),
+        robust_plan_distributions(Scale, Dists, Goal, R),
+        V is V0 + PQ * R.p_success
+    ).
 
 %   observation_outcomes(+Agent, +Column, -Outcomes): `P-Belief` for
 %   every quality seen with positive probability, Belief the posterior.
 observation_outcomes(Agent, Column, Outcomes) :-
-    Agent = agent(Scale, Model, E, _, _, Beliefs, _, _),
+    Agent = agent(Scale, Model, E, _, _, _, Beliefs, _, _),
     nth1(Column, Beliefs, B),
     model_dist(Model, B, Dist),
     scale_quality_names(Scale, Names),
@@ -282,7 +387,7 @@ seen_term(Scale, E, Q, N-P, S0, S) :-
 %   length the most likely to settle it, then the first.  Actions are the
 %   moves and the observation.
 best_probe(Agent, Actions) :-
-    Agent = agent(Scale, Model, _, _, _, Beliefs, _, _),
+    Agent = agent(Scale, Model, _, _, _, _, Beliefs, _, _),
     length(Beliefs, N),
     findall(W, ( member(q(_, L, H), Scale.qualities), W is H - L + 1 ), Ws),
     max_list(Ws, K),
@@ -317,7 +422,7 @@ better_probe(V-M, V0-M0, B) :-
 probe_value(Agent, [], Column, Value) :-
     resolution(Agent, Column, Value).
 probe_value(Agent, [Move|Moves], Column, Value) :-
-    Agent = agent(_, Model, _, _, _, Beliefs, _, _),
+    Agent = agent(_, Model, _, _, _, _, Beliefs, _, _),
     Move = move(F, _),
     nth1(F, Beliefs, BF),
     model_dist(Model, BF, DF),
@@ -342,7 +447,7 @@ probe_value(Agent, [Move|Moves], Column, Value) :-
 %   settles the question most likely (module documentation, rule 7),
 %   if any does with positive probability.
 settling_observation(Agent, Column) :-
-    Agent = agent(_, _, _, _, _, Beliefs, _, _),
+    Agent = agent(_, _, _, _, _, _, Beliefs, _, _),
     length(Beliefs, N),
     findall(P-C,
             ( between(1, N, C),
@@ -356,7 +461,7 @@ settling_observation(Agent, Column) :-
 %   Column settles the question: afterwards the best plan is guaranteed
 %   or the goal is proven unreachable.
 resolution(Agent, Column, P) :-
-    Agent = agent(Scale, Model, _, _, Goal, Beliefs, _, _),
+    Agent = agent(Scale, Model, _, _, _, Goal, Beliefs, _, _),
     observation_outcomes(Agent, Column, Outcomes),
     foldl(settled_mass(Scale, Model, Goal, Beliefs, Column), Outcomes, 0, P).
 
@@ -370,7 +475,7 @@ settled_mass(Scale, Model, Goal, Beliefs, Column, PQ-B, P0, P) :-
     ).
 
 informative_column(Agent, Column) :-
-    Agent = agent(_, Model, _, _, _, Beliefs, State, _),
+    Agent = agent(_, Model, _, _, _, _, Beliefs, State, _),
     nth1(Column, Beliefs, B),
     state_value(State, seen(Column), unknown),
     observation_outcomes(Agent, Column, Outcomes),
@@ -394,12 +499,12 @@ same_support(D1, D2) :-
 %   impossible under the belief (a device that contradicts the model).
 
 agent_after(Action, Outcome, Agent0, Agent) :-
-    Agent0 = agent(Scale, Model, E, Cost, Goal, Beliefs0, State0, Intent0),
+    Agent0 = agent(Scale, Model, E, Cost, Conf, Goal, Beliefs0, State0, Intent0),
     beliefs_after(Action, Outcome, Scale, Model, E, Beliefs0, Beliefs),
     State0 = state(Domain, _),
     domain_update(Domain, Action, Outcome, State0, State),
     intent_after(Action, Outcome, Intent0, Intent),
-    Agent = agent(Scale, Model, E, Cost, Goal, Beliefs, State, Intent).
+    Agent = agent(Scale, Model, E, Cost, Conf, Goal, Beliefs, State, Intent).
 
 beliefs_after(observe(N), ok(Q), Scale, Model, E, Beliefs0, Beliefs) :-
     nth1(N, Beliefs0, B0),
@@ -538,17 +643,73 @@ online_solve(Request, Result) :-
     must_be(dict, Request),
     Scale = Request.scale,
     Goal = Request.goal,
-    get_dict(model, Request, Model),
     get_dict(noise, Request, Noise),
+    online_default_model(Request, Model),
     get_dict(observe_cost, Request, Cost),
     get_dict(max_steps, Request, MaxSteps),
-    online_agent(Scale, Model, Noise, Cost, Goal, Agent0),
-    Agent0 = agent(_, _, _, _, _, _, state(Domain, _), _),
+    (   get_dict(confidence, Request, Confidence)
+    ->  true
+    ;   Confidence = 0.99
+    ),
+    online_agent(Scale, Model, Noise, Cost, Confidence, Goal, Agent0),
+    Agent0 = agent(_, _, _, _, _, _, _, state(Domain, _), _),
     setup_call_cleanup(
         true,
         run_in_environment(Request, Agent0, Domain, MaxSteps, Run, Final),
         domain_unload(Domain)),
     run_result(Request, Run, Final, Result).
+
+%!  online_simulation(+Request:dict, +Domain, -Summary:dict) is det.
+%
+%   Run the online robot on the simulated world of Request (the keys of
+%   online_solve/2 with `initial` and `seed`; `model` and `confidence`
+%   may be left out) in Domain, an online_domain/3 of as many columns
+%   (made once and shared by many runs, e.g. by an experiment's worker).
+%   Summary holds only the figures: `final`, `achieved` (booleans),
+%   `moves`, `failed`, `observations`, `steps`, `stopped`.
+
+online_simulation(Request, Domain, Summary) :-
+    Scale = Request.scale,
+    Goal = Request.goal,
+    online_default_model(Request, Model),
+    noise_value(Request.noise, E),
+    (   get_dict(confidence, Request, Confidence)
+    ->  true
+    ;   Confidence = 0.99
+    ),
+    confidence_value(Confidence, Conf),
+    Cost = Request.observe_cost,
+    agent_in_domain(Scale, Model, E, Cost, Conf, Goal, Domain, Agent0),
+    sim_env_initial(Scale, Request.initial, E, Request.seed, Env0),
+    online_run(agent_decision, agent_after, sim_step, Agent0-Env0,
+               [max_steps(Request.max_steps), domain(Domain)], Run),
+    run_environment(Run, Env),
+    sim_env_counts(Env, Final),
+    run_events(Run, Events),
+    run_stopped(Run, Stopped),
+    aggregate_all(count, member(event(_, move(_, _), _, _), Events), Moves),
+    aggregate_all(count, member(event(_, move(_, _), ok(false), _), Events), Failed),
+    length(Events, Steps),
+    Observations is Steps - Moves,
+    columns_achieved(Scale, Final, Goal, Achieved),
+    Summary = _{final:Final, achieved:Achieved, moves:Moves, failed:Failed,
+                observations:Observations, steps:Steps, stopped:Stopped}.
+
+%!  online_default_model(+Request:dict, -Model) is det.
+%
+%   The model of Request, or when it has none the default: `probability`
+%   when the noise is above 0 (it keeps the odds of border counts, which
+%   repeated observations sharpen), else `interval`.
+
+online_default_model(Request, Model) :-
+    (   get_dict(model, Request, Model0), Model0 \== default
+    ->  Model = Model0
+    ;   get_dict(noise, Request, Noise),
+        noise_value(Noise, E),
+        E > 0
+    ->  Model = probability
+    ;   Model = interval
+    ).
 
 run_in_environment(Request, Agent0, Domain, MaxSteps, Run, Final) :-
     Scale = Request.scale,
@@ -590,7 +751,8 @@ run_result(Request, Run, Final, Result) :-
     run_stopped(Run, Reason),
     run_agent(Run, Agent),
     agent_beliefs(Agent, Beliefs),
-    maplist(event_json(Scale, Request.model), Events, JEvents),
+    online_default_model(Request, Model),
+    maplist(event_json(Scale, Model), Events, JEvents),
     aggregate_all(count, member(event(_, move(_, _), ok(_), _), Events), Moves),
     aggregate_all(count, member(event(_, observe(_), sensed(_, _), _), Events), Observations),
     aggregate_all(count, member(event(_, move(_, _), ok(false), _), Events), Failed),
@@ -598,12 +760,12 @@ run_result(Request, Run, Final, Result) :-
     ->  columns_achieved(Scale, Final, Goal, Achieved)
     ;   Achieved = null
     ),
-    maplist(belief_json(Scale, Request.model), Beliefs, JBeliefs),
+    maplist(belief_json(Scale, Model), Beliefs, JBeliefs),
     stopped_json(Reason, Stopped, Extra),
     NoiseF is float(Request.noise),
     Result0 = _{events:JEvents, final:Final, achieved:Achieved,
                 moves:Moves, observations:Observations, failed:Failed,
-                stopped:Stopped, goal:Goal, model:Request.model,
+                stopped:Stopped, goal:Goal, model:Model,
                 noise:NoiseF, believed:JBeliefs},
     put_dict(Extra, Result0, Result).
 
@@ -676,6 +838,8 @@ float_pair(Q-D, Q-F) :-
 
 prolog:message(error(qgolog(online_model(Model)), _)) -->
     [ 'The online robot needs an exact belief model, interval or probability (got ~q).'-[Model] ].
+prolog:message(error(qgolog(bad_confidence(C)), _)) -->
+    [ 'Bad confidence ~q: it must be a number above 0 and at most 1.'-[C] ].
 prolog:message(error(qgolog(bad_observe_cost(Cost)), _)) -->
     [ 'Bad observation cost ~q: it must be a number at least 0.'-[Cost] ].
 prolog:message(error(qgolog(inconsistent_outcome(Action, Belief)), _)) -->

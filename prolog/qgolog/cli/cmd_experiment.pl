@@ -9,6 +9,9 @@
                               [--columns 5] [--max 12] [--width 4]
                               [--goals all|N] [--seed S] [--jobs J]
                               [--format text|json|csv] [--plot out.svg]
+    qgolog experiment success --planner online [--sample N] [--seed S]
+                              [--noise E] [--confidence C] [--observe-cost C]
+                              [--max-steps N] [--model interval|probability]
     qgolog experiment granularity --widths 2,3,4,6 [--columns 3] [--max 12]
                               [--goals all|N] [...] [--plot granularity.svg]
 
@@ -19,6 +22,7 @@ See docs/EXPERIMENTS.md.  Progress goes to stderr, results to stdout.
 :- use_module(library(qgolog/experiments/setting)).
 :- use_module(library(qgolog/experiments/granularity)).
 :- use_module(library(qgolog/experiments/report)).
+:- use_module(library(qgolog/experiments/online_sample)).
 :- use_module(library(main)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
@@ -38,6 +42,11 @@ opt_type(jobs,     jobs,     integer).
 opt_type(format,   format,   atom).
 opt_type(plot,     plot,     file(write)).
 opt_type(progress, progress, boolean).
+opt_type(sample,   sample,   integer).
+opt_type(noise,    noise,    number).
+opt_type(confidence, confidence, number).
+opt_type(observe_cost, observe_cost, number).
+opt_type(max_steps, max_steps, nonneg).
 
 opt_help(help(usage), " experiment success|granularity [options]").
 opt_help(model,    "Belief model: paper (default), interval or probability").
@@ -52,6 +61,11 @@ opt_help(jobs,     "Worker threads (default 2)").
 opt_help(format,   "Output: text (default), json or csv").
 opt_help(plot,     "Also write an SVG chart to this file").
 opt_help(progress, "Progress lines on stderr (default true; --no-progress to silence)").
+opt_help(sample,   "--planner online: run N (configuration, goal) pairs drawn uniformly with --seed (default: every pair, up to 20,000)").
+opt_help(noise,    "--planner online: sensor noise E at interval borders, 0 =< E < 0.5 (default 0)").
+opt_help(confidence, "--planner online: stop at the goal when every column is in it with this probability (default 0.99)").
+opt_help(observe_cost, "--planner online: cost of one observation, in probability of success (default 0.05)").
+opt_help(max_steps, "--planner online: most actions per run (default 100)").
 
 %!  cmd_experiment(+Argv:list(atom)) is det.
 %
@@ -78,13 +92,34 @@ run_experiment(success, Format, RunOptions, Options) :-
     !,
     setting_options(Options, 5, SettingOptions),
     experiment_setting(SettingOptions, Setting),
-    success_experiment(Setting, RunOptions, Result),
-    success_report(Format, Result, current_output),
-    write_plot(Options, success_svg(Result)).
+    (   Setting.planner == online
+    ->  (   option(plot(_), Options)
+        ->  cli_fail("--plot draws the figures of the open-loop planners; the online planner has no plot.")
+        ;   true
+        ),
+        include(online_option, Options, OnlineOptions),
+        append(RunOptions, OnlineOptions, OnlineRunOptions),
+        online_experiment(Setting, OnlineRunOptions, Result),
+        online_report(Format, Result, current_output)
+    ;   (   member(O, Options), online_option(O)
+        ->  functor(O, Name0, _),
+            atomic_list_concat(Parts, '_', Name0),
+            atomic_list_concat(Parts, '-', Flag),
+            fail_with("--~w goes with --planner online only.", [Flag])
+        ;   true
+        ),
+        success_experiment(Setting, RunOptions, Result),
+        success_report(Format, Result, current_output),
+        write_plot(Options, success_svg(Result))
+    ).
 run_experiment(granularity, Format, RunOptions, Options) :-
     !,
     (   option(width(_), Options)
     ->  cli_fail("granularity compares several widths: give them with --widths 2,3,4,6.")
+    ;   true
+    ),
+    (   option(planner(online), Options)
+    ->  cli_fail("granularity compares the open-loop planners; run the online planner with: qgolog experiment success --planner online.")
     ;   true
     ),
     option(widths(Text), Options, '2,3,4,6'),
@@ -95,6 +130,10 @@ run_experiment(granularity, Format, RunOptions, Options) :-
     write_plot(Options, granularity_svg(Results)).
 run_experiment(Name, _, _, _) :-
     fail_with("Unknown experiment ~q (known: success, granularity).", [Name]).
+
+online_option(O) :-
+    functor(O, N, 1),
+    memberchk(N, [sample, noise, confidence, observe_cost, max_steps]).
 
 setting_options(Options, DefaultColumns, SettingOptions) :-
     option(columns(C), Options, DefaultColumns),

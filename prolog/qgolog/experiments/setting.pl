@@ -24,13 +24,15 @@ Models and planners go together so:
 | model                      | planners                            |
 |----------------------------|-------------------------------------|
 | `paper` (default)          | `optimal` (default), `search`, `brute`, `online` |
-| `interval`, `probability`  | `robust` (default)                  |
+| `interval`, `probability`  | `robust` (default), `online`        |
 
 `search` is the paper's own planner: the shortest plan first in lexical
 order (qgolog_blocks_search_planner when the engine works, else the brute-force
 oracle qgolog_blocks_brute, which returns the same plan); `brute` names that
-oracle directly (same plans, much faster than the engine's search).  `online` senses the
-qualities after every move and replans with `optimal`.
+oracle directly (same plans, much faster than the engine's search).  `online` is the
+sensing robot of qgolog_blocks_online (qgolog_experiment_online); with the
+`interval` or `probability` model it keeps that belief, with `paper` the
+default one (probability under noise, else interval).
 
     ?- experiment_setting([columns(3), max(6), width(2)], S),
        S.qualities = Qs.
@@ -123,8 +125,8 @@ check_planner(Model, Planner) :-
     ).
 
 model_planners(paper,       [optimal, search, brute, online]).
-model_planners(interval,    [robust]).
-model_planners(probability, [robust]).
+model_planners(interval,    [robust, online]).
+model_planners(probability, [robust, online]).
 
 default_planner(Model, Planner) :-
     (   model_planners(Model, [Planner|_])

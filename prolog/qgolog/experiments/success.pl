@@ -24,10 +24,11 @@ the experiment plans once per (observation, goal) pair and counts the
 true configurations of the observation's box exactly
 (qgolog_experiment_count:plan_counts/4).  The paper's setting, 5 columns with
 0..12 blocks and 4 qualities, is 13^5 * 4^5 = 380,204,032 pairs from
-4^5 * 4^5 = 1,048,576 plans.  The `online` planner senses after every
-move, so it is run on every true configuration (small settings only);
-its plans are cached per (observation, goal) in an assoc threaded
-through each worker.
+4^5 * 4^5 = 1,048,576 plans.  The `online` planner is the sensing robot
+of qgolog_blocks_online, run pair by pair (or on a uniform sample of the
+pairs) by qgolog_experiment_online:online_experiment/3, to which
+success_experiment/3 hands a setting with that planner; its result has
+other figures (intervals, observations).
 
 Work is split in chunks of observations run by `Setting.jobs` threads
 (concurrent/3); the chunks' counts are summed.  Counts are integers; the
@@ -66,6 +67,7 @@ configuration with qgolog_blocks_world:execute_plan/4, for the tests).
 :- use_module(library(qgolog/blocks/world)).
 :- use_module(library(qgolog/experiments/setting)).
 :- use_module(library(qgolog/experiments/count)).
+:- use_module(library(qgolog/experiments/online_sample), [online_experiment/3]).
 
 :- multifile prolog:message//1.
 
@@ -81,6 +83,11 @@ max_plans(50_000_000).
 %   @error qgolog(planner_unavailable(Name, Why)) when the planner's
 %   module cannot be loaded.
 
+success_experiment(Setting, Options, Result) :-
+    is_dict(Setting),
+    Setting.planner == online,
+    !,
+    online_experiment(Setting, Options, Result).
 success_experiment(Setting, Options, Result) :-
     must_be(dict, Setting),
     option(progress(Progress), Options, false),
@@ -183,7 +190,7 @@ goal_entry(Scale, Goal, g(Goal, Box, Low, High)) :-
 %   The planner term planner_plan/5 runs: `optimal(Scale)`,
 %   `search(Scale)` (the engine's search planner), `brute(Scale)` (its
 %   oracle, used when the engine does not load or fails a probe),
-%   `robust(Model, Scale)` or `online(Scale)`.
+%   or `robust(Model, Scale)`.
 %
 %   @error qgolog(planner_unavailable(Name, Why)).
 
@@ -192,8 +199,6 @@ setting_planner(Setting, Planner) :-
     planner_for(Setting.planner, Setting.model, Scale, Planner).
 
 planner_for(optimal, _, Scale, optimal(Scale)) :-
-    load_planner(optimal, library(qgolog/blocks/optimal)).
-planner_for(online, _, Scale, online(Scale)) :-
     load_planner(optimal, library(qgolog/blocks/optimal)).
 planner_for(robust, Model, Scale, robust(Model, Scale)) :-
     load_planner(robust, library(qgolog/blocks/robust)).
@@ -243,8 +248,6 @@ planner_plan(optimal(Scale, Table), Observed, Goal, Plan, Reached) :-
         qgolog_blocks_optimal:optimal_plan(Scale, CO, CG, CanonicalPlan, Reached)
     ),
     maplist(renumbered_move(Order), CanonicalPlan, Plan).
-planner_plan(online(Scale), Observed, Goal, Plan, Reached) :-
-    qgolog_blocks_optimal:optimal_plan(Scale, Observed, Goal, Plan, Reached).
 planner_plan(search(Scale), Observed, Goal, Plan, Reached) :-
     qgolog_blocks_search_planner:search_plan(Scale, Observed, Goal, [], Plan,
                                       Reached, _).
@@ -366,16 +369,12 @@ pair_counts(Ctx, Observed, Boxes, Sums, g(Goal, GoalBox, Low, High),
             Acc0-Cache0, Acc-Cache) :-
     Ctx = ctx(_, Planner, Method, _, _),
     sums_between(Sums, Low, High, Bound),
-    (   Planner = online(Scale)
-    ->  online_counts(Scale, Observed, Boxes, Goal, GoalBox, Counts,
-                      Reached, LengthSum, Cache0, Cache)
-    ;   Cache = Cache0,
-        planner_plan(Planner, Observed, Goal, Plan, Reached),
-        method_counts(Method, Boxes, GoalBox, Plan, Counts),
-        length(Plan, Length),
-        Counts = counts(Pairs, _, _, _, _),
-        LengthSum is Length * Pairs
-    ),
+    Cache = Cache0,
+    planner_plan(Planner, Observed, Goal, Plan, Reached),
+    method_counts(Method, Boxes, GoalBox, Plan, Counts),
+    length(Plan, Length),
+    Counts = counts(Pairs, _, _, _, _),
+    LengthSum is Length * Pairs,
     Counts = counts(N, _, _, _, _),
     (   Reached == true
     ->  R = N
@@ -387,59 +386,6 @@ method_counts(factored, Boxes, GoalBox, Plan, Counts) :-
     plan_counts(Boxes, GoalBox, Plan, Counts).
 method_counts(brute, Boxes, GoalBox, Plan, Counts) :-
     plan_counts_brute(Boxes, GoalBox, Plan, Counts).
-
-%   The online robot: sense the qualities, stop if they are the goal,
-%   else plan (optimal, cached) and do the first move; at most
-%   online_limit/3 moves.  It takes only from columns it has just seen
-%   non-empty, so its moves never fail.
-online_counts(Scale, Observed, Boxes, Goal, GoalBox, Counts, Reached,
-              LengthSum, Cache0, Cache) :-
-    cached_plan(Scale, Observed, Goal, _, Reached, Cache0, Cache1),
-    length(Boxes, N),
-    length(Zeros, N),
-    maplist(=(0), Zeros),
-    findall(Initial, maplist([L-H, X]>>between(L, H, X), Boxes, Initial),
-            Initials),
-    foldl(online_config(Scale, Goal, GoalBox), Initials,
-          counts(0, 0, Zeros, 0, 0)-0-Cache1, Counts-LengthSum-Cache).
-
-online_config(Scale, Goal, GoalBox, Initial, C0-L0-Cache0, C-L-Cache) :-
-    length(Initial, N),
-    scale_top_count(Scale, Max),
-    Limit is 4 * N * Max,
-    online_run(Scale, Goal, Limit, Initial, Final, 0, Moves, 0, Failed,
-               Cache0, Cache),
-    config_counts(Final, GoalBox, Failed, Counts),
-    counts_sum(C0, Counts, C),
-    L is L0 + Moves.
-
-online_run(Scale, Goal, Limit, Counts0, Counts, M0, M, F0, F, Cache0, Cache) :-
-    observe_counts(Scale, Counts0, Observed),
-    (   (   Observed == Goal
-        ;   M0 >= Limit
-        )
-    ->  Counts = Counts0, M = M0, F = F0, Cache = Cache0
-    ;   cached_plan(Scale, Observed, Goal, Plan, _, Cache0, Cache1),
-        (   Plan = [Move|_]
-        ->  execute_move(Move, Counts0, Counts1, Ok),
-            M1 is M0 + 1,
-            (   Ok == true
-            ->  F1 = F0
-            ;   F1 is F0 + 1
-            ),
-            online_run(Scale, Goal, Limit, Counts1, Counts, M1, M, F1, F,
-                       Cache1, Cache)
-        ;   Counts = Counts0, M = M0, F = F0, Cache = Cache1
-        )
-    ).
-
-cached_plan(Scale, Observed, Goal, Plan, Reached, Cache0, Cache) :-
-    Key = Observed-Goal,
-    (   get_assoc(Key, Cache0, Plan-Reached)
-    ->  Cache = Cache0
-    ;   planner_plan(optimal(Scale), Observed, Goal, Plan, Reached),
-        put_assoc(Key, Cache0, Plan-Reached, Cache)
-    ).
 
 acc_result(acc(Plans, counts(Pairs, All, Cols, Failed, FailedMoves), Reached,
                LengthSum, Bound),
