@@ -83,6 +83,8 @@ T; a failed move conditions F on being empty and changes nothing else.
 :- use_module(library(pairs)).
 :- use_module(library(option)).
 :- use_module(library(aggregate)).
+:- use_module(library(yall)).
+:- use_module(library(ordsets)).
 :- use_module(library(http/json)).
 :- use_module(library(qgolog/qbelief/scale)).
 :- use_module(library(qgolog/qbelief/model)).
@@ -228,6 +230,13 @@ known_decision(Agent, Dists, Masses, Decision) :-
             Decision = do(Move)
         ;   Intent = [Next|_]
         ->  Decision = do(Next)
+        ;   achievable_mass(Scale, Goal, Dists, A),
+            A < 1r2,
+            achievability_observation(Agent, Dists, A, Column)
+        ->  Decision = do(observe(Column))
+        ;   R.plan = [move(_, T)|_],
+            risky_look(Agent, T)
+        ->  Decision = do(observe(T))
         ;   best_observation(Agent, R.p_success, Gain, Column),
             Gain > Cost
         ->  Decision = do(observe(Column))
@@ -235,9 +244,11 @@ known_decision(Agent, Dists, Masses, Decision) :-
         ->  Decision = do(Move)
         ;   confidence_observation(Agent, Masses, Column)
         ->  Decision = do(observe(Column))
-        ;   settling_observation(Agent, Column)
+        ;   E =:= 0,
+            settling_observation(Agent, Column)
         ->  Decision = do(observe(Column))
-        ;   best_probe(Agent, [Probe|Probes])
+        ;   E =:= 0,
+            best_probe(Agent, [Probe|Probes])
         ->  Decision = do(Probe, agent(Scale, Model, E, Cost, Conf, Goal, Beliefs, State, [Probe|Probes]))
         ;   informative_column(Agent, Column)
         ->  Decision = do(observe(Column))
@@ -284,24 +295,119 @@ convolve(Dist, Total0, Total) :-
 sum_group(S-Ps, S-P) :-
     sum_list(Ps, P).
 
+%   achievability_observation(+Agent, +Dists, +A, -Column): the column
+%   whose observation changes the probability A that the goal is
+%   achievable the most in expectation, if that change exceeds the cost
+%   of an observation.
+achievability_observation(Agent, Dists, A, Column) :-
+    Agent = agent(Scale, Model, _, Cost, _, Goal, _, _, _),
+    length(Dists, N),
+    findall(Change-C,
+            ( between(1, N, C),
+              observation_outcomes(Agent, C, Outcomes),
+              foldl(achievability_change(Scale, Model, Goal, Dists, C, A),
+                    Outcomes, 0, Change),
+              Change > Cost
+            ),
+            Pairs),
+    Pairs = [P0|Rest],
+    foldl(better_gain, Rest, P0, _-Column).
+
+achievability_change(Scale, Model, Goal, Dists, C, A, PQ-B, S0, S) :-
+    model_dist(Model, B, D),
+    replace_nth1(C, Dists, D, Dists1),
+    achievable_mass(Scale, Goal, Dists1, A1),
+    S is S0 + PQ * abs(A1 - A).
+
+%   risky_look(+Agent, +T): the move to T may take T above the top of
+%   the scale, where the sensor cannot tell counts apart (a count there
+%   is seen as the top quality however often it is looked at), and T
+%   has changed since it was last seen and looking can tell something:
+%   look first.
+risky_look(Agent, T) :-
+    Agent = agent(Scale, Model, _, _, _, _, Beliefs, State, _),
+    state_value(State, seen(T), unknown),
+    scale_top_count(Scale, Top),
+    nth1(T, Beliefs, BT),
+    model_dist(Model, BT, DT),
+    last(DT, High-_),
+    High >= Top,
+    telling_observation(Agent, T).
+
+%   telling_observation(+Agent, +Column): observing Column changes its
+%   distribution by more than 1 - Confidence in expectation (total
+%   variation distance).
+telling_observation(Agent, Column) :-
+    Agent = agent(_, Model, _, _, Conf, _, Beliefs, _, _),
+    nth1(Column, Beliefs, B),
+    model_dist(Model, B, D0),
+    observation_outcomes(Agent, Column, Outcomes),
+    foldl(variation_term(Model, D0), Outcomes, 0, Change),
+    Change > 1 - Conf.
+
+variation_term(Model, D0, PQ-B1, S0, S) :-
+    model_dist(Model, B1, D1),
+    variation(D0, D1, V),
+    S is S0 + PQ * V.
+
+%   variation(+D1, +D2, -V): total variation distance of two distributions.
+variation(D1, D2, V) :-
+    findall(N, ( member(N-_, D1) ; member(N-_, D2) ), Ns0),
+    sort(Ns0, Ns),
+    foldl(variation_count(D1, D2), Ns, 0, S),
+    V is S / 2.
+
+variation_count(D1, D2, N, S0, S) :-
+    (   memberchk(N-P1, D1) -> true ; P1 = 0 ),
+    (   memberchk(N-P2, D2) -> true ; P2 = 0 ),
+    S is S0 + abs(P1 - P2).
+
 %   confidence_observation(+Agent, +Masses, -Column): the column least
-%   likely in its goal, among those below the confidence whose
-%   observation can change that probability (rule 7 of the policy); the
-%   lowest column among equals.
+%   likely in its goal, among those below the confidence that repeated
+%   observations can bring to it (rule 7 of the policy); the lowest
+%   column among equals.  Under the interval model, which keeps no odds,
+%   only a column not observed since it last changed.
 confidence_observation(Agent, Masses, Column) :-
-    Agent = agent(Scale, Model, _, _, Conf, Goal, _, _, _),
+    Agent = agent(Scale, Model, E, _, Conf, Goal, Beliefs, State, _),
     findall(M-C,
             ( nth1(C, Masses, M),
               M < Conf,
+              (   Model == interval
+              ->  state_value(State, seen(C), unknown)
+              ;   true
+              ),
               nth1(C, Goal, G),
-              observation_outcomes(Agent, C, Outcomes),
-              member(_-B1, Outcomes),
-              model_dist(Model, B1, D1),
-              goal_mass(Scale, G, D1, M1),
-              M1 =\= M
+              nth1(C, Beliefs, B),
+              model_dist(Model, B, Dist),
+              observable_confidence(Scale, E, G, Dist, Conf)
             ),
             Pairs0),
     sort(Pairs0, [_-Column|_]).
+
+%   observable_confidence(+Scale, +E, +Goal, +Dist, +Conf): observations
+%   can tell some count outside the goal from the goal's counts, and
+%   repeated ones can bring the goal's probability to Conf: the counts
+%   outside the goal that look exactly like a count inside it (the same
+%   distribution of qualities seen, e.g. above the top of the scale and
+%   at its top) weigh little enough.
+observable_confidence(Scale, E, Goal, Dist, Conf) :-
+    quality_bounds(Scale, Goal, GL, GH),
+    partition({GL, GH}/[N-_]>>( N >= GL, N =< GH ), Dist, In, Out),
+    In \== [],
+    Out \== [],
+    maplist(seen_signature(Scale, E), In, InSigs),
+    sort(InSigs, InSet),
+    partition({Scale, E, InSet}/[X]>>( seen_signature(Scale, E, X, S), ord_memberchk(S, InSet) ),
+              Out, Alike, Telling),
+    Telling \== [],
+    pairs_values(In, PIn),
+    sum_list(PIn, MIn),
+    pairs_values(Alike, PAlike),
+    sum_list(PAlike, MAlike),
+    MIn / (MIn + MAlike) >= Conf.
+
+seen_signature(Scale, E, N-_, Sig) :-
+    seen_distribution(Scale, E, N, Sig).
 
 model_dist(interval, iv(L, H, _), D) :-
     uniform_distribution(L, H, D).
@@ -387,7 +493,7 @@ seen_term(Scale, E, Q, N-P, S0, S) :-
 %   length the most likely to settle it, then the first.  Actions are the
 %   moves and the observation.
 best_probe(Agent, Actions) :-
-    Agent = agent(Scale, Model, _, _, _, _, Beliefs, _, _),
+    Agent = agent(Scale, Model, _, _, Conf, _, Beliefs, _, _),
     length(Beliefs, N),
     findall(W, ( member(q(_, L, H), Scale.qualities), W is H - L + 1 ), Ws),
     max_list(Ws, K),
@@ -402,7 +508,7 @@ best_probe(Agent, Actions) :-
               maplist(=(move(F, T)), Ms),
               member(C, [F, T]),
               probe_value(Agent, Ms, C, V),
-              V > 0,
+              V > 1 - Conf,
               append(Ms, [observe(C)], Probe)
             ),
             Pairs),
@@ -447,12 +553,12 @@ probe_value(Agent, [Move|Moves], Column, Value) :-
 %   settles the question most likely (module documentation, rule 7),
 %   if any does with positive probability.
 settling_observation(Agent, Column) :-
-    Agent = agent(_, _, _, _, _, _, Beliefs, _, _),
+    Agent = agent(_, _, _, _, Conf, _, Beliefs, _, _),
     length(Beliefs, N),
     findall(P-C,
             ( between(1, N, C),
               resolution(Agent, C, P),
-              P > 0
+              P > 1 - Conf
             ),
             [P0-C0|Pairs]),
     foldl(better_gain, Pairs, P0-C0, _-Column).

@@ -36,6 +36,7 @@ opt_type(seed,           seed,           integer).
 opt_type(model,          model,          atom).
 opt_type(max_steps,      max_steps,      nonneg).
 opt_type(observe_cost,   observe_cost,   number).
+opt_type(confidence,     confidence,     number).
 opt_type(format,         format,         oneof([text, json])).
 opt_type(device,         device,         atom).
 opt_type(device_timeout, device_timeout, number).
@@ -52,7 +53,8 @@ opt_help(scenario,       "A scenario JSON file (flags given as well override it)
 opt_help(scale,          "A scale JSON file (default: the paper's zero/small/medium/large)").
 opt_help(noise,          "Observation noise E, 0 =< E < 0.5: at an interval border the neighbouring quality is seen with probability E (default 0)").
 opt_help(seed,           "Random seed of the simulated world's noisy sensor (default 1)").
-opt_help(model,          "Belief model: interval (default) or probability").
+opt_help(model,          "Belief model: interval or probability (default: probability when --noise > 0, else interval)").
+opt_help(confidence,     "Stop at the goal when every column is in its goal quality with at least this probability (default 0.99)").
 opt_help(max_steps,    "Most actions (moves and observations) to do (default 100)").
 opt_help(observe_cost, "Cost of one observation, in probability of success (default 0.05)").
 opt_help(format,         "Output format: text (default) or json").
@@ -188,8 +190,10 @@ request_from_options(Options, Request) :-
     ;   cli_fail("Give the initial counts with --initial C1,C2,... or a --scenario file (or a --device).")
     ),
     checked_request(B2, Device, R0),
-    dict_default(model, B2, interval, Model0),
-    model_atom(Model0, Model),
+    (   get_dict(model, B2, Model0)
+    ->  model_atom(Model0, Model)
+    ;   Model = default
+    ),
     dict_default(noise, B2, 0, Noise0),
     noise_value(Noise0, _),
     dict_default(seed, B2, 1, Seed),
@@ -211,8 +215,10 @@ request_from_options(Options, Request) :-
     ;   format(string(TMsg), "Bad device timeout ~w: it must be a positive number of seconds.", [Timeout]),
         cli_fail(TMsg)
     ),
+    option(confidence(Confidence), Options, 0.99),
+    confidence_value(Confidence, _),
     R1 = R0.put(_{model:Model, noise:Noise0, seed:Seed, max_steps:MaxSteps,
-                  observe_cost:Cost}),
+                  observe_cost:Cost, confidence:Confidence}),
     (   Device = device(Cmd)
     ->  Request = R1.put(_{device:Cmd, device_timeout:Timeout})
     ;   Request = R1
