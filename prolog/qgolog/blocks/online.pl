@@ -234,13 +234,20 @@ known_decision(Agent, Dists, Masses, Decision) :-
             A < 1r2,
             achievability_observation(Agent, Dists, A, Column)
         ->  Decision = do(observe(Column))
-        ;   R.plan = [move(_, T)|_],
-            risky_look(Agent, T)
-        ->  Decision = do(observe(T))
+        ;   careful_plan(Scale, Dists, Goal, R, Plan),
+            Plan = [move(F, T)|_],
+            (   risky_look(Agent, T)
+            ->  Column = T
+            ;   E > 0,
+                member(Column, [T, F]),
+                unsettled_column(Agent, Column)
+            ->  true
+            )
+        ->  Decision = do(observe(Column))
         ;   best_observation(Agent, R.p_success, Gain, Column),
             Gain > Cost
         ->  Decision = do(observe(Column))
-        ;   R.plan = [Move|_]
+        ;   careful_plan(Scale, Dists, Goal, R, [Move|_])
         ->  Decision = do(Move)
         ;   confidence_observation(Agent, Masses, Column)
         ->  Decision = do(observe(Column))
@@ -261,6 +268,23 @@ known_decision(Agent, Dists, Masses, Decision) :-
 goal_mass(Scale, Goal, Dist, Mass) :-
     quality_bounds(Scale, Goal, GL, GH),
     distribution_mass_between(Dist, GL, GH, Mass).
+
+%   careful_plan(+Scale, +Dists, +Goal, +R, -Plan): the plan the robot
+%   acts on: the robust plan penalised for ending a column above the top
+%   of the scale (saturation_weight/1), where its sensor could no longer
+%   tell the count, or R's plan when every penalised plan has
+%   probability 0.
+careful_plan(Scale, Dists, Goal, R, Plan) :-
+    saturation_weight(W),
+    robust_plan_distributions(Scale, Dists, Goal, [saturation_penalty(W)], RP),
+    (   RP.p_success > 0
+    ->  Plan = RP.plan
+    ;   Plan = R.plan
+    ).
+
+%   How much worse than a miss the robot counts a column ending above the
+%   top of the scale.
+saturation_weight(1).
 
 %!  achievable_mass(+Scale, +Goal:list(atom), +Dists:list, -Mass) is det.
 %
@@ -334,6 +358,21 @@ risky_look(Agent, T) :-
     High >= Top,
     telling_observation(Agent, T).
 
+%   unsettled_column(+Agent, +Column): the robot is not confident of the
+%   quality of Column (its likeliest quality has probability below the
+%   confidence) and repeated observations can make it so
+%   (observable_confidence/5).  Under noise the robot looks at the two
+%   columns of a move before it touches them.
+unsettled_column(Agent, Column) :-
+    Agent = agent(Scale, Model, E, _, Conf, _, Beliefs, _, _),
+    nth1(Column, Beliefs, B),
+    model_dist(Model, B, Dist),
+    scale_quality_names(Scale, Names),
+    findall(P-Q, ( member(Q, Names), goal_mass(Scale, Q, Dist, P) ), Ps),
+    max_member(PMax-QMax, Ps),
+    PMax < Conf,
+    observable_confidence(Scale, E, QMax, Dist, Conf).
+
 %   telling_observation(+Agent, +Column): observing Column changes its
 %   distribution by more than 1 - Confidence in expectation (total
 %   variation distance).
@@ -372,6 +411,7 @@ confidence_observation(Agent, Masses, Column) :-
     findall(M-C,
             ( nth1(C, Masses, M),
               M < Conf,
+              M > 1 - Conf,
               (   Model == interval
               ->  state_value(State, seen(C), unknown)
               ;   true

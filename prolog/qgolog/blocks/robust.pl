@@ -5,7 +5,8 @@
             column_change_probability/5,    % +Scale, +Dist, +Goal, +Change, -P
             column_priors/4,                % +Scale, +Observed, +Options, -Dists
             plan_changes/3,                 % +Columns, +Plan, -Changes
-            robust_plan_distributions/4     % +Scale, +Dists, +Goal, -Result
+            robust_plan_distributions/4,    % +Scale, +Dists, +Goal, -Result
+            robust_plan_distributions/5     % +Scale, +Dists, +Goal, +Options, -Result
           ]).
 
 /** <module> Robust plans: the exact chance that an open-loop plan succeeds
@@ -106,7 +107,7 @@ robust_plan(Scale, Observed, Goal, Options, Result) :-
     must_be(list, Options),
     column_priors(Scale, Observed, Options, Dists),
     maplist(goal_bounds(Scale), Goal, GoalBounds),
-    robust_plan_(Scale, Dists, GoalBounds, Result).
+    robust_plan_(Scale, 0, Dists, GoalBounds, Result).
 
 %!  robust_plan_distributions(+Scale, +Dists:list, +Goal:list(atom), -Result) is det.
 %
@@ -120,6 +121,22 @@ robust_plan(Scale, Observed, Goal, Options, Result) :-
 %   distribution.
 
 robust_plan_distributions(Scale, Dists, Goal, Result) :-
+    robust_plan_distributions(Scale, Dists, Goal, [], Result).
+
+%!  robust_plan_distributions(+Scale, +Dists:list, +Goal:list(atom), +Options, -Result) is det.
+%
+%   As robust_plan_distributions/4.  Option `saturation_penalty(W)` (a
+%   number, default 0): plan as if a column ending above the top of the
+%   scale cost W more, i.e. maximise the product of
+%   max(0, P(N + d in goal) - W * P(N + d > top)); `p_success` and
+%   `p_column` are then these penalised values.  An online robot uses it
+%   to keep blocks off columns whose count its sensor could no longer
+%   tell (a count above the top is seen as the top quality).
+
+robust_plan_distributions(Scale, Dists, Goal, Options, Result) :-
+    must_be(list, Options),
+    option(saturation_penalty(W), Options, 0),
+    must_be(number, W),
     must_be(list(list), Dists),
     must_be(list, Goal),
     maplist(check_distribution, Dists),
@@ -130,7 +147,7 @@ robust_plan_distributions(Scale, Dists, Goal, Result) :-
     ;   throw(error(qgolog(length_mismatch(Dists, Goal)), _))
     ),
     maplist(goal_bounds(Scale), Goal, GoalBounds),
-    robust_plan_(Scale, Dists, GoalBounds, Result).
+    robust_plan_(Scale, W, Dists, GoalBounds, Result).
 
 check_distribution(Dist) :-
     (   Dist = [_|_],
@@ -150,8 +167,9 @@ distribution_entry(N-P) :-
     rational(P),
     P > 0.
 
-robust_plan_(Scale, Dists, GoalBounds, Result) :-
-    maplist(positive_choices, Dists, GoalBounds, Choices1),
+robust_plan_(Scale, W, Dists, GoalBounds, Result) :-
+    scale_top_count(Scale, Top),
+    maplist(positive_choices(W, Top), Dists, GoalBounds, Choices1),
     (   best_changes(Choices1, Changes, PColumns)
     ->  true
     ;   scale_top_count(Scale, Top),
@@ -230,16 +248,25 @@ change_probability(Dist, GL-GH, D, P) :-
 
 %   choice(D, F): net change D, column success probability F.
 
-positive_choices(Dist, GL-GH, Choices) :-
+positive_choices(W, Top, Dist, GL-GH, Choices) :-
     support(Dist, Ls, Hs),
     DMin is GL - Hs,
     DMax is GH - Ls,
     findall(c(D, F),
             ( between(DMin, DMax, D),
-              change_probability(Dist, GL-GH, D, F),
+              change_probability(Dist, GL-GH, D, F0),
+              penalised(W, Top, Dist, D, F0, F),
               F > 0
             ),
             Choices).
+
+penalised(W, Top, Dist, D, F0, F) :-
+    (   W =:= 0
+    ->  F = F0
+    ;   Low is Top + 1 - D,
+        distribution_mass_between(Dist, Low, inf, Above),
+        F is max(0, F0 - W * Above)
+    ).
 
 all_choices(Top, Dist, GL-GH, Choices) :-
     support(Dist, Ls, Hs),
