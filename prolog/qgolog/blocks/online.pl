@@ -216,7 +216,7 @@ agent_decision(Agent, Decision) :-
     ).
 
 known_decision(Agent, Dists, Masses, Decision) :-
-    Agent = agent(Scale, Model, E, Cost, Conf, Goal, Beliefs, State, Intent),
+    Agent = agent(Scale, _, E, Cost, Conf, Goal, _, _, Intent),
     (   forall(member(M, Masses), M >= Conf)
     ->  Decision = stop(goal)
     ;   achievable_mass(Scale, Goal, Dists, A),
@@ -248,20 +248,43 @@ known_decision(Agent, Dists, Masses, Decision) :-
             Gain > Cost
         ->  Decision = do(observe(Column))
         ;   careful_plan(Scale, Dists, Goal, R, [Move|_])
-        ->  Decision = do(Move)
+        ->  (   E =:= 0,
+                Move = move(_, T),
+                may_pass_top(Agent, T),
+                learning_decision(Agent, Learn)
+            ->  Decision = Learn
+            ;   Decision = do(Move)
+            )
         ;   confidence_observation(Agent, Masses, Column)
         ->  Decision = do(observe(Column))
         ;   E =:= 0,
-            settling_observation(Agent, Column)
-        ->  Decision = do(observe(Column))
-        ;   E =:= 0,
-            best_probe(Agent, [Probe|Probes])
-        ->  Decision = do(Probe, agent(Scale, Model, E, Cost, Conf, Goal, Beliefs, State, [Probe|Probes]))
+            learning_decision(Agent, Learn)
+        ->  Decision = Learn
         ;   informative_column(Agent, Column)
         ->  Decision = do(observe(Column))
         ;   Decision = stop(uncertain)
         )
     ).
+
+%   learning_decision(+Agent, -Decision): without noise, settle the
+%   question by an observation or a probe (rule 9 of the policy).
+learning_decision(Agent, Decision) :-
+    Agent = agent(Scale, Model, E, Cost, Conf, Goal, Beliefs, State, _),
+    (   settling_observation(Agent, Column)
+    ->  Decision = do(observe(Column))
+    ;   best_probe(Agent, [Probe|Probes])
+    ->  Decision = do(Probe, agent(Scale, Model, E, Cost, Conf, Goal, Beliefs, State, [Probe|Probes]))
+    ).
+
+%   may_pass_top(+Agent, +T): a block put on T may take it above the top
+%   of the scale, where the sensor cannot tell its count.
+may_pass_top(Agent, T) :-
+    Agent = agent(Scale, Model, _, _, _, _, Beliefs, _, _),
+    scale_top_count(Scale, Top),
+    nth1(T, Beliefs, BT),
+    model_dist(Model, BT, DT),
+    last(DT, High-_),
+    High >= Top.
 
 %   goal_mass(+Scale, +Goal, +Dist, -Mass): the probability that the
 %   column's count lies in its goal quality's interval.
@@ -349,13 +372,9 @@ achievability_change(Scale, Model, Goal, Dists, C, A, PQ-B, S0, S) :-
 %   has changed since it was last seen and looking can tell something:
 %   look first.
 risky_look(Agent, T) :-
-    Agent = agent(Scale, Model, _, _, _, _, Beliefs, State, _),
+    Agent = agent(_, _, _, _, _, _, _, State, _),
     state_value(State, seen(T), unknown),
-    scale_top_count(Scale, Top),
-    nth1(T, Beliefs, BT),
-    model_dist(Model, BT, DT),
-    last(DT, High-_),
-    High >= Top,
+    may_pass_top(Agent, T),
     telling_observation(Agent, T).
 
 %   unsettled_column(+Agent, +Column): the robot is not confident of the
