@@ -135,7 +135,8 @@ online_agent(Scale, Model, Noise, Cost, Confidence, Goal, Agent) :-
     ->  true
     ;   throw(error(qgolog(bad_observe_cost(Cost)), _))
     ),
-    confidence_value(Confidence, Conf),
+    confidence_value(Confidence, Conf0),
+    model_confidence(Model, Conf0, Conf),
     must_be(list, Goal),
     maplist(goal_check(Scale), Goal),
     length(Goal, N),
@@ -149,6 +150,12 @@ agent_in_domain(Scale, Model, E, Cost, Conf, Goal, Domain, Agent) :-
     maplist(=(unknown), Beliefs),
     initial_state(Domain, State),
     Agent = agent(Scale, Model, E, Cost, Conf, Goal, Beliefs, State, []).
+
+%   model_confidence(+Model, +Confidence, -Conf): the interval model
+%   keeps no odds (its degrees count possible counts), so it acts on
+%   certainty: confidence 1.
+model_confidence(interval, _, 1).
+model_confidence(probability, Conf, Conf).
 
 %!  confidence_value(+Confidence, -Conf) is det.
 %
@@ -272,7 +279,10 @@ learning_decision(Agent, Decision) :-
     Agent = agent(Scale, Model, E, Cost, Conf, Goal, Beliefs, State, _),
     (   settling_observation(Agent, Column)
     ->  Decision = do(observe(Column))
-    ;   best_probe(Agent, [Probe|Probes])
+    ;   (   best_probe(Agent, settle, [Probe|Probes])
+        ->  true
+        ;   best_probe(Agent, gain, [Probe|Probes])
+        )
     ->  Decision = do(Probe, agent(Scale, Model, E, Cost, Conf, Goal, Beliefs, State, [Probe|Probes]))
     ).
 
@@ -552,10 +562,23 @@ seen_term(Scale, E, Q, N-P, S0, S) :-
 %   length the most likely to settle it, then the first.  Actions are the
 %   moves and the observation.
 best_probe(Agent, Actions) :-
-    Agent = agent(Scale, Model, _, _, Conf, _, Beliefs, _, _),
+    best_probe(Agent, settle, Actions).
+
+%   best_probe(+Agent, +Kind, -Actions): Kind `settle` as best_probe/2;
+%   Kind `gain` the shortest probe whose expected success probability of
+%   the best plan afterwards exceeds the one now by more than the cost
+%   of an observation, the largest first.
+best_probe(Agent, Kind, Actions) :-
+    Agent = agent(Scale, Model, _, Cost, Conf, Goal, Beliefs, _, _),
     length(Beliefs, N),
     findall(W, ( member(q(_, L, H), Scale.qualities), W is H - L + 1 ), Ws),
     max_list(Ws, K),
+    (   Kind == settle
+    ->  Threshold is 1 - Conf
+    ;   maplist(model_dist(Model), Beliefs, Dists),
+        robust_plan_distributions(Scale, Dists, Goal, R),
+        Threshold is R.p_success + Cost
+    ),
     between(1, K, Length),
     findall(V-Probe,
             ( between(1, N, F),
@@ -566,8 +589,8 @@ best_probe(Agent, Actions) :-
               length(Ms, Length),
               maplist(=(move(F, T)), Ms),
               member(C, [F, T]),
-              probe_value(Agent, Ms, C, V),
-              V > 1 - Conf,
+              probe_value(Kind, Agent, Ms, C, V),
+              V > Threshold,
               append(Ms, [observe(C)], Probe)
             ),
             Pairs),
@@ -581,12 +604,20 @@ better_probe(V-M, V0-M0, B) :-
     ;   B = V0-M0
     ).
 
-%   probe_value(+Agent, +Moves, +Column, -Value): the probability that
-%   Moves (each move's outcome seen; a failed move ends the probe) and
-%   then observing Column settle the question.
-probe_value(Agent, [], Column, Value) :-
+%   probe_value(+Kind, +Agent, +Moves, +Column, -Value): for Kind
+%   `settle` the probability that Moves (each move's outcome seen; a
+%   failed move ends the probe) and then observing Column settle the
+%   question; for Kind `gain` the expected success probability of the
+%   best plan afterwards.
+probe_value(settle, Agent, [], Column, Value) :-
     resolution(Agent, Column, Value).
-probe_value(Agent, [Move|Moves], Column, Value) :-
+probe_value(gain, Agent, [], Column, Value) :-
+    Agent = agent(Scale, Model, _, _, _, Goal, Beliefs, _, _),
+    maplist(model_dist(Model), Beliefs, Dists),
+    robust_plan_distributions(Scale, Dists, Goal, R),
+    gain_(Agent, R.p_success, Column, Gain),
+    Value is R.p_success + Gain.
+probe_value(Kind, Agent, [Move|Moves], Column, Value) :-
     Agent = agent(_, Model, _, _, _, _, Beliefs, _, _),
     Move = move(F, _),
     nth1(F, Beliefs, BF),
@@ -598,12 +629,12 @@ probe_value(Agent, [Move|Moves], Column, Value) :-
     P1 is 1 - P0,
     (   P0 > 0
     ->  agent_after(Move, ok(false), Agent, AgentF),
-        probe_value(AgentF, [], Column, VF)
+        probe_value(Kind, AgentF, [], Column, VF)
     ;   VF = 0
     ),
     (   P1 > 0
     ->  agent_after(Move, ok(true), Agent, AgentT),
-        probe_value(AgentT, Moves, Column, VT)
+        probe_value(Kind, AgentT, Moves, Column, VT)
     ;   VT = 0
     ),
     Value is P0 * VF + P1 * VT.
@@ -842,7 +873,8 @@ online_simulation(Request, Domain, Summary) :-
     ->  true
     ;   Confidence = 0.99
     ),
-    confidence_value(Confidence, Conf),
+    confidence_value(Confidence, Conf0),
+    model_confidence(Model, Conf0, Conf),
     Cost = Request.observe_cost,
     agent_in_domain(Scale, Model, E, Cost, Conf, Goal, Domain, Agent0),
     sim_env_initial(Scale, Request.initial, E, Request.seed, Env0),
