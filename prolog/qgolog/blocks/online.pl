@@ -194,16 +194,22 @@ agent_beliefs(agent(_, _, _, _, _, _, Beliefs, _, _), Beliefs).
 online_domain(Columns, _Scale, Domain) :-
     must_be(list(integer), Columns),
     findall(col(C), member(C, Columns), Cols),
-    append(Cols,
-           [ (prim_action(move(X1, Y1)) :- col(X1), col(Y1), X1 \== Y1),
-             (prim_action(observe(X2)) :- col(X2)),
-             (prim_fluent(seen(X3)) :- col(X3)),
-             poss(move(X4, Y4), neg(X4 = Y4)),
-             poss(observe(_), true),
-             senses(observe(X5), seen(X5)),
-             causal_val(move(X7, _), seen(X7), unknown, true),
-             causal_val(move(_, Y7), seen(Y7), unknown, true),
-             (initially(seen(X6), unknown) :- col(X6))
+    (   Columns = [_, _|_]
+    ->  Moves = [ (prim_action(move(X1, Y1)) :- col(X1), col(Y1), X1 \== Y1),
+                  poss(move(X4, Y4), neg(X4 = Y4)),
+                  causal_val(move(X7, _), seen(X7), unknown, true),
+                  causal_val(move(_, Y7), seen(Y7), unknown, true)
+                ]
+    ;   Moves = []              % one column: nothing to move
+    ),
+    append([ Cols,
+             [ (prim_action(observe(X2)) :- col(X2)),
+               (prim_fluent(seen(X3)) :- col(X3)),
+               poss(observe(_), true),
+               senses(observe(X5), seen(X5)),
+               (initially(seen(X6), unknown) :- col(X6))
+             ],
+             Moves
            ],
            Clauses),
     domain_from_clauses(online_blocks, Clauses, Domain).
