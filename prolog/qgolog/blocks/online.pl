@@ -545,21 +545,34 @@ observation_outcomes(Agent, Column, Outcomes) :-
     Agent = agent(Scale, Model, E, _, _, _, Beliefs, _, _),
     nth1(Column, Beliefs, B),
     model_dist(Model, B, Dist),
+    seen_masses(Scale, E, Dist, Masses),
     scale_quality_names(Scale, Names),
     findall(PQ-B1,
             ( member(Q, Names),
-              seen_mass(Scale, E, Q, Dist, PQ),
-              PQ > 0,
+              memberchk(Q-PQ, Masses),
               model_observe(Model, Scale, Q, E, B, B1)
             ),
             Outcomes).
 
-seen_mass(Scale, E, Q, Dist, PQ) :-
-    foldl(seen_term(Scale, E, Q), Dist, 0, PQ).
-
-seen_term(Scale, E, Q, N-P, S0, S) :-
-    seen_likelihood(Scale, E, N, Q, L),
-    S is S0 + P * L.
+%   seen_masses(+Scale, +E, +Dist, -Masses): `Quality-P` for every
+%   quality seen with positive probability from a column whose count
+%   has distribution Dist.
+seen_masses(Scale, E, Dist, Masses) :-
+    findall(Q-PQ,
+            ( member(N-P, Dist),
+              seen_distribution(Scale, E, N, Seen),
+              member(Q-L, Seen),
+              PQ is P * L
+            ),
+            Terms),
+    keysort(Terms, Sorted),
+    group_pairs_by_key(Sorted, Groups),
+    findall(Q-PQ,
+            ( member(Q-Ps, Groups),
+              sum_list(Ps, PQ),
+              PQ > 0
+            ),
+            Masses).
 
 %   best_probe(+Agent, -Actions): the shortest probe, k equal moves from
 %   F to T (k up to the widest quality interval) followed by an
@@ -594,7 +607,7 @@ best_probe(Agent, Kind, Actions) :-
               model_take_possible(Model, Scale, BF),
               length(Ms, Length),
               maplist(=(move(F, T)), Ms),
-              member(C, [F, T]),
+              probe_column(Kind, Model, BF, F, T, C),
               probe_value(Kind, Agent, Ms, C, V),
               V > Threshold,
               append(Ms, [observe(C)], Probe)
@@ -603,6 +616,14 @@ best_probe(Agent, Kind, Actions) :-
     Pairs = [V0-P0|Rest],
     !,
     foldl(better_probe, Rest, V0-P0, _-Actions).
+
+%   probe_column(+Kind, +Model, +BF, +F, +T, -C): the column a probe
+%   looks at: F or T to settle the question; to gain, F itself when its
+%   count is uncertain (the probe learns it).
+probe_column(settle, _, _, F, T, C) :-
+    member(C, [F, T]).
+probe_column(gain, Model, BF, F, _, F) :-
+    model_dist(Model, BF, [_, _|_]).
 
 better_probe(V-M, V0-M0, B) :-
     (   V > V0
@@ -670,11 +691,53 @@ resolution(Agent, Column, P) :-
 settled_mass(Scale, Model, Goal, Beliefs, Column, PQ-B, P0, P) :-
     replace_nth1(Column, Beliefs, B, Beliefs1),
     maplist(model_dist(Model), Beliefs1, Dists),
-    robust_plan_distributions(Scale, Dists, Goal, R),
-    (   ( R.p_success =:= 0 ; R.p_success =:= 1 )
+    (   settled_question(Scale, Goal, Dists)
     ->  P is P0 + PQ
     ;   P = P0
     ).
+
+%   settled_question(+Scale, +Goal, +Dists): the best plan is guaranteed
+%   or the goal is unachievable, i.e. the robust planner's success
+%   probability is 1 or 0, decided without its search.  It is 0 iff no
+%   total the distributions allow is in the goal's range of totals
+%   (achievable_mass/4).  It is 1 iff there are net changes d_i summing
+%   to 0 that put every column's whole support [L_i, H_i] in its goal
+%   [GL_i, GH_i]: d_i in [GL_i - L_i, GH_i - H_i], so iff every such
+%   range is non-empty and the sums of their ends enclose 0.
+settled_question(Scale, Goal, Dists) :-
+    (   foldl(fitting_changes(Scale), Goal, Dists, 0-0, Low-High),
+        Low =< 0,
+        High >= 0
+    ->  true
+    ;   unachievable_support(Scale, Goal, Dists)
+    ).
+
+%   unachievable_support(+Scale, +Goal, +Dists): no total of the
+%   supports is in the goal's range of totals (the supports are
+%   intervals of counts, so their sums are too).
+unachievable_support(Scale, Goal, Dists) :-
+    foldl(goal_range(Scale), Goal, 0-0, GL-GH),
+    foldl(support_range, Dists, 0-0, L-H),
+    (   H < GL
+    ;   L > GH
+    ),
+    !.
+
+support_range(Dist, L0-H0, L-H) :-
+    Dist = [Lo-_|_],
+    last(Dist, Hi-_),
+    L is L0 + Lo,
+    H is H0 + Hi.
+
+fitting_changes(Scale, G, Dist, L0-H0, L-H) :-
+    quality_bounds(Scale, G, GL, GH),
+    Dist = [Lo-_|_],
+    last(Dist, Hi-_),
+    DLow is GL - Lo,
+    DHigh is GH - Hi,
+    DLow =< DHigh,
+    L is L0 + DLow,
+    H is H0 + DHigh.
 
 informative_column(Agent, Column) :-
     Agent = agent(_, Model, _, _, _, _, Beliefs, State, _),

@@ -83,6 +83,7 @@ qgolog_qbelief_probability:prior_distribution/4).
 :- use_module(library(error)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
+:- use_module(library(yall)).           % lambdas compiled, not copied per call
 :- use_module(library(pairs)).
 :- use_module(library(option)).
 :- use_module(library(assoc)).

@@ -41,6 +41,7 @@ the same S.
 :- use_module(library(error)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
+:- use_module(library(yall)).           % lambdas compiled, not copied per call
 :- use_module(library(random)).
 :- use_module(library(qgolog/qbelief/scale)).
 

@@ -58,6 +58,7 @@ robust planner uses to follow the runs in which no move fails.
 :- use_module(library(error)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
+:- use_module(library(yall)).           % lambdas compiled, not copied per call
 :- use_module(library(pairs)).
 :- use_module(library(option)).
 :- use_module(library(qgolog/qbelief/scale)).
