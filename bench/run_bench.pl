@@ -14,6 +14,7 @@ benchmark('bench_search.pl',     "engine search, nodes per second").
 benchmark('bench_optimal.pl',    "optimal planner, 10 to 100,000 columns").
 benchmark('bench_robust.pl',     "robust planner, 5 to 50 columns").
 benchmark('bench_experiment.pl', "experiment: plans per second").
+benchmark('bench_online.pl',     "online robot: decisions per second, sampled experiment").
 
 main :-
     describe_machine,
