@@ -586,7 +586,10 @@ best_probe(Agent, Actions) :-
 %   best_probe(+Agent, +Kind, -Actions): Kind `settle` as best_probe/2;
 %   Kind `gain` the shortest probe whose expected success probability of
 %   the best plan afterwards exceeds the one now by more than the cost
-%   of an observation, the largest first.
+%   of an observation, relatively (P * (1 + Cost)): in a tight setting,
+%   where every column must end at the top of its goal, the chance is
+%   small however much is known, but learning one column's count still
+%   multiplies it.
 best_probe(Agent, Kind, Actions) :-
     Agent = agent(Scale, Model, _, Cost, Conf, Goal, Beliefs, _, _),
     length(Beliefs, N),
@@ -596,7 +599,7 @@ best_probe(Agent, Kind, Actions) :-
     ->  Threshold is 1 - Conf
     ;   maplist(model_dist(Model), Beliefs, Dists),
         robust_plan_distributions(Scale, Dists, Goal, R),
-        Threshold is R.p_success + Cost
+        Threshold is R.p_success * (1 + Cost)
     ),
     between(1, K, Length),
     findall(V-Probe,
