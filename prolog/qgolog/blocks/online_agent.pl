@@ -1,0 +1,814 @@
+:- module(qgolog_blocks_online_agent,
+          [ online_agent/6,             % +Scale, +Model, +Noise, +Cost, +Goal, -Agent
+            online_agent/7,             % +Scale, +Model, +Noise, +Cost, +Confidence, +Goal, -Agent
+            agent_in_domain/8,          % +Scale, +Model, +E, +Cost, +Conf, +Goal, +Domain, -Agent
+            confidence_value/2,         % +Confidence, -Conf
+            model_confidence/3,         % +Model, +Confidence, -Conf
+            model_dist/3,               % +Model, +Belief, -Dist
+            achievable_mass/4,          % +Scale, +Goal, +Dists, -Mass
+            agent_decision/2,           % +Agent, -Decision
+            agent_after/4,              % +Action, +Outcome, +Agent0, -Agent
+            agent_beliefs/2,            % +Agent, -Beliefs
+            observation_gain/4,         % +Agent, +Column, -Gain, -PNow
+            online_domain/3             % +Columns, +Scale, -Domain
+          ]).
+
+/** <module> The online robot's state and policy: what to do next
+
+The agent of qgolog_blocks_online: its exact beliefs, their updates
+(agent_after/4) and the policy (agent_decision/2), documented rule by
+rule in docs/ONLINE.md and in qgolog_blocks_online's module comment.
+*/
+
+:- use_module(library(error)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(pairs)).
+:- use_module(library(aggregate)).
+:- use_module(library(yall)).
+:- use_module(library(ordsets)).
+:- use_module(library(qgolog/qbelief/scale)).
+:- use_module(library(qgolog/qbelief/model)).
+:- use_module(library(qgolog/qbelief/noise)).
+:- use_module(library(qgolog/qbelief/interval)).
+:- use_module(library(qgolog/qbelief/probability)).
+:- use_module(library(qgolog/golog/domain)).
+:- use_module(library(qgolog/golog/state)).
+:- use_module(library(qgolog/golog/online)).
+:- use_module(library(qgolog/blocks/robust)).
+
+:- multifile prolog:message//1.
+
+                 /*******************************
+                 *            AGENT             *
+                 *******************************/
+
+%   agent(Scale, Model, E, Cost, Conf, Goal, Beliefs, GologState, Intent)
+%   Intent: the moves of a probe still to do (rule 7 of the policy).
+%   Beliefs: one entry per column, `unknown` or a belief of Model.
+
+%!  online_agent(+Scale, +Model, +Noise, +Cost, +Goal:list(atom), -Agent) is det.
+%!  online_agent(+Scale, +Model, +Noise, +Cost, +Confidence, +Goal:list(atom), -Agent) is det.
+%
+%   The robot before its first observation.  Model is `interval` or
+%   `probability`; Noise the observation noise it assumes; Cost the cost
+%   of one observation, in probability of success; Confidence (default
+%   0.99) the probability of its goal quality that every column must
+%   have for the robot to stop at the goal (rule 2 of the policy).
+%
+%   @error qgolog(online_model(Model)) for another model;
+%   qgolog(bad_noise(Noise)); qgolog(bad_observe_cost(Cost));
+%   qgolog(bad_confidence(Confidence)) unless 0 < Confidence =< 1.
+
+online_agent(Scale, Model, Noise, Cost, Goal, Agent) :-
+    online_agent(Scale, Model, Noise, Cost, 0.99, Goal, Agent).
+
+online_agent(Scale, Model, Noise, Cost, Confidence, Goal, Agent) :-
+    (   memberchk(Model, [interval, probability])
+    ->  true
+    ;   throw(error(qgolog(online_model(Model)), _))
+    ),
+    noise_value(Noise, E),
+    (   number(Cost), Cost >= 0
+    ->  true
+    ;   throw(error(qgolog(bad_observe_cost(Cost)), _))
+    ),
+    confidence_value(Confidence, Conf0),
+    model_confidence(Model, Conf0, Conf),
+    must_be(list, Goal),
+    maplist(goal_check(Scale), Goal),
+    length(Goal, N),
+    numlist(1, N, Columns),
+    online_domain(Columns, Scale, Domain),
+    agent_in_domain(Scale, Model, E, Cost, Conf, Goal, Domain, Agent).
+
+%!  agent_in_domain(+Scale, +Model, +E, +Cost, +Conf, +Goal, +Domain, -Agent) is det.
+%
+%   The robot before its first observation, in an online_domain/3 made
+%   by the caller (one domain serves many runs), with the noise E and
+%   the confidence Conf already checked exact rationals
+%   (qgolog_qbelief_noise:noise_value/2, confidence_value/2,
+%   model_confidence/3).
+
+agent_in_domain(Scale, Model, E, Cost, Conf, Goal, Domain, Agent) :-
+    length(Goal, N),
+    length(Beliefs, N),
+    maplist(=(unknown), Beliefs),
+    initial_state(Domain, State),
+    Agent = agent(Scale, Model, E, Cost, Conf, Goal, Beliefs, State, []).
+
+%!  model_confidence(+Model, +Confidence, -Conf) is det.
+%
+%   The confidence the robot acts on: Confidence under the probability
+%   model; 1 under the interval model, which keeps no odds (its degrees
+%   count possible counts), so it acts on certainty.
+
+model_confidence(interval, _, 1).
+model_confidence(probability, Conf, Conf).
+
+%!  confidence_value(+Confidence, -Conf) is det.
+%
+%   Conf is Confidence as an exact rational (floats via rationalize/1).
+%
+%   @error qgolog(bad_confidence(Confidence)) unless 0 < Confidence =< 1.
+
+confidence_value(Confidence, Conf) :-
+    (   number(Confidence),
+        (   float(Confidence)
+        ->  Conf0 is rationalize(Confidence)
+        ;   Conf0 = Confidence
+        ),
+        Conf0 > 0,
+        Conf0 =< 1
+    ->  Conf = Conf0
+    ;   throw(error(qgolog(bad_confidence(Confidence)), _))
+    ).
+
+goal_check(Scale, Q) :-
+    quality_bounds(Scale, Q, _, _).
+
+%!  agent_beliefs(+Agent, -Beliefs:list) is det.
+%
+%   The belief about each column (`unknown` before it is seen).
+
+agent_beliefs(agent(_, _, _, _, _, _, Beliefs, _, _), Beliefs).
+
+%!  online_domain(+Columns:list(integer), +Scale, -Domain) is det.
+%
+%   The golog domain of the online robot: `move(X,Y)` for distinct
+%   columns, the sensing action `observe(X)` with `senses(observe(X),
+%   seen(X))`, the fluent `seen(X)` (initially `unknown`).  The caller
+%   unloads it with qgolog_golog_domain:domain_unload/1.
+
+online_domain(Columns, _Scale, Domain) :-
+    must_be(list(integer), Columns),
+    findall(col(C), member(C, Columns), Cols),
+    (   Columns = [_, _|_]
+    ->  Moves = [ (prim_action(move(X1, Y1)) :- col(X1), col(Y1), X1 \== Y1),
+                  poss(move(X4, Y4), neg(X4 = Y4)),
+                  causal_val(move(X7, _), seen(X7), unknown, true),
+                  causal_val(move(_, Y7), seen(Y7), unknown, true)
+                ]
+    ;   Moves = []              % one column: nothing to move
+    ),
+    append([ Cols,
+             [ (prim_action(observe(X2)) :- col(X2)),
+               (prim_fluent(seen(X3)) :- col(X3)),
+               poss(observe(_), true),
+               senses(observe(X5), seen(X5)),
+               (initially(seen(X6), unknown) :- col(X6))
+             ],
+             Moves
+           ],
+           Clauses),
+    domain_from_clauses(online_blocks, Clauses, Domain).
+
+%!  agent_decision(+Agent, -Decision) is det.
+%
+%   The policy (module documentation): `do(Action)` or `stop(Reason)`,
+%   Reason one of `goal`, `unreachable`, `uncertain`.
+
+agent_decision(Agent, Decision) :-
+    Agent = agent(Scale, Model, _, _, _, Goal, Beliefs, _, _),
+    (   nth1(I, Beliefs, unknown)
+    ->  Decision = do(observe(I))
+    ;   maplist(model_dist(Model), Beliefs, Dists),
+        maplist(goal_mass(Scale), Goal, Dists, Masses),
+        known_decision(Agent, Dists, Masses, Decision)
+    ).
+
+known_decision(Agent, Dists, Masses, Decision) :-
+    Agent = agent(Scale, _, E, Cost, Conf, Goal, _, _, Intent),
+    (   forall(member(M, Masses), M >= Conf)
+    ->  Decision = stop(goal)
+    ;   achievable_mass(Scale, Goal, Dists, A),
+        A =< 1 - Conf
+    ->  Decision = stop(unreachable)
+    ;   robust_plan_distributions(Scale, Dists, Goal, R),
+        (   R.p_success =:= 0
+        ->  Decision = stop(unreachable)
+        ;   R.guaranteed == true
+        ->  R.plan = [Move|_],
+            Decision = do(Move)
+        ;   Intent = [Next|_]
+        ->  Decision = do(Next)
+        ;   achievable_mass(Scale, Goal, Dists, A),
+            A < 1r2,
+            achievability_observation(Agent, Dists, A, Column)
+        ->  Decision = do(observe(Column))
+        ;   careful_plan(Scale, Dists, Goal, R, Plan),
+            Plan = [move(F, T)|_],
+            (   risky_look(Agent, T)
+            ->  Column = T
+            ;   E > 0,
+                member(Column, [T, F]),
+                unsettled_column(Agent, Column)
+            ->  true
+            )
+        ->  Decision = do(observe(Column))
+        ;   best_observation(Agent, R.p_success, Gain, Column),
+            Gain > Cost
+        ->  Decision = do(observe(Column))
+        ;   careful_plan(Scale, Dists, Goal, R, [Move|_])
+        ->  (   E =:= 0,
+                Move = move(_, T),
+                may_pass_top(Agent, T),
+                learning_decision(Agent, Learn)
+            ->  Decision = Learn
+            ;   Decision = do(Move)
+            )
+        ;   confidence_observation(Agent, Masses, Column)
+        ->  Decision = do(observe(Column))
+        ;   E =:= 0,
+            learning_decision(Agent, Learn)
+        ->  Decision = Learn
+        ;   informative_column(Agent, Column)
+        ->  Decision = do(observe(Column))
+        ;   Decision = stop(uncertain)
+        )
+    ).
+
+%   learning_decision(+Agent, -Decision): without noise, settle the
+%   question by an observation or a probe (rule 9 of the policy).
+learning_decision(Agent, Decision) :-
+    Agent = agent(Scale, Model, E, Cost, Conf, Goal, Beliefs, State, _),
+    (   settling_observation(Agent, Column)
+    ->  Decision = do(observe(Column))
+    ;   (   best_probe(Agent, settle, [Probe|Probes])
+        ->  true
+        ;   best_probe(Agent, gain, [Probe|Probes])
+        )
+    ->  Decision = do(Probe, agent(Scale, Model, E, Cost, Conf, Goal, Beliefs, State, [Probe|Probes]))
+    ).
+
+%   may_pass_top(+Agent, +T): a block put on T may take it above the top
+%   of the scale, where the sensor cannot tell its count.
+may_pass_top(Agent, T) :-
+    Agent = agent(Scale, Model, _, _, _, _, Beliefs, _, _),
+    scale_top_count(Scale, Top),
+    nth1(T, Beliefs, BT),
+    model_dist(Model, BT, DT),
+    last(DT, High-_),
+    High >= Top.
+
+%   goal_mass(+Scale, +Goal, +Dist, -Mass): the probability that the
+%   column's count lies in its goal quality's interval.
+goal_mass(Scale, Goal, Dist, Mass) :-
+    quality_bounds(Scale, Goal, GL, GH),
+    distribution_mass_between(Dist, GL, GH, Mass).
+
+%   careful_plan(+Scale, +Dists, +Goal, +R, -Plan): the plan the robot
+%   acts on: the robust plan penalised for ending a column above the top
+%   of the scale (saturation_weight/1), where its sensor could no longer
+%   tell the count, or R's plan when every penalised plan has
+%   probability 0.
+careful_plan(Scale, Dists, Goal, R, Plan) :-
+    saturation_weight(W),
+    robust_plan_distributions(Scale, Dists, Goal, [saturation_penalty(W)], RP),
+    (   RP.p_success > 0
+    ->  Plan = RP.plan
+    ;   Plan = R.plan
+    ).
+
+%   How much worse than a miss the robot counts a column ending above the
+%   top of the scale.
+saturation_weight(1).
+
+%!  achievable_mass(+Scale, +Goal:list(atom), +Dists:list, -Mass) is det.
+%
+%   Mass is the probability, under the column distributions Dists, that
+%   the goal is achievable by a redistribution of the blocks: that the
+%   total count lies between the sums of the goal intervals' lows and
+%   highs (blocks are conserved).
+
+achievable_mass(Scale, Goal, Dists, Mass) :-
+    foldl(goal_range(Scale), Goal, 0-0, Low-High),
+    foldl(convolve, Dists, [0-1], Total),
+    distribution_mass_between(Total, Low, High, Mass).
+
+goal_range(Scale, G, L0-H0, L-H) :-
+    quality_bounds(Scale, G, GL, GH),
+    L is L0 + GL,
+    H is H0 + GH.
+
+%   convolve(+Dist, +Total0, -Total): the distribution of the sum.
+convolve(Dist, Total0, Total) :-
+    findall(S-P,
+            ( member(N-P1, Dist),
+              member(T-P2, Total0),
+              S is N + T,
+              P is P1 * P2
+            ),
+            Pairs0),
+    keysort(Pairs0, Pairs1),
+    group_pairs_by_key(Pairs1, Groups),
+    maplist(sum_group, Groups, Total).
+
+sum_group(S-Ps, S-P) :-
+    sum_list(Ps, P).
+
+%   achievability_observation(+Agent, +Dists, +A, -Column): the column
+%   whose observation changes the probability A that the goal is
+%   achievable the most in expectation, if that change exceeds the cost
+%   of an observation.
+achievability_observation(Agent, Dists, A, Column) :-
+    Agent = agent(Scale, Model, _, Cost, _, Goal, _, _, _),
+    length(Dists, N),
+    findall(Change-C,
+            ( between(1, N, C),
+              observation_outcomes(Agent, C, Outcomes),
+              foldl(achievability_change(Scale, Model, Goal, Dists, C, A),
+                    Outcomes, 0, Change),
+              Change > Cost
+            ),
+            Pairs),
+    Pairs = [P0|Rest],
+    foldl(better_gain, Rest, P0, _-Column).
+
+achievability_change(Scale, Model, Goal, Dists, C, A, PQ-B, S0, S) :-
+    model_dist(Model, B, D),
+    replace_nth1(C, Dists, D, Dists1),
+    achievable_mass(Scale, Goal, Dists1, A1),
+    S is S0 + PQ * abs(A1 - A).
+
+%   risky_look(+Agent, +T): the move to T may take T above the top of
+%   the scale, where the sensor cannot tell counts apart (a count there
+%   is seen as the top quality however often it is looked at), and T
+%   has changed since it was last seen and looking can tell something:
+%   look first.
+risky_look(Agent, T) :-
+    Agent = agent(_, _, _, _, _, _, _, State, _),
+    state_value(State, seen(T), unknown),
+    may_pass_top(Agent, T),
+    telling_observation(Agent, T).
+
+%   unsettled_column(+Agent, +Column): the robot is not confident of the
+%   quality of Column (its likeliest quality has probability below the
+%   confidence) and repeated observations can make it so
+%   (observable_confidence/5).  Under noise the robot looks at the two
+%   columns of a move before it touches them.
+unsettled_column(Agent, Column) :-
+    Agent = agent(Scale, Model, E, _, Conf, _, Beliefs, _, _),
+    nth1(Column, Beliefs, B),
+    model_dist(Model, B, Dist),
+    scale_quality_names(Scale, Names),
+    findall(P-Q, ( member(Q, Names), goal_mass(Scale, Q, Dist, P) ), Ps),
+    max_member(PMax-QMax, Ps),
+    PMax < Conf,
+    observable_confidence(Scale, E, QMax, Dist, Conf).
+
+%   telling_observation(+Agent, +Column): observing Column changes its
+%   distribution by more than 1 - Confidence in expectation (total
+%   variation distance).
+telling_observation(Agent, Column) :-
+    Agent = agent(_, Model, _, _, Conf, _, Beliefs, _, _),
+    nth1(Column, Beliefs, B),
+    model_dist(Model, B, D0),
+    observation_outcomes(Agent, Column, Outcomes),
+    foldl(variation_term(Model, D0), Outcomes, 0, Change),
+    Change > 1 - Conf.
+
+variation_term(Model, D0, PQ-B1, S0, S) :-
+    model_dist(Model, B1, D1),
+    variation(D0, D1, V),
+    S is S0 + PQ * V.
+
+%   variation(+D1, +D2, -V): total variation distance of two distributions.
+variation(D1, D2, V) :-
+    findall(N, ( member(N-_, D1) ; member(N-_, D2) ), Ns0),
+    sort(Ns0, Ns),
+    foldl(variation_count(D1, D2), Ns, 0, S),
+    V is S / 2.
+
+variation_count(D1, D2, N, S0, S) :-
+    (   memberchk(N-P1, D1) -> true ; P1 = 0 ),
+    (   memberchk(N-P2, D2) -> true ; P2 = 0 ),
+    S is S0 + abs(P1 - P2).
+
+%   confidence_observation(+Agent, +Masses, -Column): the column least
+%   likely in its goal, among those below the confidence that repeated
+%   observations can bring to it (rule 7 of the policy); the lowest
+%   column among equals.  Under the interval model, which keeps no odds,
+%   only a column not observed since it last changed.
+confidence_observation(Agent, Masses, Column) :-
+    Agent = agent(Scale, Model, E, _, Conf, Goal, Beliefs, State, _),
+    findall(M-C,
+            ( nth1(C, Masses, M),
+              M < Conf,
+              M > 1 - Conf,
+              (   Model == interval
+              ->  state_value(State, seen(C), unknown)
+              ;   true
+              ),
+              nth1(C, Goal, G),
+              nth1(C, Beliefs, B),
+              model_dist(Model, B, Dist),
+              observable_confidence(Scale, E, G, Dist, Conf)
+            ),
+            Pairs0),
+    sort(Pairs0, [_-Column|_]).
+
+%   observable_confidence(+Scale, +E, +Goal, +Dist, +Conf): observations
+%   can tell some count outside the goal from the goal's counts, and
+%   repeated ones can bring the goal's probability to Conf: the counts
+%   outside the goal that look exactly like a count inside it (the same
+%   distribution of qualities seen, e.g. above the top of the scale and
+%   at its top) weigh little enough.
+observable_confidence(Scale, E, Goal, Dist, Conf) :-
+    quality_bounds(Scale, Goal, GL, GH),
+    partition({GL, GH}/[N-_]>>( N >= GL, N =< GH ), Dist, In, Out),
+    In \== [],
+    Out \== [],
+    maplist(seen_signature(Scale, E), In, InSigs),
+    sort(InSigs, InSet),
+    partition({Scale, E, InSet}/[X]>>( seen_signature(Scale, E, X, S), ord_memberchk(S, InSet) ),
+              Out, Alike, Telling),
+    Telling \== [],
+    pairs_values(In, PIn),
+    sum_list(PIn, MIn),
+    pairs_values(Alike, PAlike),
+    sum_list(PAlike, MAlike),
+    MIn / (MIn + MAlike) >= Conf.
+
+seen_signature(Scale, E, N-_, Sig) :-
+    seen_distribution(Scale, E, N, Sig).
+
+%!  model_dist(+Model, +Belief, -Dist) is det.
+%
+%   The count distribution of a belief: uniform over the interval of an
+%   `interval` belief, the distribution of a `probability` one.
+
+model_dist(interval, iv(L, H, _), D) :-
+    uniform_distribution(L, H, D).
+model_dist(probability, pd(D, _), D).
+
+best_observation(Agent, PNow, Gain, Column) :-
+    Agent = agent(_, _, _, _, _, _, Beliefs, _, _),
+    length(Beliefs, N),
+    findall(G-C,
+            ( between(1, N, C),
+              gain_(Agent, PNow, C, G)
+            ),
+            Pairs),
+    best_gain(Pairs, Gain, Column).
+
+%   The largest gain, the lowest column among equal gains.
+best_gain([G0-C0|Pairs], Gain, Column) :-
+    foldl(better_gain, Pairs, G0-C0, Gain-Column).
+
+better_gain(G-C, G0-C0, B) :-
+    (   G > G0
+    ->  B = G-C
+    ;   B = G0-C0
+    ).
+
+%!  observation_gain(+Agent, +Column, -Gain, -PNow) is det.
+%
+%   PNow is the success probability of the best plan now; Gain the
+%   expected success probability of the best plan after observing Column,
+%   minus PNow.
+
+observation_gain(Agent, Column, Gain, PNow) :-
+    Agent = agent(Scale, Model, _, _, _, Goal, Beliefs, _, _),
+    maplist(model_dist(Model), Beliefs, Dists),
+    robust_plan_distributions(Scale, Dists, Goal, R),
+    PNow = R.p_success,
+    gain_(Agent, PNow, Column, Gain).
+
+gain_(Agent, PNow, Column, Gain) :-
+    Agent = agent(Scale, Model, _, _, _, Goal, Beliefs, _, _),
+    observation_outcomes(Agent, Column, Outcomes),
+    foldl(outcome_value(Scale, Model, PNow, Goal, Beliefs, Column), Outcomes, 0, Expected),
+    Gain is Expected - PNow.
+
+outcome_value(Scale, Model, PNow, Goal, Beliefs, Column, PQ-B, V0, V) :-
+    nth1(Column, Beliefs, B0),
+    model_dist(Model, B0, D0),
+    model_dist(Model, B, D1),
+    (   D0 == D1
+    ->  V is V0 + PQ * PNow
+    ;   replace_nth1(Column, Beliefs, B, Beliefs1),
+        maplist(model_dist(Model), Beliefs1, Dists),
+        robust_plan_distributions(Scale, Dists, Goal, R),
+        V is V0 + PQ * R.p_success
+    ).
+
+%   observation_outcomes(+Agent, +Column, -Outcomes): `P-Belief` for
+%   every quality seen with positive probability, Belief the posterior.
+observation_outcomes(Agent, Column, Outcomes) :-
+    Agent = agent(Scale, Model, E, _, _, _, Beliefs, _, _),
+    nth1(Column, Beliefs, B),
+    model_dist(Model, B, Dist),
+    seen_masses(Scale, E, Dist, Masses),
+    scale_quality_names(Scale, Names),
+    findall(PQ-B1,
+            ( member(Q, Names),
+              memberchk(Q-PQ, Masses),
+              model_observe(Model, Scale, Q, E, B, B1)
+            ),
+            Outcomes).
+
+%   seen_masses(+Scale, +E, +Dist, -Masses): `Quality-P` for every
+%   quality seen with positive probability from a column whose count
+%   has distribution Dist.
+seen_masses(Scale, E, Dist, Masses) :-
+    findall(Q-PQ,
+            ( member(N-P, Dist),
+              seen_distribution(Scale, E, N, Seen),
+              member(Q-L, Seen),
+              PQ is P * L
+            ),
+            Terms),
+    keysort(Terms, Sorted),
+    group_pairs_by_key(Sorted, Groups),
+    findall(Q-PQ,
+            ( member(Q-Ps, Groups),
+              sum_list(Ps, PQ),
+              PQ > 0
+            ),
+            Masses).
+
+%   best_probe(+Agent, -Actions): the shortest probe, k equal moves from
+%   F to T (k up to the widest quality interval) followed by an
+%   observation of F or T, that settles the question (guaranteed plan or
+%   proven unreachable) with positive probability; among probes of one
+%   length the most likely to settle it, then the first.  Actions are the
+%   moves and the observation.
+best_probe(Agent, Actions) :-
+    best_probe(Agent, settle, Actions).
+
+%   best_probe(+Agent, +Kind, -Actions): Kind `settle` as best_probe/2;
+%   Kind `gain` the shortest probe whose expected success probability of
+%   the best plan afterwards exceeds the one now by more than the cost
+%   of an observation, relatively (P * (1 + Cost)): in a tight setting,
+%   where every column must end at the top of its goal, the chance is
+%   small however much is known, but learning one column's count still
+%   multiplies it.
+best_probe(Agent, Kind, Actions) :-
+    Agent = agent(Scale, Model, _, Cost, Conf, Goal, Beliefs, _, _),
+    length(Beliefs, N),
+    findall(W, ( member(q(_, L, H), Scale.qualities), W is H - L + 1 ), Ws),
+    max_list(Ws, K),
+    (   Kind == settle
+    ->  Threshold is 1 - Conf
+    ;   maplist(model_dist(Model), Beliefs, Dists),
+        robust_plan_distributions(Scale, Dists, Goal, R),
+        Threshold is R.p_success * (1 + Cost)
+    ),
+    between(1, K, Length),
+    findall(V-Probe,
+            ( between(1, N, F),
+              between(1, N, T),
+              F =\= T,
+              nth1(F, Beliefs, BF),
+              model_take_possible(Model, Scale, BF),
+              length(Ms, Length),
+              maplist(=(move(F, T)), Ms),
+              probe_column(Kind, Model, BF, F, T, C),
+              probe_value(Kind, Agent, Ms, C, V),
+              V > Threshold,
+              append(Ms, [observe(C)], Probe)
+            ),
+            Pairs),
+    Pairs = [V0-P0|Rest],
+    !,
+    foldl(better_probe, Rest, V0-P0, _-Actions).
+
+%   probe_column(+Kind, +Model, +BF, +F, +T, -C): the column a probe
+%   looks at: F or T to settle the question; to gain, F itself when its
+%   count is uncertain (the probe learns it).
+probe_column(settle, _, _, F, T, C) :-
+    member(C, [F, T]).
+probe_column(gain, Model, BF, F, _, F) :-
+    model_dist(Model, BF, [_, _|_]).
+
+better_probe(V-M, V0-M0, B) :-
+    (   V > V0
+    ->  B = V-M
+    ;   B = V0-M0
+    ).
+
+%   probe_value(+Kind, +Agent, +Moves, +Column, -Value): for Kind
+%   `settle` the probability that Moves (each move's outcome seen; a
+%   failed move ends the probe) and then observing Column settle the
+%   question; for Kind `gain` the expected success probability of the
+%   best plan afterwards.
+probe_value(settle, Agent, [], Column, Value) :-
+    resolution(Agent, Column, Value).
+probe_value(gain, Agent, [], Column, Value) :-
+    Agent = agent(Scale, Model, _, _, _, Goal, Beliefs, _, _),
+    maplist(model_dist(Model), Beliefs, Dists),
+    robust_plan_distributions(Scale, Dists, Goal, R),
+    gain_(Agent, R.p_success, Column, Gain),
+    Value is R.p_success + Gain.
+probe_value(Kind, Agent, [Move|Moves], Column, Value) :-
+    Agent = agent(_, Model, _, _, _, _, Beliefs, _, _),
+    Move = move(F, _),
+    nth1(F, Beliefs, BF),
+    model_dist(Model, BF, DF),
+    (   DF = [0-P0|_]
+    ->  true
+    ;   P0 = 0
+    ),
+    P1 is 1 - P0,
+    (   P0 > 0
+    ->  agent_after(Move, ok(false), Agent, AgentF),
+        probe_value(Kind, AgentF, [], Column, VF)
+    ;   VF = 0
+    ),
+    (   P1 > 0
+    ->  agent_after(Move, ok(true), Agent, AgentT),
+        probe_value(Kind, AgentT, Moves, Column, VT)
+    ;   VT = 0
+    ),
+    Value is P0 * VF + P1 * VT.
+
+%   settling_observation(+Agent, -Column): the column whose observation
+%   settles the question most likely (module documentation, rule 7),
+%   if any does with positive probability.
+settling_observation(Agent, Column) :-
+    Agent = agent(_, _, _, _, Conf, _, Beliefs, _, _),
+    length(Beliefs, N),
+    findall(P-C,
+            ( between(1, N, C),
+              resolution(Agent, C, P),
+              P > 1 - Conf
+            ),
+            [P0-C0|Pairs]),
+    foldl(better_gain, Pairs, P0-C0, _-Column).
+
+%   resolution(+Agent, +Column, -P): the probability that observing
+%   Column settles the question: afterwards the best plan is guaranteed
+%   or the goal is proven unreachable.
+resolution(Agent, Column, P) :-
+    Agent = agent(Scale, Model, _, _, _, Goal, Beliefs, _, _),
+    observation_outcomes(Agent, Column, Outcomes),
+    foldl(settled_mass(Scale, Model, Goal, Beliefs, Column), Outcomes, 0, P).
+
+settled_mass(Scale, Model, Goal, Beliefs, Column, PQ-B, P0, P) :-
+    replace_nth1(Column, Beliefs, B, Beliefs1),
+    maplist(model_dist(Model), Beliefs1, Dists),
+    (   settled_question(Scale, Goal, Dists)
+    ->  P is P0 + PQ
+    ;   P = P0
+    ).
+
+%   settled_question(+Scale, +Goal, +Dists): the best plan is guaranteed
+%   or the goal is unachievable, i.e. the robust planner's success
+%   probability is 1 or 0, decided without its search.  It is 0 iff no
+%   total the distributions allow is in the goal's range of totals
+%   (achievable_mass/4).  It is 1 iff there are net changes d_i summing
+%   to 0 that put every column's whole support [L_i, H_i] in its goal
+%   [GL_i, GH_i]: d_i in [GL_i - L_i, GH_i - H_i], so iff every such
+%   range is non-empty and the sums of their ends enclose 0.
+settled_question(Scale, Goal, Dists) :-
+    (   foldl(fitting_changes(Scale), Goal, Dists, 0-0, Low-High),
+        Low =< 0,
+        High >= 0
+    ->  true
+    ;   unachievable_support(Scale, Goal, Dists)
+    ).
+
+%   unachievable_support(+Scale, +Goal, +Dists): no total of the
+%   supports is in the goal's range of totals (the supports are
+%   intervals of counts, so their sums are too).
+unachievable_support(Scale, Goal, Dists) :-
+    foldl(goal_range(Scale), Goal, 0-0, GL-GH),
+    foldl(support_range, Dists, 0-0, L-H),
+    (   H < GL
+    ;   L > GH
+    ),
+    !.
+
+support_range(Dist, L0-H0, L-H) :-
+    Dist = [Lo-_|_],
+    last(Dist, Hi-_),
+    L is L0 + Lo,
+    H is H0 + Hi.
+
+fitting_changes(Scale, G, Dist, L0-H0, L-H) :-
+    quality_bounds(Scale, G, GL, GH),
+    Dist = [Lo-_|_],
+    last(Dist, Hi-_),
+    DLow is GL - Lo,
+    DHigh is GH - Hi,
+    DLow =< DHigh,
+    L is L0 + DLow,
+    H is H0 + DHigh.
+
+informative_column(Agent, Column) :-
+    Agent = agent(_, Model, _, _, _, _, Beliefs, State, _),
+    nth1(Column, Beliefs, B),
+    state_value(State, seen(Column), unknown),
+    observation_outcomes(Agent, Column, Outcomes),
+    model_dist(Model, B, Dist),
+    member(_-B1, Outcomes),
+    model_dist(Model, B1, Dist1),
+    \+ same_support(Dist, Dist1),
+    !.
+
+same_support(D1, D2) :-
+    pairs_keys(D1, K),
+    pairs_keys(D2, K).
+
+%!  agent_after(+Action, +Outcome, +Agent0, -Agent) is det.
+%
+%   The robot's state after Action gave Outcome (`ok(Result)`; module
+%   documentation).
+%
+%   @error qgolog(inconsistent_observation(Q, B)) or
+%   qgolog(inconsistent_outcome(Action, B)) when the outcome is
+%   impossible under the belief (a device that contradicts the model).
+
+agent_after(Action, Outcome, Agent0, Agent) :-
+    Agent0 = agent(Scale, Model, E, Cost, Conf, Goal, Beliefs0, State0, Intent0),
+    beliefs_after(Action, Outcome, Scale, Model, E, Beliefs0, Beliefs),
+    State0 = state(Domain, _),
+    domain_update(Domain, Action, Outcome, State0, State),
+    intent_after(Action, Outcome, Intent0, Intent),
+    Agent = agent(Scale, Model, E, Cost, Conf, Goal, Beliefs, State, Intent).
+
+beliefs_after(observe(N), ok(Q), Scale, Model, E, Beliefs0, Beliefs) :-
+    nth1(N, Beliefs0, B0),
+    (   B0 == unknown
+    ->  prior_belief(Model, Scale, B1)
+    ;   B1 = B0
+    ),
+    model_observe(Model, Scale, Q, E, B1, B),
+    replace_nth1(N, Beliefs0, B, Beliefs).
+beliefs_after(move(F, T), ok(Moved), Scale, Model, _, Beliefs0, Beliefs) :-
+    nth1(F, Beliefs0, BF0),
+    (   Moved == true
+    ->  scale_top_count(Scale, Top),
+        Max is max(Top, 1) + 1000000,
+        restrict(Model, Scale, move(F, T), 1, Max, BF0, BF1),
+        model_take(Model, Scale, BF1, BF),
+        replace_nth1(F, Beliefs0, BF, Beliefs1),
+        nth1(T, Beliefs1, BT0),
+        model_put(Model, Scale, BT0, BT),
+        replace_nth1(T, Beliefs1, BT, Beliefs)
+    ;   restrict(Model, Scale, move(F, T), 0, 0, BF0, BF),
+        replace_nth1(F, Beliefs0, BF, Beliefs)
+    ).
+
+%   A probe goes on while its moves succeed and it is followed.
+intent_after(move(F, T), ok(true), [move(F, T)|Intent], Intent) :-
+    !.
+intent_after(observe(C), ok(_), [observe(C)|Intent], Intent) :-
+    !.
+intent_after(_, _, _, []).
+
+%   The belief of a column about which nothing is known: every count of
+%   the scale equally possible.
+prior_belief(interval, Scale, iv(0, Top, Q0)) :-
+    scale_top_count(Scale, Top),
+    scale_quality_names(Scale, [Q0|_]).
+prior_belief(probability, Scale, pd(Dist, Q0)) :-
+    scale_top_count(Scale, Top),
+    scale_quality_names(Scale, [Q0|_]),
+    uniform_distribution(0, Top, Dist).
+
+%   restrict(+Model, +Scale, +Why, +Low, +High, +B0, -B): condition the
+%   belief on the count lying in Low..High.
+restrict(interval, Scale, Why, Low, High, B0, B) :-
+    B0 = iv(L0, H0, M0),
+    L is max(L0, Low),
+    H is min(H0, High),
+    (   L =< H
+    ->  interval_degrees(Scale, iv(L, H, M0), Pairs),
+        degrees_main(Pairs, M0, M),
+        B = iv(L, H, M)
+    ;   throw(error(qgolog(inconsistent_outcome(Why, B0)), _))
+    ).
+restrict(probability, Scale, Why, Low, High, B0, B) :-
+    B0 = pd(D0, M0),
+    include(count_between(Low, High), D0, D1),
+    pairs_values(D1, Ps),
+    sum_list(Ps, Z),
+    (   Z > 0
+    ->  maplist(normalised(Z), D1, D),
+        probability_degrees(Scale, pd(D, M0), Pairs),
+        degrees_main(Pairs, M0, M),
+        B = pd(D, M)
+    ;   throw(error(qgolog(inconsistent_outcome(Why, B0)), _))
+    ).
+
+count_between(Low, High, N-_) :-
+    N >= Low,
+    N =< High.
+
+normalised(Z, N-P, N-Q) :-
+    Q is P rdiv Z.
+
+replace_nth1(I, List0, X, List) :-
+    nth1(I, List0, _, Rest),
+    nth1(I, List, X, Rest).
+
+prolog:message(error(qgolog(online_model(Model)), _)) -->
+    [ 'The online robot needs an exact belief model, interval or probability (got ~q).'-[Model] ].
+prolog:message(error(qgolog(bad_confidence(C)), _)) -->
+    [ 'Bad confidence ~q: it must be a number above 0 and at most 1.'-[C] ].
+prolog:message(error(qgolog(bad_observe_cost(Cost)), _)) -->
+    [ 'Bad observation cost ~q: it must be a number at least 0.'-[Cost] ].
+prolog:message(error(qgolog(inconsistent_outcome(Action, Belief)), _)) -->
+    [ 'The outcome of ~q is impossible under the belief ~q.'-[Action, Belief] ].
