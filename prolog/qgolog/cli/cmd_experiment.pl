@@ -50,13 +50,13 @@ opt_type(max_steps, max_steps, nonneg).
 
 opt_help(help(usage), " experiment success|granularity [options]").
 opt_help(model,    "Belief model: paper (default), interval or probability").
-opt_help(planner,  "paper model: optimal (default), search, brute, online; exact models: robust").
+opt_help(planner,  "paper model: optimal (default), search, brute, online; exact models: robust (default), online").
 opt_help(columns,  "Number of columns (default 5; granularity: 3)").
 opt_help(max,      "Largest true count of a column (default 12)").
 opt_help(width,    "Counts per quality above zero; must divide --max (default 4)").
 opt_help(widths,   "granularity: the widths to compare, e.g. 2,3,4,6 (default 2,3,4,6)").
 opt_help(goals,    "all (default, exact) or N goal vectors sampled with --seed").
-opt_help(seed,     "Seed of the goal sample (default 1)").
+opt_help(seed,     "Seed of the goal sample and of --sample (default 1)").
 opt_help(jobs,     "Worker threads (default 2)").
 opt_help(format,   "Output: text (default), json or csv").
 opt_help(plot,     "Also write an SVG chart to this file").
