@@ -16,6 +16,7 @@ benchmark('bench_optimal.pl',    "optimal planner, 10 to 100,000 columns").
 benchmark('bench_robust.pl',     "robust planner, 5 to 50 columns").
 benchmark('bench_experiment.pl', "experiment: plans per second").
 benchmark('bench_web_load.pl',   "web API under concurrent load").
+benchmark('bench_online.pl',     "online robot: decisions per second, sampled experiment").
 
 main :-
     describe_machine,
