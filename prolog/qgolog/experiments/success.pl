@@ -86,20 +86,49 @@ success_experiment(Setting, Options, Result) :-
     option(progress(Progress), Options, false),
     option(method(Method), Options, factored),
     must_be(oneof([factored, brute]), Method),
-    setting_observations(Setting, Observations),
-    setting_goals(Setting, Goals0),
-    length(Observations, NO),
-    length(Goals0, NG),
-    Plans is NO * NG,
+    setting_plan_count(Setting, Plans),
     max_plans(MaxPlans),
     (   Plans =< MaxPlans
     ->  true
     ;   throw(error(qgolog(bad_setting(too_many_plans(Plans), Plans)), _))
     ),
     setting_planner(Setting, Planner0),
+    get_time(T0),
+    (   Planner0 = optimal(_),
+        Setting.goals == all,
+        Method == factored
+    ->  multiset_counts(Setting, Progress, Acc, Planner)
+    ;   pairwise_counts(Setting, Planner0, Method, Progress, T0, Acc, Planner)
+    ),
+    get_time(T1),
+    Seconds is T1 - T0,
+    acc_result(Acc, Setting, Planner, Seconds, Result).
+
+%!  setting_plan_count(+Setting, -Plans:integer) is det.
+%
+%   The number of (observation, goal) pairs of Setting, each one plan:
+%   K^C observations times K^C goals (or the sampled number), K
+%   qualities and C columns; computed without enumerating them.
+
+setting_plan_count(Setting, Plans) :-
+    length(Setting.qualities, K),
+    NO is K ^ Setting.columns,
+    (   Setting.goals == all
+    ->  NG = NO
+    ;   NG = Setting.goals
+    ),
+    Plans is NO * NG.
+
+%   Every (observation, goal) pair planned (or, for the optimal planner,
+%   looked up by its multiset) and counted on its own.
+pairwise_counts(Setting, Planner0, Method, Progress, T0, Acc, Planner) :-
+    setting_observations(Setting, Observations),
+    setting_goals(Setting, Goals0),
+    length(Observations, NO),
+    length(Goals0, NG),
+    Plans is NO * NG,
     Scale = Setting.scale,
     maplist(goal_entry(Scale), Goals0, Goals),
-    get_time(T0),
     symmetric_plans(Planner0, Observations, Goals0, Setting.jobs, Progress,
                     Planner),
     chunks(Observations, Setting.jobs, Chunks),
@@ -112,10 +141,7 @@ success_experiment(Setting, Options, Result) :-
     call_cleanup(concurrent(Setting.jobs, Work, []),
                  progress_stop(Queue, Printer)),
     empty_acc(Setting.columns, Acc0),
-    foldl(acc_sum, Counts, Acc0, Acc),
-    get_time(T1),
-    Seconds is T1 - T0,
-    acc_result(Acc, Setting, Planner, Seconds, Result).
+    foldl(acc_sum, Counts, Acc0, Acc).
 
 chunk_goal(Ctx, Columns, Chunk, Acc,
            qgolog_experiment_success:chunk_counts(Ctx, Columns, Chunk, Acc)).
@@ -287,6 +313,178 @@ symmetric_plans(optimal(Scale), Observations, Goals, Jobs, Progress,
     pairs_keys_values(Pairs, Keys, Plans),
     list_to_assoc(Pairs, Table).
 symmetric_plans(Planner, _, _, _, _, Planner).
+
+%   The optimal planner with every goal: one plan and one count per
+%   multiset of (observed, goal) column types, weighted by the pairs that
+%   are its arrangements.  The pairs of every goal are all sequences of
+%   column types, so a multiset Key with n_t columns of type t is the key
+%   of C!/prod(n_t!) of them.  Counting is equivariant under renumbering
+%   (a renumbered pair's configurations, runs and outcomes are the
+%   canonical ones renumbered), so every figure but the per-column ones
+%   is the canonical pair's times that number.  Column j gets, from the
+%   canonical position a (the r-th of the n_t columns of type t), the
+%   pairs in which that position lands on j: column j of type t with
+%   r-1 of the j-1 columns before it of type t, C(j-1, r-1) *
+%   C(C-j, n_t-r) ways, times the arrangements of the other types on the
+%   other columns.  The figures are exactly those of pairwise_counts/7.
+multiset_counts(Setting, Progress, Acc, optimal(Scale)) :-
+    Scale = Setting.scale,
+    Names = Setting.qualities,
+    Columns = Setting.columns,
+    Jobs = Setting.jobs,
+    findall(O-G, ( member(O, Names), member(G, Names) ), Types0),
+    msort(Types0, Types),
+    findall(Key, type_multiset(Columns, Types, Key), Keys),
+    length(Keys, NK),
+    (   Progress == true
+    ->  format(user_error, "planning and counting ~D distinct column multisets~n",
+               [NK])
+    ;   true
+    ),
+    Size is max(1, NK // 20),
+    chunks_of(Keys, Size, KeyChunks),
+    foldl(key_chunk_acc(Scale, Columns, Jobs, Progress, NK), KeyChunks, Accs,
+          0, _),
+    empty_acc(Columns, Acc0),
+    foldl(acc_sum, Accs, Acc0, Acc).
+
+%   type_multiset(+K, +Types, -Key): Key is a sorted list of K elements
+%   of Types (with repetition); all of them on backtracking, in order.
+type_multiset(0, _, Key) :-
+    !,
+    Key = [].
+type_multiset(K, [T|Ts], Key) :-
+    (   Key = [T|Key1],
+        K1 is K - 1,
+        type_multiset(K1, [T|Ts], Key1)
+    ;   type_multiset(K, Ts, Key)
+    ).
+
+key_chunk_acc(Scale, Columns, Jobs, Progress, NK, Keys, Acc, Done0, Done) :-
+    Parts is 4 * Jobs,
+    dealt(Keys, Parts, Hands),
+    maplist(hand_goal(Scale, Columns), Hands, HandAccs, Work),
+    concurrent(Jobs, Work, []),
+    empty_acc(Columns, Acc0),
+    foldl(acc_sum, HandAccs, Acc0, Acc),
+    length(Keys, N),
+    Done is Done0 + N,
+    (   Progress == true
+    ->  Percent is 100 * Done // NK,
+        format(user_error, "planned and counted ~D of ~D multisets (~w%)~n",
+               [Done, NK, Percent])
+    ;   true
+    ).
+
+%   dealt(+List, +N, -Hands): List dealt round-robin into N hands, so
+%   that the slow keys (they come in runs) are spread over the threads.
+dealt(List, N, Hands) :-
+    length(Hands0, N),
+    maplist(=([]), Hands0),
+    foldl(deal_one(N), List, Hands0-0, RevHands-_),
+    maplist(reverse, RevHands, Hands).
+
+deal_one(N, X, Hands0-I, Hands-I1) :-
+    nth0(I, Hands0, H0, Rest),
+    nth0(I, Hands, [X|H0], Rest),
+    I1 is (I + 1) mod N.
+
+hand_goal(Scale, Columns, Keys, Acc,
+          qgolog_experiment_success:hand_acc(Scale, Columns, Keys, Acc)).
+
+%!  hand_acc(+Scale, +Columns, +Keys, -Acc) is det.
+%
+%   The weighted counts of a list of multisets (run in a worker thread).
+
+hand_acc(Scale, Columns, Keys, Acc) :-
+    empty_acc(Columns, Acc0),
+    foldl(key_acc(Scale), Keys, Acc0, Acc).
+
+key_acc(Scale, Key, Acc0, Acc) :-
+    canonical_columns(Key, Observed, Goal),
+    qgolog_blocks_optimal:optimal_plan(Scale, Observed, Goal, Plan, Reached),
+    quality_box(Scale, Observed, Boxes),
+    goal_entry(Scale, Goal, g(_, GoalBox, Low, High)),
+    plan_counts(Boxes, GoalBox, Plan, counts(P1, A1, Cols1, F1, M1)),
+    box_sums(Boxes, Sums),
+    sums_between(Sums, Low, High, B1),
+    length(Plan, Length),
+    arrangement_weights(Key, Total, Rows),
+    P is P1 * Total,
+    A is A1 * Total,
+    F is F1 * Total,
+    M is M1 * Total,
+    (   Reached == true
+    ->  R = P
+    ;   R = 0
+    ),
+    L is Length * P,
+    B is B1 * Total,
+    length(Cols1, NC),
+    length(Zeros, NC),
+    maplist(=(0), Zeros),
+    foldl(weighted_row, Cols1, Rows, Zeros, Cols),
+    acc_sum(Acc0, acc(Total, counts(P, A, Cols, F, M), R, L, B), Acc).
+
+weighted_row(Count, Row, Sums0, Sums) :-
+    maplist(add_weighted(Count), Row, Sums0, Sums).
+
+add_weighted(Count, W, S0, S) :-
+    S is S0 + Count * W.
+
+%   arrangement_weights(+Key, -Total, -Rows): Total sequences of column
+%   types have the multiset Key; Rows has, per position a of Key, the
+%   number of them in which a lands on column j, for j = 1..C.
+arrangement_weights(Key, Total, Rows) :-
+    length(Key, C),
+    clumped(Key, Runs),
+    pairs_values(Runs, Ns),
+    factorial(C, FC),
+    foldl(times_factorial, Ns, 1, Denominator),
+    Total is FC // Denominator,
+    numlist(1, C, Js),
+    foldl(run_rows(C, Total, Js), Ns, Rows, []).
+
+times_factorial(N, D0, D) :-
+    factorial(N, FN),
+    D is D0 * FN.
+
+run_rows(C, Total, Js, N, Rows0, Rows) :-
+    binomial(C, N, B),
+    Other is Total // B,
+    numlist(1, N, Rs),
+    foldl(rank_row(C, N, Other, Js), Rs, Rows0, Rows).
+
+rank_row(C, N, Other, Js, R, [Row|Rows], Rows) :-
+    maplist(rank_weight(C, N, Other, R), Js, Row).
+
+rank_weight(C, N, Other, R, J, W) :-
+    binomial(J - 1, R - 1, B1),
+    binomial(C - J, N - R, B2),
+    W is B1 * B2 * Other.
+
+factorial(N, F) :-
+    (   N =:= 0
+    ->  F = 1
+    ;   numlist(1, N, Is),
+        foldl(times, Is, 1, F)
+    ).
+
+times(I, F0, F) :-
+    F is F0 * I.
+
+%   binomial(+N, +K, -B): N choose K (0 when K < 0 or K > N).
+binomial(N0, K0, B) :-
+    N is N0,
+    K is K0,
+    (   ( K < 0 ; K > N )
+    ->  B = 0
+    ;   factorial(N, FN),
+        factorial(K, FK),
+        NK is N - K,
+        factorial(NK, FNK),
+        B is FN // (FK * FNK)
+    ).
 
 plan_key_chunk(Scale, Jobs, Progress, NK, Keys, Plans, Done0, Done) :-
     (   Jobs > 1
