@@ -20,6 +20,7 @@ lists), as documented in docs/INTERFACES.md.
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(pairs)).
+:- use_module(library(assoc)).
 :- use_module(library(qgolog/qbelief/scale)).
 :- use_module(library(qgolog/qbelief/model)).
 :- use_module(library(qgolog/blocks/world)).
@@ -40,7 +41,10 @@ solve(Request0, Result) :-
     plan_scenario(Request, Observed, Planned),
     Plan = Planned.plan,
     request_priors(Request, Observed, Priors),
-    plan_beliefs(Model, Scale, Observed, Priors, Plan, Final, Steps),
+    (   Trace == true
+    ->  plan_beliefs(Model, Scale, Observed, Priors, Plan, Final, Steps)
+    ;   plan_final_beliefs(Model, Scale, Observed, Priors, Plan, Final)
+    ),
     maplist(model_main(Model, Scale), Final, Believed),
     execute_plan(Initial, Plan, Counts, Failed),
     columns_achieved(Scale, Counts, Goal, Achieved),
@@ -105,6 +109,36 @@ belief_step(Model, Scale, Move, Bs, Bs0, Bs) :-
     nth1(To, Bs1, BT0),
     model_put(Model, Scale, BT0, BT),
     replace_nth1(To, Bs1, BT, Bs).
+
+%   The final beliefs only, in O(moves * log columns): the beliefs are
+%   kept in an assoc by column, so that plans of many columns replay
+%   in time (plan_beliefs/7 keeps every step, for the trace).
+plan_final_beliefs(Model, Scale, Observed, Priors, Plan, Beliefs) :-
+    maplist(initial_belief(Model, Scale), Observed, Priors, B0),
+    length(B0, N),
+    numlist_(N, Is),
+    pairs_keys_values(Pairs, Is, B0),
+    list_to_assoc(Pairs, A0),
+    foldl(assoc_belief_step(Model, Scale), Plan, A0, A),
+    assoc_to_values(A, Beliefs).
+
+numlist_(0, []) :-
+    !.
+numlist_(N, Is) :-
+    numlist(1, N, Is).
+
+assoc_belief_step(Model, Scale, Move, A0, A) :-
+    Move = move(From, To),
+    get_assoc(From, A0, BF0),
+    (   model_take_possible(Model, Scale, BF0)
+    ->  true
+    ;   domain_error(possible_move, Move)
+    ),
+    model_take(Model, Scale, BF0, BF),
+    put_assoc(From, A0, BF, A1),
+    get_assoc(To, A1, BT0),
+    model_put(Model, Scale, BT0, BT),
+    put_assoc(To, A1, BT, A).
 
 replace_nth1(I, List0, X, List) :-
     nth1(I, List0, _, Rest),

@@ -21,6 +21,8 @@ Counts are lists of non-negative integers, column 1 first; moves are
 :- use_module(library(error)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
+:- use_module(library(assoc)).
+:- use_module(library(pairs)).
 :- use_module(library(qgolog/qbelief/scale)).
 
 %!  observe_counts(+Scale, +Counts:list(nonneg), -Qualities:list(atom)) is det.
@@ -39,13 +41,40 @@ observe_counts(Scale, Counts, Qualities) :-
 execute_plan(Counts0, Plan, Counts, Failed) :-
     must_be(list(nonneg), Counts0),
     must_be(list, Plan),
-    foldl(execute_counting, Plan, Counts0-0, Counts-Failed).
+    length(Counts0, N),
+    (   N =:= 0
+    ->  Is = []
+    ;   numlist(1, N, Is)
+    ),
+    pairs_keys_values(Pairs, Is, Counts0),
+    list_to_assoc(Pairs, A0),
+    foldl(execute_counting(N), Plan, A0-0, A-Failed),
+    assoc_to_values(A, Counts).
 
-execute_counting(Move, Counts0-F0, Counts-F) :-
-    execute_move(Move, Counts0, Counts, Ok),
-    (   Ok == true
-    ->  F = F0
-    ;   F is F0 + 1
+%   The counts are kept in an assoc by column, so that a plan of M moves
+%   on N columns runs in O(M log N) (execute_move/4 works on the list).
+execute_counting(N, Move, A0-F0, A-F) :-
+    checked_move(N, Move, From, To),
+    get_assoc(From, A0, Source),
+    (   Source =:= 0
+    ->  A = A0,
+        F is F0 + 1
+    ;   S1 is Source - 1,
+        put_assoc(From, A0, S1, A1),
+        get_assoc(To, A1, Target),
+        T1 is Target + 1,
+        put_assoc(To, A1, T1, A),
+        F = F0
+    ).
+
+checked_move(N, Move, From, To) :-
+    (   Move = move(From, To),
+        integer(From), integer(To),
+        From \== To,
+        between(1, N, From),
+        between(1, N, To)
+    ->  true
+    ;   domain_error(move, Move)
     ).
 
 %!  execute_move(+Move, +Counts0, -Counts, -Ok:boolean) is det.
@@ -58,14 +87,7 @@ execute_counting(Move, Counts0-F0, Counts-F) :-
 
 execute_move(Move, Counts0, Counts, Ok) :-
     length(Counts0, N),
-    (   Move = move(From, To),
-        integer(From), integer(To),
-        From \== To,
-        between(1, N, From),
-        between(1, N, To)
-    ->  true
-    ;   domain_error(move, Move)
-    ),
+    checked_move(N, Move, From, To),
     nth1(From, Counts0, Source),
     (   Source =:= 0
     ->  Counts = Counts0,

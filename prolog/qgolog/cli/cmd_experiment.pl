@@ -9,6 +9,7 @@
                               [--columns 5] [--max 12] [--width 4]
                               [--goals all|N] [--seed S] [--jobs J]
                               [--format text|json|csv] [--plot out.svg]
+                              [--time-limit SECONDS]
     qgolog experiment granularity --widths 2,3,4,6 [--columns 3] [--max 12]
                               [--goals all|N] [...] [--plot granularity.svg]
 
@@ -25,6 +26,7 @@ See docs/EXPERIMENTS.md.  Progress goes to stderr, results to stdout.
 :- use_module(library(option)).
 :- use_module(library(qgolog/figures/svg)).
 :- use_module(library(qgolog/cli/qgolog)).
+:- use_module(library(qgolog/cli/time_limit)).
 
 opt_type(model,    model,    atom).
 opt_type(planner,  planner,  atom).
@@ -38,6 +40,7 @@ opt_type(jobs,     jobs,     integer).
 opt_type(format,   format,   atom).
 opt_type(plot,     plot,     file(write)).
 opt_type(progress, progress, boolean).
+opt_type(time_limit, time_limit, number).
 
 opt_help(help(usage), " experiment success|granularity [options]").
 opt_help(model,    "Belief model: paper (default), interval or probability").
@@ -52,6 +55,7 @@ opt_help(jobs,     "Worker threads (default 2)").
 opt_help(format,   "Output: text (default), json or csv").
 opt_help(plot,     "Also write an SVG chart to this file").
 opt_help(progress, "Progress lines on stderr (default true; --no-progress to silence)").
+opt_help(time_limit, "Stop with an error when the experiment takes longer than this many seconds (default: no limit)").
 
 %!  cmd_experiment(+Argv:list(atom)) is det.
 %
@@ -72,7 +76,10 @@ cmd_experiment(Argv) :-
     ;   fail_with("Unknown format ~q (known: text, json, csv).", [Format])
     ),
     option(progress(Progress), Options, true),
-    run_experiment(Name, Format, [progress(Progress)], Options).
+    time_limit_option(Options, Limit),
+    call_within_limit(experiment,
+                      Limit,
+                      run_experiment(Name, Format, [progress(Progress)], Options)).
 
 run_experiment(success, Format, RunOptions, Options) :-
     !,

@@ -22,6 +22,7 @@
 :- use_module(library(qgolog/cli/render)).
 :- use_module(library(qgolog/cli/qgolog)).
 :- use_module(library(qgolog/cli/scenario_flags)).
+:- use_module(library(qgolog/cli/time_limit)).
 
 opt_type(initial,     initial,     atom).
 opt_type(goal,        goal,        atom).
@@ -34,6 +35,7 @@ opt_type(format,      format,      oneof([text, json])).
 opt_type(trace,       trace,       boolean).
 opt_type(max_nodes, max_nodes, nonneg).
 opt_type(closest_nodes, closest_nodes, nonneg).
+opt_type(time_limit,  time_limit,  number).
 
 opt_help(help(usage), " solve [--initial C1,C2,..] [--goal Q1,Q2,..|--goal-counts C1,..] [--scenario FILE] [options]").
 opt_help(initial,     "True initial counts, e.g. 7,2,0,11,6").
@@ -47,6 +49,7 @@ opt_help(format,      "Output format: text (default) or json").
 opt_help(trace,       "Also show the belief degrees after every action").
 opt_help(max_nodes,   "Search planner: nodes for the goal search (default 20000)").
 opt_help(closest_nodes, "Search planner: nodes for the closest situation when the goal is unreachable (default 5000)").
+opt_help(time_limit,  "Stop with an error when planning and running take longer than this many seconds (default: no limit)").
 
 %!  cmd_solve(+Argv:list(atom)) is det.
 
@@ -56,8 +59,9 @@ cmd_solve(Argv) :-
     ->  true
     ;   cli_fail(format("solve takes no positional arguments (got ~w).", [Positional]))
     ),
+    time_limit_option(Options, Limit),
     request_from_options(Options, Request),
-    solve(Request, Result),
+    call_within_limit(solve, Limit, solve(Request, Result)),
     option(format(Format), Options, text),
     print_result(Format, Result).
 

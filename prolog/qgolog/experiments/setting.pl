@@ -234,5 +234,9 @@ setting_message(model_planner(Model), P) -->
       atomic_list_concat(Ps, ', ', List)
     },
     [ 'Planner ~w does not go with the ~w model (use: ~w).'-[P, Model, List] ].
-setting_message(too_many_plans(N), _) -->
-    [ 'The setting needs ~D plans, too many to enumerate; sample goals with --goals N or use fewer columns.'-[N] ].
+setting_message(too_many_plans(N), Limit) -->
+    (   { N < 10^15 }
+    ->  [ 'The setting needs ~D plans, more than the ~D an experiment enumerates; sample goals with --goals N or use fewer columns.'-[N, Limit] ]
+    ;   { F is float(N) },
+        [ 'The setting needs ~3e plans, more than the ~D an experiment enumerates; sample goals with --goals N or use fewer columns.'-[F, Limit] ]
+    ).

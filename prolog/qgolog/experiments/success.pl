@@ -76,8 +76,8 @@ max_plans(50_000_000).
 %
 %   Run the experiment of Setting (experiment_setting/2).
 %
-%   @error qgolog(bad_setting(too_many_plans(N), _)) when the setting
-%   needs more than 50 million plans.
+%   @error qgolog(bad_setting(too_many_plans(N), Limit)) when the setting
+%   needs more than Limit = 50 million plans (counted before any is made).
 %   @error qgolog(planner_unavailable(Name, Why)) when the planner's
 %   module cannot be loaded.
 
@@ -90,7 +90,7 @@ success_experiment(Setting, Options, Result) :-
     max_plans(MaxPlans),
     (   Plans =< MaxPlans
     ->  true
-    ;   throw(error(qgolog(bad_setting(too_many_plans(Plans), Plans)), _))
+    ;   throw(error(qgolog(bad_setting(too_many_plans(Plans), MaxPlans)), _))
     ),
     setting_planner(Setting, Planner0),
     get_time(T0),
