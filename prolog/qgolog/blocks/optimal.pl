@@ -116,6 +116,10 @@ words, search or stuck.
 %   @error qgolog(unknown_quality(Q, Names)) for a quality not on Scale.
 %   @error qgolog(not_paper_scale(Name, Why)) for a scale unfit for the
 %          paper model.
+%   @error qgolog(optimal_limit(Stage, N, Max)) when the scenario's N
+%          columns are more than the Max that the words solver (Stage =
+%          `words`, 64) or the exact search (`search`, 8) takes on; goals
+%          reached by monotone or absorbing plans have no limit.
 
 optimal_plan(Scale, Observed, Goal, Plan, Reached) :-
     optimal_plan(Scale, Observed, Goal, Plan, Reached, _).
@@ -168,6 +172,10 @@ optimal_plan_(Scale, Observed, Goal, Plan, Reached, Method) :-
     ->  Reached = true, Method = absorbing
     ;   \+ ( member(c(_, _, B0, _), Cols), take_possible(Scale, B0) )
     ->  Plan = [], Reached = false, Method = stuck
+    ;   length(Cols, N),
+        words_column_limit(MaxWords),
+        N > MaxWords
+    ->  throw(error(qgolog(optimal_limit(words, N, MaxWords)), _))
     ;   words_plan(Scale, Observed, Goal, Plan0, k(F, _, _))
     ->  Plan = Plan0,
         (   F =:= 0
@@ -175,9 +183,30 @@ optimal_plan_(Scale, Observed, Goal, Plan, Reached, Method) :-
         ;   Reached = false
         ),
         Method = words
+    ;   length(Cols, N),
+        search_column_limit(MaxSearch),
+        N > MaxSearch
+    ->  throw(error(qgolog(optimal_limit(search, N, MaxSearch)), _))
     ;   reduced_search(Scale, Observed, Goal, Plan, Reached),
         Method = search
     ).
+
+%   The sizes the optimal planner takes on.  Monotone and absorbing
+%   plans (the goals the believed blocks reach with at most one column
+%   absorbing at the top) are linear in the columns and have no limit.
+%   The words solver (closest situations and several absorbing columns)
+%   grows quadratically with the columns (40 columns about 1 s, 100
+%   about 10 s); the exact search, when no plan of words meets the lower
+%   bound, exponentially (5 columns up to seconds).
+words_column_limit(64).
+search_column_limit(8).
+
+prolog:message(error(qgolog(optimal_limit(words, N, Max)), _)) -->
+    [ 'The optimal planner answers a goal that no plan with at most one absorbing column reaches (the closest situation) for at most ~D columns, and this scenario has ~D: its proof of optimality grows quadratically with the columns.'-
+      [Max, N] ].
+prolog:message(error(qgolog(optimal_limit(search, N, Max)), _)) -->
+    [ 'The optimal planner needs its exact search of the joint beliefs here, which it does for at most ~D columns, and this scenario has ~D: that search grows exponentially with the columns.'-
+      [Max, N] ].
 
 %   ---------------------------------------------------------------
 %   Column profiles, computed with the model once per type

@@ -1,0 +1,276 @@
+:- module(test_optimal_scale, []).
+
+/*  The optimal planner and the success experiment at scale: properties
+    that hold for every plan, checked on seeded random cases of many
+    columns, against bounds computed here independently of the planner;
+    the up-front refusals and time limits of bad input.
+*/
+
+:- use_module(library(plunit)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(assoc)).
+:- use_module(library(pairs)).
+:- use_module(library(random)).
+:- use_module(library(qgolog/qbelief/scale)).
+:- use_module(library(qgolog/qbelief/paper)).
+:- use_module(library(qgolog/blocks/optimal)).
+:- use_module(library(qgolog/blocks/brute)).
+:- use_module(library(qgolog/experiments/setting)).
+:- use_module(library(qgolog/experiments/success)).
+:- use_module(cli_capture).
+
+%   replay(+Scale, +Observed, +Plan, -Beliefs): the beliefs after Plan,
+%   every take checked against the precondition (fails if one is not
+%   possible or a move names a column twice).
+replay(Scale, Observed, Plan, Beliefs) :-
+    maplist(observed_belief(Scale), Observed, Bs0),
+    length(Bs0, N),
+    numlist(1, N, Is),
+    pairs_keys_values(Pairs, Is, Bs0),
+    list_to_assoc(Pairs, A0),
+    foldl(replay_move(Scale), Plan, A0, A),
+    assoc_to_values(A, Beliefs).
+
+replay_move(Scale, move(X, Y), A0, A) :-
+    X =\= Y,
+    get_assoc(X, A0, BX),
+    take_possible(Scale, BX),
+    belief_after_take(Scale, BX, BX1),
+    put_assoc(X, A0, BX1, A1),
+    get_assoc(Y, A1, BY),
+    belief_after_put(Scale, BY, BY1),
+    put_assoc(Y, A1, BY1, A).
+
+all_goals_hold(Scale, Beliefs, Goal) :-
+    maplist(goal_holds(Scale), Beliefs, Goal).
+
+%   The fewest puts (Need) or takes (Give) column by column until its
+%   goal holds, walking its own beliefs straight up or down; every plan
+%   that reaches the goal has at least max(sum Need, sum Give) moves
+%   (each move is one take and one put, and a column must change by at
+%   least that much).
+straight_bound(Scale, Observed, Goal, Bound) :-
+    foldl(column_straight(Scale), Observed, Goal, 0-0, Need-Give),
+    Bound is max(Need, Give).
+
+column_straight(Scale, Q, G, N0-T0, N-T) :-
+    observed_belief(Scale, Q, B0),
+    scale_quality_index(Scale, Q, IQ),
+    scale_quality_index(Scale, G, IG),
+    (   goal_holds(Scale, B0, G)
+    ->  N = N0, T = T0
+    ;   IG > IQ
+    ->  steps_until(Scale, put, B0, G, 0, K), N is N0 + K, T = T0
+    ;   steps_until(Scale, take, B0, G, 0, K), T is T0 + K, N = N0
+    ).
+
+steps_until(Scale, Dir, B, G, K0, K) :-
+    (   goal_holds(Scale, B, G)
+    ->  K = K0
+    ;   Dir == put
+    ->  belief_after_put(Scale, B, B1),
+        K1 is K0 + 1,
+        steps_until(Scale, Dir, B1, G, K1, K)
+    ;   take_possible(Scale, B),
+        belief_after_take(Scale, B, B1),
+        K1 is K0 + 1,
+        steps_until(Scale, Dir, B1, G, K1, K)
+    ).
+
+%   Random counts 0..12, observed; the goal a random permutation of the
+%   observed qualities (reachable: the believed blocks are the same).
+permutation_case(N, Seed, Scale, Observed, Goal) :-
+    set_random(seed(Seed)),
+    paper_scale(Scale),
+    length(Counts, N),
+    maplist([C]>>random_between(0, 12, C), Counts),
+    maplist(count_quality(Scale), Counts, Observed),
+    random_permutation(Observed, Goal).
+
+message_line(E, Text) :-
+    message_to_codes(E, Codes),
+    string_codes(Text, Codes).
+
+message_to_codes(E, Codes) :-
+    '$messages':translate_message(E, Lines, []),
+    with_output_to(codes(Codes0),
+                   print_message_lines(current_output, '', Lines)),
+    exclude(==(0'\n), Codes0, Codes).
+
+:- begin_tests(optimal_scale).
+
+test(permutation_goals_many_columns,
+     [forall(member(N-Seed, [2000-1, 10000-2]))]) :-
+    permutation_case(N, Seed, Scale, Observed, Goal),
+    optimal_plan(Scale, Observed, Goal, Plan, Reached, Method),
+    assertion(Reached == true),
+    assertion(Method == monotone),
+    replay(Scale, Observed, Plan, Beliefs),
+    assertion(all_goals_hold(Scale, Beliefs, Goal)),
+    straight_bound(Scale, Observed, Goal, Bound),
+    length(Plan, L),
+    assertion(L =:= Bound).
+
+%   Every column seen large (at the top), goal small: blocks must be
+%   destroyed by puts on a column X at the top, and after the last such
+%   put X still comes down by at least 7 (12 -> 5) with takes whose puts
+%   land on other columns, not absorbed.  So the others take at least
+%   7 (N-1) + 7 and X at least 7: every plan has 7 N + 7 moves or more,
+%   and the planner meets it (brute force agrees on 3 columns).
+test(one_absorbing_column_many_columns, [forall(member(N, [3, 5000]))]) :-
+    paper_scale(Scale),
+    length(Observed, N),
+    maplist(=(large), Observed),
+    length(Goal, N),
+    maplist(=(small), Goal),
+    optimal_plan(Scale, Observed, Goal, Plan, Reached, Method),
+    assertion(Reached == true),
+    assertion(Method == absorbing),
+    replay(Scale, Observed, Plan, Beliefs),
+    assertion(all_goals_hold(Scale, Beliefs, Goal)),
+    straight_bound(Scale, Observed, Goal, Straight),
+    assertion(Straight =:= 7 * N),
+    length(Plan, L),
+    assertion(L =:= 7 * N + 7),
+    (   N =< 3
+    ->  brute_plan(Scale, Observed, Goal, BPlan, true),
+        length(BPlan, BL),
+        assertion(L =:= BL)
+    ;   true
+    ).
+
+%   On few columns the same random cases (permutation goals) against
+%   brute force, so the straight bound is not all the test knows.
+test(permutation_goals_equal_brute_force, [forall(between(1, 12, Seed))]) :-
+    permutation_case(4, Seed, Scale, Observed, Goal),
+    optimal_plan(Scale, Observed, Goal, Plan, Reached),
+    brute_plan(Scale, Observed, Goal, BPlan, BReached),
+    assertion(Reached == BReached),
+    length(Plan, L),
+    length(BPlan, BL),
+    assertion(L =:= BL).
+
+test(closest_situation_refused_beyond_limit) :-
+    paper_scale(Scale),
+    length(Observed, 65),
+    maplist(=(small), Observed),
+    length(Goal, 65),
+    maplist(=(large), Goal),
+    catch(optimal_plan(Scale, Observed, Goal, _, _), E, true),
+    assertion(E = error(qgolog(optimal_limit(words, 65, 64)), _)),
+    message_line(E, Text),
+    assertion(sub_string(Text, _, _, _, "at most 64 columns")),
+    assertion(sub_string(Text, _, _, 0, ".")).
+
+test(closest_situation_within_limit) :-
+    paper_scale(Scale),
+    Observed = [small, small, medium, zero],
+    Goal = [large, large, large, small],
+    optimal_plan(Scale, Observed, Goal, Plan, Reached),
+    assertion(Reached == false),
+    brute_plan(Scale, Observed, Goal, BPlan, false),
+    length(Plan, L),
+    length(BPlan, BL),
+    assertion(L =:= BL).
+
+:- end_tests(optimal_scale).
+
+:- begin_tests(experiment_multisets).
+
+%   With the optimal planner and every goal the experiment plans and
+%   counts once per multiset of column types; the per-pair method gives
+%   exactly the same counts.
+test(multisets_equal_pairs,
+     [forall(member(Opts, [[columns(3), max(4), width(2)],
+                           [columns(2), max(6), width(3)],
+                           [columns(3), max(3), width(1)]]))]) :-
+    experiment_setting([jobs(2)|Opts], S),
+    success_experiment(S, [], R),
+    qgolog_experiment_success:pairwise_counts(S, optimal(S.scale), factored,
+                                              false, 0, Acc, _),
+    Acc = acc(Plans, counts(Pairs, All, Cols, Failed, FailedMoves),
+              Reached, LengthSum, Bound),
+    C = R.counts,
+    assertion(R.plans =:= Plans),
+    assertion(R.pairs =:= Pairs),
+    assertion(C.all =:= All),
+    assertion(C.columns == Cols),
+    assertion(C.failed =:= Failed),
+    assertion(C.failed_moves =:= FailedMoves),
+    assertion(C.reached =:= Reached),
+    assertion(C.length_sum =:= LengthSum),
+    assertion(C.bound =:= Bound).
+
+%   Every arrangement of a multiset puts each of its positions on some
+%   column and fills each column from some position.
+test(arrangement_weights_sum,
+     [forall(member(Key, [[a], [a, a, b], [a, b, b, b, c], [a, a, a, a, a],
+                          [a, b, c, d, e]]))]) :-
+    qgolog_experiment_success:arrangement_weights(Key, Total, Rows),
+    length(Key, C),
+    aggregate_all(count, distinct(P, permutation(Key, P)), Distinct),
+    assertion(Total =:= Distinct),
+    forall(member(Row, Rows),
+           ( sum_list(Row, S), assertion(S =:= Total) )),
+    numlist(1, C, Js),
+    forall(member(J, Js),
+           ( aggregate_all(sum(W), ( member(Row, Rows), nth1(J, Row, W) ), S),
+             assertion(S =:= Total) )).
+
+test(too_many_plans_counted_not_enumerated) :-
+    experiment_setting([columns(100)], S),
+    catch(success_experiment(S, [], _), E, true),
+    assertion(E = error(qgolog(bad_setting(too_many_plans(_), 50_000_000)), _)),
+    message_line(E, Text),
+    assertion(sub_string(Text, _, _, _, "50,000,000")).
+
+:- end_tests(experiment_multisets).
+
+:- begin_tests(cli_limits).
+
+test(experiment_columns_100_refused) :-
+    cli_run([experiment, success, '--columns', '100', '--no-progress'],
+            Status, Out, Err),
+    assertion(Status =:= 2),
+    assertion(Out == ""),
+    split_string(Err, "\n", "", Lines0),
+    exclude(==(""), Lines0, Lines),
+    assertion(length(Lines, 1)),
+    Lines = [Line],
+    assertion(sub_string(Line, _, _, _, "more than the 50,000,000")).
+
+%   The full paper setting takes far longer than a tenth of a second on
+%   any machine; the limit stops it with one sentence.
+test(experiment_time_limit) :-
+    cli_run([experiment, success, '--time-limit', '0.1', '--no-progress'],
+            Status, _, Err),
+    assertion(Status =:= 2),
+    assertion(sub_string(Err, _, _, _, "time limit of 0.1 s")).
+
+test(solve_time_limit_bad_value) :-
+    cli_run([solve, '--initial', '1,2', '--goal', 'S,S', '--time-limit', '0'],
+            Status, _, Err),
+    assertion(Status =:= 2),
+    assertion(sub_string(Err, _, _, _, "--time-limit must be a positive")).
+
+test(solve_time_limit_not_hit) :-
+    cli_run([solve, '--initial', '7,2,0,11,6', '--goal', 'S,S,M,M,S',
+             '--planner', optimal, '--time-limit', '60', '--format', json],
+            Status, Out, _),
+    assertion(Status =:= 0),
+    assertion(sub_string(Out, _, _, _, "\"reached\":true")).
+
+test(solve_closest_refused_beyond_limit) :-
+    length(Cs, 70),
+    maplist(=(1), Cs),
+    atomic_list_concat(Cs, ',', Initial),
+    length(Gs, 70),
+    maplist(=('L'), Gs),
+    atomic_list_concat(Gs, ',', Goal),
+    cli_run([solve, '--initial', Initial, '--goal', Goal, '--planner', optimal],
+            Status, _, Err),
+    assertion(Status =:= 2),
+    assertion(sub_string(Err, _, _, _, "at most 64 columns")).
+
+:- end_tests(cli_limits).
