@@ -1,64 +1,116 @@
-/*  Benchmark of the optimal planner.
+/*  Benchmark of the optimal planner over 10^2 .. 10^6 columns.
 
-    swipl -p library=prolog bench/bench_optimal.pl
+    swipl -p library=prolog bench/bench_optimal.pl [--max 1000000]
 
-    Times optimal_plan/6 on 10, 1,000, 10,000 and 100,000 columns of
-    random observed qualities and goals on the paper's scale (median of
-    several runs, CPU seconds) and prints a table.
+    Each size runs in a process of its own (so that its peak memory is
+    its own) and prints one row: the CPU seconds of optimal_plan/6 alone
+    (planning, not the replay or the world), the moves, the method, and
+    the growth of the process's peak resident memory during planning
+    (VmHWM of /proc/self/status), in all and per column.  Cases:
+
+      permutation  random counts 0..12 observed, the goal a random
+                   permutation of the observed qualities (seeded)
+      absorbing    every column seen large, goal small (blocks must be
+                   destroyed at the top of one column)
+      closest      random qualities seen, the goal one quality higher:
+                   the believed blocks cannot reach it, the closest
+                   situation (refused beyond 64 columns)
+
+    Figures, not assertions.
 */
 
 :- initialization(main, main).
 
 :- use_module(library(lists)).
 :- use_module(library(apply)).
+:- use_module(library(yall)).
+:- use_module(library(random)).
+:- use_module(library(process)).
+:- use_module(library(readutil)).
+:- use_module(library(main)).
 :- use_module(library(qgolog/qbelief/scale)).
 :- use_module(library(qgolog/blocks/optimal)).
 
-main :-
-    paper_scale(Scale),
-    scale_quality_names(Scale, Names),
-    format("~w~t~12|~w~t~24|~w~t~36|~w~t~48|~w~n",
-           [columns, 'median s', moves, reached, method]),
-    forall(member(N-Runs, [10-9, 1000-7, 10000-5, 100000-3]),
-           bench_row(Scale, Names, N, Runs)),
-    format("~nEvery column seen large, goal small (one absorbing column):~n"),
-    forall(member(N-Runs, [10000-5, 100000-3]),
-           uniform_row(Scale, N, Runs)).
+opt_type(max,  max,  integer).
+opt_type(case, case, atom).
+opt_type(size, size, integer).
 
-uniform_row(Scale, N, Runs) :-
+main(Argv) :-
+    argv_options(Argv, _, Options, []),
+    (   option(size(N), Options)
+    ->  option(case(Case), Options, permutation),
+        one_row(Case, N)
+    ;   option(max(Max), Options, 1_000_000),
+        format("~w~t~13|~w~t~23|~w~t~33|~w~t~45|~w~t~57|~w~t~71|~w~n",
+               [case, columns, 'plan s', moves, method, 'peak MB', 'bytes/col']),
+        forall(( member(Case, [permutation, absorbing]),
+                 member(N, [100, 1000, 10000, 100000, 1000000]),
+                 N =< Max ),
+               child_row(Case, N)),
+        forall(member(N, [10, 20, 40, 64]),
+               child_row(closest, N))
+    ).
+
+child_row(Case, N) :-
+    source_file(user:main(_), File),
+    process_create(path(swipl),
+                   ['-p', 'library=prolog', File, '--case', Case, '--size', N],
+                   [stdout(pipe(Out)), process(Pid)]),
+    read_string(Out, _, Text),
+    close(Out),
+    process_wait(Pid, _),
+    format("~s", [Text]),
+    flush_output.
+
+one_row(Case, N) :-
+    paper_scale(Scale),
+    case_input(Case, Scale, N, Observed, Goal),
+    garbage_collect,
+    peak_rss(Peak0),
+    statistics(cputime, T0),
+    optimal_plan(Scale, Observed, Goal, Plan, _, Method),
+    statistics(cputime, T1),
+    peak_rss(Peak1),
+    Time is T1 - T0,
+    length(Plan, Moves),
+    Bytes is max(0, Peak1 - Peak0),
+    MB is Bytes / 1.0e6,
+    PerColumn is Bytes / N,
+    format("~w~t~13|~D~t~23|~3f~t~33|~D~t~45|~w~t~57|~1f~t~71|~0f~n",
+           [Case, N, Time, Moves, Method, MB, PerColumn]).
+
+case_input(permutation, Scale, N, Observed, Goal) :-
+    set_random(seed(N)),
+    length(Counts, N),
+    maplist([C]>>random_between(0, 12, C), Counts),
+    maplist(count_quality(Scale), Counts, Observed),
+    random_permutation(Observed, Goal).
+case_input(absorbing, _, N, Observed, Goal) :-
     length(Observed, N),
     maplist(=(large), Observed),
     length(Goal, N),
-    maplist(=(small), Goal),
-    numlist(1, Runs, Is),
-    maplist(timed_run(Scale, Observed, Goal), Is, Times, Results),
-    report_row(N, Runs, Times, Results).
-
-bench_row(Scale, Names, N, Runs) :-
+    maplist(=(small), Goal).
+case_input(closest, Scale, N, Observed, Goal) :-
     set_random(seed(N)),
+    scale_quality_names(Scale, Names),
     length(Observed, N),
-    maplist(random_quality(Names), Observed),
-    length(Goal, N),
-    maplist(random_quality(Names), Goal),
-    numlist(1, Runs, Is),
-    maplist(timed_run(Scale, Observed, Goal), Is, Times, Results),
-    report_row(N, Runs, Times, Results).
+    maplist({Names}/[Q]>>random_member(Q, Names), Observed),
+    maplist(one_higher(Names), Observed, Goal).
 
-report_row(N, Runs, Times, Results) :-
-    msort(Times, Sorted),
-    Mid is Runs // 2,
-    nth0(Mid, Sorted, Median),
-    Results = [r(Moves, Reached, Method)|_],
-    format("~D~t~12|~4f~t~24|~D~t~36|~w~t~48|~w~n",
-           [N, Median, Moves, Reached, Method]).
+one_higher(Names, Q, G) :-
+    nth0(I, Names, Q),
+    length(Names, K),
+    J is min(K - 1, I + 1),
+    nth0(J, Names, G).
 
-random_quality(Names, Q) :-
-    random_member(Q, Names).
-
-timed_run(Scale, Observed, Goal, _, Time, r(Moves, Reached, Method)) :-
-    garbage_collect,
-    statistics(cputime, T0),
-    optimal_plan(Scale, Observed, Goal, Plan, Reached, Method),
-    statistics(cputime, T1),
-    Time is T1 - T0,
-    length(Plan, Moves).
+%   The peak resident memory of this process so far, in bytes.
+peak_rss(Bytes) :-
+    read_file_to_string('/proc/self/status', Text, []),
+    split_string(Text, "\n", "", Lines),
+    member(Line, Lines),
+    string_concat("VmHWM:", Rest, Line),
+    !,
+    split_string(Rest, " \t", " \t", Parts),
+    exclude(==(""), Parts, [KB|_]),
+    number_string(K, KB),
+    Bytes is K * 1024.
