@@ -176,7 +176,46 @@ add_suffix(Options, [Next|Rest], [Table, Next|Rest]) :-
               either(A1, A2, A)
             ),
             Pairs),
-    cheapest_per_key(Pairs, Table).
+    cheapest_per_key(Pairs, Table0),
+    absorbing_front(Table0, none, Table).
+
+%   Entries of choices with a word that absorbs (Abs = yes) are only
+%   ever read as the best key for a sum at most some bound
+%   (bound_at_most/3), and adding the same column's entry keeps the
+%   order of keys.  So an entry, absorbing or not, whose sum is larger
+%   than or equal to an absorbing entry's and whose key is no better
+%   never changes a bound: drop it, so that the next column's product
+%   is smaller.  Table is sorted by Sum-Abs (at most one entry each).
+absorbing_front(Table, Best0, Front) :-
+    (   Table == []
+    ->  Front = []
+    ;   Table = [(S-_)-_|_],
+        same_sum(Table, S, No, Yes, Rest),
+        (   Yes = yes(KY), ( Best0 == none ; KY @< Best0 )
+        ->  Best = KY
+        ;   Best = Best0
+        ),
+        (   No = no(KN), ( Best == none ; \+ Best @=< KN )
+        ->  Front = [(S-no)-KN|Front1]
+        ;   Front = Front1
+        ),
+        (   Yes = yes(KY), Best == KY, Best \== Best0
+        ->  Front1 = [(S-yes)-KY|Front2]
+        ;   Front1 = Front2
+        ),
+        absorbing_front(Rest, Best, Front2)
+    ).
+
+same_sum([(S1-A)-K|Es], S, No, Yes, Rest) :-
+    S1 == S,
+    !,
+    (   A == no
+    ->  No = no(K),
+        same_sum(Es, S, _, Yes, Rest)
+    ;   Yes = yes(K),
+        same_sum(Es, S, No, _, Rest)
+    ).
+same_sum(Es, _, none, none, Es).
 
 either(no, no, no) :- !.
 either(_, _, yes).
