@@ -38,6 +38,7 @@ on random cases on many scales.
 :- use_module(library(apply)).
 :- use_module(library(assoc)).
 :- use_module(library(aggregate)).
+:- use_module(library(pairs)).
 :- use_module(library(qgolog/qbelief/paper)).
 :- use_module(library(qgolog/blocks/belief_table)).
 
@@ -65,7 +66,11 @@ table_lower_bound(table(Trans, Close), Goal, Bs0, k(F, D, L),
     aggregate_all(max(P), member(pb(P, _), Beliefs), Top),
     memberchk(pb(Top, TopMain), Beliefs),
     shortest(Trans, pb(Top, TopMain), 1, 1, FromTop),
-    maplist(column_metrics(Trans, Close, Top-FromTop), Goal, Bs0, Metrics),
+    pairs_keys_values(Types, Goal, Bs0),
+    sort(Types, Distinct),
+    maplist(type_metrics(Trans, Close, Top-FromTop), Distinct, TypeMetrics),
+    list_to_assoc(TypeMetrics, MetricsOf),
+    maplist(type_lookup(MetricsOf), Types, Metrics),
     absorbing_floor(Top, Bs0, Metrics, Least),
     relaxed_best(Metrics, Least, k(F, D, L)).
 
@@ -88,6 +93,13 @@ lowest_position(pb(P0, _), Ms, Lowest) :-
 
 add_position(pb(P, _), S0, S) :-
     S is S0 + P.
+
+%   Columns of one type (goal and belief) have the same metrics.
+type_metrics(Trans, Close, TopFrom, G-B0, (G-B0)-Metrics) :-
+    column_metrics(Trans, Close, TopFrom, G, B0, Metrics).
+
+type_lookup(MetricsOf, Type, Metrics) :-
+    get_assoc(Type, MetricsOf, Metrics).
 
 %   m(F, D, Change, MinTakes, MinPuts, MinLength, ViaTop) for every
 %   belief the column can reach: its closeness, its change of position,

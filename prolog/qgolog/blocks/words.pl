@@ -75,7 +75,11 @@ words_plan(Scale, Observed, Goal, Plan, Key) :-
     maplist(observed_belief(Scale), Observed, Bs0),
     belief_table(Scale, Goal, Bs0, Table),
     table_lower_bound(Table, Goal, Bs0, Bound1, Relaxed),
-    maplist(column_options(Table), Goal, Bs0, OptLists),
+    pairs_keys_values(Types, Goal, Bs0),
+    sort(Types, Distinct),
+    maplist(type_options(Table), Distinct, TypeOptions),
+    list_to_assoc(TypeOptions, OptionsOf),
+    maplist(type_options_lookup(OptionsOf), Types, OptLists),
     suffix_bounds(OptLists, Bounds),
     length(Bs0, N),
     numlist(1, N, Is),
@@ -95,6 +99,13 @@ words_plan(Scale, Observed, Goal, Plan, Key) :-
 %   ---------------------------------------------------------------
 %   Options of one column
 %   ---------------------------------------------------------------
+
+%   Columns of one type (goal and belief) have the same options.
+type_options(Table, G-B0, (G-B0)-Options) :-
+    column_options(Table, G, B0, Options).
+
+type_options_lookup(OptionsOf, Type, Options) :-
+    get_assoc(Type, OptionsOf, Options).
 
 %   o(F, D, T, P, Abs, Shape): the word's end has closeness F-D, it has
 %   T takes and P puts (before extra absorbed puts); Abs = yes when the
