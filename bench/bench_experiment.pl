@@ -1,21 +1,23 @@
 /*  Benchmark of the success experiment on the paper's setting.
 
     swipl -p library=prolog bench/bench_experiment.pl [--sample N]
-                                 [--pairs M] [--jobs J] [--full]
+                                 [--jobs J] [--full]
 
-    The experiment plans once per multiset of (observed, goal) column
-    types (15,504 in the paper's setting, 5 columns, 0..12, width 4) and
-    then counts every (observation, goal) pair's true outcomes (1,048,576
-    plans).  This times both on one thread: the optimal planner on N of
-    the multisets (default 300, evenly spread over their sorted list) and
-    the exact counting on M pairs (default 2,000, evenly spread), and
-    projects the full setting on J jobs (default 2).  With --full it also
-    runs the full setting and prints the actual time and the figures.
+    With the default planner and every goal the experiment plans and
+    counts once per multiset of (observed, goal) column types (15,504 in
+    the paper's setting, 5 columns, 0..12, width 4), weighted by the
+    number of (observation, goal) pairs it stands for.  This times that
+    work (optimal_plan/6 and the weighted counting of one multiset) on N
+    of the multisets (default 500, evenly spread over their sorted list)
+    on one thread, per method of the optimal planner, and projects the
+    full setting's CPU time and its wall time on J jobs (default 2).
+    With --full it also runs the full setting and prints its wall and
+    CPU time (other processes on the machine lengthen the wall time, not
+    the CPU time) and the figures.
 */
 
 :- use_module(library(qgolog/experiments/success)).
 :- use_module(library(qgolog/experiments/setting)).
-:- use_module(library(qgolog/experiments/count)).
 :- use_module(library(qgolog/experiments/report)).
 :- use_module(library(qgolog/blocks/optimal)).
 :- use_module(library(main)).
@@ -26,73 +28,64 @@
 :- initialization(main, main).
 
 opt_type(sample, sample, integer).
-opt_type(pairs,  pairs,  integer).
 opt_type(full,   full,   boolean).
 opt_type(jobs,   jobs,   integer).
 
 main(Argv) :-
     argv_options(Argv, _, Options, []),
-    option(sample(N), Options, 300),
-    option(pairs(M), Options, 2000),
+    option(sample(N), Options, 500),
     option(jobs(Jobs), Options, 2),
     experiment_setting([jobs(Jobs)], Setting),
     Scale = Setting.scale,
-    setting_observations(Setting, Os),
-    setting_goals(Setting, Gs),
-    length(Os, NO),
-    length(Gs, NG),
-    Pairs is NO * NG,
-    findall(K, ( member(O, Os), member(G, Gs), multiset_key(O, G, K) ), Ks0),
-    sort(Ks0, Keys),
+    Names = Setting.qualities,
+    findall(O-G, ( member(O, Names), member(G, Names) ), Types0),
+    msort(Types0, Types),
+    findall(K, qgolog_experiment_success:type_multiset(5, Types, K), Keys),
     length(Keys, NK),
-    spread(Keys, N, KeySample),
-    length(KeySample, NS),
+    spread(Keys, N, Sample),
+    length(Sample, NS),
     format("Paper setting: 5 columns, 0..12, width 4; optimal planner; 1 thread.~n"),
-    statistics(cputime, C0),
-    forall(member(K, KeySample), plan_multiset(Scale, K)),
-    statistics(cputime, C1),
-    TPlan is C1 - C0,
-    PerPlan is TPlan / max(NS, 1),
-    format("  planning ~D of ~D multisets: ~2f s, ~1f ms each, ~0f plans/s~n",
-           [NS, NK, TPlan, 1000 * PerPlan, NS / max(TPlan, 1.0e-6)]),
-    findall(O-G, ( member(O, Os), member(G, Gs) ), AllPairs),
-    spread(AllPairs, M, PairSample),
-    length(PairSample, NP),
-    maplist(planned_pair(Scale), PairSample, Planned),
-    statistics(cputime, C2),
-    forall(member(p(O, G, Plan), Planned),
-           ( quality_box(Scale, O, Boxes),
-             quality_box(Scale, G, GBoxes),
-             plan_counts(Boxes, GBoxes, Plan, _)
+    maplist(timed_key(Scale), Sample, Timed),
+    pairs_keys_values(Timed, Methods, Times),
+    sum_list(Times, Total),
+    msort(Methods, Ms),
+    clumped(Ms, Counts),
+    forall(member(M-C, Counts),
+           ( aggregate_all(sum(T), member(M-T, Timed), TM),
+             aggregate_all(max(T), member(M-T, Timed), Max),
+             format("  ~w~t~14|~D multisets~t~32|~2f s~t~42|mean ~1f ms~t~58|max ~1f ms~n",
+                    [M, C, TM, 1000 * TM / C, 1000 * Max])
            )),
-    statistics(cputime, C3),
-    TCount is C3 - C2,
-    PerCount is TCount / max(NP, 1),
-    format("  counting ~D of ~D pairs: ~2f s, ~0f us each~n",
-           [NP, Pairs, TCount, 1.0e6 * PerCount]),
-    Projected is (NK * PerPlan + Pairs * PerCount) / Jobs,
-    format("  projected full setting on ~w jobs: ~1f s (~1f min): planning ~1f s, counting ~1f s~n",
-           [Jobs, Projected, Projected / 60, NK * PerPlan / Jobs,
-            Pairs * PerCount / Jobs]),
+    PerKey is Total / max(NS, 1),
+    CPU is NK * PerKey,
+    format("  ~D of ~D multisets planned and counted: ~2f s, ~1f ms each~n",
+           [NS, NK, Total, 1000 * PerKey]),
+    format("  projected full setting: ~0f s of CPU, ~0f s (~1f min) wall on ~w free cores~n",
+           [CPU, CPU / Jobs, CPU / Jobs / 60, Jobs]),
     (   option(full(true), Options)
-    ->  success_experiment(Setting, [progress(true)], Result),
-        format("  actual full setting on ~w jobs: ~1f s (~1f min)~n~n",
-               [Jobs, Result.seconds, Result.seconds / 60]),
+    ->  statistics(cputime, C0),
+        success_experiment(Setting, [progress(true)], Result),
+        statistics(cputime, C1),
+        CPUFull is C1 - C0,
+        format("  actual full setting on ~w jobs: ~1f s wall, ~1f s CPU~n~n",
+               [Jobs, Result.seconds, CPUFull]),
         success_report(text, Result, current_output)
     ;   true
     ).
 
-%   The sorted observed-goal column types of a pair.
-multiset_key(O, G, Key) :-
-    pairs_keys_values(Pairs, O, G),
-    msort(Pairs, Key).
-
-plan_multiset(Scale, Key) :-
+%   The CPU time of one multiset's plan and weighted counts, and the
+%   optimal planner's method for it.
+timed_key(Scale, Key, Method-Time) :-
     pairs_keys_values(Key, O, G),
-    optimal_plan(Scale, O, G, _, _).
-
-planned_pair(Scale, O-G, p(O, G, Plan)) :-
-    optimal_plan(Scale, O, G, Plan, _).
+    optimal_plan(Scale, O, G, _, _, Method),
+    length(Key, C),
+    length(Zeros, C),
+    maplist(=(0), Zeros),
+    Acc0 = acc(0, counts(0, 0, Zeros, 0, 0), 0, 0, 0),
+    statistics(cputime, T0),
+    qgolog_experiment_success:key_acc(Scale, Key, Acc0, _),
+    statistics(cputime, T1),
+    Time is T1 - T0.
 
 %   At most N elements of List, evenly spread.
 spread(List, N, Sample) :-
