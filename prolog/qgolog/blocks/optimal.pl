@@ -388,11 +388,20 @@ absorbing_plan(Cols, Plan) :-
 type_totals(Cols, Types, Totals) :-
     findall(Prof-I, member(c(I, _, _, Prof), Cols), Pairs0),
     sort(1, @<, Pairs0, Types),
-    foldl(add_totals, Cols, t(0,0,0,0,0), Totals).
+    profile_counts(Cols, Counts),
+    foldl(add_totals, Counts, t(0,0,0,0,0), Totals).
 
-add_totals(c(_, _, _, Prof), T0, T) :-
-    profile_totals(Prof, PT),
-    totals_plus(T0, PT, T).
+%   Each distinct profile with its number of columns (columns of one
+%   type add the same totals).
+profile_counts(Cols, Counts) :-
+    findall(Prof, member(c(_, _, _, Prof), Cols), Profs0),
+    msort(Profs0, Profs),
+    clumped(Profs, Counts).
+
+add_totals(Prof-N, T0, T) :-
+    profile_totals(Prof, t(A,B,C,D,E)),
+    A1 is N*A, B1 is N*B, C1 is N*C, D1 is N*D, E1 is N*E,
+    totals_plus(T0, t(A1,B1,C1,D1,E1), T).
 
 profile_totals(prof(Lo, Hi, Cap, _, _, _, _), t(FP, FM, U, V, Cap)) :-
     FP is max(Lo, 0),
@@ -420,7 +429,8 @@ absorbing_construct(Cols, X, R, M, Plan) :-
     exclude(column_index(X), Cols, Others),
     maplist(initial_change, Others, D0s),
     sum_changes(D0s, FP, FM),
-    foldl(profile_up_room, Others, 0, U),
+    profile_counts(Others, OtherCounts),
+    foldl(profile_up_room, OtherCounts, 0, U),
     P is max(FP, min(M, FP + U)),
     W1 is P - FP,
     foldl(raise_change(nonneg), Others, D0s, D1s, W1, W2),
@@ -437,25 +447,33 @@ absorbing_construct(Cols, X, R, M, Plan) :-
     K is NT - O,
     O >= 0,
     K >= R,
-    length(Phase1, K),
-    append(Phase1, Rest, Takes),
-    length(Direct, O),
-    append(Direct, Phase2, Puts),
-    maplist(move_to(X), Phase1, Moves1),
-    pair_moves(Rest, Direct, Moves15),
-    maplist(move_from(X), Phase2, Moves2),
-    append([Moves1, Moves15, Moves2], Plan).
+    phase_one(K, Takes, Puts, X, Plan).
+
+%   The first K takes go to X (phase 1), the other takes pair with the
+%   first puts (there are O of each), and X gives the remaining puts
+%   (phase 2); one pass, no intermediate lists.
+phase_one(K, Takes, Puts, X, Plan) :-
+    (   K =:= 0
+    ->  phase_pairs(Takes, Puts, X, Plan)
+    ;   Takes = [I|Takes1],
+        Plan = [move(I, X)|Plan1],
+        K1 is K - 1,
+        phase_one(K1, Takes1, Puts, X, Plan1)
+    ).
+
+phase_pairs([], Puts, X, Plan) :-
+    maplist(move_from(X), Puts, Plan).
+phase_pairs([I|Is], [J|Js], X, [move(I, J)|Plan]) :-
+    phase_pairs(Is, Js, X, Plan).
 
 column_index(X, c(I, _, _, _)) :-
     I =:= X.
 
-move_to(X, I, move(I, X)).
-
 move_from(X, J, move(X, J)).
 
-profile_up_room(c(_, _, _, Prof), U0, U) :-
+profile_up_room(Prof-N, U0, U) :-
     profile_totals(Prof, t(_, _, U1, _, _)),
-    U is U0 + U1.
+    U is U0 + N * U1.
 
 lend(c(_, _, _, prof(_, _, Cap, _, _, _, _)), D, L, W0, W) :-
     L is min(W0, Cap - max(0, -D)),
