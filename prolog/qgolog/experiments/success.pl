@@ -337,14 +337,17 @@ multiset_counts(Setting, Progress, Acc, optimal(Scale)) :-
     findall(Key, type_multiset(Columns, Types, Key), Keys),
     length(Keys, NK),
     (   Progress == true
-    ->  format(user_error, "planning and counting ~D distinct column multisets~n",
-               [NK])
-    ;   true
+    ->  format(user_error, "planning and counting ~D distinct column multisets (one plan each)~n",
+               [NK]),
+        get_time(T0),
+        progress_start(NK, T0, Queue, Printer)
+    ;   Queue = none
     ),
-    Size is max(1, NK // 20),
-    chunks_of(Keys, Size, KeyChunks),
-    foldl(key_chunk_acc(Scale, Columns, Jobs, Progress, NK), KeyChunks, Accs,
-          0, _),
+    Parts is 50 * Jobs,
+    dealt(Keys, Parts, Hands),
+    maplist(hand_goal(Scale, Columns, Queue), Hands, Accs, Work),
+    call_cleanup(concurrent(Jobs, Work, []),
+                 progress_stop(Queue, Printer)),
     empty_acc(Columns, Acc0),
     foldl(acc_sum, Accs, Acc0, Acc).
 
@@ -360,24 +363,10 @@ type_multiset(K, [T|Ts], Key) :-
     ;   type_multiset(K, Ts, Key)
     ).
 
-key_chunk_acc(Scale, Columns, Jobs, Progress, NK, Keys, Acc, Done0, Done) :-
-    Parts is 4 * Jobs,
-    dealt(Keys, Parts, Hands),
-    maplist(hand_goal(Scale, Columns), Hands, HandAccs, Work),
-    concurrent(Jobs, Work, []),
-    empty_acc(Columns, Acc0),
-    foldl(acc_sum, HandAccs, Acc0, Acc),
-    length(Keys, N),
-    Done is Done0 + N,
-    (   Progress == true
-    ->  Percent is 100 * Done // NK,
-        format(user_error, "planned and counted ~D of ~D multisets (~w%)~n",
-               [Done, NK, Percent])
-    ;   true
-    ).
-
 %   dealt(+List, +N, -Hands): List dealt round-robin into N hands, so
-%   that the slow keys (they come in runs) are spread over the threads.
+%   that the slow keys (they come in runs) are spread over the hands;
+%   the threads take the hands one by one (concurrent/3), so that none
+%   waits for another before the end.
 dealt(List, N, Hands) :-
     length(Hands0, N),
     maplist(=([]), Hands0),
@@ -389,16 +378,19 @@ deal_one(N, X, Hands0-I, Hands-I1) :-
     nth0(I, Hands, [X|H0], Rest),
     I1 is (I + 1) mod N.
 
-hand_goal(Scale, Columns, Keys, Acc,
-          qgolog_experiment_success:hand_acc(Scale, Columns, Keys, Acc)).
+hand_goal(Scale, Columns, Queue, Keys, Acc,
+          qgolog_experiment_success:hand_acc(Scale, Columns, Queue, Keys, Acc)).
 
-%!  hand_acc(+Scale, +Columns, +Keys, -Acc) is det.
+%!  hand_acc(+Scale, +Columns, +Queue, +Keys, -Acc) is det.
 %
-%   The weighted counts of a list of multisets (run in a worker thread).
+%   The weighted counts of a list of multisets (run in a worker thread);
+%   tells the progress Queue (or `none`) how many are done.
 
-hand_acc(Scale, Columns, Keys, Acc) :-
+hand_acc(Scale, Columns, Queue, Keys, Acc) :-
     empty_acc(Columns, Acc0),
-    foldl(key_acc(Scale), Keys, Acc0, Acc).
+    foldl(key_acc(Scale), Keys, Acc0, Acc),
+    length(Keys, N),
+    progress_done(Queue, N).
 
 key_acc(Scale, Key, Acc0, Acc) :-
     canonical_columns(Key, Observed, Goal),
