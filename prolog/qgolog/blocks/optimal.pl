@@ -83,6 +83,13 @@ answers at once.
 optimal_plan/6 also returns the Method used: monotone, absorbing,
 words, search or stuck.
 
+**Sizes.**  Shapes 1 and 3 take time and memory linear in the columns
+(bench/bench_optimal.pl: 100,000 columns in under a second, 1,000,000
+in 5-10 s).  The words solver grows quadratically with the columns and
+the exact search exponentially, so a scenario that needs them is refused
+up front beyond 64 columns (words) or 8 columns (search), with an error
+naming the limit.
+
     ?- paper_scale(S), optimal_plan(S, [small,zero,small,large,small],
                                      [small,zero,zero,small,small], P, R),
        length(P, N).
