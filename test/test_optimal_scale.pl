@@ -243,10 +243,14 @@ test(experiment_columns_100_refused) :-
 %   The full paper setting takes far longer than a tenth of a second on
 %   any machine; the limit stops it with one sentence.
 test(experiment_time_limit) :-
+    findall(T, thread_property(T, status(_)), Before),
     cli_run([experiment, success, '--time-limit', '0.1', '--no-progress'],
             Status, _, Err),
     assertion(Status =:= 2),
-    assertion(sub_string(Err, _, _, _, "time limit of 0.1 s")).
+    assertion(sub_string(Err, _, _, _, "time limit of 0.1 s")),
+    % the worker threads are stopped and joined, none is left running
+    findall(T, thread_property(T, status(_)), After),
+    assertion(After == Before).
 
 test(solve_time_limit_bad_value) :-
     cli_run([solve, '--initial', '1,2', '--goal', 'S,S', '--time-limit', '0'],
