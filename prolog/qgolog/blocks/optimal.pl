@@ -83,6 +83,13 @@ answers at once.
 optimal_plan/6 also returns the Method used: monotone, absorbing,
 words, search or stuck.
 
+**Sizes.**  Shapes 1 and 3 take time and memory linear in the columns
+(bench/bench_optimal.pl: 100,000 columns in under a second, 1,000,000
+in 5-10 s).  The words solver grows quadratically with the columns and
+the exact search exponentially, so a scenario that needs them is refused
+up front beyond 64 columns (words) or 8 columns (search), with an error
+naming the limit.
+
     ?- paper_scale(S), optimal_plan(S, [small,zero,small,large,small],
                                      [small,zero,zero,small,small], P, R),
        length(P, N).
@@ -116,6 +123,10 @@ words, search or stuck.
 %   @error qgolog(unknown_quality(Q, Names)) for a quality not on Scale.
 %   @error qgolog(not_paper_scale(Name, Why)) for a scale unfit for the
 %          paper model.
+%   @error qgolog(optimal_limit(Stage, N, Max)) when the scenario's N
+%          columns are more than the Max that the words solver (Stage =
+%          `words`, 64) or the exact search (`search`, 8) takes on; goals
+%          reached by monotone or absorbing plans have no limit.
 
 optimal_plan(Scale, Observed, Goal, Plan, Reached) :-
     optimal_plan(Scale, Observed, Goal, Plan, Reached, _).
@@ -168,6 +179,10 @@ optimal_plan_(Scale, Observed, Goal, Plan, Reached, Method) :-
     ->  Reached = true, Method = absorbing
     ;   \+ ( member(c(_, _, B0, _), Cols), take_possible(Scale, B0) )
     ->  Plan = [], Reached = false, Method = stuck
+    ;   length(Cols, N),
+        words_column_limit(MaxWords),
+        N > MaxWords
+    ->  throw(error(qgolog(optimal_limit(words, N, MaxWords)), _))
     ;   words_plan(Scale, Observed, Goal, Plan0, k(F, _, _))
     ->  Plan = Plan0,
         (   F =:= 0
@@ -175,9 +190,30 @@ optimal_plan_(Scale, Observed, Goal, Plan, Reached, Method) :-
         ;   Reached = false
         ),
         Method = words
+    ;   length(Cols, N),
+        search_column_limit(MaxSearch),
+        N > MaxSearch
+    ->  throw(error(qgolog(optimal_limit(search, N, MaxSearch)), _))
     ;   reduced_search(Scale, Observed, Goal, Plan, Reached),
         Method = search
     ).
+
+%   The sizes the optimal planner takes on.  Monotone and absorbing
+%   plans (the goals the believed blocks reach with at most one column
+%   absorbing at the top) are linear in the columns and have no limit.
+%   The words solver (closest situations and several absorbing columns)
+%   grows quadratically with the columns (40 columns about 1 s, 100
+%   about 10 s); the exact search, when no plan of words meets the lower
+%   bound, exponentially (5 columns up to seconds).
+words_column_limit(64).
+search_column_limit(8).
+
+prolog:message(error(qgolog(optimal_limit(words, N, Max)), _)) -->
+    [ 'The optimal planner answers a goal that no plan with at most one absorbing column reaches (the closest situation) for at most ~D columns, and this scenario has ~D: its proof of optimality grows quadratically with the columns.'-
+      [Max, N] ].
+prolog:message(error(qgolog(optimal_limit(search, N, Max)), _)) -->
+    [ 'The optimal planner needs its exact search of the joint beliefs here, which it does for at most ~D columns, and this scenario has ~D: that search grows exponentially with the columns.'-
+      [Max, N] ].
 
 %   ---------------------------------------------------------------
 %   Column profiles, computed with the model once per type
@@ -359,11 +395,20 @@ absorbing_plan(Cols, Plan) :-
 type_totals(Cols, Types, Totals) :-
     findall(Prof-I, member(c(I, _, _, Prof), Cols), Pairs0),
     sort(1, @<, Pairs0, Types),
-    foldl(add_totals, Cols, t(0,0,0,0,0), Totals).
+    profile_counts(Cols, Counts),
+    foldl(add_totals, Counts, t(0,0,0,0,0), Totals).
 
-add_totals(c(_, _, _, Prof), T0, T) :-
-    profile_totals(Prof, PT),
-    totals_plus(T0, PT, T).
+%   Each distinct profile with its number of columns (columns of one
+%   type add the same totals).
+profile_counts(Cols, Counts) :-
+    findall(Prof, member(c(_, _, _, Prof), Cols), Profs0),
+    msort(Profs0, Profs),
+    clumped(Profs, Counts).
+
+add_totals(Prof-N, T0, T) :-
+    profile_totals(Prof, t(A,B,C,D,E)),
+    A1 is N*A, B1 is N*B, C1 is N*C, D1 is N*D, E1 is N*E,
+    totals_plus(T0, t(A1,B1,C1,D1,E1), T).
 
 profile_totals(prof(Lo, Hi, Cap, _, _, _, _), t(FP, FM, U, V, Cap)) :-
     FP is max(Lo, 0),
@@ -391,7 +436,8 @@ absorbing_construct(Cols, X, R, M, Plan) :-
     exclude(column_index(X), Cols, Others),
     maplist(initial_change, Others, D0s),
     sum_changes(D0s, FP, FM),
-    foldl(profile_up_room, Others, 0, U),
+    profile_counts(Others, OtherCounts),
+    foldl(profile_up_room, OtherCounts, 0, U),
     P is max(FP, min(M, FP + U)),
     W1 is P - FP,
     foldl(raise_change(nonneg), Others, D0s, D1s, W1, W2),
@@ -408,25 +454,33 @@ absorbing_construct(Cols, X, R, M, Plan) :-
     K is NT - O,
     O >= 0,
     K >= R,
-    length(Phase1, K),
-    append(Phase1, Rest, Takes),
-    length(Direct, O),
-    append(Direct, Phase2, Puts),
-    maplist(move_to(X), Phase1, Moves1),
-    pair_moves(Rest, Direct, Moves15),
-    maplist(move_from(X), Phase2, Moves2),
-    append([Moves1, Moves15, Moves2], Plan).
+    phase_one(K, Takes, Puts, X, Plan).
+
+%   The first K takes go to X (phase 1), the other takes pair with the
+%   first puts (there are O of each), and X gives the remaining puts
+%   (phase 2); one pass, no intermediate lists.
+phase_one(K, Takes, Puts, X, Plan) :-
+    (   K =:= 0
+    ->  phase_pairs(Takes, Puts, X, Plan)
+    ;   Takes = [I|Takes1],
+        Plan = [move(I, X)|Plan1],
+        K1 is K - 1,
+        phase_one(K1, Takes1, Puts, X, Plan1)
+    ).
+
+phase_pairs([], Puts, X, Plan) :-
+    maplist(move_from(X), Puts, Plan).
+phase_pairs([I|Is], [J|Js], X, [move(I, J)|Plan]) :-
+    phase_pairs(Is, Js, X, Plan).
 
 column_index(X, c(I, _, _, _)) :-
     I =:= X.
 
-move_to(X, I, move(I, X)).
-
 move_from(X, J, move(X, J)).
 
-profile_up_room(c(_, _, _, Prof), U0, U) :-
+profile_up_room(Prof-N, U0, U) :-
     profile_totals(Prof, t(_, _, U1, _, _)),
-    U is U0 + U1.
+    U is U0 + N * U1.
 
 lend(c(_, _, _, prof(_, _, Cap, _, _, _, _)), D, L, W0, W) :-
     L is min(W0, Cap - max(0, -D)),
@@ -448,15 +502,17 @@ loan_letters(c(I, _, _, _), D, E, T0-P0, T-P) :-
 reduced_search(Scale, Observed, Goal, Plan, Reached) :-
     maplist(observed_belief(Scale), Observed, Bs0),
     belief_table(Scale, Goal, Bs0, Table),
-    state_key(Goal, Bs0, Key0),
-    table_closeness(Table, Goal, Bs0, 0, C0),
+    coded_table(Table, Goal, Bs0, Coded, Codes0),
+    codes_closeness(Coded, Codes0, 0, C0),
+    Coded = coded(_, _, _, Base),
+    codes_key(Base, Codes0, Key0),
     list_to_assoc([Key0-true], Vis0),
     closeness_lower_bound(Scale, Observed, Goal, Bound),
     (   C0 = k(0, _, _)
     ->  Plan = [], Reached = true
     ;   C0 = k(F0, D0, _), F0-D0 @=< Bound
     ->  Plan = [], Reached = false
-    ;   search_levels([Bs0-[]], [], Table-Bound, Goal, 0, Vis0,
+    ;   search_levels([Codes0-[]], [], Coded-Bound, 0, Vis0,
                       best(C0, []), Plan, Reached)
     ).
 
@@ -471,69 +527,148 @@ reduced_search(Scale, Observed, Goal, Plan, Reached) :-
 closeness_lower_bound(Scale, Observed, Goal, F-D) :-
     plan_lower_bound(Scale, Observed, Goal, k(F, D, _)).
 
-state_key(Goal, Bs, Key) :-
-    pairs_keys_values(Pairs, Goal, Bs),
-    msort(Pairs, Key).
+%   coded_table(+Table, +Goal, +Beliefs0, -Coded, -Codes0): the search
+%   works on small integers.  A column's code is (GoalIndex - 1) * NB +
+%   BeliefId (goals and the NB beliefs numbered from 1 in standard
+%   order), so two columns are interchangeable iff their codes are
+%   equal; a state is the list of its columns' codes, and its key the
+%   number whose digits in base NG * NB + 1 are its sorted codes.
+%   Coded is coded(Take, Put, Close, Base): terms with one argument per
+%   code, the code after a take (0 when the precondition forbids it),
+%   after a put, and c(Failing, Distance).
+coded_table(table(Trans, Close), Goal, Bs0, coded(Take, Put, CloseT, Base),
+            Codes0) :-
+    assoc_to_keys(Trans, Beliefs),
+    length(Beliefs, NB),
+    numlist(1, NB, Ids),
+    pairs_keys_values(BIs, Beliefs, Ids),
+    list_to_assoc(BIs, IdOf),
+    sort(Goal, GoalSet),
+    length(GoalSet, NG),
+    numlist(1, NG, GIs),
+    pairs_keys_values(GGIs, GoalSet, GIs),
+    list_to_assoc(GGIs, GIOf),
+    findall(T-P-C,
+            ( member(G-GI, GGIs),
+              member(B, Beliefs),
+              belief_codes(Trans, Close, IdOf, NB, G, GI, B, T, P, C)
+            ),
+            Rows),
+    maplist(arg(1), Rows, TPs),
+    maplist(arg(2), Rows, Cs),
+    maplist(arg(1), TPs, Ts),
+    maplist(arg(2), TPs, Ps),
+    Take =.. [t|Ts],
+    Put =.. [p|Ps],
+    CloseT =.. [c|Cs],
+    Base is NG * NB + 1,
+    maplist(column_code(IdOf, GIOf, NB), Goal, Bs0, Codes0).
 
-search_levels([], [], _, _, _, _, best(_, Rev), Plan, false) :-
+belief_codes(Trans, Close, IdOf, NB, G, GI, B, TC, PC, c(F, D)) :-
+    get_assoc(B, Trans, t(BT, BP)),
+    (   BT == none
+    ->  TC = 0
+    ;   get_assoc(BT, IdOf, TId),
+        TC is (GI - 1) * NB + TId
+    ),
+    get_assoc(BP, IdOf, PId),
+    PC is (GI - 1) * NB + PId,
+    get_assoc(G-B, Close, c(F, D)).
+
+column_code(IdOf, GIOf, NB, G, B, Code) :-
+    get_assoc(G, GIOf, GI),
+    get_assoc(B, IdOf, Id),
+    Code is (GI - 1) * NB + Id.
+
+codes_key(Base, Codes, Key) :-
+    msort(Codes, Sorted),
+    foldl(key_digit(Base), Sorted, 0, Key).
+
+key_digit(Base, C, K0, K) :-
+    K is K0 * Base + C.
+
+%   k(Failing, Distance, Moves) of a state (table_closeness/5).
+codes_closeness(coded(_, _, Close, _), Codes, Moves, k(F, D, Moves)) :-
+    foldl(code_closeness(Close), Codes, 0-0, F-D).
+
+code_closeness(Close, Code, F0-D0, F-D) :-
+    arg(Code, Close, c(F1, D1)),
+    F is F0 + F1,
+    D is D0 + D1.
+
+search_levels([], [], _, _, _, best(_, Rev), Plan, false) :-
     !,
     reverse(Rev, Plan).
-search_levels([], Next, Table, Goal, D0, Vis, Best, Plan, Reached) :-
+search_levels([], Next, Table, D0, Vis, Best, Plan, Reached) :-
     !,
     D is D0 + 1,
-    search_levels(Next, [], Table, Goal, D, Vis, Best, Plan, Reached).
-search_levels([Bs-Rev|Front], Next0, Table, Goal, D, Vis0, Best0,
+    search_levels(Next, [], Table, D, Vis, Best, Plan, Reached).
+search_levels([Codes-Rev|Front], Next0, Table, D, Vis0, Best0,
               Plan, Reached) :-
     D1 is D + 1,
-    representative_moves(Table, Goal, Bs, Moves),
-    search_expand(Moves, Bs, Rev, Table, Goal, D1, Vis0, Vis,
+    Table = Coded-_,
+    representative_moves(Coded, Codes, Moves),
+    search_expand(Moves, Codes, Rev, Table, D1, Vis0, Vis,
                   Next0, Next, Best0, Best, Found),
     (   Found = found(FRev)
     ->  reverse(FRev, Plan), Reached = true
     ;   Found = closest(FRev)
     ->  reverse(FRev, Plan), Reached = false
-    ;   search_levels(Front, Next, Table, Goal, D, Vis, Best,
-                      Plan, Reached)
+    ;   search_levels(Front, Next, Table, D, Vis, Best, Plan, Reached)
     ).
 
-%   One move per pair of classes (same goal, same belief) of columns.
-representative_moves(table(Trans, _)-_, Goal, Bs, Moves) :-
-    pairs_keys_values(GBs, Goal, Bs),
-    length(Bs, N),
-    numlist(1, N, Is),
-    pairs_keys_values(IGBs, Is, GBs),
-    findall(move(X, Y),
-            ( class_representative(IGBs, [], X, _-BX),
-              get_assoc(BX, Trans, t(BT, _)),
-              BT \== none,
-              exclude(key_is(X), IGBs, Rest),
-              class_representative(Rest, [], Y, _)
-            ),
-            Moves).
+%   One move per pair of classes (equal codes: same goal, same belief)
+%   of columns: X is the first column of its class that can give, Y the
+%   first column of its class among the other columns.
+representative_moves(coded(Take, _, _, _), Codes, Moves) :-
+    numbered(Codes, 1, ICs),
+    firsts(ICs, [], Xs),
+    foldl(giver_moves(Take, ICs), Xs, Moves, []).
 
-key_is(X, I-_) :-
-    I =:= X.
+numbered([], _, []).
+numbered([C|Cs], I, [I-C|ICs]) :-
+    I1 is I + 1,
+    numbered(Cs, I1, ICs).
 
-class_representative([I-C|ICs], Seen, X, CX) :-
+%   The first column of each class, in column order.
+firsts([], _, []).
+firsts([I-C|ICs], Seen, Firsts) :-
     (   memberchk(C, Seen)
-    ->  class_representative(ICs, Seen, X, CX)
-    ;   (   X = I, CX = C
-        ;   class_representative(ICs, [C|Seen], X, CX)
-        )
+    ->  firsts(ICs, Seen, Firsts)
+    ;   Firsts = [I-C|Firsts1],
+        firsts(ICs, [C|Seen], Firsts1)
     ).
 
-search_expand([], _, _, _, _, _, Vis, Vis, Next, Next, Best, Best, none).
-search_expand([move(X,Y)|Ms], Bs, Rev, Table, Goal, D, Vis0, Vis,
+giver_moves(Take, ICs, X-CX, Moves0, Moves) :-
+    arg(CX, Take, TX),
+    (   TX =:= 0
+    ->  Moves0 = Moves
+    ;   takers(ICs, X, [], Moves0, Moves)
+    ).
+
+takers([], _, _, Moves, Moves).
+takers([I-C|ICs], X, Seen, Moves0, Moves) :-
+    (   I =:= X
+    ->  takers(ICs, X, Seen, Moves0, Moves)
+    ;   memberchk(C, Seen)
+    ->  takers(ICs, X, Seen, Moves0, Moves)
+    ;   Moves0 = [move(X, I)|Moves1],
+        takers(ICs, X, [C|Seen], Moves1, Moves)
+    ).
+
+search_expand([], _, _, _, _, Vis, Vis, Next, Next, Best, Best, none).
+search_expand([move(X,Y)|Ms], Codes, Rev, Table, D, Vis0, Vis,
               Next0, Next, Best0, Best, Found) :-
-    Table = Tab-Bound,
-    table_move(Tab, move(X, Y), Bs, Bs1),
-    state_key(Goal, Bs1, Key),
+    Table = Coded-Bound,
+    coded_move(Coded, X, Y, Codes, Codes1),
+    Coded = coded(_, _, _, Base),
+    codes_key(Base, Codes1, Key),
     (   get_assoc(Key, Vis0, _)
-    ->  search_expand(Ms, Bs, Rev, Table, Goal, D, Vis0, Vis,
+    ->  search_expand(Ms, Codes, Rev, Table, D, Vis0, Vis,
                       Next0, Next, Best0, Best, Found)
     ;   put_assoc(Key, Vis0, true, Vis1),
         Rev1 = [move(X,Y)|Rev],
-        table_closeness(Tab, Goal, Bs1, D, C),
+        codes_closeness(Coded, Codes1, D, C),
         (   C = k(0, _, _)
         ->  Found = found(Rev1), Vis = Vis1, Next = Next0, Best = Best0
         ;   C = k(F, Dist, _),
@@ -544,7 +679,22 @@ search_expand([move(X,Y)|Ms], Bs, Rev, Table, Goal, D, Vis0, Vis,
             ->  Best1 = best(C, Rev1)
             ;   Best1 = Best0
             ),
-            search_expand(Ms, Bs, Rev, Table, Goal, D, Vis1, Vis,
-                          [Bs1-Rev1|Next0], Next, Best1, Best, Found)
+            search_expand(Ms, Codes, Rev, Table, D, Vis1, Vis,
+                          [Codes1-Rev1|Next0], Next, Best1, Best, Found)
         )
     ).
+
+%   The codes after move(X, Y) (X can give: representative_moves/3).
+coded_move(coded(Take, Put, _, _), X, Y, Codes0, Codes) :-
+    coded_move_(Codes0, 1, X, Y, Take, Put, Codes).
+
+coded_move_([], _, _, _, _, _, []).
+coded_move_([C|Cs], I, X, Y, Take, Put, [C1|Cs1]) :-
+    (   I =:= X
+    ->  arg(C, Take, C1)
+    ;   I =:= Y
+    ->  arg(C, Put, C1)
+    ;   C1 = C
+    ),
+    I1 is I + 1,
+    coded_move_(Cs, I1, X, Y, Take, Put, Cs1).

@@ -75,7 +75,11 @@ words_plan(Scale, Observed, Goal, Plan, Key) :-
     maplist(observed_belief(Scale), Observed, Bs0),
     belief_table(Scale, Goal, Bs0, Table),
     table_lower_bound(Table, Goal, Bs0, Bound1, Relaxed),
-    maplist(column_options(Table), Goal, Bs0, OptLists),
+    pairs_keys_values(Types, Goal, Bs0),
+    sort(Types, Distinct),
+    maplist(type_options(Table), Distinct, TypeOptions),
+    list_to_assoc(TypeOptions, OptionsOf),
+    maplist(type_options_lookup(OptionsOf), Types, OptLists),
     suffix_bounds(OptLists, Bounds),
     length(Bs0, N),
     numlist(1, N, Is),
@@ -95,6 +99,13 @@ words_plan(Scale, Observed, Goal, Plan, Key) :-
 %   ---------------------------------------------------------------
 %   Options of one column
 %   ---------------------------------------------------------------
+
+%   Columns of one type (goal and belief) have the same options.
+type_options(Table, G-B0, (G-B0)-Options) :-
+    column_options(Table, G, B0, Options).
+
+type_options_lookup(OptionsOf, Type, Options) :-
+    get_assoc(Type, OptionsOf, Options).
 
 %   o(F, D, T, P, Abs, Shape): the word's end has closeness F-D, it has
 %   T takes and P puts (before extra absorbed puts); Abs = yes when the
@@ -176,7 +187,46 @@ add_suffix(Options, [Next|Rest], [Table, Next|Rest]) :-
               either(A1, A2, A)
             ),
             Pairs),
-    cheapest_per_key(Pairs, Table).
+    cheapest_per_key(Pairs, Table0),
+    absorbing_front(Table0, none, Table).
+
+%   Entries of choices with a word that absorbs (Abs = yes) are only
+%   ever read as the best key for a sum at most some bound
+%   (bound_at_most/3), and adding the same column's entry keeps the
+%   order of keys.  So an entry, absorbing or not, whose sum is larger
+%   than or equal to an absorbing entry's and whose key is no better
+%   never changes a bound: drop it, so that the next column's product
+%   is smaller.  Table is sorted by Sum-Abs (at most one entry each).
+absorbing_front(Table, Best0, Front) :-
+    (   Table == []
+    ->  Front = []
+    ;   Table = [(S-_)-_|_],
+        same_sum(Table, S, No, Yes, Rest),
+        (   Yes = yes(KY), ( Best0 == none ; KY @< Best0 )
+        ->  Best = KY
+        ;   Best = Best0
+        ),
+        (   No = no(KN), ( Best == none ; \+ Best @=< KN )
+        ->  Front = [(S-no)-KN|Front1]
+        ;   Front = Front1
+        ),
+        (   Yes = yes(KY), Best == KY, Best \== Best0
+        ->  Front1 = [(S-yes)-KY|Front2]
+        ;   Front1 = Front2
+        ),
+        absorbing_front(Rest, Best, Front2)
+    ).
+
+same_sum([(S1-A)-K|Es], S, No, Yes, Rest) :-
+    S1 == S,
+    !,
+    (   A == no
+    ->  No = no(K),
+        same_sum(Es, S, _, Yes, Rest)
+    ;   Yes = yes(K),
+        same_sum(Es, S, No, _, Rest)
+    ).
+same_sum(Es, _, none, none, Es).
 
 either(no, no, no) :- !.
 either(_, _, yes).

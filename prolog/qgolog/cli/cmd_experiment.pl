@@ -9,6 +9,7 @@
                               [--columns 5] [--max 12] [--width 4]
                               [--goals all|N] [--seed S] [--jobs J]
                               [--format text|json|csv] [--plot out.svg]
+                              [--time-limit SECONDS]
     qgolog experiment success --planner online [--sample N] [--seed S]
                               [--noise E] [--confidence C] [--observe-cost C]
                               [--max-steps N] [--model interval|probability]
@@ -29,6 +30,7 @@ See docs/EXPERIMENTS.md.  Progress goes to stderr, results to stdout.
 :- use_module(library(option)).
 :- use_module(library(qgolog/figures/svg)).
 :- use_module(library(qgolog/cli/qgolog)).
+:- use_module(library(qgolog/cli/time_limit)).
 
 opt_type(model,    model,    atom).
 opt_type(planner,  planner,  atom).
@@ -47,6 +49,7 @@ opt_type(noise,    noise,    number).
 opt_type(confidence, confidence, number).
 opt_type(observe_cost, observe_cost, number).
 opt_type(max_steps, max_steps, nonneg).
+opt_type(time_limit, time_limit, number).
 
 opt_help(help(usage), " experiment success|granularity [options]").
 opt_help(model,    "Belief model: paper (default), interval or probability").
@@ -66,6 +69,7 @@ opt_help(noise,    "--planner online: sensor noise E at interval borders, 0 =< E
 opt_help(confidence, "--planner online: stop at the goal when every column is in it with this probability (default 0.99)").
 opt_help(observe_cost, "--planner online: cost of one observation, in probability of success (default 0.05)").
 opt_help(max_steps, "--planner online: most actions per run (default 100)").
+opt_help(time_limit, "Stop with an error when the experiment takes longer than this many seconds (default: no limit)").
 
 %!  cmd_experiment(+Argv:list(atom)) is det.
 %
@@ -89,7 +93,10 @@ cmd_experiment(Argv) :-
     ->  Progress = P
     ;   Progress = auto
     ),
-    run_experiment(Name, Format, [progress(Progress)], Options).
+    time_limit_option(Options, Limit),
+    call_within_limit(experiment,
+                      Limit,
+                      run_experiment(Name, Format, [progress(Progress)], Options)).
 
 run_experiment(success, Format, RunOptions, Options) :-
     !,
