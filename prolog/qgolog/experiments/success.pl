@@ -109,7 +109,7 @@ success_experiment(Setting, Options, Result) :-
         Setting.goals == all,
         Method == factored
     ->  multiset_counts(Setting, Progress, Acc, Planner)
-    ;   pairwise_counts(Setting, Planner0, Method, Progress, T0, Acc, Planner)
+    ;   pairwise_counts(Setting, Planner0, Method, Progress, Acc, Planner)
     ),
     get_time(T1),
     Seconds is T1 - T0,
@@ -132,7 +132,7 @@ setting_plan_count(Setting, Plans) :-
 
 %   Every (observation, goal) pair planned (or, for the optimal planner,
 %   looked up by its multiset) and counted on its own.
-pairwise_counts(Setting, Planner0, Method, Progress, T0, Acc, Planner) :-
+pairwise_counts(Setting, Planner0, Method, Progress, Acc, Planner) :-
     setting_observations(Setting, Observations),
     setting_goals(Setting, Goals0),
     length(Observations, NO),
@@ -331,7 +331,7 @@ symmetric_plans(Planner, _, _, _, _, Planner).
 %   pairs in which that position lands on j: column j of type t with
 %   r-1 of the j-1 columns before it of type t, C(j-1, r-1) *
 %   C(C-j, n_t-r) ways, times the arrangements of the other types on the
-%   other columns.  The figures are exactly those of pairwise_counts/7.
+%   other columns.  The figures are exactly those of pairwise_counts/6.
 multiset_counts(Setting, Progress, Acc, optimal(Scale)) :-
     Scale = Setting.scale,
     Names = Setting.qualities,
