@@ -136,10 +136,15 @@ test(procedures_with_arguments) :-
     assertion(Bs == [add(2), add(3), add(3), switch_on]),
     domain_unload(D).
 
+%   search/1 is IndiGolog's depth-first search: the first execution in
+%   program order (main semantics: leaving the star is tried first, then
+%   add(1) ...), not the shortest; shortest/1 is the breadth-first one.
 test(search_construct) :-
     counter(D),
     actions(D, [search([star(pi(N, add(N))), ?(count = 4)]), switch_on], As),
-    assertion(As == [add(1), add(3), switch_on]),
+    actions(D, [shortest([star(pi(N, add(N))), ?(count = 4)]), switch_on], Bs),
+    assertion(As == [add(1), add(1), add(1), add(1), switch_on]),
+    assertion(Bs == [add(1), add(3), switch_on]),
     domain_unload(D).
 
 test(search_commits_to_its_plan) :-
@@ -164,7 +169,8 @@ test(unknown_construct_at_top, error(qgolog(missing_procedure(jump/1, top)))) :-
     counter(D),
     call_cleanup(run(D, jump(1), _), domain_unload(D)).
 
-test(bad_construct_at_top, error(qgolog(unknown_construct(while(true))))) :-
+%   A construct of the wrong arity is a name of no action or procedure.
+test(bad_construct_at_top, error(qgolog(missing_procedure(while/1, top)))) :-
     counter(D),
     call_cleanup(run(D, while(true), _), domain_unload(D)).
 
@@ -179,18 +185,30 @@ test(recursive_procedure) :-
     domain_unload(D),
     assertion(As == [a, a, a]).
 
+%   p calls itself before any transition: stopped.  A test is a
+%   transition, so [?(true), p] only loops through tests: the search
+%   sees the cycle and finds no execution.
 test(unfolding_without_action, error(qgolog(unfolding_loop(p)))) :-
     domain_from_clauses(loop2, [prim_action(a), poss(a, true),
-                                proc(p, [?(true), p])], D),
+                                proc(p, [p, a])], D),
     call_cleanup(run(D, p, _), domain_unload(D)).
+
+test(testing_loop_has_no_execution) :-
+    domain_from_clauses(loop3, [prim_action(a), poss(a, true),
+                                proc(p, [?(true), p])], D),
+    run(D, p, R),
+    domain_unload(D),
+    assertion(R = no_execution(_)).
 
 :- end_tests(golog_programs).
 
 :- begin_tests(golog_search).
 
 %   A rule that recurses without end passes the loader; at search time
-%   the step's inference limit stops it with a clear error.
-test(endless_condition_is_bounded, error(qgolog(step_limit(_)))) :-
+%   the inference limit of one evaluation stops it with a clear error
+%   naming what was evaluated.
+test(endless_condition_is_bounded,
+     error(qgolog(rule_limit(precondition(a), _)))) :-
     with_domain_from_clauses(
         loopy,
         [ prim_action(a), prim_fluent(f), initially(f, 0),
@@ -215,7 +233,9 @@ test(finite_loop_with_exit) :-
 test(expands_each_configuration_once) :-
     grid(4, 5, D),
     run(D, [star(pi(A, A)), ?(false)], R),
-    assertion(R = no_execution(_{nodes:20, depth:_})),
+    % 20 states with the star, 20 with only the test left (main's star
+    % may end after a step)
+    assertion(R = no_execution(_{nodes:40, depth:_})),
     domain_unload(D).
 
 test(shortest_first_in_program_order) :-

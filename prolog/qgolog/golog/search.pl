@@ -1,7 +1,7 @@
 :- module(qgolog_golog_search,
           [ search_program/4,           % +Domain, +Program, :Options, -Result
             search_best/5,              % +Domain, +Program, :Score, :Options, -Result
-            first_execution/4           % +Domain, +Internal, +Values, -Actions
+            shortest_path/5             % +Context, +Internal, +Bound, +Sit, -Path
           ]).
 
 /** <module> Offline search for an execution of a program
@@ -23,6 +23,15 @@ breadth-first search.
 
 search_best/5 explores everything reachable (breadth-first, within the
 bounds) and returns the final configuration of smallest score.
+
+The search expands configurations by their *acting* steps: the actions
+reachable after any tests and choices (qgolog_golog_trans:action_steps/4,
+a test is a transition of its own but costs no depth), and a
+configuration is final when it may end after tests only.  So depth
+counts actions.  The program's semantics is the main interpreter's.
+
+shortest_path/5 is the program construct shortest/1,2 (QGolog's own):
+the same search from a situation of a run, giving the path to follow.
 */
 
 :- use_module(library(error)).
@@ -32,7 +41,7 @@ bounds) and returns the final configuration of smallest score.
 :- use_module(library(nb_set)).
 :- use_module(library(hashtable)).
 :- use_module(library(qgolog/golog/state)).
-:- use_module(library(qgolog/golog/progress)).
+:- use_module(library(qgolog/golog/eval)).
 :- use_module(library(qgolog/golog/program)).
 :- use_module(library(qgolog/golog/trans)).
 
@@ -64,11 +73,13 @@ bounds) and returns the final configuration of smallest score.
 %   check (qgolog_golog_program) and of progression (qgolog_golog_progress).
 
 search_program(Domain, Program, Options0, Result) :-
-    search_setup(Domain, Program, Options0, IP, Vals0, Options),
+    search_setup(Domain, Program, Options0, Cx, IP, S0, Options),
+    bounds(Options, Bounds),
     (   option(heuristic(H), Options)
-    ->  ida(Domain, IP, Vals0, H, Options, Result)
-    ;   bfs(Domain, IP, Vals0, first, Options, Result)
-    ).
+    ->  ida(Cx, IP, S0, state_heuristic(H), Bounds, Result0)
+    ;   bfs(Cx, IP, S0, first, Bounds, Result0)
+    ),
+    user_result(Result0, Result).
 
 %!  search_best(+Domain, +Program, :Score, :Options, -Result) is det.
 %
@@ -84,36 +95,82 @@ search_program(Domain, Program, Options0, Result) :-
 %   everything.
 
 search_best(Domain, Program, Score, Options0, Result) :-
-    search_setup(Domain, Program, Options0, IP, Vals0, Options),
+    search_setup(Domain, Program, Options0, Cx, IP, S0, Options),
+    bounds(Options, Bounds),
     (   option(stop_at(StopKey), Options)
     ->  Stop = key(StopKey)
     ;   Stop = none
     ),
-    bfs(Domain, IP, Vals0, best(Score, Stop), Options, Result).
+    bfs(Cx, IP, S0, best(Score, Stop), Bounds, Result0),
+    user_result(Result0, Result).
 
-%!  first_execution(+Domain, +Internal, +Values, -Actions) is semidet.
+%!  shortest_path(+Context, +Internal, +Bound, +Sit, -Path) is semidet.
 %
-%   Actions is the first shortest execution of the internal program
-%   Internal from value vector Values (for the search/1 construct).
+%   Path is the first shortest execution of the internal program
+%   Internal from situation Sit (the construct shortest/1,2), as a list
+%   `c(S, Step, P1, S1)` of its acting steps (configuration before, step,
+%   configuration after) ending with `c(S, final, P, S)`.  Bound is
+%   `none` (breadth-first) or `bound(N, C)`: C holds with N bound to an
+%   admissible lower bound on the actions still needed (iterative
+%   deepening on depth + N).  Fails when there is no execution.
+%
+%   @error qgolog(search_bound(shortest, max_nodes(N))) when more than
+%   the context's max_nodes configurations were expanded.
 
-first_execution(Domain, IP, Vals, Actions) :-
-    bfs(Domain, IP, Vals, first, [], Result),
-    Result = found(Actions, _, _).
+shortest_path(Cx, IP, Bound, S0, Path) :-
+    context_max_nodes(Cx, MaxNodes),
+    Bounds = bounds(inf, MaxNodes),
+    (   Bound = bound(N, C)
+    ->  ida(Cx, IP, S0, condition_bound(Cx, N, C), Bounds, Result)
+    ;   bfs(Cx, IP, S0, first, Bounds, Result)
+    ),
+    (   Result = found(Hist, P, S, _)
+    ->  reverse(Hist, Entries),
+        entries_path(Entries, S0, Path0, S, P),
+        Path = Path0
+    ;   Result = bound_reached(Stats),
+        Stats.bound = max_nodes(_)
+    ->  throw(error(qgolog(search_bound(shortest, max_nodes(MaxNodes))), _))
+    ;   fail
+    ).
 
-search_setup(Domain, Program, M:Options0, IP, Vals0, Options) :-
+context_max_nodes(Cx, MaxNodes) :-
+    arg(3, Cx, limits(MaxNodes)).
+
+entries_path([], S, [c(S, final, P, S)], S, P).
+entries_path([Step-P1-S1|Es], S, [c(S, Step, P1, S1)|Path], SF, PF) :-
+    entries_path(Es, S1, Path, SF, PF).
+
+%   The results of the core search carry the reversed history of
+%   Step-Program-Situation entries and the final configuration.
+user_result(found(Hist, _, S, Stats), found(Actions, State, Stats)) :-
+    !,
+    reverse(Hist, Entries),
+    pairs_steps(Entries, Steps),
+    steps_actions(Steps, Actions),
+    situation_state(S, State).
+user_result(Result, Result).
+
+pairs_steps([], []).
+pairs_steps([Step-_-_|Es], [Step|Steps]) :-
+    pairs_steps(Es, Steps).
+
+search_setup(Domain, Program, M:Options0, Cx, IP, Sit0, Options) :-
     must_be(atom, Domain),
     must_be(list, Options0),
     meta_options(is_meta, M:Options0, Options),
     (   option(state(S0), Options)
-    ->  (   S0 = state(Domain, Vals0)
+    ->  (   state_domain(S0, D0),
+            D0 == Domain
         ->  true
         ;   domain_error(state_of(Domain), S0)
         )
-    ;   initial_state(Domain, S0),
-        state_values(S0, Vals0)
+    ;   initial_state(Domain, S0)
     ),
     bound_option(max_depth, Options),
     bound_option(max_nodes, Options),
+    run_context(Domain, main, [], Cx),
+    initial_situation(Domain, S0, Sit0),
     program_internal(Domain, Program, top, IP).
 
 is_meta(heuristic).
@@ -128,82 +185,92 @@ bound_option(Name, Options) :-
     ;   true
     ).
 
-bounds(Options, MaxDepth, MaxNodes) :-
+bounds(Options, bounds(MaxDepth, MaxNodes)) :-
     option(max_depth(MaxDepth), Options, inf),
     option(max_nodes(MaxNodes), Options, inf).
+
+%   Lower bounds: the caller's heuristic on the state, or a condition of
+%   the domain that binds N (shortest/2).
+state_heuristic(H, Sit, Lower) :-
+    situation_state(Sit, State),
+    call(H, State, Lower).
+
+condition_bound(Cx, N, C, Sit, Lower) :-
+    context_domain(Cx, D),
+    situation_state(Sit, State),
+    copy_term(N-C, N1-C1),
+    (   holds(D, C1, State),
+        number(N1)
+    ->  Lower = N1
+    ;   throw(error(qgolog(no_lower_bound(N^C)), _))
+    ).
 
                  /*******************************
                  *        BREADTH FIRST         *
                  *******************************/
 
-%   The queue is an open list Front/Tail of n(Id, Program, Values,
-%   RevActions, Depth).  Programs are interned per search: Id numbers the
-%   program up to variable renaming (a child whose program is a variant of
-%   its parent's shares the parent's term and number), so the visited set
-%   holds the ground keys Id-Values of every queued node.
+%   The queue is an open list Front/Tail of n(Id, Program, Sit, Hist,
+%   Depth).  Programs are interned per search: Id numbers the program up
+%   to variable renaming (a child whose program is a variant of its
+%   parent's shares the parent's term and number), so the visited set
+%   holds the ground keys Id-Sit of every queued node.
 
-bfs(M, IP, Vals0, Mode, Options, Result) :-
-    bounds(Options, MaxDepth, MaxNodes),
+bfs(Cx, IP, S0, Mode, bounds(MaxDepth, MaxNodes), Result) :-
     empty_nb_set(Set),
     ht_new(Programs),
     intern_program(Programs, IP, Id0),
-    add_nb_set(Id0-Vals0, Set, true),
-    Front = [n(Id0, IP, Vals0, [], 0)|Tail],
-    Ctx = ctx(M, Set-Programs, MaxDepth, MaxNodes, Mode),
+    add_nb_set(Id0-S0, Set, true),
+    Front = [n(Id0, IP, S0, [], 0)|Tail],
+    Ctx = ctx(Cx, Set-Programs, MaxDepth, MaxNodes, Mode),
     bfs_loop(Front, Tail, Ctx, 0, 0, false, none, Result).
 
 bfs_loop(Front, Tail, Ctx, Count, Depth, Cut, Best, Result) :-
     Front == Tail,
     !,
-    Ctx = ctx(M, _, MaxDepth, _, Mode),
+    Ctx = ctx(_, _, MaxDepth, _, Mode),
     Stats = _{nodes:Count, depth:Depth},
-    (   Mode = best(_, _), Best = best(_, Acts, Vals)
-    ->  values_state(M, Vals, State),
-        (   Cut == true
+    (   Mode = best(_, _), Best = best(_, Hist, P, S)
+    ->  (   Cut == true
         ->  Stats1 = Stats.put(bound, max_depth(MaxDepth))
         ;   Stats1 = Stats
         ),
-        Result = found(Acts, State, Stats1)
+        Result = found(Hist, P, S, Stats1)
     ;   Cut == true
     ->  Result = bound_reached(Stats.put(bound, max_depth(MaxDepth)))
     ;   Result = no_execution(Stats)
     ).
 bfs_loop(_, _, Ctx, Count, Depth, _, Best, Result) :-
-    Ctx = ctx(M, _, _, MaxNodes, Mode),
+    Ctx = ctx(_, _, _, MaxNodes, Mode),
     Count >= MaxNodes,
     !,
     Stats = _{nodes:Count, depth:Depth, bound:max_nodes(MaxNodes)},
-    (   Mode = best(_, _), Best = best(_, Acts, Vals)
-    ->  values_state(M, Vals, State),
-        Result = found(Acts, State, Stats)
+    (   Mode = best(_, _), Best = best(_, Hist, P, S)
+    ->  Result = found(Hist, P, S, Stats)
     ;   Result = bound_reached(Stats)
     ).
-bfs_loop([n(Id, P, Vals, Hist, D)|Front], Tail, Ctx, Count0, Depth0, Cut0, Best0,
+bfs_loop([n(Id, P, S, Hist, D)|Front], Tail, Ctx, Count0, Depth0, Cut0, Best0,
          Result) :-
-    Ctx = ctx(M, Tables, MaxDepth, _, Mode),
+    Ctx = ctx(Cx, Tables, MaxDepth, _, Mode),
     Count is Count0 + 1,
     Depth is max(Depth0, D),
     (   Mode == first,
-        is_final(M, P, Vals)
-    ->  reverse(Hist, Acts),
-        values_state(M, Vals, State),
-        Result = found(Acts, State, _{nodes:Count, depth:Depth})
-    ;   best_update(Mode, M, P, Vals, Hist, Best0, Best),
+        final_closure(Cx, P, S)
+    ->  Result = found(Hist, P, S, _{nodes:Count, depth:Depth})
+    ;   best_update(Mode, Cx, P, S, Hist, Best0, Best),
         (   stop_reached(Mode, Best)
-        ->  Best = best(_, Acts, BVals),
-            values_state(M, BVals, State),
-            Result = found(Acts, State, _{nodes:Count, depth:Depth})
+        ->  Best = best(_, BHist, BP, BS),
+            Result = found(BHist, BP, BS, _{nodes:Count, depth:Depth})
         ;   (   D >= MaxDepth
             ->  (   Cut0 == false,
-                    can_step(M, P, Vals)
+                    action_steps(Cx, P, S, [_|_])
                 ->  Cut = true
                 ;   Cut = Cut0
                 ),
                 Tail1 = Tail
             ;   Cut = Cut0,
-                program_steps(M, P, Vals, Steps),
+                action_steps(Cx, P, S, Steps),
                 D1 is D + 1,
-                enqueue(Steps, M, Tables, Id-P, Vals, Hist, D1, Tail, Tail1)
+                enqueue(Steps, Tables, Id-P, Hist, D1, Tail, Tail1)
             ),
             bfs_loop(Front, Tail1, Ctx, Count, Depth, Cut, Best, Result)
         )
@@ -211,7 +278,7 @@ bfs_loop([n(Id, P, Vals, Hist, D)|Front], Tail, Ctx, Count0, Depth0, Cut0, Best0
 
 %   The best final configuration so far is as good as the caller said
 %   the best can be (option stop_at/1 of search_best/5).
-stop_reached(best(_, key(StopKey)), best(Key, _, _)) :-
+stop_reached(best(_, key(StopKey)), best(Key, _, _, _)) :-
     Key @=< StopKey.
 
 %   intern_program(+Table, +P, -Id): the number of P up to renaming.
@@ -226,36 +293,33 @@ intern_program(Table, P, Id) :-
     ).
 
 best_update(first, _, _, _, _, Best, Best).
-best_update(best(Score, _), M, P, Vals, Hist, Best0, Best) :-
-    (   is_final(M, P, Vals)
-    ->  values_state(M, Vals, State),
+best_update(best(Score, _), Cx, P, S, Hist, Best0, Best) :-
+    (   final_closure(Cx, P, S)
+    ->  situation_state(S, State),
         call(Score, State, Key),
-        (   Best0 = best(Key0, _, _),
+        (   Best0 = best(Key0, _, _, _),
             \+ Key @< Key0
         ->  Best = Best0
-        ;   reverse(Hist, Acts),
-            Best = best(Key, Acts, Vals)
+        ;   Best = best(Key, Hist, P, S)
         )
     ;   Best = Best0
     ).
 
-enqueue([], _, _, _, _, _, _, Tail, Tail).
-enqueue([A-P1|Steps], M, Tables, Parent, Vals, Hist, D, Tail0, Tail) :-
+enqueue([], _, _, _, _, Tail, Tail).
+enqueue([Step-P1-S1|Steps], Tables, Parent, Hist, D, Tail0, Tail) :-
     Tables = Set-Programs,
     Parent = PId-P,
-    action_id(M, A, AId),
-    values_after(M, A, AId, Vals, Vals1),
     (   P1 =@= P
     ->  Id = PId,
         P2 = P
     ;   intern_program(Programs, P1, Id),
         P2 = P1
     ),
-    (   add_nb_set(Id-Vals1, Set, true)
-    ->  Tail0 = [n(Id, P2, Vals1, [A|Hist], D)|Tail1]
+    (   add_nb_set(Id-S1, Set, true)
+    ->  Tail0 = [n(Id, P2, S1, [Step-P2-S1|Hist], D)|Tail1]
     ;   Tail1 = Tail0
     ),
-    enqueue(Steps, M, Tables, Parent, Vals, Hist, D, Tail1, Tail).
+    enqueue(Steps, Tables, Parent, Hist, D, Tail1, Tail).
 
                  /*******************************
                  *     ITERATIVE DEEPENING      *
@@ -265,23 +329,20 @@ enqueue([A-P1|Steps], M, Tables, Parent, Vals, Hist, D, Tail0, Tail) :-
 %   st(Count, Depth, Next, Cut): nodes expanded, deepest depth, smallest
 %   f above the bound, whether max_depth cut a node.
 
-ida(M, IP, Vals0, H, Options, Result) :-
-    bounds(Options, MaxDepth, MaxNodes),
-    values_state(M, Vals0, S0),
+ida(Cx, IP, S0, H, bounds(MaxDepth, MaxNodes), Result) :-
     call(H, S0, F0),
     ht_new(HCache),
-    Ctx = ictx(M, H-HCache, MaxDepth, MaxNodes),
-    ida_loop(F0, IP, Vals0, Ctx, 0, 0, Result).
+    Ctx = ictx(Cx, H-HCache, MaxDepth, MaxNodes),
+    ida_loop(F0, IP, S0, Ctx, 0, 0, Result).
 
-ida_loop(Bound, IP, Vals0, Ctx, Count0, Depth0, Result) :-
+ida_loop(Bound, IP, S0, Ctx, Count0, Depth0, Result) :-
     ht_new(TT),
-    Ctx = ictx(M, _, MaxDepth, MaxNodes),
-    dfs(n(IP, Vals0, [], 0), Bound, Ctx, TT,
+    Ctx = ictx(_, _, MaxDepth, MaxNodes),
+    dfs(n(IP, S0, [], 0), Bound, Ctx, TT,
         st(Count0, Depth0, inf, false), st(Count, Depth, Next, Cut), Found),
     Stats = _{nodes:Count, depth:Depth},
-    (   Found = found(Acts, Vals)
-    ->  values_state(M, Vals, State),
-        Result = found(Acts, State, Stats)
+    (   Found = found(Hist, P, S)
+    ->  Result = found(Hist, P, S, Stats)
     ;   Found == stop
     ->  Result = bound_reached(Stats.put(bound, max_nodes(MaxNodes)))
     ;   Next == inf
@@ -289,107 +350,74 @@ ida_loop(Bound, IP, Vals0, Ctx, Count0, Depth0, Result) :-
         ->  Result = bound_reached(Stats.put(bound, max_depth(MaxDepth)))
         ;   Result = no_execution(Stats)
         )
-    ;   ida_loop(Next, IP, Vals0, Ctx, Count, Depth, Result)
+    ;   ida_loop(Next, IP, S0, Ctx, Count, Depth, Result)
     ).
 
-dfs(n(P, Vals, Hist, D), Bound, Ctx, TT, S0, S, Found) :-
-    Ctx = ictx(M, H, _, MaxNodes),
+dfs(n(P, S, Hist, D), Bound, Ctx, TT, S0, St, Found) :-
+    Ctx = ictx(_, H, _, MaxNodes),
     S0 = st(Count0, Depth0, Next0, Cut0),
-    lower_bound(H, M, Vals, Lower),
+    lower_bound(H, S, Lower),
     F is D + Lower,
     (   F > Bound
     ->  Next is min(Next0, F),
-        S = st(Count0, Depth0, Next, Cut0),
+        St = st(Count0, Depth0, Next, Cut0),
         Found = none
-    ;   variant_sha1(P-Vals, Key),
+    ;   variant_sha1(P-S, Key),
         (   ht_get(TT, Key, D0),
             D0 =< D
-        ->  S = S0,
+        ->  St = S0,
             Found = none
         ;   Count0 >= MaxNodes
-        ->  S = S0,
+        ->  St = S0,
             Found = stop
         ;   ht_put(TT, Key, D),
             Count is Count0 + 1,
             Depth is max(Depth0, D),
-            dfs_expand(P, Vals, Hist, D, Bound, Ctx, TT,
-                       st(Count, Depth, Next0, Cut0), S, Found)
+            dfs_expand(P, S, Hist, D, Bound, Ctx, TT,
+                       st(Count, Depth, Next0, Cut0), St, Found)
         )
     ).
 
-%   lower_bound(+H-Cache, +M, +Vals, -Lower): the heuristic, computed once
-%   per state over all iterations.
+%   lower_bound(+H-Cache, +Sit, -Lower): the heuristic, computed once
+%   per situation over all iterations.
 
-lower_bound(H-Cache, M, Vals, Lower) :-
-    (   ht_get(Cache, Vals, Lower0)
+lower_bound(H-Cache, S, Lower) :-
+    (   ht_get(Cache, S, Lower0)
     ->  Lower = Lower0
-    ;   values_state(M, Vals, State),
-        call(H, State, Lower0),
+    ;   call(H, S, Lower0),
         must_be(number, Lower0),
-        ht_put(Cache, Vals, Lower0),
+        ht_put(Cache, S, Lower0),
         Lower = Lower0
     ).
 
-dfs_expand(P, Vals, Hist, D, Bound, Ctx, TT, S0, S, Found) :-
-    Ctx = ictx(M, _, MaxDepth, _),
+dfs_expand(P, S, Hist, D, Bound, Ctx, TT, S0, St, Found) :-
+    Ctx = ictx(Cx, _, MaxDepth, _),
     S0 = st(Count, Depth, Next, Cut0),
-    (   is_final(M, P, Vals)
-    ->  reverse(Hist, Acts),
-        S = S0,
-        Found = found(Acts, Vals)
+    (   final_closure(Cx, P, S)
+    ->  St = S0,
+        Found = found(Hist, P, S)
     ;   D >= MaxDepth
-    ->  (   can_step(M, P, Vals)
+    ->  (   action_steps(Cx, P, S, [_|_])
         ->  Cut = true
         ;   Cut = Cut0
         ),
-        S = st(Count, Depth, Next, Cut),
+        St = st(Count, Depth, Next, Cut),
         Found = none
-    ;   program_steps(M, P, Vals, Steps),
+    ;   action_steps(Cx, P, S, Steps),
         D1 is D + 1,
-        dfs_children(Steps, M, Vals, Hist, D1, Bound, Ctx, TT, S0, S, Found)
+        dfs_children(Steps, Hist, D1, Bound, Ctx, TT, S0, St, Found)
     ).
 
-dfs_children([], _, _, _, _, _, _, _, S, S, none).
-dfs_children([A-P1|Steps], M, Vals, Hist, D, Bound, Ctx, TT, S0, S, Found) :-
-    action_id(M, A, Id),
-    values_after(M, A, Id, Vals, Vals1),
-    dfs(n(P1, Vals1, [A|Hist], D), Bound, Ctx, TT, S0, S1, Found1),
+dfs_children([], _, _, _, _, _, St, St, none).
+dfs_children([Step-P1-S1|Steps], Hist, D, Bound, Ctx, TT, S0, St, Found) :-
+    dfs(n(P1, S1, [Step-P1-S1|Hist], D), Bound, Ctx, TT, S0, St1, Found1),
     (   Found1 == none
-    ->  dfs_children(Steps, M, Vals, Hist, D, Bound, Ctx, TT, S1, S, Found)
-    ;   S = S1,
+    ->  dfs_children(Steps, Hist, D, Bound, Ctx, TT, St1, St, Found)
+    ;   St = St1,
         Found = Found1
-    ).
-
-%   ---------------------------------------------------------------
-%   One step, bounded
-%   ---------------------------------------------------------------
-
-%   A domain's rules may recurse without end (a condition `p :- p`
-%   passes every check a file gets).  Each step of the search - the
-%   transitions of one configuration, or whether it is final - may use
-%   at most this many inferences; past it the search stops with
-%   qgolog(step_limit(N)) instead of running forever.
-step_inference_limit(10000000).
-
-program_steps(M, P, Vals, Steps) :-
-    bounded(findall(A-P1, trans(M, P, Vals, A, P1), Steps)).
-
-can_step(M, P, Vals) :-
-    bounded(once(trans(M, P, Vals, _, _))).
-
-is_final(M, P, Vals) :-
-    bounded(once(final(M, P, Vals))).
-
-bounded(Goal) :-
-    step_inference_limit(Limit),
-    call_with_inference_limit(Goal, Limit, Result),
-    (   Result == inference_limit_exceeded
-    ->  throw(error(qgolog(step_limit(Limit)), _))
-    ;   true
     ).
 
 :- multifile prolog:message//1.
 
-prolog:message(error(qgolog(step_limit(Limit)), _)) -->
-    [ 'One step of the search took more than ~D inferences; '-[Limit],
-      'a condition or rule of the domain probably never ends.' ].
+prolog:message(error(qgolog(no_lower_bound(B)), _)) -->
+    [ 'The lower bound ~p of shortest/2 gave no number.'-[B] ].
