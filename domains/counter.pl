@@ -3,7 +3,8 @@
     Run it:
         bin/qgolog run domains/counter.pl
         bin/qgolog run domains/counter.pl --proc main --format json
-        bin/qgolog run domains/counter.pl --proc reach(7)
+        bin/qgolog run domains/counter.pl --proc 'reach_shortest(7)'
+        bin/qgolog run domains/counter.pl --proc 'reach(7)' --offline
 
     The counter holds a number from 0 to 9; add(N) adds 1, 2 or 3 to it,
     as long as the result stays at most 9.  A lamp can be switched on and
@@ -40,13 +41,20 @@ initially(count, 0).
 initially(lamp_on, false).
 
 % Procedures.  main: count up to at least 7 with a while and a pi, then
-% make sure the lamp is on.  The search finds the shortest such execution.
-proc(main, [ while(count < 7, pi(N, add(N))),
-             if(lamp_on, [], switch_on) ]).
+% make sure the lamp is on.  shortest/1 looks ahead and commits to the
+% shortest such execution (without it, `run` would commit to add(1)
+% seven times, reach 7, and find that the lamp cannot be switched on).
+proc(main, shortest([ while(count < 7, pi(N, add(N))),
+                      if(lamp_on, [], switch_on) ])).
 
-% reach(Target): the count is exactly Target, with the lamp off.
+% reach(Target): the count is exactly Target, with the lamp off.  Online,
+% run it inside a search: search(reach(7)) (IndiGolog's depth-first
+% search: add(1) seven times) or shortest(reach(7)) (add(1), add(3),
+% add(3)); `run --offline --proc 'reach(7)'` searches the whole procedure.
 proc(reach(T), [ star(pi(N, add(N))),
                  ?(and(count = T, neg(lamp_on))) ]).
+proc(reach_dfs(T), search(reach(T))).
+proc(reach_shortest(T), shortest(reach(T))).
 
 % Example queries (after qgolog_golog_domain:domain_load('domains/counter.pl', D)):
 %   ?- search_program(D, main, [], R).

@@ -102,9 +102,58 @@ proc(goal_met(N),
        or(and(goal(N)=small, small(N)>0.5),
           and(goal(N)=zero, zero(N)>0.5)))))).
 
+/* A lower bound on the moves still needed, for QGolog's shortest-first
+   search (not in the paper).  A column's belief is a position
+   p = 4*(small + 2*medium + 3*large) from 0 (zero) to 12 (large); its
+   goal quality k (zero 0 ... large 3) has degree above 0.5 exactly when
+   p is within 1 of 4k.  Every move takes one step down from one column
+   and gives at most one step up to another, so at least as many moves
+   are needed as the columns together must go down, and as they must go
+   up. */
+
+quality_index(zero, 0).
+quality_index(small, 1).
+quality_index(medium, 2).
+quality_index(large, 3).
+
+column_need(c(S, M, L, G), Down, Up) :-
+    quality_index(G, K),
+    P is round(4 * (S + 2*M + 3*L)),
+    Low is max(0, 4*K - 1),
+    High is min(12, 4*K + 1),
+    Down is max(0, P - High),
+    Up is max(0, Low - P).
+
+moves_needed(Columns, N) :-
+    columns_need(Columns, 0, Down, 0, Up),
+    N is max(Down, Up).
+
+columns_need([], Down, Down, Up, Up).
+columns_need([C|Cs], Down0, Down, Up0, Up) :-
+    column_need(C, D, U),
+    Down1 is Down0 + D,
+    Up1 is Up0 + U,
+    columns_need(Cs, Down1, Down, Up1, Up).
+
+/* The robot's task: a shortest sequence of moves after which every
+   column's goal test holds: shortest/2 searches breadth-first in effect
+   (iterative deepening on moves + the bound above), so it returns the
+   shortest plan that comes first in the order of the actions. */
+
 proc(main,
-     search([star(pi(X, pi(Y, move(X,Y)))),
-             goal_met(1), goal_met(2), goal_met(3), goal_met(4), goal_met(5)])).
+     shortest([star(pi(X, pi(Y, move(X,Y)))),
+               goal_met(1), goal_met(2), goal_met(3), goal_met(4), goal_met(5)],
+              N^moves_needed([c(small(1), medium(1), large(1), goal(1)),
+                              c(small(2), medium(2), large(2), goal(2)),
+                              c(small(3), medium(3), large(3), goal(3)),
+                              c(small(4), medium(4), large(4), goal(4)),
+                              c(small(5), medium(5), large(5), goal(5))], N))).
+
+/* The same task without the bound (plain breadth-first search). */
+
+proc(main_bfs,
+     shortest([star(pi(X, pi(Y, move(X,Y)))),
+               goal_met(1), goal_met(2), goal_met(3), goal_met(4), goal_met(5)])).
 
 /*  Example:
 

@@ -43,7 +43,7 @@ test(default_proc_is_main) :-
 
 test(proc_with_arguments) :-
     counter_file(File),
-    main_output([run, File, '--proc', 'reach(7)'], Out, 0),
+    main_output([run, File, '--offline', '--proc', 'reach(7)'], Out, 0),
     assertion(Out == "add(1)\nadd(3)\nadd(3)\n").
 
 test(json_actions_and_final) :-
@@ -66,22 +66,45 @@ test(json_rationals_as_floats) :-
     assertion(Dict.final.p == 0.25),
     assertion(get_dict('large(1)', Dict.final, 0.5)).
 
-test(no_execution_exit_1) :-
+test(offline_no_execution_exit_1) :-
     counter_file(File),
-    bin_run([run, File, '--proc', 'reach(20)'], Out, Err, Status),
+    bin_run([run, File, '--offline', '--proc', 'reach(20)'], Out, Err, Status),
     assertion(Status == 1),
     assertion(Out == ""),
     assertion(sub_string(Err, _, _, _, "no execution")).
 
+%   Online, the program commits to add(1) (main's star may end after one
+%   step), the test count = 7 fails: what was executed, then no execution.
+test(online_stuck_exit_1) :-
+    counter_file(File),
+    bin_run([run, File, '--proc', 'reach(7)'], Out, Err, Status),
+    assertion(Status == 1),
+    assertion(Out == "add(1)\n"),
+    assertion(sub_string(Err, _, _, _, "no execution")).
+
+test(online_search_constructs) :-
+    counter_file(File),
+    main_output([run, File, '--proc', 'reach_dfs(7)'], Out1, 0),
+    main_output([run, File, '--proc', 'reach_shortest(7)'], Out2, 0),
+    assertion(Out1 == "add(1)\nadd(1)\nadd(1)\nadd(1)\nadd(1)\nadd(1)\nadd(1)\n"),
+    assertion(Out2 == "add(1)\nadd(3)\nadd(3)\n").
+
 test(bound_reached_exit_1) :-
     counter_file(File),
-    bin_run([run, File, '--proc', 'reach(20)', '--max-nodes', '3'], _, Err, Status),
+    bin_run([run, File, '--offline', '--proc', 'reach(20)', '--max-nodes', '3'], _, Err, Status),
     assertion(Status == 1),
     assertion(sub_string(Err, _, _, _, "bound reached (max_nodes 3)")).
 
+test(search_bound_names_the_flag) :-
+    counter_file(File),
+    bin_run([run, File, '--proc', 'reach_shortest(20)', '--max-nodes', '3'], _, Err, Status),
+    assertion(Status == 1),
+    assertion(sub_string(Err, _, _, _, "shortest search stopped after visiting 3 configurations")),
+    assertion(sub_string(Err, _, _, _, "--max-nodes")).
+
 test(max_depth_flag) :-
     counter_file(File),
-    bin_run([run, File, '--max-depth', '2'], _, Err, Status),
+    bin_run([run, File, '--offline', '--max-depth', '2'], _, Err, Status),
     assertion(Status == 1),
     assertion(sub_string(Err, _, _, _, "bound reached (max_depth 2)")).
 

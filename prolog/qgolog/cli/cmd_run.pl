@@ -19,7 +19,8 @@ it.
 
 Exit status: 0 when the program ended; 1 when it cannot go on
 ("no execution" on stderr, after the actions executed), when it aborted
-or when a bound stopped it; 2 for bad input (a flag, a domain file, a
+or when a bound stopped it (a search's bound names the flag that raises
+it); 2 for bad input (a flag, a domain file, a
 sensing or exogenous file, an outcome missing, a program that loops
 without acting), with one sentence on stderr.
 */
@@ -180,7 +181,11 @@ ending_status(bound(max_steps(N))) :- !,
     format(user_error, "bound reached (max_steps ~w): stopped after ~D actions; raise it with --max-steps~n", [N, N]),
     throw(qgolog_exit(1)).
 ending_status(error(E)) :-
-    throw(E).
+    (   E = error(qgolog(search_bound(_, _)), _)
+    ->  print_message(error, E),
+        throw(qgolog_exit(1))
+    ;   throw(E)
+    ).
 
 json_report(Actions, Events, Ending, State) :-
     maplist([A, S]>>format(string(S), "~w", [A]), Actions, Strings),
