@@ -58,9 +58,10 @@ of a domain: progression by the action's causal laws, then (IndiGolog's
 
 program_agent/4, program_decision/2 and program_update/4 make a policy of
 a Golog program, as IndiGolog's online interpreter does: the agent is
-the remaining program and the golog state; the next action is the first
-transition of the program (qgolog_golog_trans:trans/5, alternatives in program
-order, no lookahead beyond `search(P)` blocks, committed once done); the
+the remaining program and the golog situation; the next action is the
+first acting transition of the program after its tests and choices
+(qgolog_golog_trans:trans/6, main semantics, alternatives in program
+order, no lookahead beyond search blocks, committed once done); the
 run stops with `final` when the remaining program may end, and with
 `stuck` when it can neither end nor step.  Sensing results enter the
 state by domain_update/5, so later tests of the program see them.
@@ -198,8 +199,10 @@ domain_update(Domain, Action, Outcome, State0, State) :-
 %   An agent that executes the Golog Program (user syntax, checked by
 %   qgolog_golog_program:program_internal/4) online from State.
 
-program_agent(Domain, Program, State, prog(Domain, Internal, State)) :-
+program_agent(Domain, Program, State, prog(Cx, Internal, Sit)) :-
     must_be(atom, Domain),
+    run_context(Domain, main, [], Cx),
+    initial_situation(Domain, State, Sit),
     program_internal(Domain, Program, top, Internal).
 
 %!  program_decision(+Agent, -Decision) is det.
@@ -208,12 +211,14 @@ program_agent(Domain, Program, State, prog(Domain, Internal, State)) :-
 %   `do(Action, Agent1)` for its first transition (Agent1 holds the rest of
 %   the program), else `stop(stuck)`.
 
-program_decision(prog(Domain, P, State), Decision) :-
-    state_values(State, Values),
-    (   final(Domain, P, Values)
+program_decision(prog(Cx, P, Sit), Decision) :-
+    (   final(Cx, P, Sit)
     ->  Decision = stop(final)
-    ;   trans(Domain, P, Values, Action, P1)
-    ->  Decision = do(Action, prog(Domain, P1, State))
+    ;   trans(Cx, P, Sit, P1, Sit1, Step)
+    ->  (   Step = act(Action)
+        ->  Decision = do(Action, prog(Cx, P1, Sit))
+        ;   program_decision(prog(Cx, P1, Sit1), Decision)
+        )
     ;   Decision = stop(stuck)
     ).
 
@@ -222,14 +227,17 @@ program_decision(prog(Domain, P, State), Decision) :-
 %   The state progressed by Action and its sensing result
 %   (domain_update/5); the remaining program is kept.
 
-program_update(Action, Outcome, prog(Domain, P, State0), prog(Domain, P, State)) :-
+program_update(Action, Outcome, prog(Cx, P, sit(State0, I)),
+               prog(Cx, P, sit(State, I))) :-
+    context_domain(Cx, Domain),
     domain_update(Domain, Action, Outcome, State0, State).
 
 %!  program_agent_state(+Agent, -State) is det.
 %
 %   The golog state of a program agent.
 
-program_agent_state(prog(_, _, State), State).
+program_agent_state(prog(_, _, Sit), State) :-
+    situation_state(Sit, State).
 
 prolog:message(error(qgolog(undeclared_online_action(Action, Domain)), _)) -->
     [ 'The policy chose ~q, which is no action of the domain ~w.'-[Action, Domain] ].
