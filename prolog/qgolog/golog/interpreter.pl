@@ -37,6 +37,9 @@ Options:
     Nth executed action (0: before the first step); `wait` makes the
     next scheduled exogenous action happen at once
   - max_steps(N): at most N actions (default 100,000)
+  - max_idle(N): at most N transitions in a row without an action
+    (default 100,000); past it the program loops without acting and the
+    run ends with an error naming the procedure it is in
   - max_nodes(N): the bound of each search (qgolog_golog_trans)
 
 Run is `run(Events, Ending, Situation)`; Events in order, each
@@ -72,6 +75,8 @@ program_run(Domain, Program, Options, Run) :-
     option(semantics(Sem), Options, main),
     option(max_steps(MaxSteps), Options, 100000),
     must_be(nonneg, MaxSteps),
+    option(max_idle(MaxIdle), Options, 100000),
+    must_be(positive_integer, MaxIdle),
     option(exog(Script0), Options, []),
     exog_script_valid(Domain, Script0),
     sort(1, @=<, Script0, Script),
@@ -85,7 +90,7 @@ program_run(Domain, Program, Options, Run) :-
     initial_state(Domain, State0),
     initial_situation(Domain, State0, S0),
     catch(( program_internal(Domain, Program, top, P0),
-            cycle(Cx, P0, S0, r(0, MaxSteps, 0, Script, Env0), Events, Ending, S)
+            cycle(Cx, P0, S0, r(0, MaxSteps, 0, Script, Env0, MaxIdle), Events, Ending, S)
           ),
           error(qgolog(What), Ctx),
           ( Events = [],
@@ -130,8 +135,9 @@ exog_entry_valid(Domain, E) :-
     ).
 
 %   cycle(+Cx, +P, +S, +R, -Events, -Ending, -SF): R is r(Done, Max,
-%   Idle, Script, Env): actions done, the bound, transitions since the
-%   last action, the exogenous actions still to come, the environment.
+%   Idle, Script, Env, MaxIdle): actions done, the bound, transitions
+%   since the last action, the exogenous actions still to come, the
+%   environment, the bound of transitions without action.
 
 cycle(Cx, P, S0, R0, Events, Ending, S) :-
     catch(cycle_(Cx, P, S0, R0, Events, Ending, S),
@@ -142,7 +148,7 @@ cycle(Cx, P, S0, R0, Events, Ending, S) :-
           )).
 
 cycle_(Cx, P, S0, R0, Events, Ending, S) :-
-    R0 = r(Done, _, _, Script0, _),
+    R0 = r(Done, _, _, Script0, _, _),
     due_exog(Script0, Done, Due, Script),
     setarg_r(4, R0, Script, R1),
     exog_happen(Due, Cx, S0, S1, Events, Events1),
@@ -185,7 +191,7 @@ step(mark(sim(_)), P1, _, Cx, S0, R0, Events, Ending, S) :- !,
     %   a simulated exogenous action is dropped when executing
     idle(Cx, P1, S0, R0, Events, Ending, S).
 step(mark(wait), P1, S1, Cx, _, R0, Events, Ending, S) :- !,
-    R0 = r(_, _, _, Script0, _),
+    R0 = r(_, _, _, Script0, _, _),
     next_exog(Script0, Due, Script),
     setarg_r(4, R0, Script, R1),
     exog_happen(Due, Cx, S1, S2, Events, Events1),
@@ -196,11 +202,11 @@ step(_, P1, S1, Cx, _, R0, Events, Ending, S) :-
 %   A transition without action: count it, so that a program that loops
 %   through tests forever is stopped.
 idle(Cx, P, S0, R0, Events, Ending, S) :-
-    R0 = r(_, _, Idle0, _, _),
+    R0 = r(_, _, Idle0, _, _, MaxIdle),
     Idle is Idle0 + 1,
-    (   Idle > 100000
+    (   Idle > MaxIdle
     ->  looping_procedure(P, Where),
-        throw(error(qgolog(no_action_loop(Where)), _))
+        throw(error(qgolog(no_action_loop(Where, MaxIdle)), _))
     ;   setarg_r(3, R0, Idle, R1),
         cycle(Cx, P, S0, R1, Events, Ending, S)
     ).
@@ -260,7 +266,7 @@ projected(Cx, A, sit(State0, I), sit(State, I)) :-
 %   act_one(+A, +SA, +Cx, +R0, -R, -Events, ?Tail, -Status, -S): execute
 %   A, whose projected situation is SA; Status is ok or the ending.
 act_one(A, SA, Cx, R0, R, Events, Tail, Status, S) :-
-    R0 = r(Done0, Max, _, Script, Env0),
+    R0 = r(Done0, Max, _, Script, Env0, MI),
     (   Done0 >= Max
     ->  Events = Tail,
         Status = bound(max_steps(Max)),
@@ -278,7 +284,7 @@ act_one(A, SA, Cx, R0, R, Events, Tail, Status, S) :-
         Events = [Event|Events1],
         exog_happen(Exogs, Cx, S2, S, Events1, Tail),
         Status = ok,
-        R = r(Done, Max, 0, Script, Env)
+        R = r(Done, Max, 0, Script, Env, MI)
     ).
 
 %   execute(+Env0, +D, +A, -Outcome, -Exogs, -Env): the environment does A.
@@ -371,10 +377,10 @@ prolog:message(error(qgolog(not_exogenous(A)), _)) -->
     [ '~q is not an exogenous action of the domain (declare it with exog_action/1).'-[A] ].
 prolog:message(error(qgolog(bad_exog_entry(E)), _)) -->
     [ '~q is not an exogenous event: write after(N, Action), N the number of actions done before it.'-[E] ].
-prolog:message(error(qgolog(no_action_loop(procedure(H))), _)) -->
-    [ 'The program made 100,000 transitions without an action, in procedure ~p: it loops without acting.'-[H] ].
-prolog:message(error(qgolog(no_action_loop(program)), _)) -->
-    [ 'The program made 100,000 transitions without an action: it loops without acting.'-[] ].
+prolog:message(error(qgolog(no_action_loop(procedure(H), N)), _)) -->
+    [ 'The program made ~D transitions in a row without an action, in procedure ~p: it loops without acting.'-[N, H] ].
+prolog:message(error(qgolog(no_action_loop(program, N)), _)) -->
+    [ 'The program made ~D transitions in a row without an action: it loops without acting.'-[N] ].
 prolog:message(error(qgolog(device_fault(A, Why)), _)) -->
     [ 'The device failed while executing ~q: ~p.'-[A, Why] ].
 prolog:message(error(qgolog(bad_device_term(T)), _)) -->

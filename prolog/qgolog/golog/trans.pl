@@ -233,7 +233,7 @@ t(rndet(E1, E2), Cx, S, P1, S1, Step, U) :-
     ;   ( t(E2, Cx, S, P1, S1, Step, U) ; t(E1, Cx, S, P1, S1, Step, U) )
     ).
 t(pi(V, E), Cx, S, P1, S1, Step, U) :-
-    rename_local(V, E, E1),
+    pi_entered(V, E, E1),
     t(E1, Cx, S, P1, S1, Step, U).
 t(pi_in(V, D, E), Cx, S, P1, S1, Step, U) :-
     domain_list(Cx, D, S, L),
@@ -387,9 +387,9 @@ t(time(E, Sec), Cx, S, P1, S1, Step, U) :-
           time_limit_exceeded, fail).
 t(ttime(E, Sec), Cx, S, time(E1, Sec), S1, Step, U) :-
     t(time(E, Sec), Cx, S, E1, S1, Step, U).
-t(sync(Es), Cx, S, sync(Es1), S1, act(A), _) :-
+t(sync(Es), Cx, S, sync(Es1), S1, Step, _) :-
     Es = [_|_],
-    sync_trans(Es, Cx, S, A, Es1, S1).
+    sync_trans(Es, Cx, S, Step, Es1, S1).
 t(call(H), Cx, S, P1, S1, Step, U) :-
     unfold(Cx, H, U, I, U1),
     t(I, Cx, S, P1, S1, Step, U1).
@@ -455,7 +455,7 @@ f(rndet(E1, E2), Cx, S, U) :-
     ;   f(E2, Cx, S, U)
     ).
 f(pi(V, E), Cx, S, U) :-
-    rename_local(V, E, E1),
+    pi_entered(V, E, E1),
     f(E1, Cx, S, U).
 f(pi_in(V, D, E), Cx, S, U) :-
     domain_list(Cx, D, S, L),
@@ -617,6 +617,16 @@ domain_list(Cx, D, sit(State, _), L) :-
         ;   throw(error(qgolog(no_sort(D)), _))
         )
     ;   throw(error(qgolog(no_sort(D)), _))
+    ).
+
+%   pi_entered(+V, +E, -E1): E with the pi's variable fresh.  When an
+%   outer choice has bound V already (pi(x, [a(x), pi(x, b(x))]): the
+%   inner pi's x is the outer one, bound by a(x)), IndiGolog's subv/4
+%   replaces that value in E by a fresh variable: so does this.
+pi_entered(V, E, E1) :-
+    (   var(V)
+    ->  rename_local(V, E, E1)
+    ;   atom_substituted(V, _, E, E1)
     ).
 
 %   bound_copy(+V, +W, +E, -E1): E1 is a copy of E with V bound to W and
