@@ -19,6 +19,7 @@
 :- use_module(library(qgolog/golog/state)).
 :- use_module(library(qgolog/golog/trans)).
 :- use_module(library(qgolog/golog/interpreter)).
+:- use_module(library(qgolog/golog/device)).
 
 %   The counting domain of the vectors: a doubles-and-adds, b does
 %   nothing, c(N) adds N up to 4.
@@ -291,3 +292,39 @@ test(max_steps) :-
     assertion(E == bound(max_steps(3))).
 
 :- end_tests(golog_run).
+
+:- begin_tests(golog_run_device).
+
+device_words(Args, [python3, Script|Args]) :-
+    module_property(test_golog_trans, file(File)),
+    file_directory_name(File, Dir),
+    directory_file_path(Dir, 'devices/golog_device.py', Script).
+
+test(device_outcomes_and_exogenous) :-
+    device_words(['2', '--exog', '1', bump], Words),
+    counting([prim_action(look), poss(look, true), senses(look, n),
+              prim_action(bump), poss(bump, false), exog_action(bump),
+              causes_val(bump, n, 0, true)], Clauses),
+    with_domain_from_clauses(t, Clauses, D,
+        setup_call_cleanup(
+            device_open(Words, [timeout(10)], Dev),
+            ( program_run(D, [c(1), look, if(n = 2, a, b), ?(n = 5)],
+                          [device(Dev)], Run) ),
+            device_close(Dev))),
+    Run = run(Events, Ending, _),
+    %   c(1) gives n = 1, the device reports bump (n = 0), look senses 2,
+    %   a gives 5
+    assertion(Events == [action(c(1)), exog(bump), action(look, sensed(2)), action(a)]),
+    assertion(Ending == final).
+
+test(device_without_outcome) :-
+    device_words([], Words),
+    counting([prim_action(look), poss(look, true), senses(look, n)], Clauses),
+    with_domain_from_clauses(t, Clauses, D,
+        setup_call_cleanup(
+            device_open(Words, [timeout(10)], Dev),
+            program_run(D, [look], [device(Dev)], Run),
+            device_close(Dev))),
+    assertion(Run = run([], error(error(qgolog(missing_sensing_outcome(look)), _)), _)).
+
+:- end_tests(golog_run_device).

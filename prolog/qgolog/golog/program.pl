@@ -326,9 +326,12 @@ internal2(P1, P2, M, Cx, I1, I2) :-
 
 program_list(Ps, T, M, Cx, Is) :-
     (   is_list(Ps)
-    ->  maplist([P, I]>>internal(P, M, Cx, I), Ps, Is)
+    ->  maplist(internal_in(M, Cx), Ps, Is)
     ;   throw(error(qgolog(bad_construct(T)), _))
     ).
+
+internal_in(M, Cx, P, I) :-
+    internal(P, M, Cx, I).
 
 case_branch(M, Cx, if(V, P), if(V, I)) :-
     internal(P, M, Cx, I).
