@@ -208,7 +208,7 @@ test(testing_loop_has_no_execution) :-
 %   the inference limit of one evaluation stops it with a clear error
 %   naming what was evaluated.
 test(endless_condition_is_bounded,
-     error(qgolog(rule_limit(precondition(a), _)))) :-
+     error(qgolog(rule_limit(action(a), _)))) :-
     with_domain_from_clauses(
         loopy,
         [ prim_action(a), prim_fluent(f), initially(f, 0),
@@ -233,9 +233,7 @@ test(finite_loop_with_exit) :-
 test(expands_each_configuration_once) :-
     grid(4, 5, D),
     run(D, [star(pi(A, A)), ?(false)], R),
-    % 20 states with the star, 20 with only the test left (main's star
-    % may end after a step)
-    assertion(R = no_execution(_{nodes:40, depth:_})),
+    assertion(R = no_execution(_{nodes:20, depth:_})),
     domain_unload(D).
 
 test(shortest_first_in_program_order) :-

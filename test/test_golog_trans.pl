@@ -281,9 +281,9 @@ test(unfolding_loop_names_procedure) :-
     assertion(E = error(error(qgolog(unfolding_loop(deep)), _))).
 
 test(search_bound_is_reported) :-
-    run([], shortest([star(pi(x, c(x))), ?(n = 5)]), [max_nodes(5)], _, E1),
+    run([], shortest([star(pi(x, c(x))), ?(n = 5)]), [max_nodes(3)], _, E1),
     run([], shortest([star(pi(x, c(x))), ?(n = 5)]), [], _, E2),
-    assertion(E1 = error(error(qgolog(search_bound(shortest, max_nodes(5))), _))),
+    assertion(E1 = error(error(qgolog(search_bound(shortest, max_nodes(3))), _))),
     assertion(E2 == stuck).
 
 test(max_steps) :-

@@ -28,7 +28,10 @@ The search expands configurations by their *acting* steps: the actions
 reachable after any tests and choices (qgolog_golog_trans:action_steps/4,
 a test is a transition of its own but costs no depth), and a
 configuration is final when it may end after tests only.  So depth
-counts actions.  The program's semantics is the main interpreter's.
+counts actions.  The order of solutions is the `offline` semantics of
+qgolog_golog_trans (sequences, stars and procedures in the plain
+interpreter's order, as QGolog's search always had them), so that a star
+does not double the configurations.
 
 shortest_path/5 is the program construct shortest/1,2 (QGolog's own):
 the same search from a situation of a run, giving the path to follow.
@@ -117,8 +120,9 @@ search_best(Domain, Program, Score, Options0, Result) :-
 %   @error qgolog(search_bound(shortest, max_nodes(N))) when more than
 %   the context's max_nodes configurations were expanded.
 
-shortest_path(Cx, IP, Bound, S0, Path) :-
-    context_max_nodes(Cx, MaxNodes),
+shortest_path(Cx0, IP, Bound, S0, Path) :-
+    context_max_nodes(Cx0, MaxNodes),
+    offline_context(Cx0, Cx),
     Bounds = bounds(inf, MaxNodes),
     (   Bound = bound(N, C)
     ->  ida(Cx, IP, S0, condition_bound(Cx, N, C), Bounds, Result)
@@ -135,7 +139,12 @@ shortest_path(Cx, IP, Bound, S0, Path) :-
     ).
 
 context_max_nodes(Cx, MaxNodes) :-
-    arg(3, Cx, limits(MaxNodes)).
+    arg(3, Cx, limits(MaxNodes, _)).
+
+offline_context(Cx0, Cx) :-
+    context_domain(Cx0, D),
+    context_max_nodes(Cx0, MaxNodes),
+    run_context(D, offline, [max_nodes(MaxNodes)], Cx).
 
 entries_path([], S, [c(S, final, P, S)], S, P).
 entries_path([Step-P1-S1|Es], S, [c(S, Step, P1, S1)|Path], SF, PF) :-
@@ -169,7 +178,7 @@ search_setup(Domain, Program, M:Options0, Cx, IP, Sit0, Options) :-
     ),
     bound_option(max_depth, Options),
     bound_option(max_nodes, Options),
-    run_context(Domain, main, [], Cx),
+    run_context(Domain, offline, [], Cx),
     initial_situation(Domain, S0, Sit0),
     program_internal(Domain, Program, top, IP).
 

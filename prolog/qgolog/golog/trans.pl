@@ -35,9 +35,11 @@ so `[?(C)]` is not final, and a program ending in a test must take that
 step.
 
 The semantics is the main interpreter's (`main`: IndiGolog's
-interpreters/indigolog.pl with transfinal.pl) or the plain one's
-(`vanilla`: indigolog_plain.pl).  They differ in the order of
-solutions and in interrupts:
+interpreters/indigolog.pl with transfinal.pl), the plain one's
+(`vanilla`: indigolog_plain.pl) or QGolog's offline search's (`offline`:
+vanilla's order of sequences, stars and procedures, main's interrupts;
+used by search_program/4 and shortest/1,2).  Main and vanilla differ in
+the order of solutions and in interrupts:
 
   - sequence [E|L]: main first skips a final E, then steps in E;
     vanilla steps in E first.
@@ -72,17 +74,19 @@ searchc/1 are here; shortest/1,2 calls qgolog_golog_search.
 
 %!  run_context(+Domain, +Semantics, +Options, -Context) is det.
 %
-%   Context of a run of Domain with Semantics `main` or `vanilla`.
+%   Context of a run of Domain with Semantics `main`, `vanilla` or
+%   `offline` (QGolog's offline search: sequences and stars in vanilla's
+%   order, every procedure body, interrupts as in main).
 %   Options: max_nodes(N), the most configurations one search/1,
 %   searchc/1 or shortest/1 may visit (default 1,000,000).
 
 run_context(Domain, Semantics, Options, cx(Domain, Semantics, Limits)) :-
     must_be(atom, Domain),
-    must_be(oneof([main, vanilla]), Semantics),
+    must_be(oneof([main, vanilla, offline]), Semantics),
     must_be(list, Options),
     option(max_nodes(MaxNodes), Options, 1000000),
     must_be(positive_integer, MaxNodes),
-    Limits = limits(MaxNodes).
+    Limits = limits(MaxNodes, true).
 
 %!  context_domain(+Context, -Domain) is det.
 
@@ -126,13 +130,27 @@ final(Cx, P, S) :-
 %   shortest-first search expands.
 
 action_steps(Cx, P, S, Steps) :-
-    findall(A-P1-S1, closure_action(Cx, P, S, A, P1, S1), Steps0),
-    dedup_steps(Steps0, Steps).
+    findall(A-P1-S1, closure_action(Cx, P, S, A, P1, S1), Steps).
 
 closure_action(Cx, P, S, Step, P1, S1) :-
-    tau_closure(Cx, P, S, Q, T),
-    trans(Cx, Q, T, P1, S1, Step),
-    acting_step(Step).
+    program_situation_key(P, S, K),
+    closure_action_(Cx, P, S, [K], 0, Step, P1, S1).
+
+%   One pass over the transitions: tau ones are followed (each
+%   configuration once on the current path), acting ones are given.
+closure_action_(Cx, P, S, Path, N, Step, P1, S1) :-
+    trans(Cx, P, S, Q, T, Step0),
+    (   acting_step(Step0)
+    ->  Step = Step0,
+        P1 = Q,
+        S1 = T
+    ;   tau_step(Step0),
+        N < 10000,
+        program_situation_key(Q, T, K),
+        \+ memberchk(K, Path),
+        N1 is N + 1,
+        closure_action_(Cx, Q, T, [K|Path], N1, Step, P1, S1)
+    ).
 
 acting_step(act(_)).
 acting_step(acts(_)).
@@ -146,26 +164,20 @@ acting_step(sys(_)).
 steps_actions(Steps, Actions) :-
     foldl(step_actions, Steps, Actions, []).
 
-dedup_steps(Steps0, Steps) :-
-    dedup_steps(Steps0, [], Steps).
-
-dedup_steps([], _, []).
-dedup_steps([A-P-S|T], Seen, Out) :-
-    program_situation_key(P, S, K0),
-    K = A-K0,
-    (   memberchk(K, Seen)
-    ->  Out = Out1
-    ;   Out = [A-P-S|Out1]
-    ),
-    dedup_steps(T, [K|Seen], Out1).
-
 %!  final_closure(+Context, +Program, +Sit) is semidet.
 %
 %   Program may end in Sit after tau transitions only.
 
-final_closure(Cx, P, S) :-
+final_closure(Cx0, P, S) :-
+    tau_context(Cx0, Cx),
     once(( tau_closure(Cx, P, S, Q, T),
-           final(Cx, Q, T) )).
+           final(Cx0, Q, T) )).
+
+%   The context of a closure over tau transitions only: primitive actions
+%   are not tried (their effects are not computed for nothing).
+tau_context(cx(D, Sem, limits(M, _)), cx(D, Sem, limits(M, false))).
+
+acting_context(cx(D, Sem, limits(M, _)), cx(D, Sem, limits(M, true))).
 
 %   tau_closure(+Cx, +P, +S, -Q, -T): (Q, T) is reachable from (P, S) by
 %   tau transitions (tests and meta steps other than sim), depth first,
@@ -312,7 +324,8 @@ t(rrobin(L), Cx, S, rrobin(L2), S1, Step, U) :-
     select(E, L, Rest),
     t(E, Cx, S, E1, S1, Step, U),
     append(Rest, [E1], L2).
-t(atomic(E), Cx, S, nil, S1, acts(As), _) :-
+t(atomic(E), Cx0, S, nil, S1, acts(As), _) :-
+    acting_context(Cx0, Cx),
     first_execution(Cx, E, S, Steps, S1),
     !,
     steps_actions(Steps, As).
@@ -324,7 +337,7 @@ t(prioritized(Is), Cx, S, P1, S1, Step, U) :-
     interrupts_chain(Is, Chain),
     Cx = cx(_, Sem, _),
     S = sit(State, _),
-    (   Sem == main
+    (   Sem \== vanilla
     ->  t(Chain, Cx, sit(State, true), P1, S1, Step, U)
     ;   P1 = Chain,
         S1 = sit(State, true),
@@ -332,7 +345,7 @@ t(prioritized(Is), Cx, S, P1, S1, Step, U) :-
     ).
 t(stop_interrupts, Cx, sit(State, _), nil, sit(State, false), Step, _) :-
     Cx = cx(_, Sem, _),
-    (   Sem == main
+    (   Sem \== vanilla
     ->  Step = mark(stop_interrupts)
     ;   Step = sys(stop_interrupts)
     ).
@@ -360,9 +373,11 @@ t(sim(A0), Cx, S, nil, S1, mark(sim(A)), _) :-
     state_after(D, A, State0, State1),
     S1 = sit(State1, I).
 t(branch(F), _, S, nil, S, mark(branch(F)), _).
-t(search(E), Cx, S, P1, S1, Step, _) :-
+t(search(E), Cx0, S, P1, S1, Step, _) :-
+    acting_context(Cx0, Cx),
     replan(search, E, Cx, S, P1, S1, Step).
-t(followpath(Kind, E, Path), Cx, S, P1, S1, Step, _) :-
+t(followpath(Kind, E, Path), Cx0, S, P1, S1, Step, _) :-
+    acting_context(Cx0, Cx),
     (   Path = [c(S0, St, E1, T1)|Rest],
         St \== final,
         S0 == S
@@ -371,11 +386,13 @@ t(followpath(Kind, E, Path), Cx, S, P1, S1, Step, _) :-
         Step = St
     ;   replan(Kind, E, Cx, S, P1, S1, Step)
     ).
-t(searchc(E), Cx, S, P1, S, tau, _) :-
+t(searchc(E), Cx0, S, P1, S, tau, _) :-
+    acting_context(Cx0, Cx),
     conditional_plan(Cx, E, S, Plan),
     context_domain(Cx, D),
     program_internal(D, Plan, top, P1).
-t(shortest(E, Bound), Cx, S, P1, S1, Step, _) :-
+t(shortest(E, Bound), Cx0, S, P1, S1, Step, _) :-
+    acting_context(Cx0, Cx),
     replan(shortest(Bound), E, Cx, S, P1, S1, Step).
 t(achieve(G), Cx, S, P1, S1, Step, U) :-
     context_domain(Cx, D),
@@ -387,8 +404,9 @@ t(time(E, Sec), Cx, S, P1, S1, Step, U) :-
           time_limit_exceeded, fail).
 t(ttime(E, Sec), Cx, S, time(E1, Sec), S1, Step, U) :-
     t(time(E, Sec), Cx, S, E1, S1, Step, U).
-t(sync(Es), Cx, S, sync(Es1), S1, Step, _) :-
+t(sync(Es), Cx0, S, sync(Es1), S1, Step, _) :-
     Es = [_|_],
+    acting_context(Cx0, Cx),
     sync_trans(Es, Cx, S, Step, Es1, S1).
 t(call(H), Cx, S, P1, S1, Step, U) :-
     unfold(Cx, H, U, I, U1),
@@ -402,7 +420,8 @@ seq_trans(main, E, L, Cx, S, P1, S1, Step, U) :-
     ;   t(E, Cx, S, E1, S1, Step, U),
         seq(E1, L, P1)
     ).
-seq_trans(vanilla, E, L, Cx, S, P1, S1, Step, U) :-
+seq_trans(Sem, E, L, Cx, S, P1, S1, Step, U) :-
+    Sem \== main,
     (   t(E, Cx, S, E1, S1, Step, U),
         seq(E1, L, P1)
     ;   once(f(E, Cx, S, U)),
@@ -561,9 +580,11 @@ holds_in(Cx, C, sit(State, _)) :-
 
 %   An action: declared, ground by the domain's enumeration, possible.
 action_trans(Cx, A, sit(State0, I), sit(State, I)) :-
-    context_domain(Cx, D),
-    rule_bounded(action_possible(D, A, State0), precondition(A)),
-    rule_bounded(state_after(D, A, State0, State), effects(A)).
+    Cx = cx(D, _, limits(_, true)),
+    rule_bounded(( action_possible(D, A, State0),
+                   state_after(D, A, State0, State)
+                 ),
+                 action(A)).
 
 %   A domain's rules may recurse without end (`p :- p` passes every
 %   check a file gets): one evaluation of a condition, precondition or
@@ -704,7 +725,7 @@ findpath(Cx, E, S, Seen, Counter, [c(S, Step, E1, S1)|Path]) :-
     ;   findpath(Cx, E1, S1, [K|Seen], Counter, Path)
     ).
 
-count_node(cx(_, _, limits(Max)), Counter, Construct) :-
+count_node(cx(_, _, limits(Max, _)), Counter, Construct) :-
     arg(1, Counter, N0),
     N is N0 + 1,
     (   N > Max
