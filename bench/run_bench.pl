@@ -12,6 +12,7 @@
 benchmark('bench_tables.pl',     "search planner on Tables 3-5").
 benchmark('bench_search.pl',     "engine search, nodes per second").
 benchmark('bench_run.pl',        "qgolog run on the paper's domain, Tables 3-5").
+benchmark('bench_indigolog.pl',  "qgolog run next to IndiGolog (needs a checkout)").
 benchmark('bench_optimal.pl',    "optimal planner, 10 to 100,000 columns").
 benchmark('bench_robust.pl',     "robust planner, 5 to 50 columns").
 benchmark('bench_experiment.pl', "experiment: plans per second").
