@@ -146,4 +146,64 @@ test(missing_file_exit_2) :-
     assertion(Status == 2),
     assertion(sub_string(Err, _, _, _, "Cannot read the domain file /nonexistent/domain.pl.")).
 
+%   tmp_domain(+Text, -File): a domain file of Text.
+tmp_text_file(Text, File) :-
+    tmp_file_stream(text, File, S),
+    write(S, Text),
+    close(S).
+
+sensing_domain("prim_action(say(X)) :- member(X, [\"hello world\", done]).
+poss(say(_), true).
+prim_action(a). poss(a, true). prim_action(b). poss(b, true).
+prim_action(check). poss(check, true).
+prim_fluent(light). initially(light, off). senses(check, light).
+prim_action(bump). poss(bump, false). exog_action(bump).
+causes_val(bump, light, on, true).
+proc(main, [say(\"hello world\"), check, if(light = on, a, b)]).
+proc(ex, [a, if(light = on, a, b)]).
+proc(ints, prioritized_interrupts([interrupt(light = off, [a, check])])).
+").
+
+test(sensing_file_with_and_without_stops) :-
+    sensing_domain(T),
+    tmp_text_file(T, File),
+    tmp_text_file("% outcomes\non.\n", S1),
+    tmp_text_file("off\n", S2),
+    main_output([run, File, '--sensing', S1], Out1, St1),
+    main_output([run, File, '--sensing', S2], Out2, St2),
+    maplist(delete_file, [File, S1, S2]),
+    assertion(St1-Out1 == 0-"say(hello world)\ncheck\na\n"),
+    assertion(St2-Out2 == 0-"say(hello world)\ncheck\nb\n").
+
+test(missing_outcome_exit_2) :-
+    sensing_domain(T),
+    tmp_text_file(T, File),
+    bin_run([run, File], Out, Err, Status),
+    delete_file(File),
+    assertion(Status == 2),
+    assertion(Out == "say(hello world)\n"),
+    assertion(sub_string(Err, _, _, _, "The sensing action check needs an outcome")).
+
+test(exog_file) :-
+    sensing_domain(T),
+    tmp_text_file(T, File),
+    tmp_text_file("after(1, bump).\n", E),
+    main_output([run, File, '--proc', ex], Out1, 0),
+    main_output([run, File, '--proc', ex, '--exog', E], Out2, 0),
+    maplist(delete_file, [File, E]),
+    assertion(Out1 == "a\nb\n"),
+    assertion(Out2 == "a\na\n").
+
+%   --vanilla prints start_interrupts and stop_interrupts (IndiGolog's
+%   indigolog_plain.pl does them as actions); main does not.
+test(vanilla_interrupts) :-
+    sensing_domain(T),
+    tmp_text_file(T, File),
+    tmp_text_file("off\non\n", S),
+    main_output([run, File, '--proc', ints, '--sensing', S], Out1, 0),
+    main_output([run, File, '--proc', ints, '--sensing', S, '--vanilla'], Out2, 0),
+    maplist(delete_file, [File, S]),
+    assertion(Out1 == "a\ncheck\na\ncheck\n"),
+    assertion(Out2 == "start_interrupts\na\ncheck\na\ncheck\nstop_interrupts\n").
+
 :- end_tests(golog_cli).
