@@ -91,6 +91,15 @@ test(improper_list_sequence) :-
     actions([c(1) | [c(2), b]], main, As),
     assertion(As == [c(1), c(2), b]).
 
+test(procedure_bodies) :-
+    %   main takes the first proc/2 body, vanilla every body in order
+    Procs = [proc(p, [c(3), ?(n = 1)]), proc(p, c(1))],
+    run(Procs, search(p), [semantics(vanilla)], As, _),
+    run(Procs, search(p), [semantics(main)], Bs, Eb),
+    assertion(As == [c(1)]),
+    assertion(Bs == []),
+    assertion(Eb == stuck).
+
 test(test_is_a_transition) :-
     counting([], Clauses),
     with_domain_from_clauses(t, Clauses, D,
@@ -275,6 +284,11 @@ test(loop_without_acting_names_procedure) :-
     run([proc(spin, [?(true), spin])], [c(1), spin], [max_idle(500)], As, E),
     assertion(As == [c(1)]),
     assertion(E = error(error(qgolog(no_action_loop(procedure(spin), 500)), _))).
+
+test(while_without_action_names_procedure) :-
+    run([proc(idle, [c(1), while(true, ?(n > 0))])], [b, idle], [max_idle(500)], As, E),
+    assertion(As == [b, c(1)]),
+    assertion(E = error(error(qgolog(no_action_loop(procedure(idle/0), 500)), _))).
 
 test(unfolding_loop_names_procedure) :-
     run([proc(deep, [deep, b])], deep, [], _, E),

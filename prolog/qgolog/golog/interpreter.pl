@@ -90,7 +90,7 @@ program_run(Domain, Program, Options, Run) :-
     initial_state(Domain, State0),
     initial_situation(Domain, State0, S0),
     catch(( program_internal(Domain, Program, top, P0),
-            cycle(Cx, P0, S0, r(0, MaxSteps, 0, Script, Env0, MaxIdle), Events, Ending, S)
+            cycle(Cx, P0, S0, r(0, MaxSteps, 0-none, Script, Env0, MaxIdle), Events, Ending, S)
           ),
           error(qgolog(What), Ctx),
           ( Events = [],
@@ -187,34 +187,44 @@ step(acts(As), P1, _, Cx, S0, R0, Events, Ending, S) :- !,
 step(sys(X), P1, S1, Cx, _, R0, [sys(X)|Events], Ending, S) :- !,
     cycle(Cx, P1, S1, R0, Events, Ending, S).
 step(mark(abort), _, S1, _, _, _, [], aborted, S1) :- !.
-step(mark(sim(_)), P1, _, Cx, S0, R0, Events, Ending, S) :- !,
+step(mark(sim(A)), P1, _, Cx, S0, R0, Events, Ending, S) :- !,
     %   a simulated exogenous action is dropped when executing
-    idle(Cx, P1, S0, R0, Events, Ending, S).
+    idle(mark(sim(A)), Cx, P1, S0, R0, Events, Ending, S).
 step(mark(wait), P1, S1, Cx, _, R0, Events, Ending, S) :- !,
     R0 = r(_, _, _, Script0, _, _),
     next_exog(Script0, Due, Script),
     setarg_r(4, R0, Script, R1),
     exog_happen(Due, Cx, S1, S2, Events, Events1),
-    idle(Cx, P1, S2, R1, Events1, Ending, S).
-step(_, P1, S1, Cx, _, R0, Events, Ending, S) :-
-    idle(Cx, P1, S1, R0, Events, Ending, S).
+    idle(mark(wait), Cx, P1, S2, R1, Events1, Ending, S).
+step(Step, P1, S1, Cx, _, R0, Events, Ending, S) :-
+    idle(Step, Cx, P1, S1, R0, Events, Ending, S).
 
 %   A transition without action: count it, so that a program that loops
-%   through tests forever is stopped.
-idle(Cx, P, S0, R0, Events, Ending, S) :-
-    R0 = r(_, _, Idle0, _, _, MaxIdle),
+%   through tests forever is stopped, naming the procedure last entered
+%   since the last action (a mark(in(Call)) step: qgolog_golog_trans).
+idle(Step, Cx, P, S0, R0, Events, Ending, S) :-
+    R0 = r(_, _, Idle0-Where0, _, _, MaxIdle),
     Idle is Idle0 + 1,
+    (   Step = mark(in(H))
+    ->  Where1 = procedure(H)
+    ;   Where1 = Where0
+    ),
     (   Idle > MaxIdle
-    ->  looping_procedure(P, Where),
+    ->  looping_procedure(Where1, P, Where),
         throw(error(qgolog(no_action_loop(Where, MaxIdle)), _))
-    ;   setarg_r(3, R0, Idle, R1),
+    ;   setarg_r(3, R0, Idle-Where1, R1),
         cycle(Cx, P, S0, R1, Events, Ending, S)
     ).
 
-looping_procedure(P, Where) :-
-    (   sub_call(P, H)
+looping_procedure(Where0, P, Where) :-
+    (   Where0 = procedure(_)
+    ->  Where = Where0
+    ;   sub_call(P, H)
     ->  Where = procedure(H)
-    ;   Where = program
+    ;   sub_term(while(_, _, proc(PI)), P)
+    ->  Where = procedure(PI)
+    ;   functor(P, N, A)
+    ->  Where = program(N/A)
     ).
 
 sub_call(T, H) :-
@@ -284,7 +294,7 @@ act_one(A, SA, Cx, R0, R, Events, Tail, Status, S) :-
         Events = [Event|Events1],
         exog_happen(Exogs, Cx, S2, S, Events1, Tail),
         Status = ok,
-        R = r(Done, Max, 0, Script, Env, MI)
+        R = r(Done, Max, 0-none, Script, Env, MI)
     ).
 
 %   execute(+Env0, +D, +A, -Outcome, -Exogs, -Env): the environment does A.
@@ -379,8 +389,8 @@ prolog:message(error(qgolog(bad_exog_entry(E)), _)) -->
     [ '~q is not an exogenous event: write after(N, Action), N the number of actions done before it.'-[E] ].
 prolog:message(error(qgolog(no_action_loop(procedure(H), N)), _)) -->
     [ 'The program made ~D transitions in a row without an action, in procedure ~p: it loops without acting.'-[N, H] ].
-prolog:message(error(qgolog(no_action_loop(program, N)), _)) -->
-    [ 'The program made ~D transitions in a row without an action: it loops without acting.'-[N] ].
+prolog:message(error(qgolog(no_action_loop(program(PI), N)), _)) -->
+    [ 'The program made ~D transitions in a row without an action (its remaining program is a ~w): it loops without acting.'-[N, PI] ].
 prolog:message(error(qgolog(device_fault(A, Why)), _)) -->
     [ 'The device failed while executing ~q: ~p.'-[A, Why] ].
 prolog:message(error(qgolog(bad_device_term(T)), _)) -->

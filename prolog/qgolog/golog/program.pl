@@ -26,7 +26,7 @@ by the main functor only and never walks a program to substitute names:
     pi(r(V), D, E)  rpi(V, D, E) ...    rpi_in(V, D, E')  the same, in random order
     star(E)  star(E, N)                 star(E')  star(E', N)
     if(C, E1, E2)  if(C, E)             if(C, E1', E2')
-    while(C, E)                         while(C, E')
+    while(C, E)                         while(C, E', Context)  (for messages)
     for(V, D, E)                        for(V', D, E')
     case(A, [if(V, E), ..])             case(A, [if(V, E'), ..])
     conc pconc iconc rconc/2            same names
@@ -245,7 +245,7 @@ construct_internal(if(C, P1), M, Cx, I) :-
 construct_internal(if(C, P1, P2), M, Cx, if(C, I1, I2)) :-
     condition_check(M, C),
     internal2(P1, P2, M, Cx, I1, I2).
-construct_internal(while(C, P), M, Cx, while(C, I)) :-
+construct_internal(while(C, P), M, Cx, while(C, I, Cx)) :-
     condition_check(M, C),
     internal(P, M, Cx, I).
 construct_internal(for(V, D, P), M, Cx, for(X, D, I)) :-

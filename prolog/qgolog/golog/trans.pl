@@ -28,7 +28,8 @@ A transition has a Step, the label of what it did:
     sys(start_interrupts) sys(stop_interrupts)
                       the --vanilla interpreter's own actions (printed)
     mark(M)           a meta step: stop_interrupts, commit, wait, abort,
-                      sim(A), branch(F), test(C)
+                      sim(A), branch(F), test(C), or in(Call): a tau step
+                      that entered the procedure Call
 
 A test `?(C)` is a transition of its own (Step tau), as in IndiGolog:
 so `[?(C)]` is not final, and a program ending in a test must take that
@@ -274,10 +275,10 @@ t(if(C, E1, E2), Cx, S, P1, S1, Step, U) :-
     ->  t(E1, Cx, S, P1, S1, Step, U)
     ;   t(E2, Cx, S, P1, S1, Step, U)
     ).
-t(while(C, E), Cx, S, P1, S1, Step, U) :-
+t(while(C, E, W), Cx, S, P1, S1, Step, U) :-
     holds_in(Cx, C, S),
     t(E, Cx, S, E1, S1, Step, U),
-    seq(E1, while(C, E), P1).
+    seq(E1, while(C, E, W), P1).
 t(for(V, D, E), Cx, S, P1, S1, Step, U) :-
     domain_list(Cx, D, S, L),
     t(for_list(V, L, E), Cx, S, P1, S1, Step, U).
@@ -410,7 +411,11 @@ t(sync(Es), Cx0, S, sync(Es1), S1, Step, _) :-
     sync_trans(Es, Cx, S, Step, Es1, S1).
 t(call(H), Cx, S, P1, S1, Step, U) :-
     unfold(Cx, H, U, I, U1),
-    t(I, Cx, S, P1, S1, Step, U1).
+    t(I, Cx, S, P1, S1, Step0, U1),
+    (   Step0 == tau
+    ->  Step = mark(in(H))
+    ;   Step = Step0
+    ).
 t(undeclared(PI, Context, _), _, _, _, _, _, _) :-
     throw(error(qgolog(missing_procedure(PI, Context)), _)).
 
@@ -491,7 +496,7 @@ f(if(C, E1, E2), Cx, S, U) :-
     ->  f(E1, Cx, S, U)
     ;   f(E2, Cx, S, U)
     ).
-f(while(C, E), Cx, S, U) :-
+f(while(C, E, _), Cx, S, U) :-
     (   \+ holds_in(Cx, C, S)
     ->  true
     ;   f(E, Cx, S, U)
