@@ -84,6 +84,7 @@ cmd_run(Argv) :-
     ;   format(string(Msg), "run takes one domain file (got ~w).", [Positional]),
         cli_fail(Msg)
     ),
+    flags_compatible(Options),
     option(proc(ProcText), Options, main),
     option(format(Format), Options, text),
     option(seed(Seed), Options, 1),
@@ -93,6 +94,26 @@ cmd_run(Argv) :-
     (   option(offline(true), Options)
     ->  offline_run(Domain, Call, Options, Format)
     ;   online_run(Domain, Call, Options, Format)
+    ).
+
+%   --offline searches with QGolog's own order and executes nothing, so
+%   the online flags make no sense with it; one outcome source at a time.
+flags_compatible(Options) :-
+    (   option(offline(true), Options),
+        member(F, [vanilla(true), sensing(_), exog(_), device(_), max_steps(_)]),
+        option(F, Options)
+    ->  functor(F, Name, _),
+        atomic_list_concat(Parts, '_', Name),
+        atomic_list_concat(Parts, '-', Flag),
+        format(string(Msg), "--~w cannot be combined with --offline (which searches the whole program and executes nothing).", [Flag]),
+        cli_fail(Msg)
+    ;   option(device(_), Options),
+        option(sensing(_), Options)
+    ->  cli_fail("--sensing and --device cannot be combined: the device gives the sensing outcomes.")
+    ;   option(max_depth(_), Options),
+        \+ option(offline(true), Options)
+    ->  cli_fail("--max-depth is a bound of --offline; online, bound the run with --max-steps.")
+    ;   true
     ).
 
                  /*******************************

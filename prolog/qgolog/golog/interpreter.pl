@@ -51,6 +51,7 @@ start_interrupts / stop_interrupts of --vanilla).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(option)).
+:- use_module(library(occurs)).
 :- use_module(library(qgolog/golog/domain)).
 :- use_module(library(qgolog/golog/state)).
 :- use_module(library(qgolog/golog/progress)).
