@@ -159,6 +159,36 @@ test(rndet_rconc_rpi_seeded) :-
     msort(Cs, Sorted),
     assertion(Sorted == [c(1), c(2)]).
 
+test(rconc_two) :-
+    set_random(seed(3)),
+    actions(rconc([c(1), c(1)], b), main, As),
+    msort(As, Sorted),
+    assertion(Sorted == [b, c(1), c(1)]).
+
+test(goal_success_failure_recovery) :-
+    %   E until n >= 2 holds; when n = 1 (failure), the recovery b, c(3)
+    actions(goal(n >= 2, while(true, c(1)), false, b), main, As1),
+    actions(goal(n >= 4, [c(1), c(1), c(1)], n = 1, [b, c(3)]), vanilla, As2),
+    assertion(As1 == [c(1), c(1)]),
+    assertion(As2 == [c(1), b, c(3)]).
+
+test(stop_interrupts_alone) :-
+    actions([c(1), stop_interrupts, c(2)], main, As1),
+    actions([c(1), stop_interrupts, c(2)], vanilla, As2),
+    assertion(As1 == [c(1), c(2)]),
+    assertion(As2 == [c(1), stop_interrupts, c(2)]).
+
+test(persistent_test_kept_by_searchc) :-
+    counting([], Clauses),
+    with_domain_from_clauses(t, Clauses, D,
+        ( run_context(D, main, [], Cx),
+          initial_state(D, S0),
+          initial_situation(D, S0, Sit),
+          qgolog_golog_program:program_internal(D, searchc([c(1), ??(n = 1), c(2)]), top, P),
+          trans(Cx, P, Sit, P1, _, Step) )),
+    assertion(Step == tau),
+    assertion(P1 = seq(act(c(1)), seq(test(n = 1), act(c(2))))).
+
 test(rrobin) :-
     actions(rrobin([[c(1), c(1)], [b, b]]), main, As),
     assertion(As == [c(1), b, c(1), b]).

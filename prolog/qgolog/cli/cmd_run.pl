@@ -144,7 +144,9 @@ offline_report(bound_reached(Stats), Format) :-
     ;   true
     ),
     Stats.bound =.. [Name, N],
-    format(user_error, "bound reached (~w ~w)~n", [Name, N]),
+    atomic_list_concat(Parts, '_', Name),
+    atomic_list_concat(Parts, '-', Flag),
+    format(user_error, "bound reached (~w ~w); raise it with --~w~n", [Name, N, Flag]),
     throw(qgolog_exit(1)).
 
                  /*******************************
