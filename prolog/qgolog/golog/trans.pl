@@ -579,9 +579,15 @@ seq(nil, R, Q) :- !,
     Q = R.
 seq(P, R, seq(P, R)).
 
+%   A condition with free variables gives its bindings one by one (a test
+%   ?(f(X) = 3) after a pi, as IndiGolog's holds/2); a ground one holds
+%   once, however many proofs it has.
 holds_in(Cx, C, sit(State, _)) :-
     context_domain(Cx, D),
-    rule_bounded(holds(D, C, State), condition(C)).
+    (   ground(C)
+    ->  once(rule_bounded(holds(D, C, State), condition(C)))
+    ;   rule_bounded(holds(D, C, State), condition(C))
+    ).
 
 %   An action: declared, ground by the domain's enumeration, possible.
 action_trans(Cx, A, sit(State0, I), sit(State, I)) :-
