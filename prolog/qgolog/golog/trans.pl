@@ -8,7 +8,8 @@
             action_steps/4,             % +Context, +Program, +Sit, -Steps
             final_closure/3,            % +Context, +Program, +Sit
             program_situation_key/3,    % +Program, +Sit, -Key
-            steps_actions/2             % +Steps, -Actions
+            steps_actions/2,            % +Steps, -Actions
+            count_node/3                % +Context, +Counter, +Construct
           ]).
 
 /** <module> Transition semantics of internal Golog programs
@@ -55,7 +56,8 @@ Procedure bodies are translated on their first call (cached per head and
 body, in the domain module, like compiled conditions); a call that
 unfolds more than 10,000 times within one transition is stopped
 (qgolog(unfolding_loop(Call))).  The search constructs search/1 and
-searchc/1 are here; shortest/1,2 calls qgolog_golog_search.
+searchc/1 are in qgolog_golog_lookahead; shortest/1,2 is in
+qgolog_golog_search.
 */
 
 :- use_module(library(error)).
@@ -70,6 +72,7 @@ searchc/1 are here; shortest/1,2 calls qgolog_golog_search.
 :- use_module(library(qgolog/golog/progress)).
 :- use_module(library(qgolog/golog/program)).
 :- use_module(library(qgolog/golog/search), []).
+:- use_module(library(qgolog/golog/lookahead)).
 
 :- multifile prolog:message//1.
 
@@ -702,39 +705,20 @@ procedure_internal(D, H, Body, I) :-
         assertz(D:'$golog_proc_internal'(Key, Entry))
     ).
 
-                 /*******************************
-                 *     SEARCH (IndiGolog's)     *
-                 *******************************/
+%   sync: every program does the same action A after tau steps.
+sync_trans([E], Cx, S, A, [E1], S1) :- !,
+    closure_action(Cx, E, S, A, E1, S1).
+sync_trans([E|Es], Cx, S, A, [E1|Es1], S1) :-
+    closure_action(Cx, E, S, A, E1, S1),
+    sync_trans(Es, Cx, S, A, Es1, _).
 
-%   dfs_search(+Cx, +E, +S, -P1, -S1, -Step): IndiGolog's search/1: a
-%   first transition of E, then a depth-first path to a final
-%   configuration (transitions in program order, a configuration already
-%   on the current path is not entered again).  The program continues
-%   as followpath/2 along the path found; `commit` cuts the search.
-dfs_search(Cx, E, S, followpath(search, E1, Path), S1, Step) :-
-    Counter = count(0),
-    program_situation_key(E, S, K0),
-    catch(once(( t(E, Cx, S, E1, S1, Step, 0),
-                 program_situation_key(E1, S1, K1),
-                 K1 \== K0,
-                 findpath(Cx, E1, S1, [K1, K0], Counter, Path)
-               )),
-          qgolog_abort_search, fail).
-
-findpath(Cx, E, S, _, Counter, [c(S, final, E, S)]) :-
-    count_node(Cx, Counter, search),
-    f(E, Cx, S, 0).
-findpath(Cx, E, S, Seen, Counter, [c(S, Step, E1, S1)|Path]) :-
-    t(E, Cx, S, E1, S1, Step, 0),
-    program_situation_key(E1, S1, K),
-    \+ memberchk(K, Seen),
-    (   Step == mark(commit)
-    ->  (   findpath(Cx, E1, S1, [K|Seen], Counter, Path)
-        ->  true
-        ;   throw(qgolog_abort_search)
-        )
-    ;   findpath(Cx, E1, S1, [K|Seen], Counter, Path)
-    ).
+%!  count_node(+Context, +Counter, +Construct) is det.
+%
+%   One more configuration visited by a search (Counter is a term
+%   count(N), updated in place, local to the search).
+%
+%   @error qgolog(search_bound(Construct, max_nodes(N))) past the
+%   context's max_nodes.
 
 count_node(cx(_, _, limits(Max, _)), Counter, Construct) :-
     arg(1, Counter, N0),
@@ -743,92 +727,6 @@ count_node(cx(_, _, limits(Max, _)), Counter, Construct) :-
     ->  throw(error(qgolog(search_bound(Construct, max_nodes(Max))), _))
     ;   nb_setarg(1, Counter, N)
     ).
-
-%!  first_execution(+Cx, +E, +S, -Steps, -S1) is semidet.
-%
-%   Steps are the steps of the first complete execution of E found
-%   depth first (as search/1), S1 the situation it ends in.
-first_execution(Cx, E, S, Steps, S1) :-
-    Counter = count(0),
-    program_situation_key(E, S, K),
-    once(findpath(Cx, E, S, [K], Counter, Path)),
-    path_steps(Path, Steps, S1).
-
-path_steps([c(S, final, _, _)], [], S).
-path_steps([c(_, Step, _, _)|Path], [Step|Steps], S1) :-
-    Path \== [],
-    path_steps(Path, Steps, S1).
-
-%   sync: every program does the same action A after tau steps.
-sync_trans([E], Cx, S, A, [E1], S1) :- !,
-    closure_action(Cx, E, S, A, E1, S1).
-sync_trans([E|Es], Cx, S, A, [E1|Es1], S1) :-
-    closure_action(Cx, E, S, A, E1, S1),
-    sync_trans(Es, Cx, S, A, Es1, _).
-
-                 /*******************************
-                 *    SEARCHC (IndiGolog's)     *
-                 *******************************/
-
-%   conditional_plan(+Cx, +E, +S, -Plan): IndiGolog's calcCPP/3: a plan
-%   (a user program of actions, tests and if(F, P1, P2) on relational
-%   fluents F) that executes E whatever branch(F) points find.
-conditional_plan(Cx, E, S, Plan) :-
-    Counter = count(0),
-    catch(once(cpp(E, Cx, S, Counter, Plan)), qgolog_abort_search, fail).
-
-cpp(E, Cx, S, Counter, Plan) :-
-    count_node(Cx, Counter, searchc),
-    cpp_(E, Cx, S, Counter, Plan).
-
-cpp_(E, Cx, S, _, []) :-
-    f(E, Cx, S, 0).
-cpp_(seq(E1, E2), Cx, S, Counter, C) :- !,
-    cpp(E1, Cx, S, Counter, C1),
-    extend_plan(C1, E2, Cx, S, Counter, C).
-cpp_(branch(F), _, _, _, [if(F, [], [])]) :- !.
-cpp_(E, Cx, S, Counter, C) :-
-    t(E, Cx, S, E1, S1, Step, 0),
-    cpp_step(Step, E1, Cx, S, S1, Counter, C).
-
-cpp_step(mark(branch(F)), E1, Cx, S, _, Counter, C) :- !,
-    cpp(seq(branch(F), E1), Cx, S, Counter, C).
-cpp_step(tau, E1, Cx, _, S1, Counter, C) :- !,
-    cpp(E1, Cx, S1, Counter, C).
-cpp_step(mark(test(P)), E1, Cx, S, _, Counter, [?(P)|C]) :- !,
-    cpp(E1, Cx, S, Counter, C).
-cpp_step(mark(sim(A)), E1, Cx, _, S1, Counter, [sim(A)|C]) :- !,
-    cpp(E1, Cx, S1, Counter, C).
-cpp_step(mark(commit), E1, Cx, _, S1, Counter, C) :- !,
-    (   cpp(E1, Cx, S1, Counter, C)
-    ->  true
-    ;   throw(qgolog_abort_search)
-    ).
-cpp_step(mark(_), E1, Cx, _, S1, Counter, C) :- !,
-    cpp(E1, Cx, S1, Counter, C).
-cpp_step(act(A), E1, Cx, _, S1, Counter, [A|C]) :-
-    cpp(E1, Cx, S1, Counter, C).
-
-extend_plan([sim(A)|C], E, Cx, S, Counter, [sim(A)|C2]) :- !,
-    context_domain(Cx, D),
-    S = sit(State0, I),
-    state_after(D, A, State0, State),
-    extend_plan(C, E, Cx, sit(State, I), Counter, C2).
-extend_plan([if(F, C1, C2)], E, Cx, S, Counter, [if(F, C3, C4)]) :- !,
-    S = sit(State0, I),
-    state_update(State0, [F-true], ST),
-    state_update(State0, [F-false], SF),
-    extend_plan(C1, E, Cx, sit(ST, I), Counter, C3),
-    extend_plan(C2, E, Cx, sit(SF, I), Counter, C4).
-extend_plan([?(P)|C], E, Cx, S, Counter, [?(P)|C2]) :- !,
-    extend_plan(C, E, Cx, S, Counter, C2).
-extend_plan([A|C], E, Cx, S, Counter, [A|C2]) :- !,
-    context_domain(Cx, D),
-    S = sit(State0, I),
-    state_after(D, A, State0, State),
-    extend_plan(C, E, Cx, sit(State, I), Counter, C2).
-extend_plan([], E, Cx, S, Counter, C) :-
-    cpp(E, Cx, S, Counter, C).
 
 prolog:message(error(qgolog(unfolding_loop(H)), _)) -->
     [ 'The procedure ~p unfolds forever without a transition (it calls itself before any action or test).'-[H] ].
