@@ -115,8 +115,9 @@ initially(holding(O), false) :- object(O).
 proc(main, [while(touching(cup) < 1.0, forward(cup)), grasp(cup)]).
 
 % reach(Q): the shortest walk after which Q is the main belief (its
-% degree is then above 0.5).
-proc(reach(Q), [star(ndet(forward(cup), back(cup))), ?(believe(cup) = Q)]).
+% degree is then above 0.5); shortest/1 looks ahead, so `run` finds it
+% online too (without it, the run commits to one step and stops there).
+proc(reach(Q), shortest([star(ndet(forward(cup), back(cup))), ?(believe(cup) = Q)])).
 
 % careful (online only): look before every step and recalibrate on what
 % is seen, so that slipping odometry cannot fool the robot.

@@ -137,12 +137,12 @@ action_steps(Cx, P, S, Steps) :-
     findall(A-P1-S1, closure_action(Cx, P, S, A, P1, S1), Steps).
 
 closure_action(Cx, P, S, Step, P1, S1) :-
-    program_situation_key(P, S, K),
-    closure_action_(Cx, P, S, [K], 0, Step, P1, S1).
+    closure_action_(Cx, P, S, none, 0, Step, P1, S1).
 
 %   One pass over the transitions: tau ones are followed (each
-%   configuration once on the current path), acting ones are given.
-closure_action_(Cx, P, S, Path, N, Step, P1, S1) :-
+%   configuration once on the current path, whose keys are computed only
+%   once a tau step is taken), acting ones are given.
+closure_action_(Cx, P, S, Path0, N, Step, P1, S1) :-
     trans(Cx, P, S, Q, T, Step0),
     (   acting_step(Step0)
     ->  Step = Step0,
@@ -150,6 +150,11 @@ closure_action_(Cx, P, S, Path, N, Step, P1, S1) :-
         S1 = T
     ;   tau_step(Step0),
         N < 10000,
+        (   Path0 == none
+        ->  program_situation_key(P, S, K0),
+            Path = [K0]
+        ;   Path = Path0
+        ),
         program_situation_key(Q, T, K),
         \+ memberchk(K, Path),
         N1 is N + 1,
