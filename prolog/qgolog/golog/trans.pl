@@ -612,11 +612,27 @@ rule_inference_limit(10000000).
 
 rule_bounded(Goal, What) :-
     rule_inference_limit(Limit),
-    call_with_inference_limit(Goal, Limit, Result),
+    catch(call_with_inference_limit(Goal, Limit, Result),
+          error(E, Ctx),
+          rule_error(E, Ctx, What)),
     (   Result == inference_limit_exceeded
     ->  throw(error(qgolog(rule_limit(What, Limit)), _))
     ;   true
     ).
+
+%   The errors a domain's rules can make while evaluated (arithmetic on
+%   a non-number, an unbound argument): one sentence naming what was
+%   evaluated.  Other errors pass unchanged.
+rule_error(E, Ctx, What) :-
+    (   rule_error_kind(E)
+    ->  throw(error(qgolog(rule_error(What, E)), _))
+    ;   throw(error(E, Ctx))
+    ).
+
+rule_error_kind(type_error(_, _)).
+rule_error_kind(instantiation_error).
+rule_error_kind(evaluation_error(_)).
+rule_error_kind(domain_error(_, _)).
 
 %   IndiGolog's calc_arg/3: an argument that is a fluent of the state is
 %   replaced by its value (also inside compound arguments).
@@ -737,6 +753,9 @@ prolog:message(error(qgolog(unfolding_loop(H)), _)) -->
     [ 'The procedure ~p unfolds forever without a transition (it calls itself before any action or test).'-[H] ].
 prolog:message(error(qgolog(rule_limit(What, Limit)), _)) -->
     [ 'Evaluating ~p took more than ~D inferences; a rule of the domain probably never ends.'-[What, Limit] ].
+prolog:message(error(qgolog(rule_error(What, E)), _)) -->
+    [ 'Evaluating ~p failed: '-[What] ],
+    '$messages':translate_message(error(E, _)).
 prolog:message(error(qgolog(no_sort(D)), _)) -->
     [ '~p is neither a list nor a sort of the domain (a static predicate ~p(List)).'-[D, D] ].
 prolog:message(error(qgolog(search_bound(Construct, max_nodes(N))), _)) -->
