@@ -140,13 +140,27 @@ exog_entry_valid(Domain, E) :-
 %   since the last action, the exogenous actions still to come, the
 %   environment, the bound of transitions without action.
 
+%   Each cycle runs inside a catch of its own and gives its events and
+%   then either continue(P1, R1) (with the situation reached) or the
+%   ending; the loop goes on outside the catch, so it runs in constant
+%   stack and an error keeps what earlier cycles executed.
 cycle(Cx, P, S0, R0, Events, Ending, S) :-
-    catch(cycle_(Cx, P, S0, R0, Events, Ending, S),
+    catch(cycle_(Cx, P, S0, R0, Events0, Next, S1),
           error(qgolog(What), Ctx),
-          ( Events = [],
-            Ending = error(error(qgolog(What), Ctx)),
-            S = S0
-          )).
+          ( Events0 = [],
+            Next = error(error(qgolog(What), Ctx)),
+            S1 = S0
+          )),
+    append(Events0, Events1, Events),
+    (   Next = continue(P1, R1)
+    ->  cycle(Cx, P1, S1, R1, Events1, Ending, S)
+    ;   Events1 = [],
+        Ending = Next,
+        S = S1
+    ).
+
+%   continue_(+P1, +S1, +R1, -Events, -Next, -S): the end of one cycle.
+continue_(P1, S1, R1, [], continue(P1, R1), S1).
 
 cycle_(Cx, P, S0, R0, Events, Ending, S) :-
     R0 = r(Done, _, _, Script0, _, _),
@@ -185,8 +199,8 @@ step(acts(As), P1, _, Cx, S0, R0, Events, Ending, S) :- !,
     %   sensing outcomes
     maplist(atomic_action, As, Bs),
     acts_from(Bs, P1, S0, Cx, R0, Events, Ending, S).
-step(sys(X), P1, S1, Cx, _, R0, [sys(X)|Events], Ending, S) :- !,
-    cycle(Cx, P1, S1, R0, Events, Ending, S).
+step(sys(X), P1, S1, _, _, R0, [sys(X)|Events], Ending, S) :- !,
+    continue_(P1, S1, R0, Events, Ending, S).
 step(mark(abort), _, S1, _, _, _, [], aborted, S1) :- !.
 step(mark(sim(A)), P1, _, Cx, S0, R0, Events, Ending, S) :- !,
     %   a simulated exogenous action is dropped when executing
@@ -203,7 +217,7 @@ step(Step, P1, S1, Cx, _, R0, Events, Ending, S) :-
 %   A transition without action: count it, so that a program that loops
 %   through tests forever is stopped, naming the procedure last entered
 %   since the last action (a mark(in(Call)) step: qgolog_golog_trans).
-idle(Step, Cx, P, S0, R0, Events, Ending, S) :-
+idle(Step, _, P, S0, R0, Events, Ending, S) :-
     R0 = r(_, _, Idle0-Where0, _, _, MaxIdle),
     Idle is Idle0 + 1,
     (   Step = mark(in(H))
@@ -214,7 +228,7 @@ idle(Step, Cx, P, S0, R0, Events, Ending, S) :-
     ->  looping_procedure(Where1, P, Where),
         throw(error(qgolog(no_action_loop(Where, MaxIdle)), _))
     ;   setarg_r(3, R0, Idle-Where1, R1),
-        cycle(Cx, P, S0, R1, Events, Ending, S)
+        continue_(P, S0, R1, Events, Ending, S)
     ).
 
 looping_procedure(Where0, P, Where) :-
@@ -245,13 +259,13 @@ sub_call(T, H) :-
 acts([A], P1, S1, Cx, R0, Events, Ending, S) :- !,
     act_one(A, S1, Cx, R0, R, Events, Events1, Status, S2),
     (   Status == ok
-    ->  cycle(Cx, P1, S2, R, Events1, Ending, S)
+    ->  continue_(P1, S2, R, Events1, Ending, S)
     ;   Events1 = [],
         Ending = Status,
         S = S2
     ).
-acts_from([], P1, S0, Cx, R0, Events, Ending, S) :-
-    cycle(Cx, P1, S0, R0, Events, Ending, S).
+acts_from([], P1, S0, _, R0, Events, Ending, S) :-
+    continue_(P1, S0, R0, Events, Ending, S).
 acts_from([A|As], P1, S0, Cx, R0, Events, Ending, S) :-
     projected(Cx, A, S0, SA),
     act_one(A, SA, Cx, R0, R, Events, Events1, Status, S2),
