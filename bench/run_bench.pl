@@ -1,4 +1,4 @@
-/*  All benchmarks, one after the other (./dev bench, make bench).
+/*  All benchmarks, one after the other (./dev bench).
 
     Benchmarks are not tests: they print figures and check nothing.
 */
@@ -12,10 +12,11 @@
 benchmark('bench_tables.pl',     "search planner on Tables 3-5").
 benchmark('bench_search.pl',     "engine search, nodes per second").
 benchmark('bench_run.pl',        "qgolog run on the paper's domain, Tables 3-5").
-benchmark('bench_indigolog.pl',  "qgolog run next to IndiGolog (needs a checkout)").
+benchmark('bench_load.pl',       "domain loading, 291,720 lazy actions").
 benchmark('bench_optimal.pl',    "optimal planner, 10 to 100,000 columns").
 benchmark('bench_robust.pl',     "robust planner, 5 to 50 columns").
 benchmark('bench_experiment.pl', "experiment: plans per second").
+benchmark('bench_web_load.pl',   "web API under concurrent load").
 
 main :-
     describe_machine,

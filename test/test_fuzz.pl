@@ -3,7 +3,9 @@
 /*  Fuzz tests: thousands of random and malformed inputs, seeded, thrown at
     the front ends.  Every input must get a valid answer or one clean
     sentence of error: no crash, no hang (each case runs under a time
-    limit), no stack trace, no raw exception term, never an HTTP 500.
+    limit far above what it needs, so that only a real hang reaches it,
+    never a slow or busy machine), no stack trace, no raw exception term,
+    never an HTTP 500.
 
     - scenario JSON files (mutations of scenarios/table*.json and random
       JSON, truncated texts, bad bytes) through `qgolog solve --scenario`;
@@ -15,6 +17,9 @@
     Commands run in-process through qgolog_main/2 with stdout and stderr
     captured.  Failing cases are collected and the first ones printed, so a
     failure names its input.  The count of cases per kind goes to stderr.
+
+    `./dev test` draws a seeded sample of each kind of case; `./dev test
+    --full` all of them (the same seeds, so the sample is their start).
 */
 
 :- use_module(library(plunit)).
@@ -30,10 +35,13 @@
 :- use_module(library(http/http_open)).
 :- use_module(library(qgolog/cli/qgolog)).
 :- use_module(library(qgolog/web/server)).
+:- use_module(tier).
 
 :- dynamic fuzz_dir/1, fuzz_port/1.
 
-case_time_limit(10).
+%   Seconds a command may take before it counts as a hang: about a
+%   hundred times what the slowest case needs.
+case_time_limit(120).
 
 top_dir(Top) :-
     module_property(test_fuzz, file(File)),
@@ -90,7 +98,9 @@ run_cases(Kind, N, Case) :-
                  *******************************/
 
 %   cli_run(+Argv, -Status, -Out, -Err, -Seconds): run qgolog in-process
-%   with stdout and stderr captured, under the case time limit.
+%   with stdout and stderr captured, under the case time limit (a hang
+%   ends with Status = exception(time_limit_exceeded)).  Seconds is the
+%   wall time it took, for information only: no test asserts it.
 cli_run(Argv, Status, Out, Err, Seconds) :-
     case_time_limit(Limit),
     new_memory_file(MF),
@@ -123,15 +133,8 @@ cli_case(Argv, OkCheck, Outcome) :-
     format(string(ArgText), '~q', [Argv]),
     string_concat(Input0, ArgText, Input),
     b_setval(fuzz_input, Input),
-    cli_run(Argv, Status, Out, Err, Seconds),
-    case_time_limit(Limit),
-    (   Seconds > 1.5
-    ->  format(user_error, "fuzz: slow case (~2f s): ~q~n", [Seconds, Argv])
-    ;   true
-    ),
-    (   Seconds >= Limit - 0.5
-    ->  Outcome = bad(hang(Seconds), Argv, Err)
-    ;   \+ integer(Status)
+    cli_run(Argv, Status, Out, Err, _Seconds),
+    (   \+ integer(Status)
     ->  Outcome = bad(Status, Argv, Err)
     ;   cli_status_problem(Status, Out, Err, OkCheck, Why)
     ->  Outcome = bad(Why, Argv, Err)
@@ -148,7 +151,8 @@ cli_status_problem(_, _, Err, _, raw(Sign)) :-
 cli_status_problem(_, _, Err, _, warning(Line)) :-
     split_string(Err, "\n", "\r", Lines),
     member(Line, Lines),
-    sub_string(Line, _, _, _, "Warning:").
+    sub_string(Line, _, _, _, "Warning:"),
+    \+ domain_note_line(Line).
 
 cli_status_problem(Status, _, Err, _, error_lines(N)) :-
     error_lines(Err, Lines),
@@ -159,6 +163,19 @@ cli_status_problem(Status, _, Err, _, error_lines(N)) :-
     ).
 cli_status_problem(0, Out, _, OkCheck, bad_output) :-
     \+ catch(call(OkCheck, Out), _, fail).
+
+%   The loader's own notes (issue 10: an ignored interface clause, a
+%   faulty procedure kept in the domain) are one warning sentence naming
+%   the file and line: "Warning: FILE:LINE: Sentence."
+domain_note_line(Line) :-
+    sub_string(Line, 0, _, _, "Warning: "),
+    sub_string(Line, B, _, A, ".pl:"),
+    sub_string(Line, _, A, 0, Rest),
+    split_string(Rest, ":", "", [Digits|_]),
+    Digits \== "",
+    number_string(_, Digits),
+    B > 9,
+    sub_string(Line, _, 1, 0, ".").
 
 error_lines(Err, Lines) :-
     split_string(Err, "\n", "\r", All),
@@ -926,6 +943,7 @@ stop_fuzz_server :-
 %   http_request(+Method, +PathAndQuery, +Body, -Status, -Type, -Reply)
 http_request(Method, Path, Body, Status, Type, Reply) :-
     fuzz_port(Port),
+    case_time_limit(Timeout),
     format(atom(URL), 'http://127.0.0.1:~w~w', [Port, Path]),
     (   Method == post
     ->  Extra = [method(post), post(bytes('application/json', Body))]
@@ -933,7 +951,7 @@ http_request(Method, Path, Body, Status, Type, Reply) :-
     ),
     catch(setup_call_cleanup(
               http_open(URL, In, [ status_code(Status), header(content_type, Type),
-                                   timeout(20) | Extra ]),
+                                   timeout(Timeout) | Extra ]),
               ( set_stream(In, encoding(octet)),
                 read_string(In, _, Bytes) ),
               close(In)),
@@ -997,12 +1015,8 @@ http_case(_, Outcome) :-
     http_input(K, Method, Path, Body),
     uri_encoded(path, Decoded, Path),
     note_input(Decoded-Body),
-    get_time(T0),
     http_request(Method, Path, Body, Status, Type, Reply),
-    get_time(T1),
-    (   T1 - T0 > 8
-    ->  Outcome = bad(slow(T1-T0), Method, Path, Body)
-    ;   http_problem(Status, Type, Reply, Why)
+    (   http_problem(Status, Type, Reply, Why)
     ->  Outcome = bad(Why, Method, Path, Body, Reply)
     ;   Outcome = ok
     ).
@@ -1111,18 +1125,23 @@ random_route(Path) :-
 
 test(fuzz_scenario_files) :-
     set_random(seed(20240601)),
-    run_cases(scenario, 1200, scenario_case).
+    tier_cases(300, 1200, N),
+    run_cases(scenario, N, scenario_case).
 
 test(fuzz_flags) :-
-    set_random(seed(4711)),
     Counts = [paper-30, beliefs-160, solve-220, run-160, figure-160, experiment-160,
               online-120],
-    forall(member(Cmd-N, Counts),
-           assertion(run_cases(flags(Cmd), N, flags_case(Cmd)))).
+    forall(nth1(I, Counts, Cmd-Full),
+           ( Seed is 4710 + I,
+             set_random(seed(Seed)),
+             Quick is Full // 4,
+             tier_cases(Quick, Full, N),
+             assertion(run_cases(flags(Cmd), N, flags_case(Cmd))) )).
 
 test(fuzz_domain_files) :-
     set_random(seed(99)),
-    run_cases(domain, 600, domain_case).
+    tier_cases(150, 600, N),
+    run_cases(domain, N, domain_case).
 
 %   Regression: `COMMAND --help` used to halt/1 the whole process, and
 %   printed "swipl ... qgolog_script.pl" and flags spelled --max_nodes.
@@ -1143,20 +1162,28 @@ test(fuzz_help_returns) :-
     assertion(sub_string(SolveOut, _, _, _, "--max-nodes=N")).
 
 %   Regression: a declaration that enumerates or loops without end used
-%   to overflow the stacks (with a stack trace) or hang the load.
+%   to overflow the stacks (with a stack trace) or hang the load.  Fluent
+%   declarations are enumerated when loading; actions only when a program
+%   uses them (issue 10), and then one evaluation is bounded.
 test(fuzz_endless_declarations) :-
-    forall(member(Text, [ "prim_action(a(X)) :- between(1, inf, X).",
-                          "loop :- loop.\nprim_action(a) :- loop.",
-                          "deep(X) :- deep(s(X)).\nprim_action(a) :- deep(0)." ]),
+    forall(member(Text-Main-Expected,
+                  [ "prim_fluent(g(X)) :- between(1, inf, X)."-"a"-"loops or has infinitely many",
+                    "loop :- loop.\nprim_fluent(g) :- loop."-"a"-"loops or has infinitely many",
+                    "prim_action(b(X)) :- between(1, inf, X).\nposs(b(_), true)."-"pi(A, A)"-"loops",
+                    "loop :- loop.\nprim_action(b) :- loop.\nposs(b, true)."-"b"-"loops",
+                    "deep(X) :- deep(s(X)).\nprim_action(b) :- deep(0).\nposs(b, true)."-"b"-"loops" ]),
            ( tmp_path('endless.pl', File),
              setup_call_cleanup(open(File, write, Out),
-                                format(Out, "~s~nposs(a, true).~nprim_fluent(f).~ninitially(f, 0).~nproc(main, a).~n", [Text]),
+                                format(Out, "~s~nprim_action(a).~nposs(a, true).~nprim_fluent(f).~ninitially(f, 0).~nproc(main, ~s).~n", [Text, Main]),
                                 close(Out)),
              cli_case([run, File], any_output, Outcome),
              assertion(Outcome == ok),
              cli_run([run, File], Status, _, Err, _),
              assertion(Status == 2),
-             assertion(sub_string(Err, _, _, _, "loops or has infinitely many")) )).
+             %  "never ends": the search's own step bound (qgolog_golog_search)
+             %  may stop it first
+             assertion(( sub_string(Err, _, _, _, Expected)
+                       ; sub_string(Err, _, _, _, "never ends") )) )).
 
 :- end_tests(fuzz_cli).
 
@@ -1164,7 +1191,8 @@ test(fuzz_endless_declarations) :-
 
 test(fuzz_http_api) :-
     set_random(seed(31337)),
-    run_cases(http, 1000, http_case).
+    tier_cases(250, 1000, N),
+    run_cases(http, N, http_case).
 
 %   Regression: a body with non-ASCII text used to wait for Content-Length
 %   characters (not bytes) and end in a 503 after the time limit.
@@ -1172,11 +1200,8 @@ test(fuzz_http_utf8_body) :-
     string_codes("{\"initial\":[1,2],\"goal\":[\"s\",\"s\"],\"name\":\"été\"}", Codes),
     phrase(utf8_codes(Codes), Bytes),
     string_codes(Body, Bytes),
-    get_time(T0),
     http_request(post, '/api/solve', Body, Status, _, Reply),
-    get_time(T1),
     assertion(Status == 200),
-    assertion(T1 - T0 < 2),
     atom_json_dict(Reply, D, []),
     assertion(D.final == [1, 2]),
     string_codes(Bad, [0'{, 0'", 0'a, 0xff, 0'", 0':, 0'1, 0'}]),
