@@ -351,17 +351,19 @@ device_words(Args, [python3, Script|Args]) :-
     file_directory_name(File, Dir),
     directory_file_path(Dir, 'devices/golog_device.py', Script).
 
+device_run(D, Words, Program, Run) :-
+    setup_call_cleanup(
+        device_open(Words, [timeout(10)], Dev),
+        program_run(D, Program, [device(Dev)], Run),
+        device_close(Dev)).
+
 test(device_outcomes_and_exogenous) :-
     device_words(['2', '--exog', '1', bump], Words),
     counting([prim_action(look), poss(look, true), senses(look, n),
               prim_action(bump), poss(bump, false), exog_action(bump),
               causes_val(bump, n, 0, true)], Clauses),
     with_domain_from_clauses(t, Clauses, D,
-        setup_call_cleanup(
-            device_open(Words, [timeout(10)], Dev),
-            ( program_run(D, [c(1), look, if(n = 2, a, b), ?(n = 5)],
-                          [device(Dev)], Run) ),
-            device_close(Dev))),
+        device_run(D, Words, [c(1), look, if(n = 2, a, b), ?(n = 5)], Run)),
     Run = run(Events, Ending, _),
     %   c(1) gives n = 1, the device reports bump (n = 0), look senses 2,
     %   a gives 5
@@ -372,10 +374,7 @@ test(device_without_outcome) :-
     device_words([], Words),
     counting([prim_action(look), poss(look, true), senses(look, n)], Clauses),
     with_domain_from_clauses(t, Clauses, D,
-        setup_call_cleanup(
-            device_open(Words, [timeout(10)], Dev),
-            program_run(D, [look], [device(Dev)], Run),
-            device_close(Dev))),
+        device_run(D, Words, [look], Run)),
     assertion(Run = run([], error(error(qgolog(missing_sensing_outcome(look)), _)), _)).
 
 :- end_tests(golog_run_device).
