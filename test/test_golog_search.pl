@@ -169,8 +169,7 @@ test(unknown_construct_at_top, error(qgolog(missing_procedure(jump/1, top)))) :-
     counter(D),
     call_cleanup(run(D, jump(1), _), domain_unload(D)).
 
-%   A construct of the wrong arity is a name of no action or procedure.
-test(bad_construct_at_top, error(qgolog(missing_procedure(while/1, top)))) :-
+test(bad_construct_at_top, error(qgolog(unknown_construct(while(true))))) :-
     counter(D),
     call_cleanup(run(D, while(true), _), domain_unload(D)).
 

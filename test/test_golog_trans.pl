@@ -308,7 +308,7 @@ test(undeclared_only_when_run) :-
     run([proc(broken, [jump]), proc(fine, [c(1)])], [c(1), broken], [], Bs, E),
     assertion(As == [c(1)]),
     assertion(Bs == [c(1)]),
-    assertion(E = error(error(qgolog(missing_procedure(jump/0, proc(broken/0))), _))).
+    assertion(E = error(error(qgolog(at(_, missing_procedure(jump/0, proc(broken/0)))), _))).
 
 test(loop_without_acting_names_procedure) :-
     run([proc(spin, [?(true), spin])], [c(1), spin], [max_idle(500)], As, E),

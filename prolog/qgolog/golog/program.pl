@@ -1,6 +1,5 @@
 :- module(qgolog_golog_program,
           [ program_internal/4,         % +Domain, +Program, +Context, -Internal
-            program_undeclared/2,       % +Internal, -Undeclared
             atom_substituted/4          % +Atom, +Value, +Term0, -Term
           ]).
 
@@ -51,7 +50,6 @@ by the main functor only and never walks a program to substitute names:
                                         argument may be a fluent to evaluate
     a variable                          act(V)  (any primitive action)
     P (a procedure call)                call(P)
-    anything else                       undeclared(N/A, Context, T)
 
 Atom variables: `pi(n, E)`, `rpi(n, D, E)` and `for(n, D, E)` replace
 every subterm of E that is the atom n by the variable, exactly as
@@ -59,9 +57,12 @@ IndiGolog's subv/4 does (so an inner pi(n, ..) or some(n, ..) of the same
 name is replaced too, and then renames it again: the same meaning).
 
 A name that is neither a construct, a primitive action (a declared
-prim_action/1 of that name and arity) nor a procedure of the domain
-becomes `undeclared(Name/Arity, Context, Term)`: the procedure that holds
-it loads, and running it is an error (qgolog(missing_procedure/2)).
+prim_action/1 of that name and arity) nor a procedure of the domain is
+an error of the translation (qgolog(missing_procedure(N/A, Context)), or
+qgolog(unknown_construct(T)) for a construct name of another arity).
+The domain loader translates each procedure once and keeps such an
+error as a note: the file loads, and the procedure raises the error
+(with its file and line) only when it is run.
 */
 
 :- use_module(library(error)).
@@ -78,7 +79,10 @@ it loads, and running it is an error (qgolog(missing_procedure/2)).
 %   Context is `top` or `proc(Name/Arity)`, the procedure whose body
 %   Program is (named in errors).
 %
-%   @error qgolog(bad_pi_variable(P)) for a pi/rpi/for whose variable is
+%   @error qgolog(missing_procedure(N/A, Context)) for a name that is no
+%   action, procedure or construct; qgolog(unknown_construct(T)) for a
+%   construct name of another arity;
+%   qgolog(bad_pi_variable(P)) for a pi/rpi/for whose variable is
 %   neither a variable, an atom nor a list of them;
 %   qgolog(bad_construct(T)) for a construct with a malformed argument
 %   (e.g. case/2 whose branches are no list of if/2); or an error of
@@ -87,24 +91,6 @@ it loads, and running it is an error (qgolog(missing_procedure/2)).
 program_internal(Domain, Program, Context, Internal) :-
     must_be(atom, Domain),
     internal(Program, Domain, Context, Internal).
-
-%!  program_undeclared(+Internal, -Undeclared:list) is det.
-%
-%   Undeclared lists the `Name/Arity` of every name in Internal that is
-%   neither a construct, an action nor a procedure (each once, in order),
-%   for a warning when a domain is loaded.
-
-program_undeclared(Internal, Undeclared) :-
-    findall(PI, sub_undeclared(Internal, PI), PIs),
-    list_to_set(PIs, Undeclared).
-
-sub_undeclared(T, PI) :-
-    compound(T),
-    (   T = undeclared(PI, _, _)
-    ->  true
-    ;   arg(_, T, A),
-        sub_undeclared(A, PI)
-    ).
 
 %!  atom_substituted(+Atom, +Value, +Term0, -Term) is det.
 %
@@ -149,7 +135,9 @@ internal(P, M, Cx, I) :-
     ->  action_internal(P, I)
     ;   \+ \+ domain_procedure(M, T, _)
     ->  I = call(P)
-    ;   I = undeclared(N/A, Cx, P)
+    ;   construct(N, _)
+    ->  throw(error(qgolog(unknown_construct(P)), _))
+    ;   throw(error(qgolog(missing_procedure(N/A, Cx)), _))
     ).
 internal(P, _, _, _) :-
     throw(error(qgolog(bad_construct(P)), _)).
@@ -386,6 +374,8 @@ local_variable(V, Whole, P, X, P1) :-
     ;   throw(error(qgolog(bad_pi_variable(Whole)), _))
     ).
 
+prolog:message(error(qgolog(unknown_construct(P)), _)) -->
+    [ '~p is not a program construct (a construct name of another arity: see docs/ENGINE.md, Programs).'-[P] ].
 prolog:message(error(qgolog(bad_construct(P)), _)) -->
     [ '~p is not a well-formed program construct.'-[P] ].
 prolog:message(error(qgolog(missing_procedure(PI, top)), _)) -->

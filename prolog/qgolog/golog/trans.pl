@@ -52,10 +52,10 @@ the order of solutions and in interrupts:
     cleared by stop_interrupts (not an action); vanilla does the
     actions start_interrupts and stop_interrupts (printed).
 
-Procedure bodies are translated on their first call (cached per head and
-body, in the domain module, like compiled conditions); a call that
-unfolds more than 10,000 times within one transition is stopped
-(qgolog(unfolding_loop(Call))).  The search constructs search/1 and
+Procedure bodies are the loader's translations (or, for a domain without
+them, translated on their first call and cached per head and body); a
+call that unfolds more than 10,000 times within one transition is
+stopped (qgolog(unfolding_loop(Call))).  The search constructs search/1 and
 searchc/1 are in qgolog_golog_lookahead; shortest/1,2 is in
 qgolog_golog_search.
 */
@@ -111,8 +111,9 @@ situation_state(sit(State, _), State).
 %   order of solutions of the context's semantics.
 %
 %   @error qgolog(unfolding_loop(Call)) for a procedure that unfolds
-%   forever within one transition; qgolog(missing_procedure(PI, Cx))
-%   when an undeclared name is run; qgolog(search_bound(..)) when a
+%   forever within one transition; the located error of a procedure
+%   whose body names no action or procedure, when it is run;
+%   qgolog(search_bound(..)) when a
 %   search visits more configurations than the max_nodes limit.
 
 trans(Cx, P, S, P1, S1, Step) :-
@@ -424,8 +425,6 @@ t(call(H), Cx, S, P1, S1, Step, U) :-
     ->  Step = mark(in(H))
     ;   Step = Step0
     ).
-t(undeclared(PI, Context, _), _, _, _, _, _, _) :-
-    throw(error(qgolog(missing_procedure(PI, Context)), _)).
 
 seq_trans(main, E, L, Cx, S, P1, S1, Step, U) :-
     (   once(f(E, Cx, S, U)),
@@ -575,8 +574,6 @@ f(sync(Es), Cx, S, _) :-
 f(call(H), Cx, S, U) :-
     unfold(Cx, H, U, I, U1),
     f(I, Cx, S, U1).
-f(undeclared(PI, Context, _), _, _, _) :-
-    throw(error(qgolog(missing_procedure(PI, Context)), _)).
 
                  /*******************************
                  *           HELPERS            *
@@ -707,10 +704,20 @@ unfold(cx(D, Sem, _), H, U, I, U1) :-
     ;   true
     ),
     (   Sem == main
-    ->  once(domain_procedure(D, H, Body))
-    ;   domain_procedure(D, H, Body)
-    ),
-    procedure_internal(D, H, Body, I).
+    ->  once(procedure_body(D, H, I))
+    ;   procedure_body(D, H, I)
+    ).
+
+%   The loader translates every procedure once (qgolog_golog_domain keeps
+%   the internal bodies, and a faulty one raises its located error when
+%   run); a domain without that table has its bodies translated here, on
+%   their first call.
+procedure_body(D, H, I) :-
+    (   current_predicate(D:'$golog_proc'/2)
+    ->  D:'$golog_proc'(H, I)
+    ;   domain_procedure(D, H, Body),
+        procedure_internal(D, H, Body, I)
+    ).
 
 %   Translation of a procedure body, once per head and body (a cache of
 %   translated code in the domain module, like compiled conditions).
