@@ -131,7 +131,7 @@ internal(P, M, Cx, I) :-
     !,
     functor(P, N, A),
     functor(T, N, A),
-    (   \+ \+ domain_action(M, T)
+    (   action_name(M, P, T)
     ->  action_internal(P, I)
     ;   \+ \+ domain_procedure(M, T, _)
     ->  I = call(P)
@@ -141,6 +141,20 @@ internal(P, M, Cx, I) :-
     ).
 internal(P, _, _, _) :-
     throw(error(qgolog(bad_construct(P)), _)).
+
+%   P names a primitive action: an instance of a declaration (P itself, or
+%   any action of its name and arity), or a declaration of that name and
+%   arity whose instances stay open (prim_action(say(_)): the loader's
+%   table of action names).
+action_name(M, P, T) :-
+    (   \+ \+ domain_action(M, P)
+    ->  true
+    ;   \+ \+ domain_action(M, T)
+    ->  true
+    ;   functor(T, N, A),
+        current_predicate(M:'$golog_action_functor'/2),
+        M:'$golog_action_functor'(N, A)
+    ).
 
 %   An action whose arguments are all variables or numbers needs no
 %   evaluation of fluents in its arguments (IndiGolog's calc_arg/3).
