@@ -1,8 +1,7 @@
 /*  A counter and a lamp: the "write your own domain" example of QGolog.
 
     Run it:
-        bin/qgolog run domains/counter.pl
-        bin/qgolog run domains/counter.pl --proc main --format json
+        bin/qgolog run domains/counter.pl --format json
         bin/qgolog run domains/counter.pl --proc 'reach_shortest(7)'
         bin/qgolog run domains/counter.pl --proc 'reach(7)' --offline
 

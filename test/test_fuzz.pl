@@ -1176,14 +1176,18 @@ test(fuzz_endless_declarations) :-
              setup_call_cleanup(open(File, write, Out),
                                 format(Out, "~s~nprim_action(a).~nposs(a, true).~nprim_fluent(f).~ninitially(f, 0).~nproc(main, ~s).~n", [Text, Main]),
                                 close(Out)),
-             cli_case([run, File], any_output, Outcome),
+             %  --offline: the whole-program search enumerates every action
+             %  (online, pi(A, A) just does the first one, b(1))
+             cli_case([run, File, '--offline'], any_output, Outcome),
              assertion(Outcome == ok),
-             cli_run([run, File], Status, _, Err, _),
+             cli_run([run, File, '--offline'], Status, _, Err, _),
              assertion(Status == 2),
              %  "never ends": the search's own step bound (qgolog_golog_search)
-             %  may stop it first
+             %  may stop it first; "maybe infinitely many": the bound on
+             %  the actions of one declaration
              assertion(( sub_string(Err, _, _, _, Expected)
-                       ; sub_string(Err, _, _, _, "never ends") )) )).
+                       ; sub_string(Err, _, _, _, "never ends")
+                       ; sub_string(Err, _, _, _, "maybe infinitely many") )) )).
 
 :- end_tests(fuzz_cli).
 

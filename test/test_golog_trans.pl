@@ -330,13 +330,6 @@ test(search_bound_is_reported) :-
     assertion(E1 = error(error(qgolog(search_bound(shortest, max_nodes(3))), _))),
     assertion(E2 == stuck).
 
-test(rule_error_names_what_was_evaluated) :-
-    run([prim_fluent(m), initially(m, x), prim_action(d), poss(d, true),
-         causes_val(d, m, V, V is m + 1)],
-        [c(1), d], [], As, E),
-    assertion(As == [c(1)]),
-    assertion(E = error(error(qgolog(rule_error(action(d), type_error(evaluable, x/0))), _))).
-
 test(max_steps) :-
     run([], while(true, b), [max_steps(3)], As, E),
     assertion(As == [b, b, b]),

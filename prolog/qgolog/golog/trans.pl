@@ -590,46 +590,21 @@ seq(P, R, seq(P, R)).
 holds_in(Cx, C, sit(State, _)) :-
     context_domain(Cx, D),
     (   ground(C)
-    ->  once(rule_bounded(holds(D, C, State), condition(C)))
-    ;   rule_bounded(holds(D, C, State), condition(C))
+    ->  once(holds(D, C, State))
+    ;   holds(D, C, State)
     ).
 
 %   An action: declared, ground by the domain's enumeration, possible.
 action_trans(Cx, A, sit(State0, I), sit(State, I)) :-
     Cx = cx(D, _, limits(_, true)),
-    rule_bounded(( action_possible(D, A, State0),
-                   state_after(D, A, State0, State)
-                 ),
-                 action(A)).
+    action_possible(D, A, State0),
+    state_after(D, A, State0, State).
 
-%   A domain's rules may recurse without end (`p :- p` passes every
-%   check a file gets): one evaluation of a condition, precondition or
-%   of the effects of an action may use at most this many inferences.
-rule_inference_limit(10000000).
-
-rule_bounded(Goal, What) :-
-    rule_inference_limit(Limit),
-    catch(call_with_inference_limit(Goal, Limit, Result),
-          error(E, Ctx),
-          rule_error(E, Ctx, What)),
-    (   Result == inference_limit_exceeded
-    ->  throw(error(qgolog(rule_limit(What, Limit)), _))
-    ;   true
-    ).
-
-%   The errors a domain's rules can make while evaluated (arithmetic on
-%   a non-number, an unbound argument): one sentence naming what was
-%   evaluated.  Other errors pass unchanged.
-rule_error(E, Ctx, What) :-
-    (   rule_error_kind(E)
-    ->  throw(error(qgolog(rule_error(What, E)), _))
-    ;   throw(error(E, Ctx))
-    ).
-
-rule_error_kind(type_error(_, _)).
-rule_error_kind(instantiation_error).
-rule_error_kind(evaluation_error(_)).
-rule_error_kind(domain_error(_, _)).
+%   A domain's rules that recurse without end (`p :- p`) are stopped by
+%   the evaluator's bound on each call of a domain predicate
+%   (qgolog_golog_eval, flag qgolog_eval_inferences), with a message
+%   naming the predicate; errors of their arithmetic keep their
+%   backtrace, so that the command line names the clause.
 
 %   IndiGolog's calc_arg/3: an argument that is a fluent of the state is
 %   replaced by its value (also inside compound arguments).
@@ -758,11 +733,6 @@ count_node(cx(_, _, limits(Max, _)), Counter, Construct) :-
 
 prolog:message(error(qgolog(unfolding_loop(H)), _)) -->
     [ 'The procedure ~p unfolds forever without a transition (it calls itself before any action or test).'-[H] ].
-prolog:message(error(qgolog(rule_limit(What, Limit)), _)) -->
-    [ 'Evaluating ~p took more than ~D inferences; a rule of the domain probably never ends.'-[What, Limit] ].
-prolog:message(error(qgolog(rule_error(What, E)), _)) -->
-    [ 'Evaluating ~p failed: '-[What] ],
-    '$messages':translate_message(error(E, _)).
 prolog:message(error(qgolog(no_sort(D)), _)) -->
     [ '~p is neither a list nor a sort of the domain (a static predicate ~p(List)).'-[D, D] ].
 prolog:message(error(qgolog(search_bound(Construct, max_nodes(N))), _)) -->
