@@ -204,10 +204,8 @@ test(testing_loop_has_no_execution) :-
 :- begin_tests(golog_search).
 
 %   A rule that recurses without end passes the loader; at search time
-%   the evaluator's bound on one call of a domain predicate stops it with
-%   a clear error naming the call.
-test(endless_condition_is_bounded,
-     error(qgolog(eval_exhausted(loop(0), _)))) :-
+%   the step's inference limit stops it with a clear error.
+test(endless_condition_is_bounded, error(qgolog(step_limit(_)))) :-
     with_domain_from_clauses(
         loopy,
         [ prim_action(a), prim_fluent(f), initially(f, 0),

@@ -263,7 +263,7 @@ bfs_loop([n(Id, P, S, Hist, D)|Front], Tail, Ctx, Count0, Depth0, Cut0, Best0,
     Count is Count0 + 1,
     Depth is max(Depth0, D),
     (   Mode == first,
-        final_closure(Cx, P, S)
+        bounded(final_closure(Cx, P, S))
     ->  Result = found(Hist, P, S, _{nodes:Count, depth:Depth})
     ;   best_update(Mode, Cx, P, S, Hist, Best0, Best),
         (   stop_reached(Mode, Best)
@@ -271,13 +271,13 @@ bfs_loop([n(Id, P, S, Hist, D)|Front], Tail, Ctx, Count0, Depth0, Cut0, Best0,
             Result = found(BHist, BP, BS, _{nodes:Count, depth:Depth})
         ;   (   D >= MaxDepth
             ->  (   Cut0 == false,
-                    action_steps(Cx, P, S, [_|_])
+                    bounded(action_steps(Cx, P, S, [_|_]))
                 ->  Cut = true
                 ;   Cut = Cut0
                 ),
                 Tail1 = Tail
             ;   Cut = Cut0,
-                action_steps(Cx, P, S, Steps),
+                bounded(action_steps(Cx, P, S, Steps)),
                 D1 is D + 1,
                 enqueue(Steps, Tables, Id-P, Hist, D1, Tail, Tail1)
             ),
@@ -303,7 +303,7 @@ intern_program(Table, P, Id) :-
 
 best_update(first, _, _, _, _, Best, Best).
 best_update(best(Score, _), Cx, P, S, Hist, Best0, Best) :-
-    (   final_closure(Cx, P, S)
+    (   bounded(final_closure(Cx, P, S))
     ->  situation_state(S, State),
         call(Score, State, Key),
         (   Best0 = best(Key0, _, _, _),
@@ -402,17 +402,17 @@ lower_bound(H-Cache, S, Lower) :-
 dfs_expand(P, S, Hist, D, Bound, Ctx, TT, S0, St, Found) :-
     Ctx = ictx(Cx, _, MaxDepth, _),
     S0 = st(Count, Depth, Next, Cut0),
-    (   final_closure(Cx, P, S)
+    (   bounded(final_closure(Cx, P, S))
     ->  St = S0,
         Found = found(Hist, P, S)
     ;   D >= MaxDepth
-    ->  (   action_steps(Cx, P, S, [_|_])
+    ->  (   bounded(action_steps(Cx, P, S, [_|_]))
         ->  Cut = true
         ;   Cut = Cut0
         ),
         St = st(Count, Depth, Next, Cut),
         Found = none
-    ;   action_steps(Cx, P, S, Steps),
+    ;   bounded(action_steps(Cx, P, S, Steps)),
         D1 is D + 1,
         dfs_children(Steps, Hist, D1, Bound, Ctx, TT, S0, St, Found)
     ).
@@ -426,7 +426,24 @@ dfs_children([Step-P1-S1|Steps], Hist, D, Bound, Ctx, TT, S0, St, Found) :-
         Found = Found1
     ).
 
+%   One step of a search - the acting transitions of a configuration, or
+%   whether it may end - may use at most this many inferences: a
+%   declaration with endlessly many actions, or a rule that never ends,
+%   is stopped there with qgolog(step_limit(N)).
+step_inference_limit(10000000).
+
+bounded(Goal) :-
+    step_inference_limit(Limit),
+    call_with_inference_limit(Goal, Limit, Result),
+    (   Result == inference_limit_exceeded
+    ->  throw(error(qgolog(step_limit(Limit)), _))
+    ;   true
+    ).
+
 :- multifile prolog:message//1.
 
+prolog:message(error(qgolog(step_limit(Limit)), _)) -->
+    [ 'One step of the search took more than ~D inferences; '-[Limit],
+      'a declaration has endlessly many actions or a rule of the domain never ends.' ].
 prolog:message(error(qgolog(no_lower_bound(B)), _)) -->
     [ 'The lower bound ~p of shortest/2 gave no number.'-[B] ].
