@@ -43,7 +43,7 @@ test(default_proc_is_main) :-
 
 test(proc_with_arguments) :-
     counter_file(File),
-    main_output([run, File, '--proc', 'reach(7)'], Out, 0),
+    main_output([run, File, '--offline', '--proc', 'reach(7)'], Out, 0),
     assertion(Out == "add(1)\nadd(3)\nadd(3)\n").
 
 test(json_actions_and_final) :-
@@ -66,22 +66,45 @@ test(json_rationals_as_floats) :-
     assertion(Dict.final.p == 0.25),
     assertion(get_dict('large(1)', Dict.final, 0.5)).
 
-test(no_execution_exit_1) :-
+test(offline_no_execution_exit_1) :-
     counter_file(File),
-    bin_run([run, File, '--proc', 'reach(20)'], Out, Err, Status),
+    bin_run([run, File, '--offline', '--proc', 'reach(20)'], Out, Err, Status),
     assertion(Status == 1),
     assertion(Out == ""),
     assertion(sub_string(Err, _, _, _, "no execution")).
 
+%   Online, the program commits to add(1) (main's star may end after one
+%   step), the test count = 7 fails: what was executed, then no execution.
+test(online_stuck_exit_1) :-
+    counter_file(File),
+    bin_run([run, File, '--proc', 'reach(7)'], Out, Err, Status),
+    assertion(Status == 1),
+    assertion(Out == "add(1)\n"),
+    assertion(sub_string(Err, _, _, _, "no execution")).
+
+test(online_search_constructs) :-
+    counter_file(File),
+    main_output([run, File, '--proc', 'reach_dfs(7)'], Out1, 0),
+    main_output([run, File, '--proc', 'reach_shortest(7)'], Out2, 0),
+    assertion(Out1 == "add(1)\nadd(1)\nadd(1)\nadd(1)\nadd(1)\nadd(1)\nadd(1)\n"),
+    assertion(Out2 == "add(1)\nadd(3)\nadd(3)\n").
+
 test(bound_reached_exit_1) :-
     counter_file(File),
-    bin_run([run, File, '--proc', 'reach(20)', '--max-nodes', '3'], _, Err, Status),
+    bin_run([run, File, '--offline', '--proc', 'reach(20)', '--max-nodes', '3'], _, Err, Status),
     assertion(Status == 1),
     assertion(sub_string(Err, _, _, _, "bound reached (max_nodes 3)")).
 
+test(search_bound_names_the_flag) :-
+    counter_file(File),
+    bin_run([run, File, '--proc', 'reach_shortest(20)', '--max-nodes', '3'], _, Err, Status),
+    assertion(Status == 1),
+    assertion(sub_string(Err, _, _, _, "shortest search stopped after visiting 3 configurations")),
+    assertion(sub_string(Err, _, _, _, "--max-nodes")).
+
 test(max_depth_flag) :-
     counter_file(File),
-    bin_run([run, File, '--max-depth', '2'], _, Err, Status),
+    bin_run([run, File, '--offline', '--max-depth', '2'], _, Err, Status),
     assertion(Status == 1),
     assertion(sub_string(Err, _, _, _, "bound reached (max_depth 2)")).
 
@@ -122,5 +145,65 @@ test(missing_file_exit_2) :-
     bin_run([run, '/nonexistent/domain.pl'], _, Err, Status),
     assertion(Status == 2),
     assertion(sub_string(Err, _, _, _, "Cannot read the domain file /nonexistent/domain.pl.")).
+
+%   tmp_domain(+Text, -File): a domain file of Text.
+tmp_text_file(Text, File) :-
+    tmp_file_stream(text, File, S),
+    write(S, Text),
+    close(S).
+
+sensing_domain("prim_action(say(X)) :- member(X, [\"hello world\", done]).
+poss(say(_), true).
+prim_action(a). poss(a, true). prim_action(b). poss(b, true).
+prim_action(check). poss(check, true).
+prim_fluent(light). initially(light, off). senses(check, light).
+prim_action(bump). poss(bump, false). exog_action(bump).
+causes_val(bump, light, on, true).
+proc(main, [say(\"hello world\"), check, if(light = on, a, b)]).
+proc(ex, [a, if(light = on, a, b)]).
+proc(ints, prioritized_interrupts([interrupt(light = off, [a, check])])).
+").
+
+test(sensing_file_with_and_without_stops) :-
+    sensing_domain(T),
+    tmp_text_file(T, File),
+    tmp_text_file("% outcomes\non.\n", S1),
+    tmp_text_file("off\n", S2),
+    main_output([run, File, '--sensing', S1], Out1, St1),
+    main_output([run, File, '--sensing', S2], Out2, St2),
+    maplist(delete_file, [File, S1, S2]),
+    assertion(St1-Out1 == 0-"say(hello world)\ncheck\na\n"),
+    assertion(St2-Out2 == 0-"say(hello world)\ncheck\nb\n").
+
+test(missing_outcome_exit_2) :-
+    sensing_domain(T),
+    tmp_text_file(T, File),
+    bin_run([run, File], Out, Err, Status),
+    delete_file(File),
+    assertion(Status == 2),
+    assertion(Out == "say(hello world)\n"),
+    assertion(sub_string(Err, _, _, _, "The sensing action check needs an outcome")).
+
+test(exog_file) :-
+    sensing_domain(T),
+    tmp_text_file(T, File),
+    tmp_text_file("after(1, bump).\n", E),
+    main_output([run, File, '--proc', ex], Out1, 0),
+    main_output([run, File, '--proc', ex, '--exog', E], Out2, 0),
+    maplist(delete_file, [File, E]),
+    assertion(Out1 == "a\nb\n"),
+    assertion(Out2 == "a\na\n").
+
+%   --vanilla prints start_interrupts and stop_interrupts (IndiGolog's
+%   indigolog_plain.pl does them as actions); main does not.
+test(vanilla_interrupts) :-
+    sensing_domain(T),
+    tmp_text_file(T, File),
+    tmp_text_file("off\non\n", S),
+    main_output([run, File, '--proc', ints, '--sensing', S], Out1, 0),
+    main_output([run, File, '--proc', ints, '--sensing', S, '--vanilla'], Out2, 0),
+    maplist(delete_file, [File, S]),
+    assertion(Out1 == "a\ncheck\na\ncheck\n"),
+    assertion(Out2 == "start_interrupts\na\ncheck\na\ncheck\nstop_interrupts\n").
 
 :- end_tests(golog_cli).

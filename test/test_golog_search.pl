@@ -136,10 +136,15 @@ test(procedures_with_arguments) :-
     assertion(Bs == [add(2), add(3), add(3), switch_on]),
     domain_unload(D).
 
+%   search/1 is IndiGolog's depth-first search: the first execution in
+%   program order (main semantics: leaving the star is tried first, then
+%   add(1) ...), not the shortest; shortest/1 is the breadth-first one.
 test(search_construct) :-
     counter(D),
     actions(D, [search([star(pi(N, add(N))), ?(count = 4)]), switch_on], As),
-    assertion(As == [add(1), add(3), switch_on]),
+    actions(D, [shortest([star(pi(N, add(N))), ?(count = 4)]), switch_on], Bs),
+    assertion(As == [add(1), add(1), add(1), add(1), switch_on]),
+    assertion(Bs == [add(1), add(3), switch_on]),
     domain_unload(D).
 
 test(search_commits_to_its_plan) :-
@@ -179,10 +184,20 @@ test(recursive_procedure) :-
     domain_unload(D),
     assertion(As == [a, a, a]).
 
+%   p calls itself before any transition: stopped.  A test is a
+%   transition, so [?(true), p] only loops through tests: the search
+%   sees the cycle and finds no execution.
 test(unfolding_without_action, error(qgolog(unfolding_loop(p)))) :-
     domain_from_clauses(loop2, [prim_action(a), poss(a, true),
-                                proc(p, [?(true), p])], D),
+                                proc(p, [p, a])], D),
     call_cleanup(run(D, p, _), domain_unload(D)).
+
+test(testing_loop_has_no_execution) :-
+    domain_from_clauses(loop3, [prim_action(a), poss(a, true),
+                                proc(p, [?(true), p])], D),
+    run(D, p, R),
+    domain_unload(D),
+    assertion(R = no_execution(_)).
 
 :- end_tests(golog_programs).
 
