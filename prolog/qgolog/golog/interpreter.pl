@@ -200,7 +200,10 @@ step(acts(As), P1, _, Cx, S0, R0, Events, Ending, S) :- !,
     maplist(atomic_action, As, Bs),
     acts_from(Bs, P1, S0, Cx, R0, Events, Ending, S).
 step(sys(X), P1, S1, _, _, R0, [sys(X)|Events], Ending, S) :- !,
-    continue_(P1, S1, R0, Events, Ending, S).
+    %   the vanilla interpreter executes start_interrupts/stop_interrupts
+    %   as actions: they count for the exogenous script's after(N, _)
+    sys_done(R0, R1),
+    continue_(P1, S1, R1, Events, Ending, S).
 step(mark(abort), _, S1, _, _, _, [], aborted, S1) :- !.
 step(mark(sim(A)), P1, _, Cx, S0, R0, Events, Ending, S) :- !,
     %   a simulated exogenous action is dropped when executing
@@ -213,6 +216,11 @@ step(mark(wait), P1, S1, Cx, _, R0, Events, Ending, S) :- !,
     idle(mark(wait), Cx, P1, S2, R1, Events1, Ending, S).
 step(Step, P1, S1, Cx, _, R0, Events, Ending, S) :-
     idle(Step, Cx, P1, S1, R0, Events, Ending, S).
+
+sys_done(R0, R) :-
+    arg(1, R0, Done0),
+    Done is Done0 + 1,
+    setarg_r(1, R0, Done, R).
 
 %   A transition without action: count it, so that a program that loops
 %   through tests forever is stopped, naming the procedure last entered
@@ -301,7 +309,7 @@ act_one(A, SA, Cx, R0, R, Events, Tail, Status, S) :-
     ->  Events = [sys(X)|Tail],
         Status = ok,
         S = SA,
-        R = R0
+        sys_done(R0, R)
     ;   context_domain(Cx, D),
         execute(Env0, D, A, Outcome, Exogs, Env),
         sensed(Outcome, D, A, SA, S2, Event),
@@ -314,7 +322,7 @@ act_one(A, SA, Cx, R0, R, Events, Tail, Status, S) :-
 
 %   execute(+Env0, +D, +A, -Outcome, -Exogs, -Env): the environment does A.
 execute(outcomes(Os0), D, A, Outcome, [], outcomes(Os)) :-
-    (   domain_senses(D, A, _)
+    (   domain_sensing_action(D, A)
     ->  (   Os0 = [O|Os]
         ->  Outcome = sensed(O)
         ;   throw(error(qgolog(missing_sensing_outcome(A)), _))
@@ -324,7 +332,7 @@ execute(outcomes(Os0), D, A, Outcome, [], outcomes(Os)) :-
     ).
 execute(device(Dev), D, A, Outcome, Exogs, device(Dev)) :-
     format(string(AS), "~q", [A]),
-    (   domain_senses(D, A, _)
+    (   domain_sensing_action(D, A)
     ->  Sensing = true
     ;   Sensing = false
     ),
@@ -361,14 +369,9 @@ sensed(sensed(O), D, A, sit(State1, I), sit(State, I), action(A, sensed(O))) :-
     must_be(ground, O),
     sensed_state(D, A, O, State1, State).
 
-%   The sensed fluent takes the outcome (senses/2).  When the loader
-%   provides state_sensed/5 (senses/5 too), it is used.
+%   The outcome applied as IndiGolog does: senses/2 and senses/5.
 sensed_state(D, A, O, State1, State) :-
-    (   current_predicate(qgolog_golog_progress:state_sensed/5)
-    ->  qgolog_golog_progress:state_sensed(D, A, O, State1, State)
-    ;   once(domain_senses(D, A, F)),
-        state_update(State1, [F-O], State)
-    ).
+    state_sensed(D, A, O, State1, State).
 
 %   Exogenous actions: what is due after Done actions; they happen in
 %   order, each changing the state by its effects.

@@ -237,8 +237,12 @@ t(ptest(C), Cx, S, nil, S, mark(test(C)), _) :-
 t(act(A), Cx, S, nil, S1, act(A), _) :-
     action_trans(Cx, A, S, S1).
 t(act_eval(A0), Cx, S, nil, S1, act(A), _) :-
-    S = sit(State, _),
-    arguments_evaluated(A0, State, A),
+    Cx = cx(_, Sem, _),
+    (   Sem == vanilla                  % indigolog_plain.pl executes the
+    ->  A = A0                          % action as written
+    ;   S = sit(State, _),
+        arguments_evaluated(A0, State, A)
+    ),
     action_trans(Cx, A, S, S1).
 t(ndet(E1, E2), Cx, S, P1, S1, Step, U) :-
     (   t(E1, Cx, S, P1, S1, Step, U)
