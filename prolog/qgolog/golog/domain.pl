@@ -188,11 +188,14 @@ with_domain_from_clauses(Name, Clauses, Domain, Goal) :-
 
 %!  domain_unload(+Domain:atom) is det.
 %
-%   Remove all clauses of Domain.
+%   Remove all clauses of Domain but its source (domain_source/2 still
+%   names the file, so an error raised by the domain and caught after
+%   the unload can still be located).
 
 domain_unload(Domain) :-
     must_be(atom, Domain),
     forall(( current_predicate(Domain:N/A),
+             N/A \== '$golog_source'/1,
              functor(H, N, A),
              \+ predicate_property(Domain:H, imported_from(_))
            ),
