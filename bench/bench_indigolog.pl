@@ -14,7 +14,8 @@
     3. the paper's moving blocks (domains/moving_blocks.pl) on Tables 3, 4
        and 5 under IndiGolog's own search/1: the file is rewritten into
        IndiGolog's dialect (causal_val/4 -> causes_val/4; pi over Prolog
-       variables -> pi over atoms, which the main interpreter needs) with
+       variables -> pi over atoms, which the main interpreter needs;
+       QGolog's shortest/1,2 -> IndiGolog's search/1) with
        each table's initial situation, and QGolog runs the same rewritten
        file (and, for Table 3, domains/moving_blocks.pl itself).
 
@@ -211,7 +212,18 @@ blocks_file(Top, T, File) :-
 dialect((initially(_, _) :- _), _) :- !, fail.
 dialect(initially(_, _), _) :- !, fail.
 dialect(causal_val(A, F, V, C), causes_val(A, F, V, C)) :- !.
-dialect(proc(N, B0), proc(N, B)) :- !, atom_pis(B0, 1, _), B = B0.
+dialect(proc(N, B0), proc(N, B)) :- !,
+    atom_pis(B0, 1, _),
+    searched(B0, B).
+
+%   QGolog's shortest/1,2 becomes IndiGolog's own search/1 (the paper ran
+%   on IndiGolog's search; both systems then run the same program).
+searched(T, T) :- var(T), !.
+searched(shortest(E0, _Bound), search(E)) :- !, searched(E0, E).
+searched(shortest(E0), search(E)) :- !, searched(E0, E).
+searched(T0, T) :- compound(T0), !,
+    T0 =.. [F|As0], maplist(searched, As0, As), T =.. [F|As].
+searched(T, T).
 dialect(C, C).
 
 %   bind the Prolog variable of each pi to an atom: pi(x1, ...)
