@@ -32,6 +32,7 @@ without acting), with one sentence on stderr.
 :- use_module(library(readutil)).
 :- use_module(library(http/json)).
 :- use_module(library(qgolog/golog/domain)).
+:- use_module(library(qgolog/qbelief/graded), []).   % graded declarations (hook)
 :- use_module(library(qgolog/golog/state)).
 :- use_module(library(qgolog/golog/search)).
 :- use_module(library(qgolog/golog/trans)).

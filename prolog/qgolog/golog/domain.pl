@@ -82,6 +82,15 @@ files may not use.
 :- use_module(library(qgolog/golog/program)).
 
 :- multifile prolog:message//1.
+:- multifile domain_items_expansion/2.
+
+%!  domain_items_expansion(+Items0:list, -Items:list) is semidet.
+%
+%   Hook for higher layers (qgolog_qbelief_graded): rewrite the items
+%   `item(Term, src(File, Line))` of a domain before they are loaded,
+%   replacing declarations the engine does not know by ordinary ones.
+%   The first clause that succeeds is used; errors it raises should be
+%   located (`qgolog(at(Src, What))`).  The engine defines no clause.
 
 %!  domain_load(+File, -Domain:atom) is det.
 %
@@ -287,7 +296,11 @@ fresh_domain_name(Base0, Domain) :-
     ;   Domain = Domain0
     ).
 
-build_domain_(M, _Base, Items) :-
+build_domain_(M, _Base, Items0) :-
+    (   domain_items_expansion(Items0, Items1)
+    ->  Items = Items1
+    ;   Items = Items0
+    ),
     set_module(M:base(system)),
     (   module_property(M, class(temporary))
     ->  true
