@@ -422,7 +422,7 @@ in_src(Src, Goal) :-
           throw(error(qgolog(at(Src, What)), C))).
 
 prolog:message(error(qgolog(graded_undeclared(H)), _)) -->
-    [ '~p is not a declared graded quantity (declare it with graded(~p, scale(...))).'-[H, H] ].
+    [ '~p is not a declared graded quantity (declare it with graded/2).'-[H] ].
 prolog:message(error(qgolog(graded_unknown_quality(H, Q, Names)), _)) -->
     { atomic_list_concat(Names, ', ', List) },
     [ '~p names the quality ~q, which the scale of ~p does not have (it has: ~w).'-[H, Q, H, List] ].
