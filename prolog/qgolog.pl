@@ -51,6 +51,7 @@ documents the terms they take and give.
 :- prolog_version_check.
 
 :- use_module(library(qgolog/golog/domain)).
+:- use_module(library(qgolog/qbelief/graded), []).   % graded declarations (hook)
 :- use_module(library(qgolog/golog/search)).
 :- use_module(library(qgolog/blocks/scenario)).
 :- use_module(library(qgolog/blocks/solve)).

@@ -184,7 +184,8 @@ check_quality(Q, H, Quality, Src) :-
 check_names(Qs, item(T, Src)) :-
     forall(( sub_term(S, T),
              nonvar(S),
-             quality_use(S, H, Quality)
+             quality_use(S, H, Quality),
+             nonvar(H)
            ),
            ( quantity_of(Qs, H, Src, Q),
              check_quality(Q, H, Quality, Src)
