@@ -22,6 +22,7 @@ declared quantity H the generator writes
 
     prim_fluent(degree(H, Q))   one per quality Q of its scale
     prim_fluent(belief(H))      the main belief
+    prim_fluent(belief_position(H))   the position P below
     causal_val/4 laws           for every graded_effect/3,4
     initially/2                 from graded_initially/2
     proc(believed(H, Q), belief(H) = Q)
@@ -30,10 +31,12 @@ declared quantity H the generator writes
 
 and replaces `N^graded_steps_needed(N)` in procedures by a lower bound on
 the actions still needed, for shortest/2.  The laws are the paper's: the
-belief sits at a position P = G * sum(k * degree_k) (in steps of 1/G);
-an effect of K moves P by K, saturating at 0 and at the top prototype;
-degrees are d_k = max(0, 1 - |P - G*k| / G) (exact rationals); the main
-belief is the quality of largest degree, on a tie its previous value.
+belief sits at a position P in steps of 1/G (G*j for a quantity seen as
+the j-th quality); an effect of K moves P by K, saturating at 0 and at the
+top prototype; degrees are d_k = max(0, 1 - |P - G*k| / G) (exact
+rationals); the main belief is the quality of largest degree, on a tie
+(0.5 / 0.5) its previous value: the law for `belief(H) = Qk` fires when
+2*|P - G*k| < G.
 
 This module registers the hook qgolog_golog_domain:domain_items_expansion/2,
 so loading it is enough for every domain loader to accept the
@@ -218,6 +221,7 @@ one_quantity(q(Id, H, B, Scale, G, Src), Items) :-
             (   member(Q, Names),
                 C = (prim_fluent(degree(H, Q)) :- B)
             ;   C = (prim_fluent(belief(H)) :- B)
+            ;   C = (prim_fluent(belief_position(H)) :- B)
             ;   C = qgolog_graded_scale(Id, G, Top, Names)
             ;   C = proc(believed(H, Q1), belief(H) = Q1)
             ;   C = proc(reached(H, Q2), degree(H, Q2) > 0.5)
@@ -241,27 +245,40 @@ generated(graded_effect(A, H, K0, Cond), Body, Qs, Src, Items) :-
     fact_only(Body, Src),
     effect_size(K0, Src, K),
     quantity_of(Qs, H, Src, Q),
-    Q = q(Id, _, _, Scale, _, _),
+    Q = q(_, _, _, Scale, G, _),
     scale_quality_names(Scale, Names),
-    degree_fluents(H, Names, Ds),
+    length(Names, N),
+    Top is N - 1,
+    GTop is G*Top,
+    P = max(0, min(GTop, belief_position(H) + K)),
+    Position = item(causal_val(A, belief_position(H), V0, and(Cond, V0 is P)),
+                    Src),
     findall(item(causal_val(A, degree(H, Qk), V,
-                            and(Cond, qgolog_graded_degree(Id, Ds, K, I, V))),
+                            and(Cond, V is max(0, G - abs(P - G*I)) rdiv G)),
                  Src),
             nth0(I, Names, Qk),
             Laws),
-    Main = item(causal_val(A, belief(H), M,
-                           and(Cond, qgolog_graded_main(Id, Ds, belief(H), K, M))),
-                Src),
-    append(Laws, [Main], Items).
+    findall(item(causal_val(A, belief(H), Qk,
+                            and(Cond, 2*abs(P - G*I) < G)),
+                 Src),
+            nth0(I, Names, Qk),
+            Mains),
+    append([[Position], Laws, Mains], Items).
 generated(graded_initially(H, Seen), Body, Qs, Src, Items) :-
     !,
     quantity_of(Qs, H, Src, Q),
+    Q = q(Id, _, _, _, _, _),
     scale_names(Q, Names),
     findall(item(C, Src),
             (   member(Qk, Names),
                 C = (initially(degree(H, Qk), D) :-
                         Body, ( Seen == Qk -> D = 1 ; D = 0 ))
             ;   C = (initially(belief(H), Seen) :- Body)
+            ;   C = (initially(belief_position(H), P) :-
+                        Body,
+                        qgolog_graded_scale(Id, G, _, Names),
+                        nth0(J, Names, Seen),
+                        P is G*J)
             ),
             Items).
 generated(graded_goal(_, _), Body, _, Src, []) :-
@@ -282,11 +299,6 @@ effect_size(K0, Src, K) :-
     ;   at(Src, graded_bad_effect(K0))
     ).
 
-degree_fluents(H, Names, Ds) :-
-    maplist(degree_fluent(H), Names, Ds).
-
-degree_fluent(H, Q, degree(H, Q)).
-
 %   The goal: proc(graded_goals, ...) and the bound for shortest/2.
 
 goal_clauses(Qs, Graded, Plain0, Plain, Items) :-
@@ -299,13 +311,12 @@ goal_clauses(Qs, Graded, Plain0, Plain, Items) :-
     ;   Src0 = none
     ),
     findall(R, member(R-_, Pairs), Rs),
-    findall(g(Id, Ds, J),
+    findall(g(Id, belief_position(H), J),
             ( member(item(graded_goal(H, Q), S), GoalItems),
               quantity_of(Qs, H, S, QD),
               QD = q(Id, _, _, Scale, _, _),
               scale_quality_names(Scale, Names),
-              nth0(J, Names, Q),
-              degree_fluents(H, Names, Ds)
+              nth0(J, Names, Q)
             ),
             Gs),
     effect_maxima(Graded, Down, Up),
@@ -356,49 +367,20 @@ bound_term(Gs, Down, Up, N^graded_steps_needed(N1),
                  *   HELPERS (domain clauses)   *
                  *******************************/
 
-%   Static predicates added to every graded domain; conditions call them
-%   with the degree fluents replaced by their values.
+%   Static predicates added to every graded domain: the bound of
+%   shortest/2, called with the belief_position fluents replaced by their
+%   values.
 
 helper_clause(C) :-
     member(C,
-      [ (qgolog_graded_position(G, Ds, P) :-
-             qgolog_graded_sum(Ds, 0, 0, S),
-             P is round(G*S)),
-        qgolog_graded_sum([], _, S, S),
-        (qgolog_graded_sum([D|Ds], K, S0, S) :-
-             S1 is S0 + K*D,
-             K1 is K + 1,
-             qgolog_graded_sum(Ds, K1, S1, S)),
-        (qgolog_graded_after(Id, Ds, K, G, Top, P) :-
-             qgolog_graded_scale(Id, G, Top, _),
-             qgolog_graded_position(G, Ds, P0),
-             P is max(0, min(G*Top, P0 + K))),
-        (qgolog_graded_degree(Id, Ds, K, I, V) :-
-             qgolog_graded_after(Id, Ds, K, G, _, P),
-             V is max(0, G - abs(P - G*I)) rdiv G),
-        (qgolog_graded_main(Id, Ds, Main0, K, Main) :-
-             qgolog_graded_after(Id, Ds, K, G, _, P),
-             qgolog_graded_scale(Id, _, _, Names),
-             qgolog_graded_best(Names, 0, G, P, none, -1, Best),
-             (   Best == tie -> Main = Main0 ; Main = Best )),
-        qgolog_graded_best([], _, _, _, Best, _, Best),
-        (qgolog_graded_best([Q|Qs], I, G, P, Best0, D0, Best) :-
-             D is max(0, G - abs(P - G*I)),
-             (   D > D0 -> Best1 = Q, D1 = D
-             ;   D =:= D0 -> Best1 = tie, D1 = D0
-             ;   Best1 = Best0, D1 = D0
-             ),
-             I1 is I + 1,
-             qgolog_graded_best(Qs, I1, G, P, Best1, D1, Best)),
-        (qgolog_graded_needed(Gs, Down, Up, N) :-
+      [ (qgolog_graded_needed(Gs, Down, Up, N) :-
              qgolog_graded_need(Gs, 0, D, 0, U),
              qgolog_graded_ratio(D, Down, ND),
              qgolog_graded_ratio(U, Up, NU),
              N is max(ND, NU)),
         qgolog_graded_need([], D, D, U, U),
-        (qgolog_graded_need([g(Id, Ds, J)|Gs], D0, D, U0, U) :-
+        (qgolog_graded_need([g(Id, P, J)|Gs], D0, D, U0, U) :-
              qgolog_graded_scale(Id, G, Top, _),
-             qgolog_graded_position(G, Ds, P),
              Low is max(0, G*J - (G-1)//2),
              High is min(G*Top, G*J + (G-1)//2),
              D1 is D0 + max(0, P - High),
