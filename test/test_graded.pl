@@ -327,4 +327,11 @@ test(effect_size_not_integer) :-
     assertion(Status == 2),
     assertion(sub_string(Err, _, _, _, "F:5: the effect size 0.5 of a graded_effect must be an integer.")).
 
+test(bad_scale_spec) :-
+    head_text(H),
+    string_concat(H, "graded(h(C), scale(file(3))) :- col(C).\nproc(main, a(1)).\n", T),
+    bad_run(T, Err, Status),
+    assertion(Status == 2),
+    assertion(sub_string(Err, _, _, _, "F:4: scale(file(3)) is no scale: write scale(paper), scale(file(Path)) or scale([q(Name, Min, Max), ...]).")).
+
 :- end_tests(graded).

@@ -133,8 +133,10 @@ spec_scale(scale(paper), _, Scale) :-
     !,
     paper_scale(Scale).
 spec_scale(scale(file(F)), src(File, _), Scale) :-
+    (   atom(F)
+    ;   string(F)
+    ),
     !,
-    must_be(atomic, F),
     (   File = clauses(_)
     ->  Path = F
     ;   absolute_file_name(F, Path, [relative_to(File)])
