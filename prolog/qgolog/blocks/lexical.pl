@@ -1,0 +1,397 @@
+:- module(qgolog_blocks_lexical,
+          [ lexical_plan/5,             % +Scale, +Observed, +Goal, -Plan, -Reached
+            lexical_plan/6              % +Scale, +Observed, +Goal, -Plan, -Reached, -Stats
+          ]).
+
+/** <module> The paper's planner, exact: the lexical-first shortest plan
+
+The paper's robot runs the plan that breadth-first search finds when it
+tries `move(1,2)`, `move(1,3)`, ..., `move(2,1)`, ... in that order: the
+shortest plan that comes first in lexical order of its moves (DESIGN.md;
+it reproduces the paper's Tables 3-5).  When the goal cannot be reached,
+the plan leads to the *closest* situation: most columns whose goal test
+holds, then the smallest sum of quality-index distances between main
+belief and goal, then the fewest moves, and among those plans the first
+in lexical order.  This module returns exactly that plan, fast.
+
+**Target and length.**  qgolog_blocks_optimal answers, in the columns'
+own terms, how close the goal can be reached (Failing-Distance) and how
+many moves that takes at least (L).  The target set is every joint
+belief with that closeness.  The lower bound of qgolog_blocks_plan_bound
+(or, when its closeness differs, a cheap bound below) gives the first
+length tried.
+
+**Lexical descent.**  A depth-first search in lexical order of moves with
+a budget of R moves: at each situation, take the first move after which
+the target is still reachable within the budget left.  The first plan
+found with budget R is the lexically first plan of length R; the budget
+starts at the lower bound and grows by one until a plan is found, so a
+failed budget proves that no shorter plan exists and the plan is the
+lexical-first *shortest* one.  A situation is dropped when an admissible
+lower bound on its remaining moves (needed takes, needed puts, blocks
+that must be destroyed at the top and the column that must rise to the
+top to destroy them) exceeds the budget left, or when it already failed
+with at least that budget.  Failures are remembered under the multiset
+of the columns' (goal, belief): columns with the same goal and belief
+are interchangeable for how far the target is, although not for the
+lexical order of the moves, so only the memory, not the order, is
+reduced by symmetry.
+
+    ?- paper_scale(S), lexical_plan(S, [medium,small,zero,large,medium],
+                                     [small,small,medium,medium,small], P, R).
+    P = [move(1,2), move(1,3), move(1,3), move(4,3), move(4,3), move(4,3),
+         move(5,3), move(5,3), move(5,3)],
+    R = true.
+*/
+
+:- use_module(library(error)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(assoc)).
+:- use_module(library(pairs)).
+:- use_module(library(aggregate)).
+:- use_module(library(qgolog/qbelief/scale)).
+:- use_module(library(qgolog/qbelief/paper)).
+:- use_module(library(qgolog/blocks/belief_table)).
+:- use_module(library(qgolog/blocks/plan_bound)).
+:- use_module(library(qgolog/blocks/optimal)).
+
+:- multifile prolog:message//1.
+
+%!  lexical_plan(+Scale, +Observed:list(atom), +Goal:list(atom),
+%!               -Plan:list, -Reached:boolean) is det.
+%
+%   Plan is the shortest list of move(From, To) that comes first in
+%   lexical order of moves and after which every column's goal test
+%   holds (Reached = true); if there is none, the lexical-first shortest
+%   plan to the closest reachable situation (Reached = false).
+%
+%   @error qgolog(column_count_mismatch(NObserved, NGoal)) if the lists
+%          differ in length.
+%   @error qgolog(unknown_quality(Q, Names)) for a quality not on Scale.
+%   @error qgolog(not_paper_scale(Name, Why)) for a scale unfit for the
+%          paper model.
+
+lexical_plan(Scale, Observed, Goal, Plan, Reached) :-
+    lexical_plan(Scale, Observed, Goal, Plan, Reached, _).
+
+%!  lexical_plan(+Scale, +Observed, +Goal, -Plan, -Reached, -Stats) is det.
+%
+%   As lexical_plan/5; Stats is a dict `_{nodes:N, budgets:B,
+%   closeness:F-D}`: N situations expanded by the lexical descent, B the
+%   budgets tried (1 when the lower bound is the plan's length), F-D the
+%   failing columns and the sum of distances at the end of the plan.
+
+lexical_plan(Scale, Observed, Goal, Plan, Reached, Stats) :-
+    optimal_plan(Scale, Observed, Goal, Best, Reached0, Method),
+    lexical_plan_(Scale, Observed, Goal, Best, Method, Plan0, Stats0),
+    Plan = Plan0,
+    Reached = Reached0,
+    Stats = Stats0.
+
+lexical_plan_(Scale, Observed, Goal, Best, Method, Plan, Stats) :-
+    maplist(observed_belief(Scale), Observed, Bs0),
+    belief_table(Scale, Goal, Bs0, Table),
+    replay(Best, Table, Bs0, BsEnd),
+    length(Best, Length),
+    table_closeness(Table, Goal, BsEnd, Length, k(F, D, _)),
+    context(Scale, Table, Goal, F-D, Ctx),
+    maplist(belief_id(Ctx), Bs0, Ids0),
+    first_budget(Method, Table, Goal, Bs0, Ctx, Ids0, F-D, Length, R0),
+    Counter = nodes(0),
+    setup_call_cleanup(
+        trie_new(Dead),
+        budgets(R0, Length, Ctx, Dead, Counter, Ids0, Plan, 1, Budgets),
+        trie_destroy(Dead)),
+    arg(1, Counter, Nodes),
+    Stats = _{nodes:Nodes, budgets:Budgets, closeness:F-D}.
+
+%   The first budget tried.  The optimal planner proves its length
+%   minimal for every method but `absorbing` (DESIGN.md, optimal.pl), so
+%   then the lexical descent needs only that budget; for `absorbing` the
+%   budgets grow from a lower bound, and a failed budget proves that no
+%   shorter plan exists.
+first_budget(Method, Table, Goal, Bs0, Ctx, Ids0, F-D, Length, R0) :-
+    (   Method \== absorbing
+    ->  R0 = Length
+    ;   table_lower_bound(Table, Goal, Bs0, k(FL, DL, LL), _),
+        state_lower(Ctx, Ids0, H0),
+        (   FL-DL == F-D
+        ->  R0 is max(H0, LL)
+        ;   R0 = H0
+        )
+    ).
+
+%   The optimal plan's end, replayed with the belief table.
+replay([], _, Bs, Bs).
+replay([M|Ms], Table, Bs0, Bs) :-
+    table_move(Table, M, Bs0, Bs1),
+    replay(Ms, Table, Bs1, Bs).
+
+%   Budgets R0, R0+1, ..., Max: the first that admits a plan.  Max, the
+%   optimal planner's length, always does.
+budgets(R, Max, Ctx, Dead, Counter, Ids0, Plan, B, Budgets) :-
+    (   descent(Ctx, Dead, Counter, Ids0, R, Plan0)
+    ->  Plan = Plan0,
+        Budgets = B
+    ;   R < Max
+    ->  R1 is R + 1,
+        B1 is B + 1,
+        budgets(R1, Max, Ctx, Dead, Counter, Ids0, Plan, B1, Budgets)
+    ;   throw(error(qgolog(lexical_no_plan(Max)), _))
+    ).
+
+%   ---------------------------------------------------------------
+%   The context: beliefs numbered 1..K, per-goal column figures
+%   ---------------------------------------------------------------
+
+%   ctx(N, Index, TakeT, PutT, Close, Codes-Base, Top, Target, ColumnOutcomes)
+%   Index: assoc belief -> id; TakeT, PutT: terms of arity K with the
+%   id after a take (0: impossible) and after a put; Close: per column
+%   a term of arity K with k(Fail, Dist) of each belief for the
+%   column's goal; Codes: per column its goal's number times K+1, and
+%   Base the number of such codes (for the symmetric key); Target =
+%   F-D; ColumnOutcomes: per column the outcomes of its goal, o(Fail,
+%   Dist, Term), Term of arity K giving c(NeedTake, NeedPut, Pos, High,
+%   Low) of each belief for the outcome's interval Low..High.
+context(Scale, table(Trans, _), Goal, Target, Ctx) :-
+    assoc_to_keys(Trans, Beliefs),
+    length(Beliefs, K),
+    numlist(1, K, Ids),
+    pairs_keys_values(IdPairs, Beliefs, Ids),
+    list_to_assoc(IdPairs, Index),
+    maplist(transition_ids(Trans, Index), Beliefs, Takes, Puts),
+    TakeT =.. [t|Takes],
+    PutT =.. [p|Puts],
+    scale_granularity(Scale, G),
+    scale_top_index(Scale, TopIndex),
+    Top is G * TopIndex,
+    sort(Goal, GoalSet),
+    maplist(goal_close(Scale, Beliefs), GoalSet, CloseTerms),
+    pairs_keys_values(ClosePairs, GoalSet, CloseTerms),
+    maplist(column_close(ClosePairs, GoalSet, K), Goal, Close, Codes),
+    length(Goal, N),
+    length(GoalSet, NG),
+    Base is NG * (K + 1),
+    maplist(goal_outcomes(Scale, Beliefs, G, TopIndex), GoalSet, Outcomes),
+    pairs_keys_values(OutcomePairs, GoalSet, Outcomes),
+    maplist(column_outcomes(OutcomePairs), Goal, ColumnOutcomes),
+    Ctx = ctx(N, Index, TakeT, PutT, Close, Codes-Base, Top, Target,
+              ColumnOutcomes).
+
+column_outcomes(OutcomePairs, G, Outcomes) :-
+    memberchk(G-Outcomes, OutcomePairs).
+
+transition_ids(Trans, Index, B, Take, Put) :-
+    get_assoc(B, Trans, t(BT, BP)),
+    (   BT == none
+    ->  Take = 0
+    ;   get_assoc(BT, Index, Take)
+    ),
+    get_assoc(BP, Index, Put).
+
+goal_close(Scale, Beliefs, Goal, Term) :-
+    scale_quality_index(Scale, Goal, J),
+    maplist(belief_close(Scale, Goal, J), Beliefs, Ks),
+    Term =.. [k|Ks].
+
+belief_close(Scale, Goal, J, B, k(F, D)) :-
+    (   goal_holds(Scale, B, Goal)
+    ->  F = 0
+    ;   F = 1
+    ),
+    B = pb(_, Main),
+    scale_quality_index(Scale, Main, I),
+    D is abs(I - J).
+
+column_close(ClosePairs, GoalSet, K, G, Term, Code) :-
+    memberchk(G-Term, ClosePairs),
+    once(nth0(GI, GoalSet, G)),
+    Code is GI * (K + 1).
+
+%   The outcomes of a column with goal Goal: o(Fail, Dist, Term) with
+%   Term giving c(NeedTake, NeedPut, Pos, High, Low) for every belief,
+%   Low..High the positions a column may end at with that outcome
+%   (relaxed: every position where the main belief may be the outcome's
+%   quality).
+goal_outcomes(Scale, Beliefs, G, TopIndex, Goal, Outcomes) :-
+    scale_quality_index(Scale, Goal, J),
+    goal_positions(Scale, Goal, Low0, High0),
+    Top is G * TopIndex,
+    Half is G // 2,
+    findall(o(F, D, Low-High),
+            (   F = 0, D = 0, Low = Low0, High = High0
+            ;   F = 1,
+                between(0, TopIndex, M),
+                D is abs(M - J),
+                (   D =:= 0
+                ->  G mod 2 =:= 0,
+                    Low is max(0, G*J - Half),
+                    High is min(Top, G*J + Half)
+                ;   Low is max(0, G*M - Half),
+                    High is min(Top, G*M + Half)
+                )
+            ),
+            Intervals),
+    maplist(outcome_term(Beliefs), Intervals, Outcomes).
+
+outcome_term(Beliefs, o(F, D, Low-High), o(F, D, Term)) :-
+    maplist(belief_need(Low, High), Beliefs, Cs),
+    Term =.. [c|Cs].
+
+belief_need(Low, High, pb(P, _), c(NT, NP, P, High, Low)) :-
+    NT is max(0, P - High),
+    NP is max(0, Low - P).
+
+belief_id(Ctx, B, Id) :-
+    arg(2, Ctx, Index),
+    get_assoc(B, Index, Id).
+
+%   ---------------------------------------------------------------
+%   The descent
+%   ---------------------------------------------------------------
+
+%   descent(+Ctx, +Dead, +Counter, +Ids, +R, -Plan): Plan is the
+%   lexically first plan of at most R moves from Ids to the target.
+descent(Ctx, Dead, Counter, Ids, R, Plan) :-
+    (   on_target(Ctx, Ids)
+    ->  Plan = []
+    ;   R > 0,
+        within_budget(Ctx, Ids, R),
+        state_key(Ctx, Ids, Key),
+        \+ ( trie_lookup(Dead, Key, RDead), RDead >= R ),
+        arg(1, Counter, N0),
+        N1 is N0 + 1,
+        nb_setarg(1, Counter, N1),
+        R1 is R - 1,
+        (   lexical_move(Ctx, Ids, Move, Ids1),
+            descent(Ctx, Dead, Counter, Ids1, R1, Plan1)
+        ->  Plan = [Move|Plan1]
+        ;   trie_update(Dead, Key, R),
+            fail
+        )
+    ).
+
+%   The possible moves in lexical order, with the ids after each.
+lexical_move(Ctx, Ids, move(X, Y), Ids1) :-
+    Ctx = ctx(N, _, TakeT, PutT, _, _, _, _, _),
+    between(1, N, X),
+    nth1(X, Ids, BX),
+    arg(BX, TakeT, TX),
+    TX > 0,
+    between(1, N, Y),
+    Y =\= X,
+    nth1(Y, Ids, BY),
+    arg(BY, PutT, PY),
+    set_two(Ids, 1, X, TX, Y, PY, Ids1).
+
+set_two([], _, _, _, _, _, []).
+set_two([B|Bs], I, X, BX, Y, BY, [B1|Bs1]) :-
+    (   I =:= X
+    ->  B1 = BX
+    ;   I =:= Y
+    ->  B1 = BY
+    ;   B1 = B
+    ),
+    I1 is I + 1,
+    set_two(Bs, I1, X, BX, Y, BY, Bs1).
+
+%   The multiset of the columns' (goal, belief), as one integer.
+state_key(Ctx, Ids, Key) :-
+    arg(6, Ctx, Codes-Base),
+    maplist(plus, Codes, Ids, Cs),
+    msort(Cs, Sorted),
+    foldl(key_digit(Base), Sorted, 0, Key).
+
+key_digit(Base, C, K0, K) :-
+    K is K0 * Base + C.
+
+on_target(Ctx, Ids) :-
+    arg(5, Ctx, Close),
+    arg(8, Ctx, F-D),
+    foldl(add_close, Close, Ids, 0-0, F-D).
+
+add_close(Term, Id, F0-D0, F-D) :-
+    arg(Id, Term, k(F1, D1)),
+    F is F0 + F1,
+    D is D0 + D1.
+
+%   An admissible lower bound on the moves from a situation to the
+%   target: the least, over the ways to make the target's closeness
+%   from per-column outcomes (each an interval Low..High of end
+%   positions), of a bound for reaching those intervals.  Every column
+%   must end inside its interval, so the plan has at least the needed
+%   takes and the needed puts.  When the positions sum above the sum of
+%   the Highs, blocks must be destroyed by puts absorbed at the top (T).
+%   Let X be the column at the top at the last absorbed put: it had to
+%   rise to the top (T - P_X puts) and comes down to its interval
+%   (T - High_X takes); after that moment the sum of positions is kept,
+%   so the other columns stood at positions summing to at most their
+%   Highs + High_X - T, and took at least their positions now minus
+%   that.  The bound is the least over the candidates X.  Positions
+%   summing below the Lows cannot rise: no plan.
+%   within_budget(+Ctx, +Ids, +R): some way to make the target's
+%   closeness from per-column outcomes has a bound of at most R.  The
+%   ways are tried depth first over the columns, dropping a partial one
+%   as soon as its needed takes or puts exceed R; the first way within
+%   R ends the test.
+within_budget(Ctx, Ids, R) :-
+    Ctx = ctx(_, _, _, _, _, _, Top, F-D, ColumnOutcomes),
+    outcome_way(ColumnOutcomes, Ids, F, D, R, f(0, 0, 0, 0, 0), Sums, Cs),
+    sums_lower(Top, Sums, Cs, H),
+    H =< R,
+    !.
+
+%   state_lower(+Ctx, +Ids, -H): the least bound over all the ways.
+state_lower(Ctx, Ids, H) :-
+    Ctx = ctx(_, _, _, _, _, _, Top, F-D, ColumnOutcomes),
+    aggregate_all(min(H1),
+                  ( outcome_way(ColumnOutcomes, Ids, F, D, inf,
+                                f(0, 0, 0, 0, 0), Sums, Cs),
+                    sums_lower(Top, Sums, Cs, H1)
+                  ),
+                  H),
+    number(H).
+
+outcome_way([], [], 0, 0, _, Sums, Sums, []).
+outcome_way([Os|Oss], [Id|Ids], F0, D0, R, Sums0, Sums, [C|Cs]) :-
+    member(o(F1, D1, Term), Os),
+    F is F0 - F1,
+    F >= 0,
+    D is D0 - D1,
+    D >= 0,
+    arg(Id, Term, C),
+    add_figure(C, Sums0, Sums1),
+    Sums1 = f(NT, NP, _, _, _),
+    NT =< R,
+    NP =< R,
+    outcome_way(Oss, Ids, F, D, R, Sums1, Sums, Cs).
+
+sums_lower(Top, f(NT, NP, S, SH, SL), Cs, H) :-
+    S >= SL,
+    E is S - SH,
+    (   E =< 0
+    ->  H is max(NT, NP)
+    ;   foldl(absorber_lower(Top, NT, NP, S, SH, E), Cs, inf, H)
+    ).
+
+column_figure(Term, Id, C) :-
+    arg(Id, Term, C).
+
+add_figure(c(NT1, NP1, P1, H1, L1), f(NT0, NP0, S0, SH0, SL0),
+           f(NT, NP, S, SH, SL)) :-
+    NT is NT0 + NT1,
+    NP is NP0 + NP1,
+    S is S0 + P1,
+    SH is SH0 + H1,
+    SL is SL0 + L1.
+
+absorber_lower(Top, NT, NP, S, SH, E, c(NTX, NPX, PX, HX, _), H0, H) :-
+    Down is Top - HX,
+    Others is max(NT - NTX, S - PX - (SH - HX) + Down),
+    Takes is Others + Down,
+    Puts is NP - NPX + Top - PX + E,
+    H is min(H0, max(Takes, Puts)).
+
+prolog:message(error(qgolog(lexical_no_plan(Max)), _)) -->
+    [ 'Internal error: the lexical planner found no plan of ~w moves, the optimal planner\'s length.'-[Max] ].
