@@ -173,7 +173,10 @@ context(Scale, table(Trans, _), Goal, Target, Ctx) :-
     length(Goal, N),
     length(GoalSet, NG),
     Base is NG * (K + 1),
-    maplist(goal_outcomes(Scale, Beliefs, G, TopIndex), GoalSet, Outcomes),
+    TopName = Scale.qualities,
+    last(TopName, q(TopQuality, _, _)),
+    TopBelief = pb(Top, TopQuality),
+    maplist(goal_outcomes(Trans, Beliefs, TopBelief), CloseTerms, Outcomes),
     pairs_keys_values(OutcomePairs, GoalSet, Outcomes),
     maplist(column_outcomes(OutcomePairs), Goal, ColumnOutcomes),
     Ctx = ctx(N, Index, TakeT, PutT, Close, Codes-Base, Top, Target,
@@ -209,39 +212,81 @@ column_close(ClosePairs, GoalSet, K, G, Term, Code) :-
     once(nth0(GI, GoalSet, G)),
     Code is GI * (K + 1).
 
-%   The outcomes of a column with goal Goal: o(Fail, Dist, Term) with
-%   Term giving c(NeedTake, NeedPut, Pos, High, Low) for every belief,
-%   Low..High the positions a column may end at with that outcome
-%   (relaxed: every position where the main belief may be the outcome's
-%   quality).
-goal_outcomes(Scale, Beliefs, G, TopIndex, Goal, Outcomes) :-
-    scale_quality_index(Scale, Goal, J),
-    goal_positions(Scale, Goal, Low0, High0),
-    Top is G * TopIndex,
-    Half is G // 2,
-    findall(o(F, D, Low-High),
-            (   F = 0, D = 0, Low = Low0, High = High0
-            ;   F = 1,
-                between(0, TopIndex, M),
-                D is abs(M - J),
-                (   D =:= 0
-                ->  G mod 2 =:= 0,
-                    Low is max(0, G*J - Half),
-                    High is min(Top, G*J + Half)
-                ;   Low is max(0, G*M - Half),
-                    High is min(Top, G*M + Half)
-                )
-            ),
-            Intervals),
-    maplist(outcome_term(Beliefs), Intervals, Outcomes).
+%   The outcomes of a column with goal Goal: o(Fail, Dist, Term), one
+%   per closeness Fail-Dist that some belief has, with Term giving, for
+%   every belief B, c(NeedTake, NeedPut, Pos, High, Low, Up, Down):
+%   the fewest takes and the fewest puts of any walk of the column from
+%   B into the outcome's beliefs, B's position, the highest and lowest
+%   position of the outcome's beliefs, the fewest puts from B to the
+%   top belief and the fewest takes from the top belief into the
+%   outcome (`inf` when there is no such walk).
+goal_outcomes(Trans, Beliefs, TopBelief, Close, Outcomes) :-
+    Close =.. [k|Ks],
+    sort(Ks, Kinds),
+    length(Beliefs, N),
+    maplist(walk_costs(Trans, puts, [TopBelief], N), Beliefs, Ups),
+    maplist(kind_outcome(Trans, Beliefs, Ks, TopBelief, Ups), Kinds, Outcomes).
 
-outcome_term(Beliefs, o(F, D, Low-High), o(F, D, Term)) :-
-    maplist(belief_need(Low, High), Beliefs, Cs),
+kind_outcome(Trans, Beliefs, Ks, TopBelief, Ups, k(F, D), o(F, D, Term)) :-
+    pairs_keys_values(BKs, Beliefs, Ks),
+    findall(B, member(B-k(F, D), BKs), Set),
+    findall(P, member(pb(P, _), Set), Ps),
+    min_list(Ps, Low),
+    max_list(Ps, High),
+    length(Beliefs, N),
+    walk_costs(Trans, takes, Set, N, TopBelief, Down),
+    maplist(belief_need(Trans, Set, N, Low, High, Down), Beliefs, Ups, Cs),
     Term =.. [c|Cs].
 
-belief_need(Low, High, pb(P, _), c(NT, NP, P, High, Low)) :-
-    NT is max(0, P - High),
-    NP is max(0, Low - P).
+belief_need(Trans, Set, N, Low, High, Down, B, Up,
+            c(NT, NP, P, High, Low, Up, Down)) :-
+    B = pb(P, _),
+    walk_costs(Trans, takes, Set, N, B, NT),
+    walk_costs(Trans, puts, Set, N, B, NP).
+
+%   walk_costs(+Trans, +Letter, +Set, +N, +B, -Cost): the fewest Letters
+%   (takes or puts) on a walk of one column from B into Set; `inf` when
+%   Set cannot be reached.  Bellman-Ford over the N beliefs.
+walk_costs(Trans, Letter, Set, N, B, Cost) :-
+    (   memberchk(B, Set)
+    ->  Cost = 0
+    ;   walk_rounds(N, Trans, Letter, Set, [B-0], [B-0], Costs),
+        aggregate_all(min(C), ( member(S-C, Costs), memberchk(S, Set) ), Cost0),
+        (   number(Cost0)
+        ->  Cost = Cost0
+        ;   Cost = inf
+        )
+    ).
+
+%   Relax the costs of the beliefs reached from B, N rounds at most.
+walk_rounds(Round, Trans, Letter, Set, Front, Costs0, Costs) :-
+    (   ( Round =:= 0 ; Front == [] )
+    ->  Costs = Costs0
+    ;   findall(S1-C1,
+                ( member(S-C, Front),
+                  get_assoc(S, Trans, t(BT, BP)),
+                  (   BT \== none,
+                      S1 = BT,
+                      (   Letter == takes -> C1 is C + 1 ; C1 = C )
+                  ;   S1 = BP,
+                      (   Letter == puts -> C1 is C + 1 ; C1 = C )
+                  )
+                ),
+                Steps),
+        improved(Steps, Costs0, Costs1, Better),
+        Round1 is Round - 1,
+        walk_rounds(Round1, Trans, Letter, Set, Better, Costs1, Costs)
+    ).
+
+improved([], Costs, Costs, []).
+improved([S-C|Steps], Costs0, Costs, Better) :-
+    (   memberchk(S-C0, Costs0),
+        C0 =< C
+    ->  improved(Steps, Costs0, Costs, Better)
+    ;   ( selectchk(S-_, Costs0, Costs1) -> true ; Costs1 = Costs0 ),
+        Better = [S-C|Better1],
+        improved(Steps, [S-C|Costs1], Costs, Better1)
+    ).
 
 belief_id(Ctx, B, Id) :-
     arg(2, Ctx, Index),
@@ -361,6 +406,9 @@ outcome_way([Os|Oss], [Id|Ids], F0, D0, R, Sums0, Sums, [C|Cs]) :-
     D is D0 - D1,
     D >= 0,
     arg(Id, Term, C),
+    C = c(NT1, NP1, _, _, _, _, _),
+    NT1 \== inf,
+    NP1 \== inf,
     add_figure(C, Sums0, Sums1),
     Sums1 = f(NT, NP, _, _, _),
     NT =< R,
@@ -378,7 +426,7 @@ sums_lower(Top, f(NT, NP, S, SH, SL), Cs, H) :-
 column_figure(Term, Id, C) :-
     arg(Id, Term, C).
 
-add_figure(c(NT1, NP1, P1, H1, L1), f(NT0, NP0, S0, SH0, SL0),
+add_figure(c(NT1, NP1, P1, H1, L1, _, _), f(NT0, NP0, S0, SH0, SL0),
            f(NT, NP, S, SH, SL)) :-
     NT is NT0 + NT1,
     NP is NP0 + NP1,
@@ -386,12 +434,15 @@ add_figure(c(NT1, NP1, P1, H1, L1), f(NT0, NP0, S0, SH0, SL0),
     SH is SH0 + H1,
     SL is SL0 + L1.
 
-absorber_lower(Top, NT, NP, S, SH, E, c(NTX, NPX, PX, HX, _), H0, H) :-
-    Down is Top - HX,
-    Others is max(NT - NTX, S - PX - (SH - HX) + Down),
-    Takes is Others + Down,
-    Puts is NP - NPX + Top - PX + E,
-    H is min(H0, max(Takes, Puts)).
+absorber_lower(Top, NT, NP, S, SH, E, c(NTX, NPX, PX, HX, _, Up, Down),
+               H0, H) :-
+    (   ( Up == inf ; Down == inf )
+    ->  H = H0
+    ;   Others is max(NT - NTX, S - PX - (SH - HX) + Top - HX),
+        Takes is Others + max(NTX, Down),
+        Puts is NP - NPX + Up + E,
+        H is min(H0, max(Takes, Puts))
+    ).
 
 prolog:message(error(qgolog(lexical_no_plan(Max)), _)) -->
     [ 'Internal error: the lexical planner found no plan of ~w moves, the optimal planner\'s length.'-[Max] ].

@@ -9,8 +9,17 @@ plan_scenario/3 runs the planner a request names and returns a dict with at
 least `plan` (a list of move(From,To)) and `reached` (true when the believed
 goal holds at the end, false for the closest situation); planners may add
 keys of their own (figures such as `nodes` or `p_success`), which solve/2
-passes on to its result.  The search planner adds `nodes`, and `exhaustive: false` when its node
-bound cut the search for the closest situation short.  For the robust
+passes on to its result.
+
+`search` (the default) is the paper's planner: the shortest plan that
+comes first in lexical order of moves, or the lexical-first shortest
+plan to the closest situation, exact (qgolog_blocks_lexical); it adds
+`nodes`, the situations its lexical descent expanded.  `engine` is the
+same planner run as the engine's generic breadth-first search over the
+generated action theory (qgolog_blocks_search_planner): the same plans,
+much slower, bounded by `max_nodes` and `closest_nodes`; it adds `nodes`,
+and `exhaustive: false` when its node bound cut the search for the
+closest situation short.  For the robust
 planner `reached` is true when
 the plan succeeds with a positive probability; `p_success` (a float),
 `p_success_exact` (e.g. `1r4`), `p_column`, `changes` and `guaranteed`
@@ -26,10 +35,12 @@ Each planner lives in its own module, loaded the first time it is used.
 %   The planners a request may name.
 
 planner_name(search).
+planner_name(engine).
 planner_name(optimal).
 planner_name(robust).
 
-planner_library(search,  library(qgolog/blocks/search_planner)).
+planner_library(search,  library(qgolog/blocks/lexical)).
+planner_library(engine,  library(qgolog/blocks/search_planner)).
 planner_library(optimal, library(qgolog/blocks/optimal)).
 planner_library(robust,  library(qgolog/blocks/robust)).
 
@@ -39,12 +50,16 @@ planner_library(robust,  library(qgolog/blocks/robust)).
 
 plan_scenario(Request, Observed, Planned) :-
     Planner = Request.planner,
-    must_be(oneof([search, optimal, robust]), Planner),
+    must_be(oneof([search, engine, optimal, robust]), Planner),
     planner_library(Planner, Library),
     use_module(Library),
     planner_run(Planner, Request, Observed, Planned).
 
 planner_run(search, Request, Observed, Planned) :-
+    qgolog_blocks_lexical:lexical_plan(Request.scale, Observed, Request.goal,
+                                      Plan, Reached, Stats),
+    Planned = _{plan:Plan, reached:Reached, nodes:Stats.nodes}.
+planner_run(engine, Request, Observed, Planned) :-
     findall(Opt, search_option(Request, Opt), Options),
     qgolog_blocks_search_planner:search_plan(Request.scale, Observed, Request.goal,
                                       Options, Plan, Reached, Stats),

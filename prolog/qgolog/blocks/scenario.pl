@@ -169,7 +169,7 @@ check_request(R0, R) :-
     ;   bad(no_columns)
     ),
     request_goal(R0, Scale, N, Goal),
-    option_value(R0, planner, search, [search, optimal, robust], Planner),
+    option_value(R0, planner, search, [search, engine, optimal, robust], Planner),
     (   Planner == robust
     ->  DefaultModel = probability
     ;   DefaultModel = paper

@@ -26,7 +26,7 @@ opt_type(initial,     initial,     atom).
 opt_type(goal,        goal,        atom).
 opt_type(goal_counts, goal_counts, atom).
 opt_type(scenario,    scenario,    file(read)).
-opt_type(planner,     planner,     oneof([search, optimal, robust])).
+opt_type(planner,     planner,     oneof([search, engine, optimal, robust])).
 opt_type(depth,       depth,       between(1, 3)).
 opt_type(of,          of,          oneof([goal, main])).
 

@@ -27,7 +27,7 @@ opt_type(initial,     initial,     atom).
 opt_type(goal,        goal,        atom).
 opt_type(goal_counts, goal_counts, atom).
 opt_type(scenario,    scenario,    file(read)).
-opt_type(planner,     planner,     oneof([search, optimal, robust])).
+opt_type(planner,     planner,     oneof([search, engine, optimal, robust])).
 opt_type(model,       model,       oneof([paper, interval, probability])).
 opt_type(scale,       scale,       file(read)).
 opt_type(format,      format,      oneof([text, json])).
@@ -40,13 +40,13 @@ opt_help(initial,     "True initial counts, e.g. 7,2,0,11,6").
 opt_help(goal,        "Goal qualities (full names or first letters), e.g. S,S,M,M,S").
 opt_help(goal_counts, "A goal configuration of counts the robot observes").
 opt_help(scenario,    "A scenario JSON file (flags given as well override it)").
-opt_help(planner,     "search (paper-faithful, default), optimal or robust").
+opt_help(planner,     "search (the paper's lexical-first shortest plan, default), engine (the same plan by the engine's generic search, slow), optimal or robust").
 opt_help(model,       "Belief model: paper (default), interval or probability").
 opt_help(scale,       "A scale JSON file (default: the paper's zero/small/medium/large)").
 opt_help(format,      "Output format: text (default) or json").
 opt_help(trace,       "Also show the belief degrees after every action").
-opt_help(max_nodes,   "Search planner: nodes for the goal search (default 20000)").
-opt_help(closest_nodes, "Search planner: nodes for the closest situation when the goal is unreachable (default 5000)").
+opt_help(max_nodes,   "Engine planner: nodes for the goal search (default 20000)").
+opt_help(closest_nodes, "Engine planner: nodes for the closest situation when the goal is unreachable (default 5000)").
 
 %!  cmd_solve(+Argv:list(atom)) is det.
 
