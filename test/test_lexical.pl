@@ -1,0 +1,191 @@
+:- module(test_lexical, []).
+
+/*  Tests of qgolog_blocks_lexical, the paper's planner made exact: the
+    lexical-first shortest plan (or the lexical-first shortest plan to
+    the closest situation), pinned on the paper's tables and the cases of
+    issue 11, and compared plan for plan with the brute-force planner
+    qgolog_blocks_brute and the engine's search (qgolog_blocks_search_planner,
+    `--planner engine`) on seeded random cases of several scales.
+*/
+
+:- use_module(library(plunit)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(random)).
+:- use_module(library(qgolog/qbelief/scale)).
+:- use_module(library(qgolog/blocks/lexical)).
+:- use_module(library(qgolog/blocks/brute)).
+:- use_module(library(qgolog/blocks/search_planner)).
+:- use_module(library(qgolog/blocks/solve)).
+
+scale_named(paper, S) :-
+    paper_scale(S).
+scale_named(Name, S) :-
+    Name \== paper,
+    atom_concat('scales/', Name, Rel0),
+    atom_concat(Rel0, '.json', Rel),
+    absolute_file_name(qgolog(Rel), File, [access(read)]),
+    scale_from_file(File, S).
+
+%   Seeded random (observed, goal) pairs of N columns on Scale.
+random_cases(Scale, Seed, N, Count, Cases) :-
+    set_random(seed(Seed)),
+    scale_quality_names(Scale, Names),
+    length(Cases, Count),
+    maplist(random_case(Names, N), Cases).
+
+random_case(Names, N, O-G) :-
+    length(O, N),
+    length(G, N),
+    maplist([Q]>>random_member(Q, Names), O),
+    maplist([Q]>>random_member(Q, Names), G).
+
+same_as_brute(Scale, O-G) :-
+    lexical_plan(Scale, O, G, P, R),
+    brute_plan(Scale, O, G, P2, R2),
+    assertion(P-R == P2-R2).
+
+plan_length(Scale, O, G, L, R, C) :-
+    lexical_plan(Scale, O, G, P, R, Stats),
+    length(P, L),
+    C = Stats.closeness.
+
+:- begin_tests(lexical_paper).
+
+test(table3) :-
+    paper_scale(S),
+    lexical_plan(S, [medium,small,zero,large,medium],
+                 [small,small,medium,medium,small], P, R),
+    assertion(R == true),
+    assertion(P == [move(1,2), move(1,3), move(1,3), move(4,3), move(4,3),
+                    move(4,3), move(5,3), move(5,3), move(5,3)]).
+
+%   The paper's final true counts (DESIGN.md) follow from the plan.
+test(table4_final_counts, F == [7,7,11,5,3]) :-
+    solve(_{initial:[12,8,4,9,0], goal:[medium,medium,large,medium,small]}, R),
+    F = R.final.
+
+test(table5_final_counts, F-A == [8,0,3,4,10]-[false,true,true,true,true]) :-
+    solve(_{initial:[5,3,0,7,10], goal:[large,zero,small,small,large]}, R),
+    F = R.final,
+    A = R.achieved.
+
+test(already_there, P-R == []-true) :-
+    paper_scale(S),
+    lexical_plan(S, [small, zero], [small, zero], P, R).
+
+test(nothing_can_move, P-R == []-false) :-
+    paper_scale(S),
+    lexical_plan(S, [zero, zero], [small, zero], P, R).
+
+:- end_tests(lexical_paper).
+
+:- begin_tests(lexical_issue11).
+
+%   solve --initial 6,7,6 --goal Z,Z,S: seen medium x 3; unreachable.
+test(three_columns_unreachable, L-R-C == 14-false-(1-2)) :-
+    paper_scale(S),
+    plan_length(S, [medium,medium,medium], [zero,zero,small], L, R, C).
+
+%   --initial 3,11,1,5,11 --goal Z,Z,M,S,S: reachable in 26 moves.
+test(five_columns_26_moves, L-R-C == 26-true-(0-0)) :-
+    paper_scale(S),
+    plan_length(S, [small,large,small,medium,large],
+                [zero,zero,medium,small,small], L, R, C).
+
+test(five_columns_26_moves_plan) :-
+    paper_scale(S),
+    same_as_brute_plan(S, [small,large,small,medium,large],
+                       [zero,zero,medium,small,small],
+                       [move(1,2),move(1,2),move(1,2),move(2,5),move(2,5),
+                        move(2,5),move(2,5),move(2,5),move(2,5),move(2,5),
+                        move(2,5),move(2,5),move(2,5),move(2,5),move(3,5),
+                        move(3,5),move(4,5),move(4,5),move(4,5),move(5,3),
+                        move(5,3),move(5,3),move(5,3),move(5,3),move(5,3),
+                        move(5,3)]).
+
+%   12 columns seen medium, goal zero x 11 then small: unreachable.
+test(twelve_columns_unreachable, L-R-C == 77-false-(1-2)) :-
+    paper_scale(S),
+    length(O, 12),
+    maplist(=(medium), O),
+    length(G0, 11),
+    maplist(=(zero), G0),
+    append(G0, [small], G),
+    plan_length(S, O, G, L, R, C).
+
+:- end_tests(lexical_issue11).
+
+%   The 26-move plan, as the brute-force planner found it (65 s, so it is
+%   pinned here rather than recomputed).
+same_as_brute_plan(S, O, G, Expected) :-
+    lexical_plan(S, O, G, P, true),
+    assertion(P == Expected).
+
+:- begin_tests(lexical_random).
+
+test(paper_two_columns_vs_brute) :-
+    paper_scale(S),
+    random_cases(S, 11, 2, 30, Cases),
+    maplist(same_as_brute(S), Cases).
+
+test(paper_three_columns_vs_brute) :-
+    paper_scale(S),
+    random_cases(S, 12, 3, 30, Cases),
+    maplist(same_as_brute(S), Cases).
+
+test(paper_four_columns_vs_brute) :-
+    paper_scale(S),
+    random_cases(S, 13, 4, 3, Cases),
+    maplist(same_as_brute(S), Cases).
+
+test(width3_vs_brute) :-
+    scale_named(width3, S),
+    random_cases(S, 14, 3, 20, Cases),
+    maplist(same_as_brute(S), Cases).
+
+test(fine_vs_brute) :-
+    scale_named(fine, S),
+    random_cases(S, 15, 3, 12, Cases),
+    maplist(same_as_brute(S), Cases).
+
+%   The engine's search (--planner engine) gives the same plans.
+test(paper_vs_engine) :-
+    paper_scale(S),
+    random_cases(S, 16, 2, 10, Cases2),
+    random_cases(S, 17, 3, 2, Cases3),
+    append(Cases2, Cases3, Cases),
+    forall(member(O-G, Cases),
+           ( lexical_plan(S, O, G, P, R),
+             search_plan(S, O, G, [max_nodes(1000000), closest_nodes(1000000)],
+                         P2, R2, Stats),
+             assertion(\+ get_dict(bound, Stats, _)),
+             assertion(P-R == P2-R2) )).
+
+:- end_tests(lexical_random).
+
+:- begin_tests(lexical_solve).
+
+test(search_is_lexical_and_exhaustive) :-
+    solve(_{initial:[3,11,1,5,11], goal:[zero,zero,medium,small,small]}, R),
+    assertion(R.planner == search),
+    assertion(R.moves == 26),
+    assertion(R.reached == true),
+    assertion(\+ get_dict(exhaustive, R, _)).
+
+test(engine_planner_same_plan) :-
+    Req = _{initial:[7,2,0,11,6], goal:[small,small,medium,medium,small]},
+    solve(Req.put(planner, engine), RE),
+    solve(Req, RS),
+    assertion(RE.planner == engine),
+    assertion(RE.plan == RS.plan).
+
+test(mismatch, error(qgolog(column_count_mismatch(2, 1)), _)) :-
+    paper_scale(S),
+    lexical_plan(S, [small, zero], [small], _, _).
+
+test(unknown_quality, error(qgolog(unknown_quality(huge, _)), _)) :-
+    paper_scale(S),
+    lexical_plan(S, [small, zero], [huge, zero], _, _).
+
+:- end_tests(lexical_solve).
