@@ -1,6 +1,8 @@
 :- module(qgolog_blocks_lexical,
           [ lexical_plan/5,             % +Scale, +Observed, +Goal, -Plan, -Reached
-            lexical_plan/6              % +Scale, +Observed, +Goal, -Plan, -Reached, -Stats
+            lexical_plan/6,             % +Scale, +Observed, +Goal, -Plan, -Reached, -Stats
+            lexical_context/2,          % +Scale, -Context
+            lexical_plan_in/7           % +Context, +Observed, +Goal, +Best, +Method, -Plan, -Stats
           ]).
 
 /** <module> The paper's planner, exact: the lexical-first shortest plan
@@ -53,7 +55,6 @@ reduced by symmetry.
 :- use_module(library(qgolog/qbelief/scale)).
 :- use_module(library(qgolog/qbelief/paper)).
 :- use_module(library(qgolog/blocks/belief_table)).
-:- use_module(library(qgolog/blocks/plan_bound)).
 :- use_module(library(qgolog/blocks/optimal)).
 
 :- multifile prolog:message//1.
@@ -84,20 +85,41 @@ lexical_plan(Scale, Observed, Goal, Plan, Reached) :-
 
 lexical_plan(Scale, Observed, Goal, Plan, Reached, Stats) :-
     optimal_plan(Scale, Observed, Goal, Best, Reached0, Method),
-    lexical_plan_(Scale, Observed, Goal, Best, Method, Plan0, Stats0),
+    maplist(observed_belief(Scale), Observed, Bs0),
+    sort(Goal, GoalSet),
+    scale_context(Scale, Bs0, GoalSet, SC),
+    lexical_plan_in(SC, Observed, Goal, Best, Method, Plan0, Stats0),
     Plan = Plan0,
     Reached = Reached0,
     Stats = Stats0.
 
-lexical_plan_(Scale, Observed, Goal, Best, Method, Plan, Stats) :-
+%!  lexical_context(+Scale, -Context) is det.
+%
+%   The figures of every belief and goal quality of Scale that the
+%   lexical descent needs, computed once for many plans
+%   (lexical_plan_in/7).
+
+lexical_context(Scale, SC) :-
+    scale_quality_names(Scale, Names),
+    maplist(observed_belief(Scale), Names, Bs0),
+    scale_context(Scale, Bs0, Names, SC).
+
+%!  lexical_plan_in(+Context, +Observed, +Goal, +Best, +Method, -Plan,
+%!                  -Stats) is det.
+%
+%   As lexical_plan/6, in a Context of lexical_context/2, with Best and
+%   Method the plan and method of qgolog_blocks_optimal:optimal_plan/6
+%   for Observed and Goal (checked input).
+
+lexical_plan_in(SC, Observed, Goal, Best, Method, Plan, Stats) :-
+    SC = sc(Scale, Index, _, _, _, _, _),
     maplist(observed_belief(Scale), Observed, Bs0),
-    belief_table(Scale, Goal, Bs0, Table),
-    replay(Best, Table, Bs0, BsEnd),
+    maplist(belief_id(Index), Bs0, Ids0),
     length(Best, Length),
-    table_closeness(Table, Goal, BsEnd, Length, k(F, D, _)),
-    context(Scale, Table, Goal, F-D, Ctx),
-    maplist(belief_id(Ctx), Bs0, Ids0),
-    first_budget(Method, Table, Goal, Bs0, Ctx, Ids0, F-D, Length, R0),
+    pair_context(SC, Goal, F-D, Ctx),
+    replay(Best, Ctx, Ids0, IdsEnd),
+    end_closeness(Ctx, IdsEnd, F-D),
+    first_budget(Method, Ctx, Ids0, Length, R0),
     Counter = nodes(0),
     setup_call_cleanup(
         trie_new(Dead),
@@ -109,24 +131,31 @@ lexical_plan_(Scale, Observed, Goal, Best, Method, Plan, Stats) :-
 %   The first budget tried.  The optimal planner proves its length
 %   minimal for every method but `absorbing` (DESIGN.md, optimal.pl), so
 %   then the lexical descent needs only that budget; for `absorbing` the
-%   budgets grow from a lower bound, and a failed budget proves that no
-%   shorter plan exists.
-first_budget(Method, Table, Goal, Bs0, Ctx, Ids0, F-D, Length, R0) :-
+%   budgets grow from the descent's own lower bound, and a failed budget
+%   proves that no shorter plan exists.
+first_budget(Method, Ctx, Ids0, Length, R0) :-
     (   Method \== absorbing
     ->  R0 = Length
-    ;   table_lower_bound(Table, Goal, Bs0, k(FL, DL, LL), _),
-        state_lower(Ctx, Ids0, H0),
-        (   FL-DL == F-D
-        ->  R0 is max(H0, LL)
-        ;   R0 = H0
-        )
+    ;   state_lower(Ctx, Ids0, H0),
+        R0 is min(Length, H0)
     ).
 
-%   The optimal plan's end, replayed with the belief table.
-replay([], _, Bs, Bs).
-replay([M|Ms], Table, Bs0, Bs) :-
-    table_move(Table, M, Bs0, Bs1),
-    replay(Ms, Table, Bs1, Bs).
+%   The optimal plan's end, replayed on belief ids.
+replay([], _, Ids, Ids).
+replay([move(X, Y)|Ms], Ctx, Ids0, Ids) :-
+    arg(3, Ctx, TakeT),
+    arg(4, Ctx, PutT),
+    nth1(X, Ids0, BX),
+    arg(BX, TakeT, TX),
+    TX > 0,
+    nth1(Y, Ids0, BY),
+    arg(BY, PutT, PY),
+    set_two(Ids0, 1, X, TX, Y, PY, Ids1),
+    replay(Ms, Ctx, Ids1, Ids).
+
+end_closeness(Ctx, Ids, F-D) :-
+    arg(5, Ctx, Close),
+    foldl(add_close, Close, Ids, 0-0, F-D).
 
 %   Budgets R0, R0+1, ..., Max: the first that admits a plan.  Max, the
 %   optimal planner's length, always does.
@@ -145,16 +174,15 @@ budgets(R, Max, Ctx, Dead, Counter, Ids0, Plan, B, Budgets) :-
 %   The context: beliefs numbered 1..K, per-goal column figures
 %   ---------------------------------------------------------------
 
-%   ctx(N, Index, TakeT, PutT, Close, Codes-Base, Top, Target, ColumnOutcomes)
-%   Index: assoc belief -> id; TakeT, PutT: terms of arity K with the
-%   id after a take (0: impossible) and after a put; Close: per column
-%   a term of arity K with k(Fail, Dist) of each belief for the
-%   column's goal; Codes: per column its goal's number times K+1, and
-%   Base the number of such codes (for the symmetric key); Target =
-%   F-D; ColumnOutcomes: per column the outcomes of its goal, o(Fail,
-%   Dist, Term), Term of arity K giving c(NeedTake, NeedPut, Pos, High,
-%   Low) of each belief for the outcome's interval Low..High.
-context(Scale, table(Trans, _), Goal, Target, Ctx) :-
+%   sc(Scale, Index, TakeT, PutT, Top, K, Goals): the beliefs reachable
+%   from the start beliefs, numbered 1..K (Index: assoc belief -> id);
+%   TakeT, PutT: terms of arity K with the id after a take (0:
+%   impossible) and after a put; Top the top position; Goals a list of
+%   Quality-g(Number, Close, Outcomes) for the goal qualities, Close a
+%   term of arity K with k(Fail, Dist) of each belief for that goal and
+%   Outcomes its outcomes (goal_outcomes/5).
+scale_context(Scale, Bs0, GoalSet, sc(Scale, Index, TakeT, PutT, Top, K, Goals)) :-
+    belief_table(Scale, GoalSet, Bs0, table(Trans, _)),
     assoc_to_keys(Trans, Beliefs),
     length(Beliefs, K),
     numlist(1, K, Ids),
@@ -166,24 +194,35 @@ context(Scale, table(Trans, _), Goal, Target, Ctx) :-
     scale_granularity(Scale, G),
     scale_top_index(Scale, TopIndex),
     Top is G * TopIndex,
-    sort(Goal, GoalSet),
-    maplist(goal_close(Scale, Beliefs), GoalSet, CloseTerms),
-    pairs_keys_values(ClosePairs, GoalSet, CloseTerms),
-    maplist(column_close(ClosePairs, GoalSet, K), Goal, Close, Codes),
-    length(Goal, N),
-    length(GoalSet, NG),
-    Base is NG * (K + 1),
-    TopName = Scale.qualities,
-    last(TopName, q(TopQuality, _, _)),
+    last(Scale.qualities, q(TopQuality, _, _)),
     TopBelief = pb(Top, TopQuality),
-    maplist(goal_outcomes(Trans, Beliefs, TopBelief), CloseTerms, Outcomes),
-    pairs_keys_values(OutcomePairs, GoalSet, Outcomes),
-    maplist(column_outcomes(OutcomePairs), Goal, ColumnOutcomes),
+    length(GoalSet, NG),
+    NG1 is NG - 1,
+    numlist(0, NG1, GoalNumbers),
+    maplist(goal_entry(Scale, Trans, Beliefs, TopBelief), GoalSet, GoalNumbers,
+            Goals).
+
+goal_entry(Scale, Trans, Beliefs, TopBelief, Goal, Number,
+           Goal-g(Number, Close, Outcomes)) :-
+    goal_close(Scale, Beliefs, Goal, Close),
+    goal_outcomes(Trans, Beliefs, TopBelief, Close, Outcomes).
+
+%   ctx(N, Index, TakeT, PutT, Close, Codes-Base, Top, Target, ColumnOutcomes)
+%   for the columns' goals: Close per column; Codes: per column its
+%   goal's number times K+1, and Base the number of such codes (for the
+%   symmetric key); Target = F-D (set after the optimal plan's end is
+%   known); ColumnOutcomes: per column the outcomes of its goal.
+pair_context(sc(_, Index, TakeT, PutT, Top, K, Goals), Goal, Target, Ctx) :-
+    length(Goal, N),
+    length(Goals, NG),
+    Base is NG * (K + 1),
+    maplist(column_entry(Goals, K), Goal, Close, Codes, ColumnOutcomes),
     Ctx = ctx(N, Index, TakeT, PutT, Close, Codes-Base, Top, Target,
               ColumnOutcomes).
 
-column_outcomes(OutcomePairs, G, Outcomes) :-
-    memberchk(G-Outcomes, OutcomePairs).
+column_entry(Goals, K, G, Close, Code, Outcomes) :-
+    memberchk(G-g(Number, Close, Outcomes), Goals),
+    Code is Number * (K + 1).
 
 transition_ids(Trans, Index, B, Take, Put) :-
     get_assoc(B, Trans, t(BT, BP)),
@@ -206,11 +245,6 @@ belief_close(Scale, Goal, J, B, k(F, D)) :-
     B = pb(_, Main),
     scale_quality_index(Scale, Main, I),
     D is abs(I - J).
-
-column_close(ClosePairs, GoalSet, K, G, Term, Code) :-
-    memberchk(G-Term, ClosePairs),
-    once(nth0(GI, GoalSet, G)),
-    Code is GI * (K + 1).
 
 %   The outcomes of a column with goal Goal: o(Fail, Dist, Term), one
 %   per closeness Fail-Dist that some belief has, with Term giving, for
@@ -288,8 +322,7 @@ improved([S-C|Steps], Costs0, Costs, Better) :-
         improved(Steps, [S-C|Costs1], Costs, Better1)
     ).
 
-belief_id(Ctx, B, Id) :-
-    arg(2, Ctx, Index),
+belief_id(Index, B, Id) :-
     get_assoc(B, Index, Id).
 
 %   ---------------------------------------------------------------
