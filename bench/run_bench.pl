@@ -12,6 +12,7 @@
 benchmark('bench_tables.pl',     "search planner on Tables 3-5").
 benchmark('bench_search.pl',     "engine search, nodes per second").
 benchmark('bench_optimal.pl',    "optimal planner, 10 to 100,000 columns").
+benchmark('bench_lexical.pl',    "lexical-first planner, 3 to 12 columns").
 benchmark('bench_robust.pl',     "robust planner, 5 to 50 columns").
 benchmark('bench_experiment.pl', "experiment: plans per second").
 

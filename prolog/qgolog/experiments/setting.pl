@@ -27,9 +27,9 @@ Models and planners go together so:
 | `interval`, `probability`  | `robust` (default)                  |
 
 `search` is the paper's own planner: the shortest plan first in lexical
-order (qgolog_blocks_search_planner when the engine works, else the brute-force
-oracle qgolog_blocks_brute, which returns the same plan); `brute` names that
-oracle directly (same plans, much faster than the engine's search).  `online` senses the
+order (qgolog_blocks_lexical, exact); `brute` names the brute-force
+oracle qgolog_blocks_brute, which returns the same plans, exponentially
+slower.  `online` senses the
 qualities after every move and replans with `optimal`.
 
     ?- experiment_setting([columns(3), max(6), width(2)], S),

@@ -181,9 +181,9 @@ goal_entry(Scale, Goal, g(Goal, Box, Low, High)) :-
 %!  setting_planner(+Setting, -Planner) is det.
 %
 %   The planner term planner_plan/5 runs: `optimal(Scale)`,
-%   `search(Scale)` (the engine's search planner), `brute(Scale)` (its
-%   oracle, used when the engine does not load or fails a probe),
-%   `robust(Model, Scale)` or `online(Scale)`.
+%   `search(Scale, Context)` (the paper's lexical-first planner,
+%   qgolog_blocks_lexical), `brute(Scale)` (the brute-force oracle that
+%   returns the same plans), `robust(Model, Scale)` or `online(Scale)`.
 %
 %   @error qgolog(planner_unavailable(Name, Why)).
 
@@ -199,12 +199,9 @@ planner_for(robust, Model, Scale, robust(Model, Scale)) :-
     load_planner(robust, library(qgolog/blocks/robust)).
 planner_for(brute, _, Scale, brute(Scale)) :-
     load_planner(brute, library(qgolog/blocks/brute)).
-planner_for(search, _, Scale, Planner) :-
-    (   search_engine_works
-    ->  Planner = search(Scale)
-    ;   load_planner(search, library(qgolog/blocks/brute)),
-        Planner = brute(Scale)
-    ).
+planner_for(search, _, Scale, search(Scale, Context)) :-
+    load_planner(search, library(qgolog/blocks/lexical)),
+    qgolog_blocks_lexical:lexical_context(Scale, Context).
 
 load_planner(Name, Library) :-
     catch(use_module(Library), E, true),
@@ -214,16 +211,6 @@ load_planner(Name, Library) :-
     ->  throw(error(qgolog(planner_unavailable(Name, missing(Library))), _))
     ;   throw(error(qgolog(planner_unavailable(Name, E)), _))
     ).
-
-%   The engine's planner loads and finds the right plan on a small case.
-search_engine_works :-
-    catch(( use_module(library(qgolog/blocks/search_planner)),
-            paper_scale(S),
-            qgolog_blocks_search_planner:search_plan(S, [small, zero], [zero, small],
-                                              [], Plan, true, _),
-            Plan == [move(1,2), move(1,2), move(1,2)]
-          ),
-          _, fail).
 
 %!  planner_plan(+Planner, +Observed, +Goal, -Plan, -Reached) is det.
 %
@@ -245,9 +232,18 @@ planner_plan(optimal(Scale, Table), Observed, Goal, Plan, Reached) :-
     maplist(renumbered_move(Order), CanonicalPlan, Plan).
 planner_plan(online(Scale), Observed, Goal, Plan, Reached) :-
     qgolog_blocks_optimal:optimal_plan(Scale, Observed, Goal, Plan, Reached).
-planner_plan(search(Scale), Observed, Goal, Plan, Reached) :-
-    qgolog_blocks_search_planner:search_plan(Scale, Observed, Goal, [], Plan,
-                                      Reached, _).
+planner_plan(search(Scale, _), Observed, Goal, Plan, Reached) :-
+    qgolog_blocks_lexical:lexical_plan(Scale, Observed, Goal, Plan, Reached).
+planner_plan(search(Scale, Context, Table), Observed, Goal, Plan, Reached) :-
+    column_order(Observed, Goal, Key, Order),
+    (   get_assoc(Key, Table, Target)
+    ->  true
+    ;   canonical_target(Scale, Key, Target)
+    ),
+    Target = t(CanonicalPlan, Reached, Method),
+    maplist(renumbered_move(Order), CanonicalPlan, Best),
+    qgolog_blocks_lexical:lexical_plan_in(Context, Observed, Goal, Best, Method,
+                                          Plan, _).
 planner_plan(brute(Scale), Observed, Goal, Plan, Reached) :-
     qgolog_blocks_brute:brute_plan(Scale, Observed, Goal, Plan, Reached).
 planner_plan(robust(Model, Scale), Observed, Goal, Plan, Reached) :-
@@ -286,7 +282,33 @@ symmetric_plans(optimal(Scale), Observations, Goals, Jobs, Progress,
     append(PlanChunks, Plans),
     pairs_keys_values(Pairs, Keys, Plans),
     list_to_assoc(Pairs, Table).
+%   The lexical-first planner (`search`) is not symmetric, but the
+%   optimal plan it descends within is: the optimal plans (with their
+%   method) are tabled per multiset the same way, and the lexical
+%   descent runs per pair (qgolog_blocks_lexical:lexical_plan_in/7).
+symmetric_plans(search(Scale, Context), Observations, Goals, Jobs, Progress,
+                search(Scale, Context, Table)) :-
+    !,
+    empty_assoc(Keys0),
+    foldl(observation_keys(Goals), Observations, Keys0, KeySet),
+    assoc_to_keys(KeySet, Keys),
+    length(Keys, NK),
+    (   Progress == true
+    ->  format(user_error, "planning ~D distinct column multisets~n", [NK])
+    ;   true
+    ),
+    (   Jobs > 1
+    ->  concurrent_maplist(canonical_target(Scale), Keys, Targets)
+    ;   maplist(canonical_target(Scale), Keys, Targets)
+    ),
+    pairs_keys_values(Pairs, Keys, Targets),
+    list_to_assoc(Pairs, Table).
 symmetric_plans(Planner, _, _, _, _, Planner).
+
+canonical_target(Scale, Key, t(Plan, Reached, Method)) :-
+    canonical_columns(Key, Observed, Goal),
+    qgolog_blocks_optimal:optimal_plan(Scale, Observed, Goal, Plan, Reached,
+                                       Method).
 
 plan_key_chunk(Scale, Jobs, Progress, NK, Keys, Plans, Done0, Done) :-
     (   Jobs > 1

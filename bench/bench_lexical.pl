@@ -1,0 +1,103 @@
+/*  Benchmark of the paper's lexical-first planner (not a test).
+
+        swipl -p library=prolog bench/bench_lexical.pl
+
+    For 3, 5, 8 and 12 columns of seeded random observed qualities and
+    goals on the paper's scale, the CPU time of the lexical planner
+    (qgolog_blocks_lexical: the optimal planner's target, then the
+    lexical descent), of the optimal planner alone, and of the engine's
+    search (`--planner engine`, only for 3 columns, where it finishes),
+    with the situations each expanded: mean and worst per size.  Then
+    the cases measured in issue 11.  Figures only; nothing is checked
+    but that the lexical and engine plans agree.
+*/
+
+:- initialization(main, main).
+
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(random)).
+:- use_module(library(qgolog/qbelief/scale)).
+:- use_module(library(qgolog/blocks/lexical)).
+:- use_module(library(qgolog/blocks/optimal)).
+:- use_module(library(qgolog/blocks/search_planner)).
+
+main :-
+    paper_scale(Scale),
+    scale_quality_names(Scale, Names),
+    format("Random cases, paper scale (CPU seconds per plan):~n"),
+    format("~w~t~9|~w~t~16|~w~t~29|~w~t~42|~w~t~55|~w~t~68|~w~t~81|~w~n",
+           [columns, cases, 'lex mean', 'lex max', 'opt mean', 'opt max',
+            'lex nodes', 'engine mean']),
+    forall(member(N-Count, [3-40, 5-100, 8-30, 12-15]),
+           bench_size(Scale, Names, N, Count)),
+    format("~nIssue 11 cases:~n"),
+    forall(issue_case(Name, O, G), bench_case(Scale, Name, O, G)).
+
+bench_size(Scale, Names, N, Count) :-
+    set_random(seed(N)),
+    length(Cases, Count),
+    maplist(random_case(Names, N), Cases),
+    maplist(time_case(Scale), Cases, Rows),
+    aggregate_rows(Rows, LexMean, LexMax, OptMean, OptMax, NodesMean),
+    (   N =< 3
+    ->  maplist(time_engine(Scale), Cases, Engine),
+        sum_list(Engine, SE),
+        EngineMean is SE / Count,
+        format(atom(E), '~4f', [EngineMean])
+    ;   E = '-'
+    ),
+    format("~w~t~9|~w~t~16|~4f~t~29|~4f~t~42|~4f~t~55|~4f~t~68|~1f~t~81|~w~n",
+           [N, Count, LexMean, LexMax, OptMean, OptMax, NodesMean, E]).
+
+random_case(Names, N, O-G) :-
+    length(O, N),
+    length(G, N),
+    maplist([Q]>>random_member(Q, Names), O),
+    maplist([Q]>>random_member(Q, Names), G).
+
+time_case(Scale, O-G, r(TL, TO, Nodes)) :-
+    cpu(optimal_plan(Scale, O, G, _, _), TO),
+    cpu(lexical_plan(Scale, O, G, _, _, Stats), TL),
+    Nodes = Stats.nodes.
+
+time_engine(Scale, O-G, T) :-
+    cpu(search_plan(Scale, O, G, [max_nodes(10000000), closest_nodes(10000000)],
+                    P, R, _), T),
+    lexical_plan(Scale, O, G, P2, R2),
+    (   P-R == P2-R2
+    ->  true
+    ;   format("engine and lexical plans differ on ~w ~w~n", [O, G])
+    ).
+
+aggregate_rows(Rows, LexMean, LexMax, OptMean, OptMax, NodesMean) :-
+    length(Rows, N),
+    findall(T, member(r(T, _, _), Rows), TLs),
+    findall(T, member(r(_, T, _), Rows), TOs),
+    findall(X, member(r(_, _, X), Rows), Ns),
+    sum_list(TLs, SL), max_list(TLs, LexMax), LexMean is SL / N,
+    sum_list(TOs, SO), max_list(TOs, OptMax), OptMean is SO / N,
+    sum_list(Ns, SN), NodesMean is SN / N.
+
+issue_case('6,7,6 -> Z,Z,S', [medium,medium,medium], [zero,zero,small]).
+issue_case('3,11,1,5,11 -> Z,Z,M,S,S', [small,large,small,medium,large],
+           [zero,zero,medium,small,small]).
+issue_case('12 x 6 -> Z x 11, S', O, G) :-
+    length(O, 12),
+    maplist(=(medium), O),
+    length(G0, 11),
+    maplist(=(zero), G0),
+    append(G0, [small], G).
+
+bench_case(Scale, Name, O, G) :-
+    cpu(optimal_plan(Scale, O, G, _, _), TO),
+    cpu(lexical_plan(Scale, O, G, P, R, Stats), TL),
+    length(P, L),
+    format("~w~t~28|~w moves, reached ~w, closeness ~w: lexical ~4f s (~w nodes), optimal ~4f s~n",
+           [Name, L, R, Stats.closeness, TL, Stats.nodes, TO]).
+
+cpu(Goal, T) :-
+    statistics(cputime, T0),
+    once(Goal),
+    statistics(cputime, T1),
+    T is T1 - T0.
