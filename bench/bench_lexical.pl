@@ -29,7 +29,7 @@ main :-
     format("~w~t~9|~w~t~16|~w~t~29|~w~t~42|~w~t~55|~w~t~68|~w~t~81|~w~n",
            [columns, cases, 'lex mean', 'lex max', 'opt mean', 'opt max',
             'lex nodes', 'engine mean']),
-    forall(member(N-Count, [3-40, 5-100, 8-30, 12-15]),
+    forall(member(N-Count, [3-10, 5-60, 8-20, 12-8]),
            bench_size(Scale, Names, N, Count)),
     format("~nIssue 11 cases:~n"),
     forall(issue_case(Name, O, G), bench_case(Scale, Name, O, G)).

@@ -431,13 +431,26 @@ state_lower(Ctx, Ids, H) :-
                   H),
     number(H).
 
-outcome_way([], [], 0, 0, _, Sums, Sums, []).
-outcome_way([Os|Oss], [Id|Ids], F0, D0, R, Sums0, Sums, [C|Cs]) :-
+outcome_way(Oss, Ids, F, D, R, Sums0, Sums, Cs) :-
+    length(Oss, Left),
+    outcome_way(Oss, Ids, Left, F, D, R, Sums0, Sums, Cs).
+
+%   Left: the columns still to choose, each failing at most once, so a
+%   partial way that leaves more failing columns than columns is dropped;
+%   a way with no failing column left has no distance left.
+outcome_way([], [], _, 0, 0, _, Sums, Sums, []).
+outcome_way([Os|Oss], [Id|Ids], Left0, F0, D0, R, Sums0, Sums, [C|Cs]) :-
+    Left is Left0 - 1,
     member(o(F1, D1, Term), Os),
     F is F0 - F1,
     F >= 0,
+    F =< Left,
     D is D0 - D1,
     D >= 0,
+    (   F =:= 0
+    ->  D =:= 0
+    ;   true
+    ),
     arg(Id, Term, C),
     C = c(NT1, NP1, _, _, _, _, _),
     NT1 \== inf,
@@ -446,7 +459,7 @@ outcome_way([Os|Oss], [Id|Ids], F0, D0, R, Sums0, Sums, [C|Cs]) :-
     Sums1 = f(NT, NP, _, _, _),
     NT =< R,
     NP =< R,
-    outcome_way(Oss, Ids, F, D, R, Sums1, Sums, Cs).
+    outcome_way(Oss, Ids, Left, F, D, R, Sums1, Sums, Cs).
 
 sums_lower(Top, f(NT, NP, S, SH, SL), Cs, H) :-
     S >= SL,
