@@ -188,4 +188,18 @@ test(unknown_quality, error(qgolog(unknown_quality(huge, _)), _)) :-
     paper_scale(S),
     lexical_plan(S, [small, zero], [huge, zero], _, _).
 
+test(too_many_columns, error(qgolog(lexical_too_many_columns(13, 12)), _)) :-
+    paper_scale(S),
+    length(O, 13),
+    maplist(=(small), O),
+    lexical_plan(S, O, O, _, _).
+
+test(too_many_columns_message) :-
+    message_to_codes(error(qgolog(lexical_too_many_columns(13, 12)), _), Text),
+    assertion(sub_string(Text, _, _, _, "at most 12 columns, not 13")).
+
 :- end_tests(lexical_solve).
+
+message_to_codes(E, Text) :-
+    phrase(prolog:message(E), [Format-Args]),
+    format(string(Text), Format, Args).

@@ -72,6 +72,8 @@ reduced by symmetry.
 %   @error qgolog(unknown_quality(Q, Names)) for a quality not on Scale.
 %   @error qgolog(not_paper_scale(Name, Why)) for a scale unfit for the
 %          paper model.
+%   @error qgolog(lexical_too_many_columns(N, Max)) for more than 12
+%          columns.
 
 lexical_plan(Scale, Observed, Goal, Plan, Reached) :-
     lexical_plan(Scale, Observed, Goal, Plan, Reached, _).
@@ -84,6 +86,13 @@ lexical_plan(Scale, Observed, Goal, Plan, Reached) :-
 %   failing columns and the sum of distances at the end of the plan.
 
 lexical_plan(Scale, Observed, Goal, Plan, Reached, Stats) :-
+    must_be(list, Observed),
+    length(Observed, N),
+    max_columns(Max),
+    (   N =< Max
+    ->  true
+    ;   throw(error(qgolog(lexical_too_many_columns(N, Max)), _))
+    ),
     optimal_plan(Scale, Observed, Goal, Best, Reached0, Method),
     maplist(observed_belief(Scale), Observed, Bs0),
     sort(Goal, GoalSet),
@@ -92,6 +101,12 @@ lexical_plan(Scale, Observed, Goal, Plan, Reached, Stats) :-
     Plan = Plan0,
     Reached = Reached0,
     Stats = Stats0.
+
+%   The most columns the lexical descent plans: it tries the moves
+%   between every two columns at each step, and its bound splits the
+%   closeness over the columns; beyond 12 columns an unreachable goal
+%   may take minutes (16 columns: up to 67 s measured).
+max_columns(12).
 
 %!  lexical_context(+Scale, -Context) is det.
 %
@@ -490,5 +505,7 @@ absorber_lower(Top, NT, NP, S, SH, E, c(NTX, NPX, PX, HX, _, Up, Down),
         H is min(H0, max(Takes, Puts))
     ).
 
+prolog:message(error(qgolog(lexical_too_many_columns(N, Max)), _)) -->
+    [ 'The search planner (lexical-first) plans at most ~w columns, not ~w: it tries every move between two columns at each step; use --planner optimal for more.'-[Max, N] ].
 prolog:message(error(qgolog(lexical_no_plan(Max)), _)) -->
     [ 'Internal error: the lexical planner found no plan of ~w moves, the optimal planner\'s length.'-[Max] ].
