@@ -53,8 +53,11 @@ bench_size(Scale, Names, N, Count) :-
 random_case(Names, N, O-G) :-
     length(O, N),
     length(G, N),
-    maplist([Q]>>random_member(Q, Names), O),
-    maplist([Q]>>random_member(Q, Names), G).
+    maplist(random_quality(Names), O),
+    maplist(random_quality(Names), G).
+
+random_quality(Names, Q) :-
+    random_member(Q, Names).
 
 time_case(Scale, O-G, r(TL, TO, Nodes)) :-
     cpu(optimal_plan(Scale, O, G, _, _), TO),

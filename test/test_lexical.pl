@@ -37,8 +37,11 @@ random_cases(Scale, Seed, N, Count, Cases) :-
 random_case(Names, N, O-G) :-
     length(O, N),
     length(G, N),
-    maplist([Q]>>random_member(Q, Names), O),
-    maplist([Q]>>random_member(Q, Names), G).
+    maplist(random_quality(Names), O),
+    maplist(random_quality(Names), G).
+
+random_quality(Names, Q) :-
+    random_member(Q, Names).
 
 same_as_brute(Scale, O-G) :-
     lexical_plan(Scale, O, G, P, R),
