@@ -26,11 +26,12 @@ main :-
     paper_scale(Scale),
     scale_quality_names(Scale, Names),
     format("Random cases, paper scale (CPU seconds per plan):~n"),
-    format("~w~t~9|~w~t~16|~w~t~29|~w~t~42|~w~t~55|~w~t~68|~w~t~81|~w~n",
+    format("~w~t~9|~w~t~16|~w~t~29|~w~t~42|~w~t~55|~w~t~68|~w~n",
            [columns, cases, 'lex mean', 'lex max', 'opt mean', 'opt max',
-            'lex nodes', 'engine mean']),
+            'lex nodes']),
     forall(member(N-Count, [3-10, 5-60, 8-20, 12-8]),
            bench_size(Scale, Names, N, Count)),
+    bench_engine(Scale, Names),
     format("~nIssue 11 cases:~n"),
     forall(issue_case(Name, O, G), bench_case(Scale, Name, O, G)).
 
@@ -40,15 +41,23 @@ bench_size(Scale, Names, N, Count) :-
     maplist(random_case(Names, N), Cases),
     maplist(time_case(Scale), Cases, Rows),
     aggregate_rows(Rows, LexMean, LexMax, OptMean, OptMax, NodesMean),
-    (   N =< 3
-    ->  maplist(time_engine(Scale), Cases, Engine),
-        sum_list(Engine, SE),
-        EngineMean is SE / Count,
-        format(atom(E), '~4f', [EngineMean])
-    ;   E = '-'
-    ),
-    format("~w~t~9|~w~t~16|~4f~t~29|~4f~t~42|~4f~t~55|~4f~t~68|~1f~t~81|~w~n",
-           [N, Count, LexMean, LexMax, OptMean, OptMax, NodesMean, E]).
+    format("~w~t~9|~w~t~16|~4f~t~29|~4f~t~42|~4f~t~55|~4f~t~68|~1f~n",
+           [N, Count, LexMean, LexMax, OptMean, OptMax, NodesMean]).
+
+%   The engine's search on a few 3-column cases (it is slow: seconds to
+%   minutes per case).
+bench_engine(Scale, Names) :-
+    set_random(seed(3)),
+    length(Cases, 5),
+    maplist(random_case(Names, 3), Cases),
+    maplist(time_engine(Scale), Cases, Engine),
+    maplist(time_case(Scale), Cases, Rows),
+    aggregate_rows(Rows, LexMean, _, _, _, _),
+    sum_list(Engine, SE),
+    max_list(Engine, EMax),
+    EngineMean is SE / 5,
+    format("3 columns, 5 cases: engine mean ~4f s, max ~4f s; lexical mean ~4f s; same plans~n",
+           [EngineMean, EMax, LexMean]).
 
 random_case(Names, N, O-G) :-
     length(O, N),

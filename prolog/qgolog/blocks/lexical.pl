@@ -94,9 +94,7 @@ lexical_plan(Scale, Observed, Goal, Plan, Reached, Stats) :-
     ;   throw(error(qgolog(lexical_too_many_columns(N, Max)), _))
     ),
     optimal_plan(Scale, Observed, Goal, Best, Reached0, Method),
-    maplist(observed_belief(Scale), Observed, Bs0),
-    sort(Goal, GoalSet),
-    scale_context(Scale, Bs0, GoalSet, SC),
+    lexical_context(Scale, SC),
     lexical_plan_in(SC, Observed, Goal, Best, Method, Plan0, Stats0),
     Plan = Plan0,
     Reached = Reached0,
@@ -111,8 +109,10 @@ max_columns(12).
 %!  lexical_context(+Scale, -Context) is det.
 %
 %   The figures of every belief and goal quality of Scale that the
-%   lexical descent needs, computed once for many plans
-%   (lexical_plan_in/7).
+%   lexical descent needs, computed once per scale (tabled) for many
+%   plans (lexical_plan_in/7).
+
+:- table lexical_context/2.
 
 lexical_context(Scale, SC) :-
     scale_quality_names(Scale, Names),
