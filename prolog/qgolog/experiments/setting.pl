@@ -27,12 +27,12 @@ Models and planners go together so:
 | `interval`, `probability`  | `robust` (default), `online`        |
 
 `search` is the paper's own planner: the shortest plan first in lexical
-order (qgolog_blocks_search_planner when the engine works, else the brute-force
-oracle qgolog_blocks_brute, which returns the same plan); `brute` names that
-oracle directly (same plans, much faster than the engine's search).  `online` is the
-sensing robot of qgolog_blocks_online (qgolog_experiment_online); with the
-`interval` or `probability` model it keeps that belief, with `paper` the
-default one (probability under noise, else interval).
+order (qgolog_blocks_lexical, exact); `brute` names the brute-force
+oracle qgolog_blocks_brute, which returns the same plans, exponentially
+slower.  `online` is the sensing robot of qgolog_blocks_online
+(qgolog_experiment_online); with the `interval` or `probability` model it
+keeps that belief, with `paper` the default one (probability under
+noise, else interval).
 
     ?- experiment_setting([columns(3), max(6), width(2)], S),
        S.qualities = Qs.
