@@ -64,8 +64,12 @@ test(huge_scale_refused, [forall(member(Cmd, [beliefs, solve, membership]))]) :-
 test(scale_at_limit_accepted) :-
     Json = '{"qualities":[{"name":"zero","min":0,"max":0},{"name":"small","min":1,"max":5000},{"name":"large","min":5001,"max":10000}]}',
     with_tmp_file(Json, File,
-                  cli_run([solve, '--initial', '10000,0', '--goal', 'L,Z',
-                           '--scale', File, '--format', json], Status, Out)),
+                  ( cli_run([solve, '--initial', '10000,0', '--goal', 'L,Z',
+                             '--planner', optimal,
+                             '--scale', File, '--format', json], Status, Out),
+                    refused([solve, '--initial', '10000,0', '--goal', 'L,Z',
+                             '--scale', File],
+                            "The search planner (lexical-first) plans on scales up to a top count of 100, not 10000") )),
     assertion(Status == 0),
     atom_json_dict(Out, D, []),
     assertion(D.moves == 0).

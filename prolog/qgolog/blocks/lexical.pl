@@ -74,6 +74,8 @@ reduced by symmetry.
 %          paper model.
 %   @error qgolog(lexical_too_many_columns(N, Max)) for more than 12
 %          columns.
+%   @error qgolog(lexical_scale_too_large(Top, Max)) for a scale whose
+%          top count is above 100.
 
 lexical_plan(Scale, Observed, Goal, Plan, Reached) :-
     lexical_plan(Scale, Observed, Goal, Plan, Reached, _).
@@ -93,6 +95,7 @@ lexical_plan(Scale, Observed, Goal, Plan, Reached, Stats) :-
     ->  true
     ;   throw(error(qgolog(lexical_too_many_columns(N, Max)), _))
     ),
+    lexical_scale_check(Scale),
     optimal_plan(Scale, Observed, Goal, Best, Reached0, Method),
     lexical_context(Scale, SC),
     lexical_plan_in(SC, Observed, Goal, Best, Method, Plan0, Stats0),
@@ -106,6 +109,20 @@ lexical_plan(Scale, Observed, Goal, Plan, Reached, Stats) :-
 %   may take minutes (16 columns: up to 67 s measured).
 max_columns(12).
 
+%   The largest top count of a scale the lexical descent plans on: its
+%   context tabulates figures for every pair of belief positions, which
+%   grows about as the cube of the positions (top count 100: 2 s; 1,000:
+%   more than a minute).
+max_top_count(100).
+
+lexical_scale_check(Scale) :-
+    scale_top_count(Scale, Top),
+    max_top_count(Max),
+    (   Top =< Max
+    ->  true
+    ;   throw(error(qgolog(lexical_scale_too_large(Top, Max)), _))
+    ).
+
 %!  lexical_context(+Scale, -Context) is det.
 %
 %   The figures of every belief and goal quality of Scale that the
@@ -115,6 +132,7 @@ max_columns(12).
 :- table lexical_context/2.
 
 lexical_context(Scale, SC) :-
+    lexical_scale_check(Scale),
     scale_quality_names(Scale, Names),
     maplist(observed_belief(Scale), Names, Bs0),
     scale_context(Scale, Bs0, Names, SC).
@@ -507,5 +525,7 @@ absorber_lower(Top, NT, NP, S, SH, E, c(NTX, NPX, PX, HX, _, Up, Down),
 
 prolog:message(error(qgolog(lexical_too_many_columns(N, Max)), _)) -->
     [ 'The search planner (lexical-first) plans at most ~w columns, not ~w: it tries every move between two columns at each step; use --planner optimal for more.'-[Max, N] ].
+prolog:message(error(qgolog(lexical_scale_too_large(Top, Max)), _)) -->
+    [ 'The search planner (lexical-first) plans on scales up to a top count of ~w, not ~w: its tables grow with the cube of the belief positions; use --planner optimal for this scale.'-[Max, Top] ].
 prolog:message(error(qgolog(lexical_no_plan(Max)), _)) -->
     [ 'Internal error: the lexical planner found no plan of ~w moves, the optimal planner\'s length.'-[Max] ].
