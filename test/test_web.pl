@@ -242,10 +242,12 @@ test(bad_parameters) :-
 :- begin_tests(web_time_limit, [ setup(start_server([time_limit(0.5)])),
                                  cleanup(stop_server) ]).
 
-%   A goal no plan reaches makes the search planner look at every
-%   situation: far more than half a second.
+%   A goal no plan reaches makes the engine planner explore its whole
+%   node budget (25,000 situations of 8 columns): seconds on any machine,
+%   far more than half a second.
 test(slow_solve_is_answered_and_server_lives) :-
-    post_json('/api/solve', _{initial:[3,3,3,3,3,3,3,3], goal:[l,l,l,l,l,l,l,z]},
+    post_json('/api/solve', _{initial:[3,3,3,3,3,3,3,3], goal:[l,l,l,l,l,l,l,z],
+                              planner:engine},
               Status, Body),
     assertion(Status == 503),
     assertion(sub_atom(Body.error, _, _, _, 'time limit')),
