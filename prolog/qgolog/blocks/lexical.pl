@@ -126,10 +126,12 @@ lexical_scale_check(Scale) :-
 %!  lexical_context(+Scale, -Context) is det.
 %
 %   The figures of every belief and goal quality of Scale that the
-%   lexical descent needs, computed once per scale (tabled) for many
-%   plans (lexical_plan_in/7).
-
-:- table lexical_context/2.
+%   lexical descent needs, computed once for many plans
+%   (lexical_plan_in/7; the experiments build it once per run).  Not
+%   tabled: a tabled context answered in the web server's worker
+%   threads crashed SWI-Prolog 9.0.4's garbage collector (3 of 8 runs
+%   of test/test_load.pl; none without the table).  Building it takes
+%   about 40 ms on the paper's scale.
 
 lexical_context(Scale, SC) :-
     lexical_scale_check(Scale),
