@@ -4,7 +4,9 @@
             wilson_interval/4,          % +Successes, +N, -Low, -High
             mean_interval/5,            % +Sum, +SumSquares, +N, -Low, -High
             full_knowledge_moves/4,     % +Scale, +Counts, +Goal, -Moves
-            online_report/3             % +Format, +Result, +Stream
+            online_report/3,            % +Format, +Result, +Stream
+            chunks/3,                   % +List, +Jobs, -Chunks
+            chunks_of/3                 % +List, +Size, -Chunks
           ]).
 
 /** <module> The online robot over a setting's (configuration, goal) pairs
@@ -139,6 +141,16 @@ chunk_goal(Run, Progress, NChunks, Chunk, Acc,
            qgolog_experiment_online:chunk_acc(Run, Progress, NChunks, Chunk, Acc)).
 
 %   About 20 chunks per job, for load balance and progress.
+%!  chunks(+List, +Jobs:integer, -Chunks:list(list)) is det.
+%
+%   List cut into consecutive chunks, about 20 per job, for load balance
+%   and progress (shared with qgolog_experiment_success).
+%
+%!  chunks_of(+List, +Size:integer, -Chunks:list(list)) is det.
+%
+%   List cut into consecutive chunks of Size elements (the last may be
+%   shorter).
+
 chunks(List, Jobs, Chunks) :-
     length(List, N),
     Size is max(1, N // (20 * Jobs)),

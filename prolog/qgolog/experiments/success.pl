@@ -69,7 +69,7 @@ configuration with qgolog_blocks_world:execute_plan/4, for the tests).
 :- use_module(library(qgolog/blocks/world)).
 :- use_module(library(qgolog/experiments/setting)).
 :- use_module(library(qgolog/experiments/count)).
-:- use_module(library(qgolog/experiments/online_sample), [online_experiment/3]).
+:- use_module(library(qgolog/experiments/online_sample), [online_experiment/3, chunks/3, chunks_of/3]).
 
 :- multifile prolog:message//1.
 
@@ -157,24 +157,6 @@ pairwise_counts(Setting, Planner0, Method, Progress, Acc, Planner) :-
 
 chunk_goal(Ctx, Columns, Chunk, Acc,
            qgolog_experiment_success:chunk_counts(Ctx, Columns, Chunk, Acc)).
-
-%   About 20 chunks per job, so that progress and load balance are fine.
-chunks(List, Jobs, Chunks) :-
-    length(List, N),
-    Size is max(1, N // (20 * Jobs)),
-    chunks_of(List, Size, Chunks).
-
-chunks_of([], _, []) :-
-    !.
-chunks_of(List, Size, [Chunk|Chunks]) :-
-    length(List, N),
-    (   N =< Size
-    ->  Chunk = List,
-        Chunks = []
-    ;   length(Chunk, Size),
-        append(Chunk, Rest, List),
-        chunks_of(Rest, Size, Chunks)
-    ).
 
 %!  setting_observations(+Setting, -ObservedList) is det.
 %
