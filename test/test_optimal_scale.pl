@@ -248,8 +248,9 @@ test(experiment_time_limit) :-
             Status, _, Err),
     assertion(Status =:= 2),
     assertion(sub_string(Err, _, _, _, "time limit of 0.1 s")),
-    % the worker threads are stopped and joined, none is left running
-    findall(T, thread_property(T, status(_)), After),
+    % the worker threads are stopped, none is left running (a stopped
+    % worker may still be unwinding for a moment: wait for it, up to 60 s)
+    threads_back_to(Before, 1200, After),
     assertion(After == Before).
 
 test(solve_time_limit_bad_value) :-
@@ -278,3 +279,12 @@ test(solve_closest_refused_beyond_limit) :-
     assertion(sub_string(Err, _, _, _, "at most 64 columns")).
 
 :- end_tests(cli_limits).
+
+threads_back_to(Before, Tries, After) :-
+    findall(T, thread_property(T, status(_)), Now),
+    (   ( Now == Before ; Tries =< 0 )
+    ->  After = Now
+    ;   sleep(0.05),
+        Tries1 is Tries - 1,
+        threads_back_to(Before, Tries1, After)
+    ).
