@@ -25,7 +25,7 @@ over the setting's goal vectors, independently.
 Each run is seeded for its sensor (noise `noise(E)`) with a seed made
 from the experiment's seed and the pair's number, so the result does not
 depend on the number of jobs.  The runs are split in chunks over
-`Setting.jobs` threads (concurrent/3), each chunk with one golog domain
+`Setting.jobs` threads (workers_run/2), each chunk with one golog domain
 of its own.
 
 Figures (per pair): all columns achieved, each column achieved, the
@@ -50,7 +50,7 @@ its interval is the value itself.
 :- use_module(library(yall)).
 :- use_module(library(random)).
 :- use_module(library(pairs)).
-:- use_module(library(thread)).
+:- use_module(library(qgolog/experiments/workers)).
 :- use_module(library(http/json)).
 :- use_module(library(qgolog/qbelief/scale)).
 :- use_module(library(qgolog/qbelief/interval), [quality_bounds/4]).
@@ -118,7 +118,7 @@ online_experiment(Setting, Options, Result) :-
     length(Chunks, NChunks),
     flag(qgolog_online_chunks_done, _, 0),
     maplist(chunk_goal(Run, Progress, NChunks), Chunks, Accs, Goals),
-    concurrent(Setting.jobs, Goals, []),
+    workers_run(Setting.jobs, Goals),
     empty_acc(Setting.columns, Acc0),
     foldl(acc_sum, Accs, Acc0, Acc),
     get_time(T1),

@@ -31,7 +31,7 @@ success_experiment/3 hands a setting with that planner; its result has
 other figures (intervals, observations).
 
 Work is split in chunks of observations run by `Setting.jobs` threads
-(concurrent/3); the chunks' counts are summed.  Counts are integers; the
+(workers_run/2); the chunks' counts are summed.  Counts are integers; the
 figures of the result are exact rationals.
 
 Result is a dict
@@ -57,6 +57,7 @@ configuration with qgolog_blocks_world:execute_plan/4, for the tests).
 :- use_module(library(qgolog/blocks/optimal), []).
 :- endif.
 :- use_module(library(error)).
+:- use_module(library(qgolog/experiments/workers)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(yall)).
@@ -64,7 +65,6 @@ configuration with qgolog_blocks_world:execute_plan/4, for the tests).
 :- use_module(library(assoc)).
 :- use_module(library(pairs)).
 :- use_module(library(random)).
-:- use_module(library(thread)).
 :- use_module(library(qgolog/qbelief/scale)).
 :- use_module(library(qgolog/blocks/world)).
 :- use_module(library(qgolog/experiments/setting)).
@@ -143,15 +143,12 @@ pairwise_counts(Setting, Planner0, Method, Progress, Acc, Planner) :-
     symmetric_plans(Planner0, Observations, Goals0, Setting.jobs, Progress,
                     Planner),
     chunks(Observations, Setting.jobs, Chunks),
-    (   Progress \== none
-    ->  progress_start(Plans, Progress, Queue, Printer)
-    ;   Queue = none
-    ),
     Ctx = ctx(Scale, Planner, Method, Goals, Queue),
     maplist(chunk_goal(Ctx, Setting.columns), Chunks, Counts, Work),
-    call_cleanup(concurrent(Setting.jobs, Work, []),
-                 ( progress_stop(Queue, Printer),
-                   progress_clear(Progress) )),
+    setup_call_cleanup(progress_start(Plans, Progress, Queue, Printer),
+                       workers_run(Setting.jobs, Work),
+                       ( progress_stop(Queue, Printer),
+                         progress_clear(Progress) )),
     empty_acc(Setting.columns, Acc0),
     foldl(acc_sum, Counts, Acc0, Acc).
 
@@ -308,7 +305,7 @@ symmetric_plans(search(Scale, Context), Observations, Goals, Jobs, Progress,
     length(Keys, NK),
     progress_line(Progress, "planning ~D distinct column multisets", [NK]),
     (   Jobs > 1
-    ->  concurrent_maplist(canonical_target(Scale), Keys, Targets)
+    ->  workers_maplist(canonical_target(Scale), Keys, Targets)
     ;   maplist(canonical_target(Scale), Keys, Targets)
     ),
     pairs_keys_values(Pairs, Keys, Targets),
@@ -337,19 +334,16 @@ multiset_counts(Setting, Progress, Acc, optimal(Scale)) :-
     msort(Types0, Types),
     findall(Key, type_multiset(Columns, Types, Key), Keys),
     length(Keys, NK),
-    (   Progress \== none
-    ->  progress_line(Progress,
-                      "planning and counting ~D distinct column multisets (one plan each)",
-                      [NK]),
-        progress_start(NK, Progress, Queue, Printer)
-    ;   Queue = none
-    ),
+    progress_line(Progress,
+                  "planning and counting ~D distinct column multisets (one plan each)",
+                  [NK]),
     Parts is 50 * Jobs,
     dealt(Keys, Parts, Hands),
     maplist(hand_goal(Scale, Columns, Queue), Hands, Accs, Work),
-    call_cleanup(concurrent(Jobs, Work, []),
-                 ( progress_stop(Queue, Printer),
-                   progress_clear(Progress) )),
+    setup_call_cleanup(progress_start(NK, Progress, Queue, Printer),
+                       workers_run(Jobs, Work),
+                       ( progress_stop(Queue, Printer),
+                         progress_clear(Progress) )),
     empty_acc(Columns, Acc0),
     foldl(acc_sum, Accs, Acc0, Acc).
 
@@ -367,7 +361,7 @@ type_multiset(K, [T|Ts], Key) :-
 
 %   dealt(+List, +N, -Hands): List dealt round-robin into N hands, so
 %   that the slow keys (they come in runs) are spread over the hands;
-%   the threads take the hands one by one (concurrent/3), so that none
+%   the threads take the hands one by one (workers_run/2), so that none
 %   waits for another before the end.
 dealt(List, N, Hands) :-
     length(Hands0, N),
@@ -487,7 +481,7 @@ canonical_target(Scale, Key, t(Plan, Reached, Method)) :-
 
 plan_key_chunk(Scale, Jobs, Progress, NK, Keys, Plans, Done0, Done) :-
     (   Jobs > 1
-    ->  concurrent_maplist(canonical_plan(Scale), Keys, Plans)
+    ->  workers_maplist(canonical_plan(Scale), Keys, Plans)
     ;   maplist(canonical_plan(Scale), Keys, Plans)
     ),
     length(Keys, N),
@@ -610,6 +604,9 @@ result_fraction(Result, Key, F) :-
 
 %   Progress: workers send done(Plans) to a queue; a printer thread
 %   keeps the count in its arguments and prints every 5 percent.
+progress_start(_, none, Queue, _) :-
+    !,
+    Queue = none.
 progress_start(Total, Progress, Queue, Printer) :-
     message_queue_create(Queue),
     thread_create(progress_loop(Queue, Total, Progress, 0, 1), Printer, []).
