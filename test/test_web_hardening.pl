@@ -8,9 +8,9 @@
 */
 
 :- use_module(library(plunit)).
+:- use_module(browser_support).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
-:- use_module(library(process)).
 :- use_module(library(readutil)).
 :- use_module(library(http/http_open)).
 :- use_module(library(http/json)).
@@ -107,48 +107,12 @@ test(huge_scale_object_refused) :-
 
 %   The browser part.
 
-browser_ready :-
-    (   browser_missing(Why)
-    ->  (   getenv('CI', true)
-        ->  true
-        ;   print_message(warning, format("Browser test of issue 13 SKIPPED: ~w (run test/e2e/setup.sh)", [Why])),
-            fail
-        )
-    ;   true
-    ).
-
-browser_missing('/usr/bin/chromium is not installed') :-
-    \+ exists_file('/usr/bin/chromium').
-browser_missing('playwright-core is not installed in test/e2e/node_modules') :-
-    e2e_dir(Dir),
-    directory_file_path(Dir, 'node_modules/playwright-core/package.json', F),
-    \+ exists_file(F).
-browser_missing('node is not installed') :-
-    \+ absolute_file_name(path(node), _, [access(execute), file_errors(fail)]).
-
-e2e_dir(Dir) :-
-    module_property(test_web_hardening, file(File)),
-    file_directory_name(File, TestDir),
-    directory_file_path(TestDir, e2e, Dir).
-
-:- begin_tests(web_hardening_browser, [ condition(browser_ready),
+:- begin_tests(web_hardening_browser, [ condition(browser_ready("of issue 13")),
                                         setup(start_server), cleanup(stop_server) ]).
 
 test(explorer_hardening) :-
-    e2e_dir(Dir),
-    directory_file_path(Dir, 'hardening.test.js', Script),
     url('/', URL),
-    process_create(path(node), [Script, URL],
-                   [ stdout(pipe(Out)), stderr(pipe(Err)), process(Pid) ]),
-    read_string(Out, _, Output),
-    read_string(Err, _, Errors),
-    close(Out),
-    close(Err),
-    process_wait(Pid, exit(Status)),
-    (   Status =:= 0
-    ->  true
-    ;   format(user_error, "~s~s", [Output, Errors])
-    ),
+    browser_script_status('hardening.test.js', URL, Status),
     assertion(Status == 0).
 
 :- end_tests(web_hardening_browser).
