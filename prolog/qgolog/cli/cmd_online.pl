@@ -7,6 +7,7 @@
     qgolog online --initial 5,3,0,7,10 --goal L,Z,S,S,L
     qgolog online --initial 5,3,0,7,10 --goal L,Z,S,S,L --noise 0.1 --seed 7 --model probability
     qgolog online --scenario s.json --device 'python3 examples/device_sim.py --initial 5,3,0,7,10'
+    qgolog online --domain domains/tank.pl --proc control --true 'level(tank)=2,temp(tank)=0' --seed 3
 
 Exit status: 0 when the goal is reached (the robot is certain), 1 when
 the run stops otherwise (unreachable, step bound, uncertain), 2 for bad
@@ -22,7 +23,7 @@ flags or a device fault (the run up to the fault is printed first).
 :- use_module(library(qgolog/qbelief/noise)).
 :- use_module(library(qgolog/blocks/scenario)).
 :- use_module(library(qgolog/blocks/online)).
-:- use_module(library(qgolog/approach/sim)).
+:- use_module(library(qgolog/qbelief/graded_sim)).
 :- use_module(library(qgolog/cli/qgolog)).
 :- use_module(library(qgolog/cli/scenario_flags)).
 
@@ -42,7 +43,7 @@ opt_type(device,         device,         atom).
 opt_type(device_timeout, device_timeout, number).
 opt_type(domain,         domain,         file(read)).
 opt_type(proc,           proc,           atom).
-opt_type(distance,       distance,       nonneg).
+opt_type(true,           true,           atom).
 opt_type(slip,           slip,           number).
 
 opt_help(help(usage), " online [--initial C1,..] --goal Q1,.. [--scenario FILE] [--device CMD] [options]").
@@ -60,10 +61,10 @@ opt_help(observe_cost, "Cost of one observation, in probability of success (defa
 opt_help(format,         "Output format: text (default) or json").
 opt_help(device,         "A device program to act on instead of the simulated world; split into words, no shell").
 opt_help(device_timeout, "Seconds to wait for each device answer (default 5)").
-opt_help(domain,         "Run a procedure of this domain file online against the approach simulator (e.g. domains/approach.pl)").
-opt_help(proc,           "With --domain: the procedure to run (default careful)").
-opt_help(distance,       "With --domain: the true initial distance of the object, in steps (default 8)").
-opt_help(slip,           "With --domain: probability that a step forward slips (default 0)").
+opt_help(domain,         "Run a procedure of this graded domain file online against its simulated world (e.g. domains/approach.pl)").
+opt_help(proc,           "With --domain: the procedure to run (default main)").
+opt_help(true,           "With --domain: true initial counts of graded quantities, e.g. 'distance(cup)=6' (others are drawn within their initial quality)").
+opt_help(slip,           "With --domain: probability that an action with graded effects slips and changes nothing (default 0)").
 
 %!  cmd_online(+Argv:list(atom)) is det.
 %
@@ -79,7 +80,7 @@ cmd_online(Argv) :-
     ),
     option(format(Format), Options, text),
     (   domain_run(Options, File, Proc, DOptions)
-    ->  approach_online(File, Proc, DOptions, Result),
+    ->  graded_online(File, Proc, DOptions, Result),
         print_domain_result(Format, Result),
         domain_exit_status(Result.stopped, Status)
     ;   request_from_options(Options, Request),
@@ -104,7 +105,7 @@ domain_run(Options, File, Proc, DOptions) :-
         json_file_dict(SFile, scenario, Base),
         is_dict(Base),
         get_dict(domain, Base, File1)
-    ->  forall(get_dict(K, Base, _), approach_key(K, SFile)),
+    ->  forall(get_dict(K, Base, _), domain_key(K, SFile)),
         file_directory_name(SFile, Dir),
         directory_file_path(Dir, '..', Top),
         (   exists_file(File1)
@@ -113,23 +114,30 @@ domain_run(Options, File, Proc, DOptions) :-
         )
     ),
     File = File0,
-    dict_default(proc, Base, careful, Proc0),
+    dict_default(proc, Base, main, Proc0),
     option(proc(ProcText), Options, Proc0),
     (   atom(ProcText), catch(term_to_atom(Proc, ProcText), _, fail), callable(Proc)
     ->  true
     ;   Proc = ProcText
     ),
-    findall(O, domain_option(Options, Base, O), DOptions).
+    findall(O, domain_option(Options, Base, O), DOptions0),
+    (   option(true(Text), Options)
+    ->  true_values(Text, '--true', Given)
+    ;   get_dict(true, Base, Spec)
+    ->  true_values(Spec, 'the scenario\'s "true"', Given)
+    ;   Given = []
+    ),
+    DOptions = [true(Given)|DOptions0].
 
-approach_key(K, File) :-
-    (   memberchk(K, [domain, proc, distance, slip, noise, seed, max_steps, name, description])
+domain_key(K, File) :-
+    (   memberchk(K, [domain, proc, true, slip, noise, seed, max_steps, name, description])
     ->  true
     ;   format(string(Msg), "Scenario ~w: unknown key \"~w\" for a domain run.", [File, K]),
         cli_fail(Msg)
     ).
 
 domain_option(Options, Base, O) :-
-    member(K, [distance, slip, noise, seed, max_steps]),
+    member(K, [slip, noise, seed, max_steps]),
     Flag =.. [K, V],
     (   option(Flag, Options)
     ->  true
@@ -137,22 +145,81 @@ domain_option(Options, Base, O) :-
     ),
     O =.. [K, V].
 
+%   true_values(+Spec, +Where, -Pairs): 'distance(cup)=6,level(tank)=2'
+%   (a flag or a scenario string) or a JSON object {"distance(cup)": 6},
+%   read as data (read_term, nothing is called).
+true_values(Spec, Where, Pairs) :-
+    (   is_dict(Spec)
+    ->  dict_pairs(Spec, _, KVs),
+        maplist(key_value_text, KVs, Parts),
+        atomic_list_concat(Parts, ',', Text)
+    ;   Text = Spec
+    ),
+    (   ( atom(Text) ; string(Text) ),
+        catch(term_string(T, Text, [variable_names(Vs)]), _, fail),
+        Vs == [],
+        conj_list(T, Eqs),
+        maplist(eq_pair, Eqs, Pairs)
+    ->  true
+    ;   format(string(Msg), "Bad true values ~w in ~w: write Quantity=Count,... e.g. 'distance(cup)=6'.", [Text, Where]),
+        cli_fail(Msg)
+    ).
+
+key_value_text(K-V, T) :-
+    format(atom(T), "~w=~q", [K, V]).
+
+conj_list((A, B), [A|Bs]) :-
+    !,
+    conj_list(B, Bs).
+conj_list(A, [A]).
+
+eq_pair(H=N, H-N) :-
+    callable(H).
+
 print_domain_result(json, Result) :-
     json_write_dict(current_output, Result, [width(0)]),
     nl.
 print_domain_result(text, Result) :-
-    format("~w~t~6|~w~t~26|~w~t~36|~w~n", [step, action, result, 'state after (fluents)']),
+    format("~w~t~6|~w~t~26|~w~t~36|~w~t~58|~w~n",
+           [step, action, result, truth, 'belief after']),
     forall(member(E, Result.events),
-           ( state_text(E.state, ST),
-             format("~w~t~6|~w~t~26|~w~t~36|~w~n", [E.step, E.action, E.result, ST]) )),
-    format("Stopped: ~w~nTrue distance at the end: ~w; holding the object: ~w; steps: ~w~n",
-           [Result.stopped, Result.distance, Result.holding, Result.steps]).
+           ( object_text(E.truth, TT),
+             beliefs_text(E.beliefs, E.fluents, BT),
+             format("~w~t~6|~w~t~26|~w~t~36|~w~t~58|~w~n",
+                    [E.step, E.action, E.result, TT, BT]) )),
+    object_text(Result.truth, Truth),
+    object_text(Result.fluents, Fluents),
+    format("Stopped: ~w~nTrue at the end: ~w~w~w~n",
+           [Result.stopped, Truth, ' ', Fluents]),
+    format("Steps: ~w (failed: ~w, slipped: ~w)~n",
+           [Result.steps, Result.failed, Result.slipped]).
 
-state_text(State, Text) :-
-    dict_pairs(State, _, Pairs),
-    exclude(zero_value, Pairs, Shown),
-    maplist(pair_text, Shown, Parts),
+object_text(Dict, Text) :-
+    dict_pairs(Dict, _, Pairs),
+    maplist(pair_text, Pairs, Parts),
     atomic_list_concat(Parts, ' ', Text).
+
+%   distance(cup): near (near 0.75, touching 0.25); other fluents.
+beliefs_text(Beliefs, Fluents, Text) :-
+    dict_pairs(Beliefs, _, BPairs),
+    maplist(quantity_belief_text, BPairs, BParts),
+    dict_pairs(Fluents, _, FPairs),
+    exclude(zero_value, FPairs, Shown),
+    maplist(pair_text, Shown, FParts),
+    append(BParts, FParts, Parts),
+    atomic_list_concat(Parts, '; ', Text).
+
+quantity_belief_text(H-B, Text) :-
+    dict_pairs(B.degrees, _, DPairs),
+    maplist(degree_part, DPairs, DParts),
+    atomic_list_concat(DParts, ', ', DText),
+    format(atom(Text), "~w: ~w (~w)", [H, B.belief, DText]).
+
+degree_part(Q-D, T) :-
+    (   integer(D)
+    ->  format(atom(T), "~w ~w", [Q, D])
+    ;   format(atom(T), "~w ~2f", [Q, D])
+    ).
 
 zero_value(_-V) :-
     number(V),

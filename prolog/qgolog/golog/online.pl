@@ -54,7 +54,7 @@ Options:
 
 domain_update/5 is the update of an agent whose state is a golog state
 of a domain: progression by the action's causal laws, then (IndiGolog's
-`senses/2`) the sensed fluent takes the sensing result.
+`senses/2` and `senses/5`) the sensing result is applied.
 
 program_agent/4, program_decision/2 and program_update/4 make a policy of
 a Golog program, as IndiGolog's online interpreter does: the agent is
@@ -182,15 +182,16 @@ run_environment(run(_, _, _, Env), Env).
 %
 %   The golog state after Action with Outcome `ok(Result)`: the causal
 %   laws of Action applied to State0 (qgolog_golog_progress:state_after/4), then,
-%   when the domain declares `senses(Action, Fluent)`, Fluent set to
-%   Result.
+%   when Action is a sensing action, Result applied as IndiGolog applies
+%   it (qgolog_golog_progress:state_sensed/5: senses(Action, Fluent) sets
+%   Fluent to Result, senses/5 sets the fluents it names).
 
 domain_update(Domain, Action, Outcome, State0, State) :-
     must_be(atom, Domain),
     state_after(Domain, Action, State0, State1),
     (   Outcome = ok(Result),
-        domain_senses(Domain, Action, Fluent)
-    ->  state_update(State1, [Fluent-Result], State)
+        domain_sensing_action(Domain, Action)
+    ->  state_sensed(Domain, Action, Result, State1, State)
     ;   State = State1
     ).
 

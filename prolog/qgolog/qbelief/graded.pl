@@ -47,6 +47,7 @@ declarations.
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(qgolog/qbelief/scale)).
+:- use_module(library(qgolog/qbelief/graded_sensing)).
 :- use_module(library(qgolog/golog/domain), []).
 
 :- multifile prolog:message//1.
@@ -76,9 +77,12 @@ graded_items(Items0, Items) :-
     ;   true
     ),
     maplist(check_names(Qs), Items0),
-    exclude(decl_item(graded), Graded, Others),
+    exclude(decl_item(graded), Graded, Others0),
+    exclude(decl_item(graded_senses), Others0, Others),
     maplist(generated(Qs), Others, Gen0),
-    append(Gen0, Gen1),
+    graded_sensing_items(Qs, Graded, SensingItems),
+    append(Gen0, [SensingItems], Gen2),
+    append(Gen2, Gen1),
     quantity_clauses(Qs, QClauses),
     goal_clauses(Qs, Graded, Plain0, Plain, GoalClauses),
     append([Plain, QClauses, Gen1, GoalClauses], Items).
@@ -94,6 +98,8 @@ graded_decl(graded_effect/3).
 graded_decl(graded_effect/4).
 graded_decl(graded_initially/2).
 graded_decl(graded_goal/2).
+graded_decl(graded_senses/2).
+graded_decl(graded_senses/3).
 
 decl_item(N, item(T, _)) :-
     clause_head(T, H),
