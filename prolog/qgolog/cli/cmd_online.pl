@@ -17,6 +17,7 @@ flags or a device fault (the run up to the fault is printed first).
 :- use_module(library(main)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
+:- use_module(library(yall)).
 :- use_module(library(option)).
 :- use_module(library(http/json)).
 :- use_module(library(qgolog/qbelief/scale)).
@@ -180,19 +181,44 @@ print_domain_result(json, Result) :-
     json_write_dict(current_output, Result, [width(0)]),
     nl.
 print_domain_result(text, Result) :-
-    format("~w~t~6|~w~t~26|~w~t~36|~w~t~58|~w~n",
-           [step, action, result, truth, 'belief after']),
-    forall(member(E, Result.events),
-           ( object_text(E.truth, TT),
-             beliefs_text(E.beliefs, E.fluents, BT),
-             format("~w~t~6|~w~t~26|~w~t~36|~w~t~58|~w~n",
-                    [E.step, E.action, E.result, TT, BT]) )),
+    maplist(event_row, Result.events, Rows),
+    column_stops([row(step, action, result, truth, 'belief after')|Rows], Stops),
+    forall(member(Row, [row(step, action, result, truth, 'belief after')|Rows]),
+           print_row(Stops, Row)),
     object_text(Result.truth, Truth),
     object_text(Result.fluents, Fluents),
-    format("Stopped: ~w~nTrue at the end: ~w~w~w~n",
-           [Result.stopped, Truth, ' ', Fluents]),
+    atomic_list_concat([Truth, Fluents], ' ', AtEnd0),
+    normalize_space(atom(AtEnd), AtEnd0),
+    format("Stopped: ~w~nTrue at the end: ~w~n", [Result.stopped, AtEnd]),
     format("Steps: ~w (failed: ~w, slipped: ~w)~n",
            [Result.steps, Result.failed, Result.slipped]).
+
+event_row(E, row(Step, Action, Res, TT, BT)) :-
+    get_dict(step, E, Step),
+    get_dict(action, E, Action),
+    get_dict(result, E, Res),
+    object_text(E.truth, TT),
+    beliefs_text(E.beliefs, E.fluents, BT).
+
+%   The columns start where the widest entry of the column before ends,
+%   plus two blanks.
+column_stops(Rows, [C1, C2, C3, C4]) :-
+    maplist(column_widths, Rows, Widths),
+    foldl(max_widths, Widths, [0, 0, 0, 0], [W1, W2, W3, W4]),
+    C1 is W1 + 2,
+    C2 is C1 + W2 + 2,
+    C3 is C2 + W3 + 2,
+    C4 is C3 + W4 + 2.
+
+column_widths(row(A, B, C, D, _), Ws) :-
+    maplist([X, W]>>( format(string(S), "~w", [X]), string_length(S, W) ),
+            [A, B, C, D], Ws).
+
+max_widths(Ws, Ms0, Ms) :-
+    maplist([W, M0, M]>>(M is max(W, M0)), Ws, Ms0, Ms).
+
+print_row([C1, C2, C3, C4], row(A, B, C, D, E)) :-
+    format("~w~t~*|~w~t~*|~w~t~*|~w~t~*|~w~n", [A, C1, B, C2, C, C3, D, C4, E]).
 
 object_text(Dict, Text) :-
     dict_pairs(Dict, _, Pairs),
