@@ -14,8 +14,9 @@
     every step back the other way (belief saturates at far).
 
     look(O) senses the distance as a quality (graded_senses): the belief
-    is reset to the prototype of the quality seen.  Offline the result of
-    look is unknown, so careful runs only online:
+    is reset to the prototype of the quality seen.  Offline the results
+    of look are unknown and change no belief, so careful is meant to run
+    online:
 
     Run it:   bin/qgolog run domains/approach.pl --proc main
               bin/qgolog run domains/approach.pl --proc 'reach(near)'

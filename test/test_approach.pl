@@ -1,7 +1,9 @@
 :- module(test_approach, []).
 
 /*  The second graded-belief domain: a robot approaching an object seen as
-    touching / near / far (domains/approach.pl, prolog/qgolog/approach/).
+    touching / near / far (domains/approach.pl, written on graded
+    declarations), run offline and online against the generic simulated
+    world of graded domains (qbelief/graded_sim.pl).
 */
 
 :- use_module(library(plunit)).
@@ -9,13 +11,15 @@
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(readutil)).
+:- use_module(library(yall)).
+:- use_module(library(http/json)).
 :- use_module(library(qgolog/golog/domain)).
 :- use_module(library(qgolog/golog/state)).
 :- use_module(library(qgolog/golog/search)).
 :- use_module(library(qgolog/golog/progress)).
-:- use_module(library(qgolog/qbelief/scale)).
 :- use_module(library(qgolog/qbelief/paper)).
-:- use_module(library(qgolog/approach/sim)).
+:- use_module(library(qgolog/qbelief/graded)).
+:- use_module(library(qgolog/qbelief/graded_sim)).
 :- use_module(library(qgolog/cli/qgolog)).
 
 top_file(Rel, File) :-
@@ -40,13 +44,16 @@ step(D, A, S0, S) :-
     state_after(D, A, S0, S).
 
 degrees(State, [far-F, near-N, touching-T]) :-
-    state_value(State, far(cup), F),
-    state_value(State, near(cup), N),
-    state_value(State, touching(cup), T).
+    state_value(State, degree(distance(cup), far), F),
+    state_value(State, degree(distance(cup), near), N),
+    state_value(State, degree(distance(cup), touching), T).
+
+distance_scale(scale{name:distance,
+                     qualities:[q(touching, 0, 0), q(near, 1, 4), q(far, 5, 8)]}).
 
 approach(Proc, Options, R) :-
     top_file('domains/approach.pl', File),
-    approach_online(File, Proc, Options, R).
+    graded_online(File, Proc, Options, R).
 
 :- begin_tests(approach_domain).
 
@@ -62,17 +69,26 @@ test(approach_reach_near) :-
     with_domain(D, search_program(D, reach(near), [], R)),
     assertion(R = found([forward(cup), forward(cup), forward(cup)], _, _)).
 
-test(approach_careful_needs_sensing) :-
+%   Offline the results of look(cup) are unknown, so the looks change no
+%   belief: careful's plan is main's with a look before every step.
+test(approach_careful_offline_looks_change_nothing) :-
     with_domain(D, search_program(D, careful, [], R)),
-    assertion(R = no_execution(_)).
+    R = found(Actions, _, _),
+    findall([forward(cup), look(cup)], between(1, 8, _), Pairs),
+    append(Pairs, Steps),
+    append([[look(cup)], Steps, [grasp(cup)]], Expected),
+    assertion(Actions == Expected).
 
-%   The degrees are the paper's triangular model on the distance scale:
-%   after k steps from the far prototype (8), the position is 8 - k.
+%   The generated degrees are the paper's triangular model on the
+%   distance scale: after k steps from the far prototype (8), the
+%   position is 8 - k.
 test(approach_degrees_are_triangular) :-
     distance_scale(Scale),
     forall(between(0, 8, K),
-           ( with_domain(D, ( forward_n(D, K, S), degrees(S, Ds) )),
+           ( with_domain(D, ( forward_n(D, K, S), degrees(S, Ds),
+                              state_value(S, belief_position(distance(cup)), P0) )),
              P is 8 - K,
+             assertion(P0 =:= P),
              position_degrees(Scale, P, Expected),
              maplist(same_degree(Ds), Expected)
            )).
@@ -88,16 +104,27 @@ test(approach_grasp_needs_certainty) :-
                      state_after(D, forward(cup), S7, S8),
                      assertion(action_possible(D, grasp(cup), S8)) )).
 
-test(approach_no_blocks_code) :-
+%   look(cup) declared by graded_senses: seeing near resets the belief to
+%   near's prototype (position 4, degree 1), and seen(cup) holds it.
+test(approach_look_resets_to_prototype) :-
+    with_domain(D, ( forward_n(D, 2, S2),
+                     state_sensed(D, look(cup), near, S2, S),
+                     degrees(S, Ds),
+                     state_value(S, belief(distance(cup)), B),
+                     state_value(S, belief_position(distance(cup)), P),
+                     state_value(S, seen(distance(cup)), Seen) )),
+    assertion(Ds == [far-0, near-1, touching-0]),
+    assertion(B == near),
+    assertion(P == 4),
+    assertion(Seen == near).
+
+test(approach_no_hand_coded_code) :-
     top_file('prolog/qgolog/approach', Dir),
-    directory_files(Dir, Entries),
-    forall(( member(E, Entries), file_name_extension(_, pl, E) ),
-           ( directory_file_path(Dir, E, F),
-             read_file_to_string(F, Text, []),
-             assertion(\+ sub_string(Text, _, _, _, "blocks/")) )),
+    assertion(\+ exists_directory(Dir)),
     top_file('domains/approach.pl', DF),
     read_file_to_string(DF, DText, []),
-    assertion(\+ sub_string(DText, _, _, _, "library(")).
+    assertion(\+ sub_string(DText, _, _, _, "library(")),
+    assertion(\+ sub_string(DText, _, _, _, "causal_val")).
 
 :- end_tests(approach_domain).
 
@@ -109,44 +136,76 @@ same_degree(Ds, Q-D) :-
 
 test(approach_careful_from_every_distance) :-
     forall(between(0, 8, D0),
-           ( approach(careful, [distance(D0)], R),
+           ( approach(careful, [true([distance(cup)-D0])], R),
              assertion(R.stopped == "final"),
-             assertion(R.holding == true),
-             assertion(R.distance == 0)
+             assertion(R.fluents.'holding(cup)' == true),
+             assertion(R.truth.'distance(cup)' == 0),
+             assertion(R.failed =< 1)
            )).
+
+%   Distance 2, exact sensor: look near, step, look near, step, look
+%   touching, grasp.
+test(approach_careful_run) :-
+    approach(careful, [true([distance(cup)-2])], R),
+    maplist([E, A-Res-T]>>( A = E.action, Res = E.result,
+                            T = E.truth.'distance(cup)' ), R.events, Steps),
+    assertion(Steps == ["look(cup)"-near-2, "forward(cup)"-true-1,
+                        "look(cup)"-near-1, "forward(cup)"-true-0,
+                        "look(cup)"-touching-0, "grasp(cup)"-true-0]),
+    R.events = [First|_],
+    assertion(First.beliefs.'distance(cup)'.belief == near),
+    assertion(First.beliefs.'distance(cup)'.degrees.near =:= 1).
 
 test(approach_careful_with_slip) :-
     forall(between(1, 6, Seed),
-           ( approach(careful, [distance(7), slip(0.3), seed(Seed)], R),
-             assertion(R.holding == true)
-           )).
+           ( approach(careful, [true([distance(cup)-7]), slip(0.3), seed(Seed)], R),
+             assertion(R.fluents.'holding(cup)' == true)
+           )),
+    findall(S,
+            ( between(1, 6, Seed),
+              approach(careful, [true([distance(cup)-7]), slip(0.3), seed(Seed)], R),
+              get_dict(slipped, R, S) ),
+            Slips),
+    sum_list(Slips, Total),
+    assertion(Total > 0).
 
 %   With border noise the sensor may report touching at distance 1: the
-%   grasp then fails (the run is still well-formed).
+%   grasp then fails in the world (the run is still well-formed).
 test(approach_careful_with_noise) :-
     forall(between(1, 6, Seed),
-           ( approach(careful, [distance(7), slip(0.3), noise(0.2), seed(Seed)], R),
+           ( approach(careful, [true([distance(cup)-7]), slip(0.3), noise(0.2), seed(Seed)], R),
              assertion(R.stopped == "final"),
-             assertion(( R.holding == true ; R.distance =:= 1 ))
+             assertion(( R.fluents.'holding(cup)' == true
+                       ; R.truth.'distance(cup)' =:= 1, R.failed >= 1 ))
            )).
 
 test(approach_open_loop_fooled_by_slip) :-
-    approach(main, [distance(8), slip(0.5), seed(3)], R),
+    approach(main, [true([distance(cup)-8]), slip(0.5), seed(3)], R),
     assertion(R.stopped == "final"),
-    assertion(R.distance > 0),
-    assertion(R.holding == false).
+    assertion(R.truth.'distance(cup)' > 0),
+    assertion(R.fluents.'holding(cup)' == false),
+    last(R.events, Last),
+    assertion(Last.action == "grasp(cup)"),
+    assertion(Last.result == failed).
 
 test(approach_reproducible) :-
-    approach(careful, [distance(6), slip(0.3), noise(0.1), seed(2)], R1),
-    approach(careful, [distance(6), slip(0.3), noise(0.1), seed(2)], R2),
+    approach(careful, [true([distance(cup)-6]), slip(0.3), noise(0.1), seed(2)], R1),
+    approach(careful, [true([distance(cup)-6]), slip(0.3), noise(0.1), seed(2)], R2),
     assertion(R1.events =@= R2.events).
 
-test(approach_sensing_sets_fluent) :-
-    approach(careful, [distance(3)], R),
-    R.events = [First|_],
-    assertion(First.action == "look(cup)"),
-    assertion(First.result == near),
-    assertion(First.state.'seen(cup)' == near).
+%   Without a true value the distance is drawn within far (5-8), the
+%   quality the cup is first seen as.
+test(approach_initial_truth_drawn_within_far) :-
+    findall(D0,
+            ( between(1, 20, Seed),
+              approach(careful, [seed(Seed), max_steps(1)], R),
+              R.events = [E|_],
+              D0 = E.truth.'distance(cup)' ),
+            Ds),
+    assertion(forall(member(D, Ds), between(5, 8, D))),
+    sort(Ds, Distinct),
+    length(Distinct, N),
+    assertion(N >= 3).
 
 test(approach_bad_slip, [error(qgolog(bad_slip(1)))]) :-
     approach(careful, [slip(1)], _).
@@ -169,12 +228,14 @@ test(approach_cli_run_main) :-
 test(approach_cli_online_scenario) :-
     top_file('scenarios/approach.json', File),
     cli([online, '--scenario', File], 0, Out),
-    assertion(sub_string(Out, _, _, _, "holding the object: true")).
+    assertion(sub_string(Out, _, _, _, "True at the end: distance(cup)=0 holding(cup)=true")).
 
 test(approach_cli_online_domain) :-
     top_file('domains/approach.pl', File),
-    cli([online, '--domain', File, '--proc', careful, '--distance', '4',
+    cli([online, '--domain', File, '--proc', careful, '--true', 'distance(cup)=4',
          '--format', json], 0, Out),
-    assertion(sub_string(Out, _, _, _, "\"holding\":true")).
+    atom_json_dict(Out, R, []),
+    assertion(R.fluents.'holding(cup)' == true),
+    assertion(R.steps == 10).
 
 :- end_tests(approach_cli).

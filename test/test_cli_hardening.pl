@@ -291,7 +291,7 @@ domain_text(unknown_constant, "prim_fluent(x).\ninitially(x, 0).\nprim_action(a)
 domain_text(unbound, "prim_fluent(x).\ninitially(x, 0).\nprim_action(a).\nlim(L) :- L is Y + 1.\nposs(a, lim(_)).\nproc(main, [a]).\n").
 domain_text(approach_div, Text) :-
     read_file_to_string('domains/approach.pl', T0, []),
-    replace_once(T0, "V is far(O) - 0.25, far(O) > 0.0", "V is far(O) - 0.25/0, far(O) > 0.0", Text).
+    replace_once(T0, "touching) < 1).", "touching) < 1/0).", Text).
 
 replace_once(T0, Old, New, T) :-
     sub_string(T0, B, _, A, Old),
@@ -338,7 +338,7 @@ test(domain_arithmetic_error_file_only) :-
 
 test(domain_arithmetic_error_online) :-
     with_domain(approach_div, File,
-                ( format(string(Part), "Domain file ~w, line 63: division by zero in V is far(O)-0.25/0.", [File]),
+                ( format(string(Part), "Domain file ~w, line 51: division by zero in degree(distance(O),touching)<1/0.", [File]),
                   refused([online, '--domain', File], Part) )).
 
 :- end_tests(cli_hardening).
