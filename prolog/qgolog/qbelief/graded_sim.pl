@@ -101,7 +101,7 @@ graded_world_initial(Domain, Options, world(Domain, Truth, State, Noise, Slip, X
     ->  noise_value(Noise0, Noise)
     ;   Noise = none
     ),
-    findall(H-Id, bounded_call(Domain, qgolog_graded_sim_quantity(H, Id)), HIds),
+    findall(H-Id, world_fact(Domain, qgolog_graded_sim_quantity(H, Id)), HIds),
     (   HIds == []
     ->  throw(error(qgolog(graded_sim_no_quantity), _))
     ;   true
@@ -148,8 +148,15 @@ initial_truth(Domain, State, Given, H-Id, t(H, Id, N), X0, X) :-
         N is Low + min(High - Low, floor(U * (High - Low + 1)))
     ).
 
+%   A fact the generator wrote into the domain (none if it wrote none).
+
+world_fact(Domain, Goal) :-
+    functor(Goal, Name, Arity),
+    current_predicate(Domain:Name/Arity),
+    bounded_call(Domain, Goal).
+
 qualities(Domain, Id, G, Qs) :-
-    once(bounded_call(Domain, qgolog_graded_sim_scale(Id, G, Qs))).
+    once(world_fact(Domain, qgolog_graded_sim_scale(Id, G, Qs))).
 
 uniform(X0, U, X) :-
     X is (16807 * X0) mod 2147483647,
@@ -166,7 +173,7 @@ graded_world_step(Action, world(D, T0, S0, Noise, Slip, X0, Log),
     truth_state(D, T0, S0, TS),
     (   action_possible(D, Action, TS)
     ->  findall(H-K,
-                ( bounded_call(D, qgolog_graded_sim_effect(Action, H, K, Cond)),
+                ( world_fact(D, qgolog_graded_sim_effect(Action, H, K, Cond)),
                   holds(D, Cond, TS) ),
                 Effects),
         (   Effects \== [],
@@ -199,7 +206,7 @@ effect_applied(H-K, T0, T) :-
     ).
 
 sensed_result(D, Action, T, Noise, Done, X0, Result, X) :-
-    (   once(bounded_call(D, qgolog_graded_sim_sensor(Action, H, E0))),
+    (   once(world_fact(D, qgolog_graded_sim_sensor(Action, H, E0))),
         memberchk(t(H, Id, N), T)
     ->  (   Noise == none
         ->  E = E0
@@ -228,7 +235,8 @@ truth_pairs(D, t(H, Id, N), Pairs0, Pairs) :-
             ( nth0(K, Qs, q(Qk, _, _)),
               ( K =:= J -> Dk = 1 ; Dk = 0 ) ),
             Degrees),
-    append([[belief(H)-Q, belief_position(H)-P], Degrees, Pairs], Pairs0).
+    append(Degrees, Pairs, Rest),
+    Pairs0 = [belief(H)-Q, belief_position(H)-P|Rest].
 
 true_index(Qs, N, J) :-
     (   nth0(J0, Qs, q(_, Low, High)),
