@@ -74,4 +74,4 @@ proc(control, [read_level(tank), read_temp(tank),
 % Example queries (after qgolog_golog_domain:domain_load('domains/tank.pl', D)):
 %   ?- search_program(D, plan, [], R).
 %   R = found([fill(tank), fill(tank), heat(tank), heat(tank), heat(tank),
-%              heat(tank), heat(tank), heat(tank)], _, _).
+%              heat(tank)], _, _).
