@@ -135,6 +135,10 @@ test(sensing_bad_action) :-
     refused_domain("graded_senses(3, h(T)).",
                    "the sensing action 3 of a graded_senses declaration must be an action term").
 
+test(sensing_two_quantities_one_action) :-
+    refused_domain("graded_senses(look(T), h(T)). graded(w(T), scale(paper)) :- t(T). graded_senses(look(T), w(T)).",
+                   "look(A) would sense both h(A) and w(A); a sensing action returns one quality").
+
 :- end_tests(graded_sensing_errors).
 
 %   world(+Truth, +Options, -World, -Domain) inside with_tank.

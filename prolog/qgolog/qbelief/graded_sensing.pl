@@ -37,7 +37,8 @@ domain:
 
 Errors (thrown as qgolog(at(Src, What)), so the loader names file and
 line): an undeclared quantity, a bad noise term, a third argument that is
-not noise(E), an action that is not a compound or atom.
+not noise(E), an action that is not a compound or atom, one action
+declared to sense two quantities.
 */
 
 :- use_module(library(error)).
@@ -62,6 +63,7 @@ graded_sensing_items(Qs, Graded, Items) :-
     must_be(list, Graded),
     include(senses_item, Graded, SenseItems),
     maplist(sensor(Qs), SenseItems, Sensors),
+    one_quantity_per_action(Sensors),
     maplist(sensor_clauses, Sensors, SensorItems0),
     append(SensorItems0, SensorItems),
     findall(Id, member(s(_, _, _, _, q(Id, _, _, _, _, _), _), Sensors), Ids0),
@@ -108,6 +110,20 @@ sensor(Qs, item(T, Src), s(A, H, E, B, Q, Src)) :-
     ;   at(Src, graded_bad_sensing_action(A))
     ),
     quantity_decl(Qs, H, Src, Q).
+
+%   A sensing action returns one quality: two declarations whose actions
+%   may be the same action must sense the same quantity.
+
+one_quantity_per_action(Sensors) :-
+    forall(( append(_, [s(A1, H1, _, _, _, _)|Rest], Sensors),
+             member(s(A2, H2, _, _, _, Src), Rest),
+             \+ A1 \= A2
+           ),
+           (   \+ \+ ( A1 = A2, H1 == H2 )
+           ->  true
+           ;   copy_term(A1-H1, A2-H),
+               at(Src, graded_two_sensed(A2, H, H2))
+           )).
 
 sensor_noise(Noise, Src, E) :-
     (   nonvar(Noise),
@@ -199,5 +215,7 @@ at(Src, What) :-
 
 prolog:message(error(qgolog(graded_bad_sensing_noise(N)), _)) -->
     [ 'the sensor noise ~p of a graded_senses declaration must be noise(E) with E a number at least 0 and below 0.5.'-[N] ].
+prolog:message(error(qgolog(graded_two_sensed(A, H1, H2)), _)) -->
+    [ '~p would sense both ~p and ~p; a sensing action returns one quality, so declare one graded_senses per action.'-[A, H1, H2] ].
 prolog:message(error(qgolog(graded_bad_sensing_action(A)), _)) -->
     [ 'the sensing action ~p of a graded_senses declaration must be an action term such as look(O).'-[A] ].
