@@ -1,5 +1,6 @@
 :- module(qgolog_qbelief_graded,
-          [ graded_items/2              % +Items0, -Items
+          [ graded_items/2,             % +Items0, -Items
+            with_graded_model/2         % +Model, :Goal
           ]).
 
 /** <module> Graded quantities declared in a domain file
@@ -38,6 +39,20 @@ rationals); the main belief is the quality of largest degree, on a tie
 (0.5 / 0.5) its previous value: the law for `belief(H) = Qk` fires when
 2*|P - G*k| < G.
 
+The model is chosen per domain with `graded_model(Model)` (paper, the
+default; interval; probability) and, for probability, the confidence of
+believed/2 and reached/2 with `graded_confidence(C)` (default 1);
+with_graded_model/2 overrides the file's choice while a domain is
+loaded (`qgolog run --model M`).  The exact models' laws are written by
+qgolog_qbelief_graded_interval and qgolog_qbelief_graded_probability.
+Every model also gets the static facts
+
+    qgolog_graded_quantity(H, Model, Names) :- Body.
+    qgolog_graded_qualities(Id, [q(Name, Lo, Hi), ...], Top).
+
+that front ends read (qgolog_qbelief_graded_beliefs) to show the
+beliefs of any graded domain.
+
 This module registers the hook qgolog_golog_domain:domain_items_expansion/2,
 so loading it is enough for every domain loader to accept the
 declarations.
@@ -47,6 +62,10 @@ declarations.
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(qgolog/qbelief/scale)).
+:- use_module(library(qgolog/qbelief/model), [model_check/1]).
+:- use_module(library(qgolog/qbelief/graded_exact)).
+:- use_module(library(qgolog/qbelief/graded_interval)).
+:- use_module(library(qgolog/qbelief/graded_probability)).
 :- use_module(library(qgolog/golog/domain), []).
 
 :- multifile prolog:message//1.
@@ -54,6 +73,24 @@ declarations.
 
 qgolog_golog_domain:domain_items_expansion(Items0, Items) :-
     graded_items(Items0, Items).
+
+:- thread_local model_override/1.
+:- meta_predicate with_graded_model(+, 0).
+
+%!  with_graded_model(+Model:atom, :Goal) is semidet.
+%
+%   Call Goal once, the graded domains it loads using the belief model
+%   Model whatever their graded_model/1 says (the `--model` flag of
+%   `qgolog run`).  The choice is the calling thread's and ends with
+%   Goal.
+%
+%   @error qgolog(unknown_model(Model, Names)) unless Model is a model.
+
+with_graded_model(Model, Goal) :-
+    model_check(Model),
+    setup_call_cleanup(asserta(model_override(Model), Ref),
+                       once(Goal),
+                       erase(Ref)).
 
 %!  graded_items(+Items0:list, -Items:list) is semidet.
 %
@@ -68,15 +105,17 @@ graded_items(Items0, Items) :-
     must_be(list, Items0),
     partition(graded_item, Items0, Graded, Plain0),
     Graded \== [],
+    domain_model(Graded, Model),
     include(decl_item(graded), Graded, QItems),
-    foldl(quantity, QItems, Qs, 1, _),
+    foldl(quantity(Model), QItems, Qs, 1, _),
     (   Qs == []
     ->  Graded = [item(_, Src)|_],
         at(Src, graded_no_quantity)
     ;   true
     ),
     maplist(check_names(Qs), Items0),
-    exclude(decl_item(graded), Graded, Others),
+    exclude(model_decl, Graded, Others0),
+    exclude(decl_item(graded), Others0, Others),
     maplist(generated(Qs), Others, Gen0),
     append(Gen0, Gen1),
     quantity_clauses(Qs, QClauses),
@@ -94,6 +133,65 @@ graded_decl(graded_effect/3).
 graded_decl(graded_effect/4).
 graded_decl(graded_initially/2).
 graded_decl(graded_goal/2).
+graded_decl(graded_model/1).
+graded_decl(graded_confidence/1).
+
+model_decl(Item) :-
+    (   decl_item(graded_model, Item)
+    ->  true
+    ;   decl_item(graded_confidence, Item)
+    ).
+
+%   domain_model(+Graded, -Model): paper(_), interval or probability(C),
+%   from the override, else the file's graded_model/1 (paper by
+%   default); the granularity of paper(G) is bound per quantity.
+
+domain_model(Graded, Model) :-
+    include(decl_item(graded_model), Graded, MItems),
+    include(decl_item(graded_confidence), Graded, CItems),
+    maplist(fact_item, MItems),
+    maplist(fact_item, CItems),
+    single_decl(MItems, graded_model),
+    single_decl(CItems, graded_confidence),
+    (   MItems = [item(graded_model(M0), MSrc)|_]
+    ->  in_src(MSrc, model_check(M0))
+    ;   M0 = paper
+    ),
+    (   model_override(M1)
+    ->  Name = M1
+    ;   Name = M0
+    ),
+    (   CItems = [item(graded_confidence(C0), CSrc)|_]
+    ->  confidence_value(C0, CSrc, C)
+    ;   C = 1
+    ),
+    model_term(Name, C, Model).
+
+model_term(paper, _, paper(_)).
+model_term(interval, _, interval).
+model_term(probability, C, probability(C)).
+
+fact_item(item(T, Src)) :-
+    clause_body(T, B),
+    (   B == true
+    ->  true
+    ;   at(Src, graded_rule)
+    ).
+
+single_decl(Items, Name) :-
+    (   Items = [_, item(_, Src)|_]
+    ->  at(Src, graded_twice(Name))
+    ;   true
+    ).
+
+confidence_value(C0, Src, C) :-
+    (   number(C0), C0 > 0, C0 =< 1
+    ->  (   float(C0)
+        ->  C is rationalize(C0)
+        ;   C = C0
+        )
+    ;   at(Src, graded_bad_confidence(C0))
+    ).
 
 decl_item(N, item(T, _)) :-
     clause_head(T, H),
@@ -112,9 +210,10 @@ clause_body(T, B) :-
     ;   B = true
     ).
 
-%   quantity(+Item, -q(Id, Head, Body, Scale, G, Src), +Id0, -Id)
+%   quantity(+Model0, +Item, -q(Id, Head, Body, Scale, Model, Src), +Id0, -Id)
+%   Model is Model0 with the granularity of paper(G) bound.
 
-quantity(item(T, Src), q(Id, H, B, Scale, G, Src), Id, Id1) :-
+quantity(Model0, item(T, Src), q(Id, H, B, Scale, Model, Src), Id, Id1) :-
     Id1 is Id + 1,
     clause_head(T, graded(H, Spec)),
     clause_body(T, B),
@@ -123,7 +222,25 @@ quantity(item(T, Src), q(Id, H, B, Scale, G, Src), Id, Id1) :-
     ;   at(Src, graded_bad_quantity(H))
     ),
     in_src(Src, spec_scale(Spec, Src, Scale)),
+    copy_term(Model0, Model),
+    model_scale(Model, Scale, Src).
+
+%   The paper model needs a scale with a zero {0} and equal widths; the
+%   exact models take any scale, but `above` names their counts above
+%   the top, so no quality may be called so.
+model_scale(paper(G), Scale, Src) :-
     in_src(Src, scale_granularity(Scale, G)).
+model_scale(interval, Scale, Src) :-
+    exact_scale(Scale, Src).
+model_scale(probability(_), Scale, Src) :-
+    exact_scale(Scale, Src).
+
+exact_scale(Scale, Src) :-
+    scale_quality_names(Scale, Names),
+    (   memberchk(above, Names)
+    ->  at(Src, graded_above_quality)
+    ;   true
+    ).
 
 spec_scale(Spec, _, _) :-
     var(Spec),
@@ -215,21 +332,39 @@ quantity_clauses(Qs, Items) :-
     findall(item(C, Src), helper_clause(C), Helpers),
     append(Items1, Helpers, Items).
 
-one_quantity(q(Id, H, B, Scale, G, Src), Items) :-
+one_quantity(q(Id, H, B, Scale, Model, Src), Items) :-
     scale_quality_names(Scale, Names),
-    length(Names, N),
-    Top is N - 1,
+    scale_top_count(Scale, TopCount),
+    model_name(Model, MName),
     findall(item(C, Src),
             (   member(Q, Names),
                 C = (prim_fluent(degree(H, Q)) :- B)
             ;   C = (prim_fluent(belief(H)) :- B)
-            ;   C = (prim_fluent(belief_position(H)) :- B)
-            ;   C = qgolog_graded_scale(Id, G, Top, Names)
-            ;   C = proc(believed(H, Q1), belief(H) = Q1)
-            ;   C = proc(reached(H, Q2), degree(H, Q2) > 0.5)
+            ;   C = (qgolog_graded_quantity(H, MName, Names) :- B)
+            ;   C = qgolog_graded_qualities(Id, Scale.qualities, TopCount)
+            ;   model_quantity_clause(Model, Id, H, B, Names, C)
             ),
             Items0),
     copy_term(Items0, Items).
+
+model_name(paper(_), paper).
+model_name(interval, interval).
+model_name(probability(C), probability(C)).
+
+model_quantity_clause(paper(G), Id, H, B, Names, C) :-
+    length(Names, N),
+    Top is N - 1,
+    (   C = (prim_fluent(belief_position(H)) :- B)
+    ;   C = qgolog_graded_scale(Id, G, Top, Names)
+    ;   C = proc(believed(H, Q1), belief(H) = Q1)
+    ;   C = proc(reached(H, Q2), degree(H, Q2) > 0.5)
+    ).
+model_quantity_clause(interval, _, H, B, _, C) :-
+    interval_quantity_clauses(H, B, Cs),
+    member(C, Cs).
+model_quantity_clause(probability(Conf), _, H, B, _, C) :-
+    probability_quantity_clauses(H, B, Conf, Cs),
+    member(C, Cs).
 
 %   generated(+Qs, +Item, -Items): the clauses of one effect or initial
 %   declaration.
@@ -247,7 +382,53 @@ generated(graded_effect(A, H, K0, Cond), Body, Qs, Src, Items) :-
     fact_only(Body, Src),
     effect_size(K0, Src, K),
     quantity_of(Qs, H, Src, Q),
-    Q = q(_, _, _, Scale, G, _),
+    Q = q(Id, _, _, Scale, Model, _),
+    effect_items(Model, Id, Scale, A, H, K, Cond, Src, Items).
+generated(graded_initially(H, Seen), Body, Qs, Src, Items) :-
+    !,
+    (   var(H)
+    ->  at(Src, graded_initially_var)
+    ;   true
+    ),
+    quantity_of(Qs, H, Src, Q),
+    Q = q(Id, _, _, _, Model, _),
+    scale_names(Q, Names),
+    findall(item(C, Src),
+            (   member(Qk, Names),
+                C = (initially(degree(H, Qk), D) :-
+                        Body, ( Seen == Qk -> D = 1 ; D = 0 ))
+            ;   C = (initially(belief(H), Seen) :-
+                        Body,
+                        qgolog_graded_seen(Id, H, Seen, Src, _, _))
+            ;   model_initial_clause(Model, Id, H, Seen, Body, Src, C)
+            ),
+            Items).
+generated(graded_goal(_, _), Body, _, Src, []) :-
+    !,
+    fact_only(Body, Src).
+
+model_initial_clause(paper(_), Id, H, Seen, Body, _, C) :-
+    C = (initially(belief_position(H), P) :-
+            Body,
+            qgolog_graded_scale(Id, G, _, Names),
+            nth0(J, Names, Seen),
+            P is G*J).
+model_initial_clause(interval, Id, H, Seen, Body, Src, C) :-
+    interval_initial_clauses(Id, H, Seen, Body, Src, Cs),
+    member(C, Cs).
+model_initial_clause(probability(_), Id, H, Seen, Body, Src, C) :-
+    probability_initial_clauses(Id, H, Seen, Body, Src, Cs),
+    member(C, Cs).
+
+effect_items(interval, Id, Scale, A, H, K, Cond, Src, Items) :-
+    !,
+    interval_effect_clauses(Id, Scale, A, H, K, Cond, Cs),
+    src_items(Cs, Src, Items).
+effect_items(probability(_), Id, Scale, A, H, K, Cond, Src, Items) :-
+    !,
+    probability_effect_clauses(Id, Scale, A, H, K, Cond, Cs),
+    src_items(Cs, Src, Items).
+effect_items(paper(G), _, Scale, A, H, K, Cond, Src, Items) :-
     scale_quality_names(Scale, Names),
     length(Names, N),
     Top is N - 1,
@@ -266,26 +447,9 @@ generated(graded_effect(A, H, K0, Cond), Body, Qs, Src, Items) :-
             nth0(I, Names, Qk),
             Mains),
     append([[Position], Laws, Mains], Items).
-generated(graded_initially(H, Seen), Body, Qs, Src, Items) :-
-    !,
-    quantity_of(Qs, H, Src, Q),
-    Q = q(Id, _, _, _, _, _),
-    scale_names(Q, Names),
-    findall(item(C, Src),
-            (   member(Qk, Names),
-                C = (initially(degree(H, Qk), D) :-
-                        Body, ( Seen == Qk -> D = 1 ; D = 0 ))
-            ;   C = (initially(belief(H), Seen) :- Body)
-            ;   C = (initially(belief_position(H), P) :-
-                        Body,
-                        qgolog_graded_scale(Id, G, _, Names),
-                        nth0(J, Names, Seen),
-                        P is G*J)
-            ),
-            Items).
-generated(graded_goal(_, _), Body, _, Src, []) :-
-    !,
-    fact_only(Body, Src).
+
+src_items(Cs, Src, Items) :-
+    findall(item(C, Src), member(C, Cs), Items).
 
 fact_only(Body, Src) :-
     (   Body == true
@@ -313,12 +477,11 @@ goal_clauses(Qs, Graded, Plain0, Plain, Items) :-
     ;   Src0 = none
     ),
     findall(R, member(R-_, Pairs), Rs),
-    findall(g(Id, belief_position(H), J),
+    findall(GT,
             ( member(item(graded_goal(H, Q), S), GoalItems),
               quantity_of(Qs, H, S, QD),
-              QD = q(Id, _, _, Scale, _, _),
-              scale_quality_names(Scale, Names),
-              nth0(J, Names, Q)
+              QD = q(_, _, _, Scale, Model, _),
+              goal_term(Model, Scale, H, Q, GT)
             ),
             Gs),
     effect_maxima(Graded, Down, Up),
@@ -327,6 +490,28 @@ goal_clauses(Qs, Graded, Plain0, Plain, Items) :-
     ->  Items = []
     ;   Items = [item(proc(graded_goals, and(Rs)), Src0)]
     ).
+
+%   goal_term(+Model, +Scale, +H, +Q, -Term): what the bound needs of
+%   the goal that H reach Q.  g(A, B, Lo, Hi): A must come down to Hi
+%   and B up to Lo (paper: the belief position, whose degree of Q is
+%   above 0.5 in Lo..Hi; interval: the highest and lowest possible
+%   count); d(Dist, Lo, Hi, Whole): the support of the distribution must
+%   lie in Lo..Hi (Whole = 1) or meet it.
+
+goal_term(paper(G), Scale, H, Q, g(P, P, Lo, Hi)) :-
+    P = belief_position(H),
+    scale_quality_names(Scale, Names),
+    nth0(J, Names, Q),
+    length(Names, N),
+    Top is N - 1,
+    Lo is max(0, G*J - (G-1)//2),
+    Hi is min(G*Top, G*J + (G-1)//2).
+goal_term(interval, Scale, H, Q, T) :-
+    scale_quality_interval(Scale, Q, Lo, Hi),
+    interval_goal_term(H, Lo, Hi, T).
+goal_term(probability(C), Scale, H, Q, T) :-
+    scale_quality_interval(Scale, Q, Lo, Hi),
+    probability_goal_term(H, Lo, Hi, C, T).
 
 %   The most an action lowers (raises) the graded quantities together.
 
@@ -370,9 +555,12 @@ bound_term(Gs, Down, Up, N^graded_steps_needed(N1),
                  *******************************/
 
 %   Static predicates added to every graded domain: the bound of
-%   shortest/2, called with the belief_position fluents replaced by their
-%   values.
+%   shortest/2, called with the fluents of its goal terms (goal_term/5)
+%   replaced by their values; and those of qgolog_qbelief_graded_exact.
 
+helper_clause(C) :-
+    exact_helper_clauses(Cs),
+    member(C, Cs).
 helper_clause(C) :-
     member(C,
       [ (qgolog_graded_needed(Gs, Down, Up, N) :-
@@ -381,13 +569,19 @@ helper_clause(C) :-
              qgolog_graded_ratio(U, Up, NU),
              N is max(ND, NU)),
         qgolog_graded_need([], D, D, U, U),
-        (qgolog_graded_need([g(Id, P, J)|Gs], D0, D, U0, U) :-
-             qgolog_graded_scale(Id, G, Top, _),
-             Low is max(0, G*J - (G-1)//2),
-             High is min(G*Top, G*J + (G-1)//2),
-             D1 is D0 + max(0, P - High),
-             U1 is U0 + max(0, Low - P),
+        (qgolog_graded_need([G|Gs], D0, D, U0, U) :-
+             qgolog_graded_goal_span(G, A, B, Lo, Hi),
+             D1 is D0 + max(0, A - Hi),
+             U1 is U0 + max(0, Lo - B),
              qgolog_graded_need(Gs, D1, D, U1, U)),
+        qgolog_graded_goal_span(g(A, B, Lo, Hi), A, B, Lo, Hi),
+        (qgolog_graded_goal_span(d(Dist, Lo, Hi, Whole), A, B, Lo, Hi) :-
+             Dist = [Min-_|_],
+             last(Dist, Max-_),
+             (   Whole =:= 1
+             ->  A = Max, B = Min
+             ;   A = Min, B = Max
+             )),
         (qgolog_graded_ratio(Need, Per, N) :-
              (   Need =:= 0 -> N = 0
              ;   Per =:= 0 -> N = 1000000
@@ -419,5 +613,13 @@ prolog:message(error(qgolog(graded_bad_effect(K)), _)) -->
     [ 'the effect size ~p of a graded_effect must be an integer.'-[K] ].
 prolog:message(error(qgolog(graded_rule), _)) -->
     [ 'graded_effect and graded_goal declarations must be facts (put a condition in graded_effect/4).' ].
+prolog:message(error(qgolog(graded_twice(Name)), _)) -->
+    [ 'a domain declares ~w once (this is the second).'-[Name] ].
+prolog:message(error(qgolog(graded_bad_confidence(C)), _)) -->
+    [ 'the confidence ~p of graded_confidence must be a number above 0 and at most 1.'-[C] ].
+prolog:message(error(qgolog(graded_above_quality), _)) -->
+    [ 'the exact models name the counts above the top of a scale `above`, so no quality may be called above.' ].
+prolog:message(error(qgolog(graded_initially_var), _)) -->
+    [ 'the head of a graded_initially rule must name its quantity, e.g. graded_initially(height(C), Q) :- ...' ].
 prolog:message(error(qgolog(graded_no_quantity), _)) -->
     [ 'graded declarations need a graded(Quantity, scale(...)) declaration.' ].
