@@ -8,6 +8,7 @@
     qgolog run domains/counter.pl
     qgolog run FILE [--proc P] [--vanilla] [--sensing F] [--exog F]
     qgolog run FILE --offline [--max-depth N] [--max-nodes N]
+    qgolog run FILE --trace [--model paper|interval|probability]
 
 By default the procedure (main) runs online, as IndiGolog's main
 interpreter runs it (qgolog_golog_interpreter): one transition at a time,
@@ -15,7 +16,11 @@ committed, final checked before each step; `--vanilla` is
 indigolog_plain.pl's order.  Each executed action is printed on a line of
 its own with write/1, as IndiGolog prints it.  `--offline` searches the
 whole program first (breadth-first, the shortest execution) and prints
-it.
+it.  `--trace` prints, after the actions, the state after every step:
+for a graded domain the belief table of every graded quantity
+(qgolog_cli_graded_trace), else the fluents each step changed; with
+`--format json` as the key `trace`.  `--model M` loads a graded domain
+with the belief model M whatever its graded_model/1 says.
 
 Exit status: 0 when the program ended; 1 when it cannot go on
 ("no execution" on stderr, after the actions executed), when it aborted
@@ -32,7 +37,9 @@ without acting), with one sentence on stderr.
 :- use_module(library(readutil)).
 :- use_module(library(http/json)).
 :- use_module(library(qgolog/golog/domain)).
-:- use_module(library(qgolog/qbelief/graded), []).   % graded declarations (hook)
+:- use_module(library(qgolog/qbelief/graded), [with_graded_model/2]).   % graded declarations (hook)
+:- use_module(library(qgolog/qbelief/graded_beliefs), [graded_quantities/2]).
+:- use_module(library(qgolog/cli/graded_trace)).
 :- use_module(library(qgolog/golog/state)).
 :- use_module(library(qgolog/golog/search)).
 :- use_module(library(qgolog/golog/trans)).
@@ -54,8 +61,10 @@ opt_type(max_depth,      max_depth,      nonneg).
 opt_type(max_nodes,      max_nodes,      between(1, inf)).
 opt_type(max_steps,      max_steps,      nonneg).
 opt_type(seed,           seed,           nonneg).
+opt_type(trace,          trace,          boolean).
+opt_type(model,          model,          oneof([paper, interval, probability])).
 
-opt_help(help(usage), " run DOMAIN_FILE [--proc NAME] [--vanilla] [--sensing FILE] [--exog FILE] [--device CMD] [--offline] [--format text|json] [--max-nodes N] [--max-steps N] [--max-depth N] [--seed N]").
+opt_help(help(usage), " run DOMAIN_FILE [--proc NAME] [--vanilla] [--sensing FILE] [--exog FILE] [--device CMD] [--offline] [--format text|json] [--max-nodes N] [--max-steps N] [--max-depth N] [--seed N] [--trace] [--model M]").
 opt_help(proc,           "The procedure to run (default main); may have arguments, e.g. 'reach(7)'").
 opt_help(format,         "Output format: text (one action per line, default) or json").
 opt_help(vanilla,        "IndiGolog's plain interpreter (indigolog_plain.pl): a step is preferred to ending").
@@ -68,6 +77,8 @@ opt_help(max_depth,      "With --offline: longest execution to look for, in acti
 opt_help(max_nodes,      "Most configurations one search may expand (default 1000000)").
 opt_help(max_steps,      "Most actions an online run may do (default 100000)").
 opt_help(seed,           "Seed of the random choices (rndet, rconc, rpi; default 1)").
+opt_help(trace,          "After the run, the state after every step: for a graded domain the belief table of each graded quantity (docs/GRADED.md), else the fluents that changed").
+opt_help(model,          "Belief model of a graded domain: paper, interval or probability (overrides its graded_model/1)").
 
 %!  cmd_run(+Argv:list(atom)) is det.
 %
@@ -90,11 +101,22 @@ cmd_run(Argv) :-
     option(format(Format), Options, text),
     option(seed(Seed), Options, 1),
     set_random(seed(Seed)),
-    domain_load(File, Domain),
+    (   option(model(Model), Options)
+    ->  with_graded_model(Model, domain_load(File, Domain)),
+        graded_quantities(Domain, Qs),
+        (   Qs == []
+        ->  format(string(Msg), "--model applies to graded domains, and ~w declares no graded quantity.", [File]),
+            cli_fail(Msg)
+        ;   true
+        )
+    ;   domain_load(File, Domain)
+    ),
     procedure_call(Domain, ProcText, Call),
+    option(trace(Trace), Options, false),
+    How = how(Format, Trace, Domain),
     (   option(offline(true), Options)
-    ->  offline_run(Domain, Call, Options, Format)
-    ;   online_run(Domain, Call, Options, Format)
+    ->  offline_run(Domain, Call, Options, How)
+    ;   online_run(Domain, Call, Options, How)
     ).
 
 %   --offline searches with QGolog's own order and executes nothing, so
@@ -121,25 +143,26 @@ flags_compatible(Options) :-
                  *            OFFLINE           *
                  *******************************/
 
-offline_run(Domain, Call, Options, Format) :-
+offline_run(Domain, Call, Options, How) :-
     option(max_nodes(MaxNodes), Options, 1000000),
     (   option(max_depth(D), Options)
     ->  Depth = [max_depth(D)]
     ;   Depth = []
     ),
     search_program(Domain, Call, [max_nodes(MaxNodes)|Depth], Result),
-    offline_report(Result, Format).
+    offline_report(Result, How).
 
-offline_report(found(Actions, State, _), Format) :-
-    report(Format, Actions, [], final, State).
-offline_report(no_execution(_), Format) :-
+offline_report(found(Actions, State, _), How) :-
+    findall(action(A), member(A, Actions), Events),
+    report(How, Actions, Events, final, State).
+offline_report(no_execution(_), how(Format, _, _)) :-
     (   Format == json
     ->  json_report([], [], stuck, none)
     ;   true
     ),
     format(user_error, "no execution~n", []),
     throw(qgolog_exit(1)).
-offline_report(bound_reached(Stats), Format) :-
+offline_report(bound_reached(Stats), how(Format, _, _)) :-
     (   Format == json
     ->  json_report([], [], bound, none)
     ;   true
@@ -154,7 +177,7 @@ offline_report(bound_reached(Stats), Format) :-
                  *            ONLINE            *
                  *******************************/
 
-online_run(Domain, Call, Options, Format) :-
+online_run(Domain, Call, Options, How) :-
     (   option(vanilla(true), Options)
     ->  Sem = vanilla
     ;   Sem = main
@@ -183,15 +206,27 @@ online_run(Domain, Call, Options, Format) :-
     Run = run(Events, Ending, Sit),
     run_actions(Run, Actions),
     situation_state(Sit, State),
-    report(Format, Actions, Events, Ending, State).
+    report(How, Actions, Events, Ending, State).
 
-%   report(+Format, +Actions, +Events, +Ending, +State)
-report(text, Actions, _, Ending, _) :-
+%   report(+how(Format, Trace, Domain), +Actions, +Events, +Ending, +State)
+report(how(text, Trace, Domain), Actions, Events, Ending, _) :-
     forall(member(A, Actions), ( write(A), nl )),
+    (   Trace == true
+    ->  trace_steps(Domain, Events, Steps),
+        nl,
+        trace_text(Domain, Steps, current_output)
+    ;   true
+    ),
     flush_output,
     ending_status(Ending).
-report(json, Actions, Events, Ending, State) :-
-    json_report(Actions, Events, Ending, State),
+report(how(json, Trace, Domain), Actions, Events, Ending, State) :-
+    (   Trace == true
+    ->  trace_steps(Domain, Events, Steps),
+        trace_json(Domain, Steps, TraceJ),
+        Extra = _{trace:TraceJ}
+    ;   Extra = _{}
+    ),
+    json_report(Actions, Events, Ending, State, Extra),
     ending_status(Ending).
 
 ending_status(final) :- !.
@@ -212,6 +247,9 @@ ending_status(error(E)) :-
     ).
 
 json_report(Actions, Events, Ending, State) :-
+    json_report(Actions, Events, Ending, State, _{}).
+
+json_report(Actions, Events, Ending, State, Extra0) :-
     maplist([A, S]>>format(string(S), "~w", [A]), Actions, Strings),
     maplist(json_event, Events, JEvents),
     ending_name(Ending, Name, Extra),
@@ -222,7 +260,8 @@ json_report(Actions, Events, Ending, State) :-
         dict_pairs(Final, _, JPairs)
     ),
     Dict0 = _{actions:Strings, events:JEvents, final:Final, ended:Name},
-    put_dict(Extra, Dict0, Dict),
+    put_dict(Extra, Dict0, Dict1),
+    put_dict(Extra0, Dict1, Dict),
     json_write_dict(current_output, Dict, [width(0)]),
     nl.
 
