@@ -328,8 +328,12 @@ quality_use(graded_initially(H, Q), H, Q).
 quantity_clauses(Qs, Items) :-
     maplist(one_quantity, Qs, Items0),
     append(Items0, Items1),
-    Qs = [q(_, _, _, _, _, Src)|_],
-    findall(item(C, Src), helper_clause(C), Helpers),
+    Qs = [q(_, _, _, _, Model, Src)|_],
+    (   Model = paper(_)
+    ->  Which = paper
+    ;   Which = exact
+    ),
+    findall(item(C, Src), helper_clause(Which, C), Helpers),
     append(Items1, Helpers, Items).
 
 one_quantity(q(Id, H, B, Scale, Model, Src), Items) :-
@@ -391,8 +395,43 @@ generated(graded_initially(H, Seen), Body, Qs, Src, Items) :-
     ;   true
     ),
     quantity_of(Qs, H, Src, Q),
-    Q = q(Id, _, _, _, Model, _),
+    Q = q(Id, _, _, Scale, Model, _),
     scale_names(Q, Names),
+    (   Body == true, ground(H), atom(Seen)
+    ->  initial_facts(Model, Scale, H, Seen, Facts),
+        src_items(Facts, Src, Items)
+    ;   initial_rules(Model, Id, Names, H, Seen, Body, Src, Items)
+    ).
+generated(graded_goal(_, _), Body, _, Src, []) :-
+    !,
+    fact_only(Body, Src).
+
+%   A ground graded_initially fact (its quality checked by check_names/2)
+%   gives initial facts; a rule gives rules, which check the quality
+%   their body gives when the domain is loaded.
+
+initial_facts(Model, Scale, H, Seen, Facts) :-
+    scale_quality_names(Scale, Names),
+    findall(F,
+            (   member(Qk, Names),
+                ( Seen == Qk -> D = 1 ; D = 0 ),
+                F = initially(degree(H, Qk), D)
+            ;   F = initially(belief(H), Seen)
+            ;   model_initial_fact(Model, Scale, H, Seen, F)
+            ),
+            Facts).
+
+model_initial_fact(paper(G), Scale, H, Seen, initially(belief_position(H), P)) :-
+    scale_quality_index(Scale, Seen, J),
+    P is G*J.
+model_initial_fact(interval, Scale, H, Seen, F) :-
+    interval_initial_facts(Scale, H, Seen, Fs),
+    member(F, Fs).
+model_initial_fact(probability(_), Scale, H, Seen, F) :-
+    probability_initial_facts(Scale, H, Seen, Fs),
+    member(F, Fs).
+
+initial_rules(Model, Id, Names, H, Seen, Body, Src, Items) :-
     findall(item(C, Src),
             (   member(Qk, Names),
                 C = (initially(degree(H, Qk), D) :-
@@ -403,9 +442,6 @@ generated(graded_initially(H, Seen), Body, Qs, Src, Items) :-
             ;   model_initial_clause(Model, Id, H, Seen, Body, Src, C)
             ),
             Items).
-generated(graded_goal(_, _), Body, _, Src, []) :-
-    !,
-    fact_only(Body, Src).
 
 model_initial_clause(paper(_), Id, H, Seen, Body, _, C) :-
     C = (initially(belief_position(H), P) :-
@@ -558,10 +594,20 @@ bound_term(Gs, Down, Up, N^graded_steps_needed(N1),
 %   shortest/2, called with the fluents of its goal terms (goal_term/5)
 %   replaced by their values; and those of qgolog_qbelief_graded_exact.
 
-helper_clause(C) :-
+helper_clause(exact, C) :-
     exact_helper_clauses(Cs),
     member(C, Cs).
-helper_clause(C) :-
+helper_clause(paper, C) :-
+    exact_helper_clauses(Cs),
+    member(C, Cs),
+    C = (H :- _),
+    functor(H, N, _),
+    memberchk(N, [qgolog_graded_seen, qgolog_graded_names]).
+helper_clause(paper, C) :-
+    exact_helper_clauses(Cs),
+    member(C, Cs),
+    C = qgolog_graded_names(_, _).
+helper_clause(_, C) :-
     member(C,
       [ (qgolog_graded_needed(Gs, Down, Up, N) :-
              qgolog_graded_need(Gs, 0, D, 0, U),

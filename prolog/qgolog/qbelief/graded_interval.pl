@@ -2,6 +2,7 @@
           [ interval_quantity_clauses/3, % +H, +Body, -Clauses
             interval_effect_clauses/7,  % +Id, +Scale, +A, +H, +K, +Cond, -Clauses
             interval_initial_clauses/6, % +Id, +H, +Seen, +Body, +Src, -Clauses
+            interval_initial_facts/4,   % +Scale, +H, +Seen, -Facts
             interval_goal_term/4        % +H, +Lo, +Hi, -Term
           ]).
 
@@ -32,6 +33,7 @@ inside Q (its degree is 1): the robot is certain.
 */
 
 :- use_module(library(lists)).
+:- use_module(library(qgolog/qbelief/scale)).
 :- use_module(library(qgolog/qbelief/graded_exact)).
 
 %!  interval_quantity_clauses(+H, +Body, -Clauses:list) is det.
@@ -90,6 +92,16 @@ interval_initial_clauses(Id, H, Seen, Body, Src, Clauses) :-
             ;   C = (initially(degree_above(H), 0) :- Body)
             ),
             Clauses).
+
+%!  interval_initial_facts(+Scale, +H, +Seen, -Facts:list) is det.
+%
+%   The same for a ground `graded_initially(H, Seen)` fact: initial
+%   values as facts.
+
+interval_initial_facts(Scale, H, Seen, [ initially(belief_low(H), Lo),
+                                         initially(belief_high(H), Hi),
+                                         initially(degree_above(H), 0) ]) :-
+    scale_quality_interval(Scale, Seen, Lo, Hi).
 
 %!  interval_goal_term(+H, +Lo, +Hi, -Term) is det.
 %

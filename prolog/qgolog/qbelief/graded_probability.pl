@@ -2,6 +2,7 @@
           [ probability_quantity_clauses/4, % +H, +Body, +Confidence, -Clauses
             probability_effect_clauses/7, % +Id, +Scale, +A, +H, +K, +Cond, -Clauses
             probability_initial_clauses/6, % +Id, +H, +Seen, +Body, +Src, -Clauses
+            probability_initial_facts/4, % +Scale, +H, +Seen, -Facts
             probability_goal_term/5     % +H, +Lo, +Hi, +Confidence, -Term
           ]).
 
@@ -34,6 +35,8 @@ robot is certain, as in the interval model).
 */
 
 :- use_module(library(lists)).
+:- use_module(library(qgolog/qbelief/scale)).
+:- use_module(library(qgolog/qbelief/probability), [uniform_distribution/3]).
 
 %!  probability_quantity_clauses(+H, +Body, +Confidence, -Clauses:list) is det.
 %
@@ -85,6 +88,16 @@ probability_initial_clauses(Id, H, Seen, Body, Src, Clauses) :-
             ;   C = (initially(degree_above(H), 0) :- Body)
             ),
             Clauses).
+
+%!  probability_initial_facts(+Scale, +H, +Seen, -Facts:list) is det.
+%
+%   The same for a ground `graded_initially(H, Seen)` fact: initial
+%   values as facts.
+
+probability_initial_facts(Scale, H, Seen, [ initially(belief_distribution(H), Dist),
+                                            initially(degree_above(H), 0) ]) :-
+    scale_quality_interval(Scale, Seen, Lo, Hi),
+    uniform_distribution(Lo, Hi, Dist).
 
 %!  probability_goal_term(+H, +Lo, +Hi, +Confidence, -Term) is det.
 %
