@@ -6,8 +6,8 @@
 /** <module> Graded quantities declared in a domain file
 
 A domain file may declare hidden integer quantities that the agent sees
-only through the qualities of a scale, and get the belief fluents of the
-paper's triangular model generated (docs/GRADED.md):
+only through the qualities of a scale, and get belief fluents generated
+(docs/GRADED.md):
 
     graded(height(C), scale(paper)) :- col(C).
     graded_effect(move(X,_), height(X), -1).
@@ -15,43 +15,31 @@ paper's triangular model generated (docs/GRADED.md):
     graded_effect(A, Q, K, Cond).            % only where Cond holds
     graded_initially(height(1), medium).     % seen so at the start
     graded_goal(height(1), small).
+    graded_model(interval).                  % paper (default), interval, probability
+    graded_confidence(9r10).                 % probability: believed/reached at >= C (default 1)
 
 A scale is `scale(paper)`, `scale(file(Path))` (JSON, relative to the
 domain file) or `scale([q(zero,0,0), q(small,1,3), ...])`; the paper
 model needs a zero quality {0} and then equal widths G.  For each
-declared quantity H the generator writes
+declared quantity H this module parses and checks the declarations and
+writes, for every model,
 
     prim_fluent(degree(H, Q))   one per quality Q of its scale
     prim_fluent(belief(H))      the main belief
-    prim_fluent(belief_position(H))   the position P below
-    causal_val/4 laws           for every graded_effect/3,4
     initially/2                 from graded_initially/2
-    proc(believed(H, Q), belief(H) = Q)
-    proc(reached(H, Q), degree(H, Q) > 0.5)
     proc(graded_goals, ...)     every graded_goal/2 reached
-
-and replaces `N^graded_steps_needed(N)` in procedures by a lower bound on
-the actions still needed, for shortest/2.  The laws are the paper's: the
-belief sits at a position P in steps of 1/G (G*j for a quantity seen as
-the j-th quality); an effect of K moves P by K, saturating at 0 and at the
-top prototype; degrees are d_k = max(0, 1 - |P - G*k| / G) (exact
-rationals); the main belief is the quality of largest degree, on a tie
-(0.5 / 0.5) its previous value: the law for `belief(H) = Qk` fires when
-2*|P - G*k| < G.
-
-The model is chosen per domain with `graded_model(Model)` (paper, the
-default; interval; probability) and, for probability, the confidence of
-believed/2 and reached/2 with `graded_confidence(C)` (default 1);
-with_graded_model/2 overrides the file's choice while a domain is
-loaded (`qgolog run --model M`).  The exact models' laws are written by
-qgolog_qbelief_graded_interval and qgolog_qbelief_graded_probability.
-Every model also gets the static facts
-
     qgolog_graded_quantity(H, Model, Names) :- Body.
     qgolog_graded_qualities(Id, [q(Name, Lo, Hi), ...], Top).
 
-that front ends read (qgolog_qbelief_graded_beliefs) to show the
-beliefs of any graded domain.
+(the last two for front ends: qgolog_qbelief_graded_beliefs), and
+replaces `N^graded_steps_needed(N)` in procedures by a lower bound on
+the actions still needed, for shortest/2.  The model's own fluents, its
+causal laws for every graded_effect/3,4, `believed/2` and `reached/2`
+are written by qgolog_qbelief_graded_paper (the paper's triangular
+laws), qgolog_qbelief_graded_interval and
+qgolog_qbelief_graded_probability (the exact models).
+with_graded_model/2 overrides the file's model while domains are loaded
+(`qgolog run --model M`).
 
 This module registers the hook qgolog_golog_domain:domain_items_expansion/2,
 so loading it is enough for every domain loader to accept the
@@ -62,8 +50,10 @@ declarations.
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(qgolog/qbelief/scale)).
-:- use_module(library(qgolog/qbelief/model), [model_check/1]).
+:- reexport(library(qgolog/qbelief/graded_choice), [with_graded_model/2]).
+:- use_module(library(qgolog/qbelief/graded_choice), [graded_model_choice/3]).
 :- use_module(library(qgolog/qbelief/graded_exact)).
+:- use_module(library(qgolog/qbelief/graded_paper)).
 :- use_module(library(qgolog/qbelief/graded_interval)).
 :- use_module(library(qgolog/qbelief/graded_probability)).
 :- use_module(library(qgolog/golog/domain), []).
@@ -73,24 +63,6 @@ declarations.
 
 qgolog_golog_domain:domain_items_expansion(Items0, Items) :-
     graded_items(Items0, Items).
-
-:- thread_local model_override/1.
-:- meta_predicate with_graded_model(+, 0).
-
-%!  with_graded_model(+Model:atom, :Goal) is semidet.
-%
-%   Call Goal once, the graded domains it loads using the belief model
-%   Model whatever their graded_model/1 says (the `--model` flag of
-%   `qgolog run`).  The choice is the calling thread's and ends with
-%   Goal.
-%
-%   @error qgolog(unknown_model(Model, Names)) unless Model is a model.
-
-with_graded_model(Model, Goal) :-
-    model_check(Model),
-    setup_call_cleanup(asserta(model_override(Model), Ref),
-                       once(Goal),
-                       erase(Ref)).
 
 %!  graded_items(+Items0:list, -Items:list) is semidet.
 %
@@ -142,56 +114,13 @@ model_decl(Item) :-
     ;   decl_item(graded_confidence, Item)
     ).
 
-%   domain_model(+Graded, -Model): paper(_), interval or probability(C),
-%   from the override, else the file's graded_model/1 (paper by
-%   default); the granularity of paper(G) is bound per quantity.
+%   domain_model(+Graded, -Model): the model of the domain
+%   (qgolog_qbelief_graded_choice).
 
 domain_model(Graded, Model) :-
     include(decl_item(graded_model), Graded, MItems),
     include(decl_item(graded_confidence), Graded, CItems),
-    maplist(fact_item, MItems),
-    maplist(fact_item, CItems),
-    single_decl(MItems, graded_model),
-    single_decl(CItems, graded_confidence),
-    (   MItems = [item(graded_model(M0), MSrc)|_]
-    ->  in_src(MSrc, model_check(M0))
-    ;   M0 = paper
-    ),
-    (   model_override(M1)
-    ->  Name = M1
-    ;   Name = M0
-    ),
-    (   CItems = [item(graded_confidence(C0), CSrc)|_]
-    ->  confidence_value(C0, CSrc, C)
-    ;   C = 1
-    ),
-    model_term(Name, C, Model).
-
-model_term(paper, _, paper(_)).
-model_term(interval, _, interval).
-model_term(probability, C, probability(C)).
-
-fact_item(item(T, Src)) :-
-    clause_body(T, B),
-    (   B == true
-    ->  true
-    ;   at(Src, graded_rule)
-    ).
-
-single_decl(Items, Name) :-
-    (   Items = [_, item(_, Src)|_]
-    ->  at(Src, graded_twice(Name))
-    ;   true
-    ).
-
-confidence_value(C0, Src, C) :-
-    (   number(C0), C0 > 0, C0 =< 1
-    ->  (   float(C0)
-        ->  C is rationalize(C0)
-        ;   C = C0
-        )
-    ;   at(Src, graded_bad_confidence(C0))
-    ).
+    graded_model_choice(MItems, CItems, Model).
 
 decl_item(N, item(T, _)) :-
     clause_head(T, H),
@@ -356,13 +285,8 @@ model_name(interval, interval).
 model_name(probability(C), probability(C)).
 
 model_quantity_clause(paper(G), Id, H, B, Names, C) :-
-    length(Names, N),
-    Top is N - 1,
-    (   C = (prim_fluent(belief_position(H)) :- B)
-    ;   C = qgolog_graded_scale(Id, G, Top, Names)
-    ;   C = proc(believed(H, Q1), belief(H) = Q1)
-    ;   C = proc(reached(H, Q2), degree(H, Q2) > 0.5)
-    ).
+    paper_quantity_clauses(G, Id, H, B, Names, Cs),
+    member(C, Cs).
 model_quantity_clause(interval, _, H, B, _, C) :-
     interval_quantity_clauses(H, B, Cs),
     member(C, Cs).
@@ -421,9 +345,9 @@ initial_facts(Model, Scale, H, Seen, Facts) :-
             ),
             Facts).
 
-model_initial_fact(paper(G), Scale, H, Seen, initially(belief_position(H), P)) :-
-    scale_quality_index(Scale, Seen, J),
-    P is G*J.
+model_initial_fact(paper(G), Scale, H, Seen, F) :-
+    paper_initial_facts(G, Scale, H, Seen, Fs),
+    member(F, Fs).
 model_initial_fact(interval, Scale, H, Seen, F) :-
     interval_initial_facts(Scale, H, Seen, Fs),
     member(F, Fs).
@@ -444,11 +368,8 @@ initial_rules(Model, Id, Names, H, Seen, Body, Src, Items) :-
             Items).
 
 model_initial_clause(paper(_), Id, H, Seen, Body, _, C) :-
-    C = (initially(belief_position(H), P) :-
-            Body,
-            qgolog_graded_scale(Id, G, _, Names),
-            nth0(J, Names, Seen),
-            P is G*J).
+    paper_initial_clauses(Id, H, Seen, Body, Cs),
+    member(C, Cs).
 model_initial_clause(interval, Id, H, Seen, Body, Src, C) :-
     interval_initial_clauses(Id, H, Seen, Body, Src, Cs),
     member(C, Cs).
@@ -465,24 +386,8 @@ effect_items(probability(_), Id, Scale, A, H, K, Cond, Src, Items) :-
     probability_effect_clauses(Id, Scale, A, H, K, Cond, Cs),
     src_items(Cs, Src, Items).
 effect_items(paper(G), _, Scale, A, H, K, Cond, Src, Items) :-
-    scale_quality_names(Scale, Names),
-    length(Names, N),
-    Top is N - 1,
-    GTop is G*Top,
-    P = max(0, min(GTop, belief_position(H) + K)),
-    Position = item(causal_val(A, belief_position(H), V0, and(Cond, V0 is P)),
-                    Src),
-    findall(item(causal_val(A, degree(H, Qk), V,
-                            and(Cond, V is max(0, G - abs(P - G*I)) rdiv G)),
-                 Src),
-            nth0(I, Names, Qk),
-            Laws),
-    findall(item(causal_val(A, belief(H), Qk,
-                            and(Cond, 2*abs(P - G*I) < G)),
-                 Src),
-            nth0(I, Names, Qk),
-            Mains),
-    append([[Position], Laws, Mains], Items).
+    paper_effect_clauses(G, Scale, A, H, K, Cond, Cs),
+    src_items(Cs, Src, Items).
 
 src_items(Cs, Src, Items) :-
     findall(item(C, Src), member(C, Cs), Items).
@@ -534,14 +439,8 @@ goal_clauses(Qs, Graded, Plain0, Plain, Items) :-
 %   count); d(Dist, Lo, Hi, Whole): the support of the distribution must
 %   lie in Lo..Hi (Whole = 1) or meet it.
 
-goal_term(paper(G), Scale, H, Q, g(P, P, Lo, Hi)) :-
-    P = belief_position(H),
-    scale_quality_names(Scale, Names),
-    nth0(J, Names, Q),
-    length(Names, N),
-    Top is N - 1,
-    Lo is max(0, G*J - (G-1)//2),
-    Hi is min(G*Top, G*J + (G-1)//2).
+goal_term(paper(G), Scale, H, Q, T) :-
+    paper_goal_term(G, Scale, H, Q, T).
 goal_term(interval, Scale, H, Q, T) :-
     scale_quality_interval(Scale, Q, Lo, Hi),
     interval_goal_term(H, Lo, Hi, T).
@@ -658,11 +557,7 @@ prolog:message(error(qgolog(graded_bad_quantity(H)), _)) -->
 prolog:message(error(qgolog(graded_bad_effect(K)), _)) -->
     [ 'the effect size ~p of a graded_effect must be an integer.'-[K] ].
 prolog:message(error(qgolog(graded_rule), _)) -->
-    [ 'graded_effect and graded_goal declarations must be facts (put a condition in graded_effect/4).' ].
-prolog:message(error(qgolog(graded_twice(Name)), _)) -->
-    [ 'a domain declares ~w once (this is the second).'-[Name] ].
-prolog:message(error(qgolog(graded_bad_confidence(C)), _)) -->
-    [ 'the confidence ~p of graded_confidence must be a number above 0 and at most 1.'-[C] ].
+    [ 'graded_effect, graded_goal, graded_model and graded_confidence declarations must be facts (put a condition in graded_effect/4).' ].
 prolog:message(error(qgolog(graded_above_quality), _)) -->
     [ 'the exact models name the counts above the top of a scale `above`, so no quality may be called above.' ].
 prolog:message(error(qgolog(graded_initially_var), _)) -->
