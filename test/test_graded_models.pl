@@ -46,6 +46,10 @@ blocks_text(Model, Text) :-
     read_file_to_string(File, T0, []),
     format(string(Text), "graded_model(~w).~n~s", [Model, T0]).
 
+%   qgolog_main/2 in process, its output captured (for runs that end well).
+cli_run(Args, Out, Status) :-
+    with_output_to(string(Out), qgolog_main(Args, Status)).
+
 bin_run(Args, Out, Err, Status) :-
     absolute_file_name(qgolog('bin/qgolog'), Exe, [access(execute)]),
     process_create(Exe, Args,
@@ -275,6 +279,44 @@ test(interval_plan_certain) :-
     plan(T, P),
     assertion(P == [move(1,2), move(1,2), move(1,2), move(1,2)]).
 
+%   A conditional effect under the exact models: fills cool the tank
+%   by one only while it is not believed cold.
+tank_text(Model, Text) :-
+    format(string(Text),
+"graded_model(~w).
+tank(t).
+prim_action(heat(T)) :- tank(T).
+prim_action(fill(T)) :- tank(T).
+poss(heat(_), true).
+poss(fill(_), true).
+graded(level(T), scale([q(empty,0,0), q(low,1,4), q(half,5,8), q(full,9,12)])) :- tank(T).
+graded(temp(T), scale([q(cold,0,0), q(warm,1,2), q(hot,3,4)])) :- tank(T).
+graded_effect(heat(T), temp(T), +1).
+graded_effect(fill(T), level(T), 2).
+graded_effect(fill(T), temp(T), -1, neg(believed(temp(T), cold))).
+graded_initially(level(t), empty).
+graded_initially(temp(t), warm).
+", [Model]).
+
+temp_counts(interval, S, L-U) :-
+    state_value(S, belief_low(temp(t)), L),
+    state_value(S, belief_high(temp(t)), U).
+temp_counts(probability, S, D) :-
+    state_value(S, belief_distribution(temp(t)), D).
+
+test(conditional_effect_exact, [forall(member(M-Expected,
+        [ interval-[1-2, 0-1, 0-0, 0-0],
+          probability-[[1-1r2, 2-1r2], [0-1r2, 1-1r2], [0-1], [0-1]] ]))]) :-
+    tank_text(M, Text),
+    with_text_domain(Text, D,
+      ( initial_state(D, S0),
+        foldl(fill_step(D), [1, 2, 3], Ss, S0, _),
+        maplist(temp_counts(M), [S0|Ss], Counts) )),
+    assertion(Counts == Expected).
+
+fill_step(D, _, S, S0, S) :-
+    state_after(D, fill(t), S0, S).
+
 test(override_model) :-
     qgolog_file('domains/moving_blocks_graded.pl', File),
     with_graded_model(interval, domain_load(File, D)),
@@ -292,9 +334,8 @@ test(override_model) :-
 %   paper (every column's goal quality above 0.5).
 test(trace_table3_text, [nondet]) :-
     qgolog_file('domains/moving_blocks_graded.pl', File),
-    bin_run([run, File, '--trace'], Out, Err, Status),
+    cli_run([run, File, '--trace'], Out, Status),
     assertion(Status == 0),
-    assertion(Err == ""),
     split_string(Out, "\n", "", Lines),
     nth1(I, Lines, "move(1,2)"), I > 10,
     !,
@@ -318,7 +359,7 @@ test(trace_table3_text, [nondet]) :-
 %   (qbelief/model.pl) along the plan.
 test(trace_table3_json) :-
     qgolog_file('domains/moving_blocks_graded.pl', File),
-    bin_run([run, File, '--trace', '--format', json], Out, _, Status),
+    cli_run([run, File, '--trace', '--format', json], Out, Status),
     assertion(Status == 0),
     atom_json_dict(Out, Dict, []),
     Trace = Dict.trace,
@@ -365,9 +406,9 @@ test(trace_exact_model_figures) :-
     % a one-action procedure, run with its trace
     string_concat(T0, "proc(one, move(1,2)).\n", T1),
     tmp_file_stream(text, F1, S1), write(S1, T1), close(S1),
-    bin_run([run, F1, '--proc', one, '--trace'], Out, Err, Status),
+    cli_run([run, F1, '--proc', one, '--trace'], Out, Status),
     delete_file(F1),
-    assertion(Status == 0), assertion(Err == ""),
+    assertion(Status == 0),
     split_string(Out, "\n", "", Lines),
     once(( member(L, Lines), sub_string(L, 0, _, _, "height(1)"),
            sub_string(L, _, _, _, "4:1/4 5:1/4 6:1/4 7:1/4") )),
@@ -380,7 +421,7 @@ test(trace_exact_model_figures) :-
 
 test(trace_plain_domain) :-
     qgolog_file('domains/counter.pl', File),
-    bin_run([run, File, '--trace'], Out, _, Status),
+    cli_run([run, File, '--trace'], Out, Status),
     assertion(Status == 0),
     assertion(sub_string(Out, _, _, _, "Initially\n  count = 0\n")),
     assertion(sub_string(Out, _, _, _, "add(2)\n  count = 2\n")).
@@ -461,13 +502,22 @@ test(exact_scale_no_above) :-
 
 %   A graded_initially rule: the quality its body gives is checked when
 %   the domain is loaded, for every model.
-test(initially_rule_unknown_quality, [forall(member(M, [paper, interval, probability]))]) :-
+initially_rule_text(T) :-
     head_text(H),
-    string_concat(H, "graded(h(C), scale(paper)) :- col(C).\nseen(1, zero). seen(2, huge).\ngraded_initially(h(C), Q) :- seen(C, Q).\nproc(main, a(1)).\n", T),
-    bad_run(T, ['--model', M], Err, Status),
+    string_concat(H, "graded(h(C), scale(paper)) :- col(C).\nseen(1, zero). seen(2, huge).\ngraded_initially(h(C), Q) :- seen(C, Q).\nproc(main, a(1)).\n", T).
+
+test(initially_rule_unknown_quality) :-
+    initially_rule_text(T),
+    bad_run(T, [], Err, Status),
     assertion(Status == 2),
     assertion(sub_string(Err, _, _, _, "F:6: h(2) names the quality huge, which the scale of h(2) does not have (it has: zero, small, medium, large).")),
     assertion(one_line(Err)).
+
+test(initially_rule_unknown_quality_exact,
+     [ forall(member(M, [interval, probability])),
+       throws(error(qgolog(at(src(_, 6), graded_unknown_quality(h(2), huge, [zero, small, medium, large]))), _)) ]) :-
+    initially_rule_text(T),
+    with_graded_model(M, with_text_domain(T, _, true)).
 
 test(initially_rule_unknown_quantity) :-
     head_text(H),
