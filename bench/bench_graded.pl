@@ -94,7 +94,11 @@ bench_load(Model, Shape) :-
                  *******************************/
 
 bench_run(Rel) :-
-    absolute_file_name(Rel, File, [access(read)]),
+    source_file(main, Me),
+    file_directory_name(Me, Dir),
+    directory_file_path(Dir, '..', Top),
+    directory_file_path(Top, Rel, File0),
+    absolute_file_name(File0, File, [access(read)]),
     numlist(1, 5, Is),
     maplist(run_once(File), Is, Ts),
     min_list(Ts, Best),

@@ -19,6 +19,7 @@ benchmark('bench_robust.pl',     "robust planner, 5 to 50 columns").
 benchmark('bench_experiment.pl', "experiment: plans per second").
 benchmark('bench_web_load.pl',   "web API under concurrent load").
 benchmark('bench_online.pl',     "online robot: decisions per second, sampled experiment").
+benchmark('bench_graded.pl',     "graded declarations: 100 quantities x 100 qualities, Table 3").
 
 main :-
     describe_machine,
