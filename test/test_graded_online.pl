@@ -139,6 +139,22 @@ test(sensing_two_quantities_one_action) :-
     refused_domain("graded_senses(look(T), h(T)). graded(w(T), scale(paper)) :- t(T). graded_senses(look(T), w(T)).",
                    "look(A) would sense both h(A) and w(A); a sensing action returns one quality").
 
+test(sensing_exact_model_refused) :-
+    refused_domain("graded_senses(look(T), h(T)). graded_model(interval).",
+                   "graded_senses is generated for the paper model only; this domain uses the interval model").
+
+%   The simulated world runs paper-model domains only: one sentence.
+test(world_exact_model_refused) :-
+    format(string(Text),
+           "t(1).~nprim_action(up(T)) :- t(T).~ngraded(h(T), scale(paper)) :- t(T).~ngraded_model(probability).~ngraded_effect(up(T), h(T), 1).~nposs(up(_), true).~nproc(main, [up(1)]).~n",
+           []),
+    tmp_file(exact, F0),
+    file_name_extension(F0, pl, File),
+    setup_call_cleanup(open(File, write, S), write(S, Text), close(S)),
+    call_cleanup(cli_run([online, '--domain', File], Status, _, Err), delete_file(File)),
+    assertion(Status == 2),
+    assertion(sub_string(Err, _, _, _, "The simulated world runs graded domains of the paper model only; this domain uses the probability model.")).
+
 :- end_tests(graded_sensing_errors).
 
 %   world(+Truth, +Options, -World, -Domain) inside with_tank.

@@ -51,7 +51,8 @@ declared to sense two quantities.
 %!  graded_sensing_items(+Quantities:list, +GradedItems:list, -Items:list) is det.
 %
 %   Quantities are the quantity declarations of qgolog_qbelief_graded
-%   (`q(Id, Head, Body, Scale, G, Src)`), GradedItems the graded
+%   (`q(Id, Head, Body, Scale, Model, Src)`, Model `paper(G)`,
+%   `interval` or `probability(C)`), GradedItems the graded
 %   declarations of the file (`item(Term, Src)`); Items the clauses
 %   generated for its graded_senses/2,3 declarations and the world's
 %   facts (module documentation).
@@ -109,7 +110,13 @@ sensor(Qs, item(T, Src), s(A, H, E, B, Q, Src)) :-
     ->  true
     ;   at(Src, graded_bad_sensing_action(A))
     ),
-    quantity_decl(Qs, H, Src, Q).
+    quantity_decl(Qs, H, Src, Q),
+    Q = q(_, _, _, _, Model, _),
+    (   Model = paper(_)
+    ->  true
+    ;   functor(Model, MName, _),
+        at(Src, graded_senses_model(MName))
+    ).
 
 %   A sensing action returns one quality: two declarations whose actions
 %   may be the same action must sense the same quantity.
@@ -145,7 +152,7 @@ quantity_decl(Qs, H, Src, Q) :-
     ;   at(Src, graded_undeclared(H))
     ).
 
-sensor_clauses(s(A, H, E, B, q(Id, H, QB, Scale, G, _), Src), Items) :-
+sensor_clauses(s(A, H, E, B, q(Id, H, QB, Scale, paper(G), _), Src), Items) :-
     get_dict(qualities, Scale, Qualities),
     Body = (B, QB),
     Sensed = [ (senses(A, seen(H)) :- Body),
@@ -190,8 +197,9 @@ seen_fluents(Qs, Ids, Items) :-
 
 world_quantities(Qs, Items) :-
     findall(Item,
-            ( member(q(Id, H, B, Scale, G, Src), Qs),
+            ( member(q(Id, H, B, Scale, Model, Src), Qs),
               get_dict(qualities, Scale, Qualities),
+              model_granularity(Model, G),
               (   Item = item((qgolog_graded_sim_quantity(H, Id) :- B), Src)
               ;   Item = item(qgolog_graded_sim_scale(Id, G, Qualities), Src)
               )
@@ -210,9 +218,19 @@ world_effect(item(T, Src), item(qgolog_graded_sim_effect(A, H, K, Cond), Src)) :
     ;   K = K0
     ).
 
+%   The world's scale fact carries the paper model's granularity; the
+%   exact models have none (the world then refuses to run, see
+%   qgolog_qbelief_graded_sim).
+model_granularity(paper(G), G) :-
+    !.
+model_granularity(Model, none(Name)) :-
+    functor(Model, Name, _).
+
 at(Src, What) :-
     throw(error(qgolog(at(Src, What)), _)).
 
+prolog:message(error(qgolog(graded_senses_model(M)), _)) -->
+    [ 'graded_senses is generated for the paper model only; this domain uses the ~w model (graded_model/1 or --model).'-[M] ].
 prolog:message(error(qgolog(graded_bad_sensing_noise(N)), _)) -->
     [ 'the sensor noise ~p of a graded_senses declaration must be noise(E) with E a number at least 0 and below 0.5.'-[N] ].
 prolog:message(error(qgolog(graded_two_sensed(A, H1, H2)), _)) -->

@@ -84,7 +84,9 @@ the facts the generator writes (qgolog_qbelief_graded_sensing).
 %   sensor's declared noise).
 %
 %   @error qgolog(graded_sim_no_quantity) if Domain declares no graded
-%   quantity; qgolog(graded_sim_unknown_quantity(H, Hs)) for a true
+%   quantity; qgolog(graded_sim_model(M)) if it uses an exact model M
+%   (the world simulates paper-model domains only);
+%   qgolog(graded_sim_unknown_quantity(H, Hs)) for a true
 %   value of a term that is none; qgolog(graded_sim_bad_count(H, N));
 %   qgolog(bad_slip(P)); qgolog(bad_noise(E)).
 
@@ -104,6 +106,10 @@ graded_world_initial(Domain, Options, world(Domain, Truth, State, Noise, Slip, X
     findall(H-Id, world_fact(Domain, qgolog_graded_sim_quantity(H, Id)), HIds),
     (   HIds == []
     ->  throw(error(qgolog(graded_sim_no_quantity), _))
+    ;   true
+    ),
+    (   world_fact(Domain, qgolog_graded_sim_scale(_, none(Model), _))
+    ->  throw(error(qgolog(graded_sim_model(Model)), _))
     ;   true
     ),
     pairs_keys(HIds, Hs),
@@ -390,6 +396,8 @@ json_plain(V, J) :-
 
 prolog:message(error(qgolog(bad_slip(Slip)), _)) -->
     [ 'Bad slip probability ~q: it must be a number at least 0 and below 1.'-[Slip] ].
+prolog:message(error(qgolog(graded_sim_model(M)), _)) -->
+    [ 'The simulated world runs graded domains of the paper model only; this domain uses the ~w model.'-[M] ].
 prolog:message(error(qgolog(graded_sim_no_quantity), _)) -->
     [ 'The domain declares no graded quantity, so there is nothing to simulate (declare one with graded/2).' ].
 prolog:message(error(qgolog(graded_sim_unknown_quantity(H, Hs)), _)) -->
