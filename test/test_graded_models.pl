@@ -25,6 +25,8 @@
 :- use_module(library(qgolog/qbelief/graded_beliefs)).
 :- use_module(library(qgolog/qbelief/scale)).
 :- use_module(library(qgolog/qbelief/model)).
+:- use_module(library(qgolog/qbelief/noise)).
+:- use_module(library(pairs)).
 :- use_module(library(qgolog/cli/qgolog)).
 :- use_module(tier).
 
@@ -141,6 +143,120 @@ test(interval_laws_equal_model) :-
 
 test(probability_laws_equal_model) :-
     models_walk(probability).
+
+%   Sensing (graded_senses/3) against model_observe/6: seeded random
+%   walks of moves and observations, the observed quality drawn from a
+%   count the model holds possible (so it is consistent); after each
+%   step every column's generated fluents equal the model's belief.
+sensing_text(Model, E, Text) :-
+    blocks_text(Model, T0),
+    format(string(Text),
+           "~s~nprim_action(observe(C)) :- col(C).~nposs(observe(_), true).~ngraded_senses(observe(C), height(C), noise(~q)).~n",
+           [T0, E]).
+
+possible_counts(interval, iv(L, U, _), Ns) :-
+    numlist(L, U, Ns).
+possible_counts(probability, pd(Dist, _), Ns) :-
+    pairs_keys(Dist, Ns).
+
+sensing_walk(_, _, _, _, _, _, 0) :- !.
+sensing_walk(Model, E, Scale, D, S0, Bs0, N) :-
+    random_between(1, 3, Kind),
+    (   Kind =:= 1
+    ->  random_between(1, 5, C),
+        nth1(C, Bs0, B0),
+        possible_counts(Model, B0, Ns),
+        random_member(Count, Ns),
+        U is random_float,
+        seen_quality_sample(Scale, E, Count, U, Q),
+        state_after(D, observe(C), S0, S1),
+        state_sensed(D, observe(C), Q, S1, S),
+        model_observe(Model, Scale, Q, E, B0, B),
+        set_nth1(C, Bs0, B, Bs),
+        state_value(S, seen(height(C)), Seen),
+        assertion(Seen == Q)
+    ;   findall(move(X,Y), action_possible(D, move(X,Y), S0), Moves),
+        random_member(move(X,Y), Moves),
+        state_after(D, move(X,Y), S0, S),
+        nth1(X, Bs0, BX0),
+        model_take(Model, Scale, BX0, BX1),
+        set_nth1(X, Bs0, BX1, Bs1),
+        nth1(Y, Bs1, BY0),
+        model_put(Model, Scale, BY0, BY1),
+        set_nth1(Y, Bs1, BY1, Bs)
+    ),
+    forall(nth1(I, Bs, B1), same_belief(Model, Scale, S, I, B1)),
+    N1 is N - 1,
+    sensing_walk(Model, E, Scale, D, S, Bs, N1).
+
+test(sensing_equals_model_observe,
+     [forall(( member(Model, [interval, probability]), member(E, [0, 1r10, 1r4]) ))]) :-
+    paper_scale(Scale),
+    sensing_text(Model, E, Text),
+    tier_cases(6, 30, Seeds),
+    with_text_domain(Text, D,
+      ( initial_state(D, S0),
+        maplist(initial_belief(Model, Scale),
+                [medium, small, zero, large, medium], Bs0),
+        forall(between(1, Seeds, Seed),
+               ( set_random(seed(Seed)),
+                 sensing_walk(Model, E, Scale, D, S0, Bs0, 30) )) )).
+
+%   Worked values.  Interval: column 4 seen large (9..12) gets two
+%   blocks (11..14); seen large again it keeps 11..14 (the top quality
+%   covers the counts above it: above 1/2); column 2 (small, 1..4)
+%   seen medium with noise 1/10 is 4..4 (only its border count can
+%   look medium).  Probability, noise 1/10: column 2 seen small after
+%   one put (2..5, 1/4 each): 4 looks small with probability 9/10
+%   (else medium), 5 with 1/10, so 2 and 3 get 1/3, 4 3/10, 5 1/30.
+test(sensing_worked_values) :-
+    sensing_text(interval, 1r10, TI),
+    with_text_domain(TI, D,
+      ( initial_state(D, S0),
+        state_after(D, move(1,4), S0, S1),
+        state_after(D, move(5,4), S1, S2),
+        state_sensed(D, observe(4), large, S2, S3),
+        state_sensed(D, observe(2), medium, S3, S4),
+        maplist(state_value(S3), [belief_low(height(4)), belief_high(height(4)),
+                                  degree(height(4), large), degree_above(height(4)),
+                                  belief(height(4))], V4),
+        maplist(state_value(S4), [belief_low(height(2)), belief_high(height(2)),
+                                  degree(height(2), small), belief(height(2))], V2) )),
+    assertion(V4 == [11, 14, 1r2, 1r2, large]),
+    assertion(V2 == [4, 4, 1, small]),
+    sensing_text(probability, 1r10, TP),
+    with_text_domain(TP, DP,
+      ( initial_state(DP, P0),
+        state_after(DP, move(1,2), P0, P1),
+        state_sensed(DP, observe(2), small, P1, P2),
+        maplist(state_value(P2), [belief_distribution(height(2)),
+                                  degree(height(2), small), degree(height(2), medium),
+                                  belief(height(2))], VP) )),
+    assertion(VP == [[2-1r3, 3-1r3, 4-3r10, 5-1r30], 29r30, 1r30, small]).
+
+%   An observation the belief holds impossible is an error, as for
+%   model_observe/6; an outcome that is no quality changes seen/1 only.
+test(sensing_inconsistent, [forall(member(Model, [interval, probability]))]) :-
+    paper_scale(Scale),
+    sensing_text(Model, 0, Text),
+    model_initial(Model, Scale, zero, [], B0),
+    catch(model_observe(Model, Scale, large, 0, B0, _), E0, true),
+    assertion(E0 = error(qgolog(inconsistent_observation(large, _)), _)),
+    with_text_domain(Text, D,
+      ( initial_state(D, S0),
+        catch(state_sensed(D, observe(3), large, S0, _), E, true),
+        state_sensed(D, observe(3), huge, S0, S1),
+        state_pairs(S0, P0),
+        state_pairs(S1, P1) )),
+    assertion(E = error(qgolog(graded_inconsistent_observation(height(3), large, "0..0")), _)),
+    message_text(E, Text1),
+    assertion(Text1 == "Seeing height(3) as large is impossible under the belief (counts 0..0): the sensor or the world contradicts the belief model."),
+    subtract(P1, P0, New),
+    assertion(New == [seen(height(3))-huge]).
+
+message_text(E, Text) :-
+    once(phrase(prolog:message(E), [Format-Args])),
+    format(string(Text), Format, Args).
 
 %   Effects of size 2, -3 on a scale without {0} and of unequal widths
 %   (refused by the paper model): equal to 2 puts / 3 takes of the model.

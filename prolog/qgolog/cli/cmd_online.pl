@@ -8,6 +8,7 @@
     qgolog online --initial 5,3,0,7,10 --goal L,Z,S,S,L --noise 0.1 --seed 7 --model probability
     qgolog online --scenario s.json --device 'python3 examples/device_sim.py --initial 5,3,0,7,10'
     qgolog online --domain domains/tank.pl --proc control --true 'level(tank)=2,temp(tank)=0' --seed 3
+    qgolog online --domain domains/tank.pl --proc control --model probability
 
 Exit status: 0 when the goal is reached (the robot is certain), 1 when
 the run stops otherwise (unreachable, step bound, uncertain), 2 for bad
@@ -55,7 +56,7 @@ opt_help(scenario,       "A scenario JSON file (flags given as well override it)
 opt_help(scale,          "A scale JSON file (default: the paper's zero/small/medium/large)").
 opt_help(noise,          "Observation noise E, 0 =< E < 0.5: at an interval border the neighbouring quality is seen with probability E (default 0)").
 opt_help(seed,           "Random seed of the simulated world's noisy sensor (default 1)").
-opt_help(model,          "Belief model: interval or probability (default: probability when --noise > 0, else interval)").
+opt_help(model,          "Belief model: interval or probability (default: probability when --noise > 0, else interval); with --domain: paper, interval or probability (overrides the domain's graded_model/1)").
 opt_help(confidence,     "Stop at the goal when every column is in its goal quality with at least this probability (default 0.99)").
 opt_help(max_steps,    "Most actions (moves and observations) to do (default 100)").
 opt_help(observe_cost, "Cost of one observation, in probability of success (default 0.05)").
@@ -131,18 +132,22 @@ domain_run(Options, File, Proc, DOptions) :-
     DOptions = [true(Given)|DOptions0].
 
 domain_key(K, File) :-
-    (   memberchk(K, [domain, proc, true, slip, noise, seed, max_steps, name, description])
+    (   memberchk(K, [domain, proc, true, slip, noise, seed, max_steps, model, name, description])
     ->  true
     ;   format(string(Msg), "Scenario ~w: unknown key \"~w\" for a domain run.", [File, K]),
         cli_fail(Msg)
     ).
 
 domain_option(Options, Base, O) :-
-    member(K, [slip, noise, seed, max_steps]),
-    Flag =.. [K, V],
+    member(K, [slip, noise, seed, max_steps, model]),
+    Flag =.. [K, V0],
     (   option(Flag, Options)
     ->  true
-    ;   get_dict(K, Base, V)
+    ;   get_dict(K, Base, V0)
+    ),
+    (   K == model, string(V0)
+    ->  atom_string(V, V0)
+    ;   V = V0
     ),
     O =.. [K, V].
 

@@ -31,6 +31,32 @@ any clause of the file, and need nothing of qbelief at run time):
         Seen is a quality of the scale of family Id (Lo..Hi its counts);
         else a located error naming the quantity and the qualities
 
+and, for sensing (qgolog_qbelief_graded_sensing), the observation of
+qgolog_qbelief_model:model_observe/6 with the border noise of
+qgolog_qbelief_noise:
+
+    qgolog_graded_seen_span(Id, Q, E, J, SLo, SHi)
+        Q is the J-th quality (from 0) of family Id, and SLo..SHi the
+        counts that can be seen as Q with noise E (SHi = -1: no top);
+        fails if Q is no quality of the scale
+    qgolog_graded_iv_seen(Id, H, J, SLo, SHi, L0, U0, L, U)
+        the interval L0..U0 (expressions) intersected with SLo..SHi
+    qgolog_graded_iv_seen_main(Id, J, L, U, Main)
+        the main belief of L..U after seeing the J-th quality (ties go
+        to it)
+    qgolog_graded_pd_seen(Id, H, J, E, Dist0, Dist)
+        Dist0 conditioned on seeing the J-th quality with noise E
+    qgolog_graded_pd_seen_main(Id, J, Dist, Main)
+        the main belief of Dist after seeing the J-th quality
+    qgolog_graded_likelihood(Qs, Top, E, J, N, P)
+        the probability of seeing the J-th quality of Qs from count N
+
+An observation that no possible count can give (the belief is
+contradicted: a sensor noisier than declared, an action that slipped or
+failed unnoticed) raises
+`qgolog(graded_inconsistent_observation(H, Q, Belief))`, as
+model_observe/6 raises qgolog(inconsistent_observation(Q, B)).
+
 They read the scale of family Id from the fact
 `qgolog_graded_qualities(Id, [q(Name, Lo, Hi), ...], Top)` that
 qgolog_qbelief_graded writes for every graded/2 declaration.
@@ -144,3 +170,102 @@ helper((qgolog_graded_seen(Id, H, Seen, Src, Lo, Hi) :-
 helper(qgolog_graded_names([], [])).
 helper((qgolog_graded_names([q(N, _, _)|Qs], [N|Ns]) :-
             qgolog_graded_names(Qs, Ns))).
+
+                 /*******************************
+                 *            SENSING           *
+                 *******************************/
+
+%   The quality to sense is found in the body of the generated senses/5
+%   clause (it is the sensing outcome), so its conditions hold only
+%   numbers and fluents: the counts that can be seen as the J-th quality
+%   are its interval, widened by one count at each border with a
+%   neighbour when E > 0, and unbounded upwards for the top quality
+%   (interval_observe/5 of qgolog_qbelief_interval).
+
+helper((qgolog_graded_seen_span(Id, Q, E, J, SLo, SHi) :-
+            atom(Q),
+            qgolog_graded_qualities(Id, Qs, Top),
+            nth0(J, Qs, q(Q, Lo, Hi)),
+            !,
+            (   E > 0, Lo > 0
+            ->  SLo is Lo - 1
+            ;   SLo = Lo
+            ),
+            (   Hi =:= Top
+            ->  SHi = -1
+            ;   E > 0
+            ->  SHi is Hi + 1
+            ;   SHi = Hi
+            ))).
+helper((qgolog_graded_iv_seen(Id, H, J, SLo, SHi, L0, U0, L, U) :-
+            L1 is L0,
+            U1 is U0,
+            L is max(L1, SLo),
+            (   SHi < 0
+            ->  U = U1
+            ;   U is min(U1, SHi)
+            ),
+            (   L =< U
+            ->  true
+            ;   qgolog_graded_qualities(Id, Qs, _),
+                nth0(J, Qs, q(Q, _, _)),
+                format(string(B), "~w..~w", [L1, U1]),
+                throw(error(qgolog(graded_inconsistent_observation(H, Q, B)), _))
+            ))).
+helper((qgolog_graded_iv_seen_main(Id, J, L, U, Main) :-
+            qgolog_graded_qualities(Id, Qs, _),
+            nth0(J, Qs, q(Q, _, _)),
+            qgolog_graded_iv_main(Id, L, U, Q, Main))).
+helper((qgolog_graded_pd_seen(Id, H, J, E, D0, D) :-
+            qgolog_graded_qualities(Id, Qs, Top),
+            qgolog_graded_pd_joint(D0, Qs, Top, E, J, D1, 0, Z),
+            (   Z > 0
+            ->  qgolog_graded_pd_scaled(D1, Z, D)
+            ;   nth0(J, Qs, q(Q, _, _)),
+                qgolog_graded_pd_support(D0, B),
+                throw(error(qgolog(graded_inconsistent_observation(H, Q, B)), _))
+            ))).
+helper(qgolog_graded_pd_joint([], _, _, _, _, [], Z, Z)).
+helper((qgolog_graded_pd_joint([N-P|Ps], Qs, Top, E, J, D, Z0, Z) :-
+            qgolog_graded_likelihood(Qs, Top, E, J, N, L),
+            (   L =:= 0
+            ->  D = D1,
+                Z1 = Z0
+            ;   PL is P * L,
+                D = [N-PL|D1],
+                Z1 is Z0 + PL
+            ),
+            qgolog_graded_pd_joint(Ps, Qs, Top, E, J, D1, Z1, Z))).
+helper(qgolog_graded_pd_scaled([], _, [])).
+helper((qgolog_graded_pd_scaled([N-P|Ps], Z, [N-Q|Qs]) :-
+            Q is P rdiv Z,
+            qgolog_graded_pd_scaled(Ps, Z, Qs))).
+helper((qgolog_graded_pd_support(D, B) :-
+            D = [Lo-_|_],
+            last(D, Hi-_),
+            format(string(B), "~w..~w", [Lo, Hi]))).
+helper((qgolog_graded_pd_seen_main(Id, J, D, Main) :-
+            qgolog_graded_qualities(Id, Qs, _),
+            nth0(J, Qs, q(Q, _, _)),
+            qgolog_graded_pd_main(Id, D, 0, Q, Main))).
+helper((qgolog_graded_likelihood(Qs, Top, E, J, N, P) :-
+            length(Qs, Len),
+            Last is Len - 1,
+            (   N > Top
+            ->  ( J =:= Last -> P = 1 ; P = 0 )
+            ;   nth0(K, Qs, q(_, Lo, Hi)),
+                N >= Lo,
+                N =< Hi
+            ->  (   J =:= K
+                ->  ( N =:= Lo, K > 0 -> PD = E ; PD = 0 ),
+                    ( N =:= Hi, K < Last -> PU = E ; PU = 0 ),
+                    P is 1 - PD - PU
+                ;   J =:= K - 1, N =:= Lo
+                ->  P = E
+                ;   J =:= K + 1, N =:= Hi
+                ->  P = E
+                ;   P = 0
+                )
+            ;   P = 0
+            ))).
+

@@ -3,7 +3,8 @@
             interval_effect_clauses/7,  % +Id, +Scale, +A, +H, +K, +Cond, -Clauses
             interval_initial_clauses/6, % +Id, +H, +Seen, +Body, +Src, -Clauses
             interval_initial_facts/4,   % +Scale, +H, +Seen, -Facts
-            interval_goal_term/4        % +H, +Lo, +Hi, -Term
+            interval_goal_term/4,       % +H, +Lo, +Hi, -Term
+            interval_sensing_clauses/7  % +Id, +Scale, +A, +H, +E, +Body, -Clauses
           ]).
 
 /** <module> The interval model of graded quantities: the counts still possible
@@ -27,6 +28,15 @@ interval_put/3 and interval_take/3.  The degree laws are plain
 arithmetic; the main belief calls qgolog_graded_iv_main/5 (written by
 qgolog_qbelief_graded_exact): the largest degree, ties keeping the
 previous main belief when tied, else the lowest tied quality.
+
+Sensing (`graded_senses(A, H, noise(E))`, qgolog_qbelief_graded_sensing)
+is the observation of qgolog_qbelief_interval (interval_observe/5):
+seeing Q keeps the possible counts that can be seen as Q -- Q's
+interval, widened by one count at each border with a neighbour when
+E > 0, unbounded upwards when Q is the top quality (counts above the
+top are seen as it) -- and the main belief goes to Q on a tie.  An
+observation no possible count can give is an error
+(qgolog(graded_inconsistent_observation(H, Q, Counts))).
 
 `believed(H, Q)` and `reached(H, Q)` hold when the whole interval lies
 inside Q (its degree is 1): the robot is certain.
@@ -110,3 +120,38 @@ interval_initial_facts(Scale, H, Seen, [ initially(belief_low(H), Lo),
 %   to Hi, its lowest up to Lo.
 
 interval_goal_term(H, Lo, Hi, g(belief_high(H), belief_low(H), Lo, Hi)).
+
+%!  interval_sensing_clauses(+Id, +Scale, +A, +H, +E, +Body, -Clauses:list) is det.
+%
+%   The senses/5 clauses of `graded_senses(A, H, noise(E))` for H of
+%   family Id on Scale, Body the conjunction of the declaration's and
+%   the quantity's bodies: one per belief fluent.  The clause body finds
+%   the sensed quality (the outcome; no clause applies to an outcome
+%   that is no quality of the scale), the condition computes the new
+%   interval L..U from the fluents (after the action's causal laws).
+
+interval_sensing_clauses(Id, Scale, A, H, E, Body, Clauses) :-
+    last(Scale.qualities, q(_, _, Top)),
+    Above is Top + 1,
+    Span = qgolog_graded_seen_span(Id, Q, E, J, SLo, SHi),
+    Seen = qgolog_graded_iv_seen(Id, H, J, SLo, SHi,
+                                 belief_low(H), belief_high(H), L, U),
+    findall(C,
+            (   (   F = belief_low(H),
+                    Cond = and(Seen, V = L)
+                ;   F = belief_high(H),
+                    Cond = and(Seen, V = U)
+                ;   member(q(N, Lo, Hi), Scale.qualities),
+                    F = degree(H, N),
+                    Cond = and(Seen, V is max(0, min(U, Hi) - max(L, Lo) + 1)
+                                          rdiv (U - L + 1))
+                ;   F = degree_above(H),
+                    Cond = and(Seen, V is max(0, U - max(L, Above) + 1)
+                                          rdiv (U - L + 1))
+                ;   F = belief(H),
+                    Cond = and(Seen, qgolog_graded_iv_seen_main(Id, J, L, U, V))
+                ),
+                C = (senses(A, Q, F, V, Cond) :- Body, Span)
+            ),
+            Clauses).
+

@@ -3,7 +3,8 @@
             probability_effect_clauses/7, % +Id, +Scale, +A, +H, +K, +Cond, -Clauses
             probability_initial_clauses/6, % +Id, +H, +Seen, +Body, +Src, -Clauses
             probability_initial_facts/4, % +Scale, +H, +Seen, -Facts
-            probability_goal_term/5     % +H, +Lo, +Hi, +Confidence, -Term
+            probability_goal_term/5,    % +H, +Lo, +Hi, +Confidence, -Term
+            probability_sensing_clauses/7 % +Id, +Scale, +A, +H, +E, +Body, -Clauses
           ]).
 
 /** <module> The probability model of graded quantities: a distribution over counts
@@ -28,6 +29,16 @@ are exactly probability_put/3 and probability_take/3.  The laws call
 the static predicates qgolog_graded_pd_* written by
 qgolog_qbelief_graded_exact; the main belief keeps the previous one on
 a tie, else the lowest tied quality.
+
+Sensing (`graded_senses(A, H, noise(E))`, qgolog_qbelief_graded_sensing)
+is the observation of qgolog_qbelief_probability (probability_observe/5):
+Bayesian conditioning of the distribution on seeing Q, the likelihood
+of Q from each count that of qgolog_qbelief_noise (E at an interval
+border for the neighbouring quality, counts above the top always seen
+as the top quality), exact rationals, renormalised; the degrees, the
+share above and the main belief (ties go to Q) are recomputed.  An
+observation of probability 0 is an error
+(qgolog(graded_inconsistent_observation(H, Q, Support))).
 
 `believed(H, Q)` and `reached(H, Q)` hold when the probability of Q is at
 least the domain's confidence C (`graded_confidence(C)`, default 1: the
@@ -110,3 +121,32 @@ probability_goal_term(H, Lo, Hi, Conf, d(belief_distribution(H), Lo, Hi, Whole))
     ->  Whole = 1
     ;   Whole = 0
     ).
+
+%!  probability_sensing_clauses(+Id, +Scale, +A, +H, +E, +Body, -Clauses:list) is det.
+%
+%   The senses/5 clauses of `graded_senses(A, H, noise(E))` for H of
+%   family Id on Scale (Body as for interval_sensing_clauses/7 of
+%   qgolog_qbelief_graded_interval): one per belief fluent, each
+%   conditioning the distribution (after the action's causal laws) on
+%   the sensed quality.
+
+probability_sensing_clauses(Id, Scale, A, H, E, Body, Clauses) :-
+    last(Scale.qualities, q(_, _, Top)),
+    Above is Top + 1,
+    Span = qgolog_graded_seen_span(Id, Q, E, J, _, _),
+    Seen = qgolog_graded_pd_seen(Id, H, J, E, belief_distribution(H), D),
+    findall(C,
+            (   (   F = belief_distribution(H),
+                    Cond = and(Seen, V = D)
+                ;   member(q(N, Lo, Hi), Scale.qualities),
+                    F = degree(H, N),
+                    Cond = and(Seen, qgolog_graded_pd_mass(D, 0, Lo, Hi, V))
+                ;   F = degree_above(H),
+                    Cond = and(Seen, qgolog_graded_pd_mass(D, 0, Above, -1, V))
+                ;   F = belief(H),
+                    Cond = and(Seen, qgolog_graded_pd_seen_main(Id, J, D, V))
+                ),
+                C = (senses(A, Q, F, V, Cond) :- Body, Span)
+            ),
+            Clauses).
+

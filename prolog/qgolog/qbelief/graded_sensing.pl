@@ -12,26 +12,44 @@ graded quantity:
     graded_senses(look(O), distance(O)) :- object(O).    % a rule is fine
 
 The sensing result is a quality of the quantity's scale.  For every
-declaration this module generates, under the paper model:
+declaration this module generates, for every model,
 
     prim_fluent(seen(H)), initially(seen(H), unknown)    once per quantity
     senses(A, seen(H))                                    the quality seen
-    senses(A, Q, degree(H, Qk), D, true)                  D = 1 if Qk = Q, else 0
-    senses(A, Q, belief(H), Q, true)
-    senses(A, Q, belief_position(H), P, true)             P = G*j, Q the j-th quality
 
-so sensing Q resets the belief in H to Q's prototype, through the
-engine's own sensing (IndiGolog's senses/5, applied after the action's
-causal laws, by qgolog_golog_progress:state_sensed/5), with no causal law
-and no extra action.  A result that is no quality of the scale changes
-only seen(H).
+and senses/5 clauses for the model's belief fluents, applied through the
+engine's own sensing (IndiGolog's senses/5, after the action's causal
+laws, by qgolog_golog_progress:state_sensed/5), with no causal law and
+no extra action:
+
+  - paper: sensing Q resets the belief in H to Q's prototype (the
+    paper's observation):
+
+        senses(A, Q, degree(H, Qk), D, true)       D = 1 if Qk = Q, else 0
+        senses(A, Q, belief(H), Q, true)
+        senses(A, Q, belief_position(H), P, true)  P = G*j, Q the j-th quality
+
+  - interval, probability: the belief is conditioned on seeing Q with
+    the declared noise E, exactly as qgolog_qbelief_model:model_observe/6
+    does (interval: the possible counts intersected with those that can
+    be seen as Q; probability: Bayesian conditioning), one senses/5
+    clause per belief fluent, whose condition computes the new value
+    from the fluents (qgolog_qbelief_graded_interval:interval_sensing_clauses/7,
+    qgolog_qbelief_graded_probability:probability_sensing_clauses/7).
+    An outcome that no possible count can give raises
+    qgolog(graded_inconsistent_observation(H, Q, Counts)), as
+    model_observe/6 raises qgolog(inconsistent_observation(Q, B)).
+
+A result that is no quality of the scale changes only seen(H).
 
 For the simulated world of any graded domain (qgolog_qbelief_graded_sim)
 it also writes what the world needs to know, as static facts of the
 domain:
 
     qgolog_graded_sim_quantity(H, Id)       every quantity instance
-    qgolog_graded_sim_scale(Id, G, Qualities)   its scale, [q(Name, Low, High), ...]
+    qgolog_graded_sim_scale(Id, G, Qualities)   its scale, [q(Name, Low, High), ...];
+                                            G the paper model's granularity, or
+                                            the exact model: interval, probability
     qgolog_graded_sim_effect(A, H, K, Cond) every graded_effect/3,4
     qgolog_graded_sim_sensor(A, H, E)       every graded_senses/2,3 (E = 0 without noise)
 
@@ -45,6 +63,8 @@ declared to sense two quantities.
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(qgolog/qbelief/noise)).
+:- use_module(library(qgolog/qbelief/graded_interval), [interval_sensing_clauses/7]).
+:- use_module(library(qgolog/qbelief/graded_probability), [probability_sensing_clauses/7]).
 
 :- multifile prolog:message//1.
 
@@ -110,13 +130,7 @@ sensor(Qs, item(T, Src), s(A, H, E, B, Q, Src)) :-
     ->  true
     ;   at(Src, graded_bad_sensing_action(A))
     ),
-    quantity_decl(Qs, H, Src, Q),
-    Q = q(_, _, _, _, Model, _),
-    (   Model = paper(_)
-    ->  true
-    ;   functor(Model, MName, _),
-        at(Src, graded_senses_model(MName))
-    ).
+    quantity_decl(Qs, H, Src, Q).
 
 %   A sensing action returns one quality: two declarations whose actions
 %   may be the same action must sense the same quantity.
@@ -152,11 +166,28 @@ quantity_decl(Qs, H, Src, Q) :-
     ;   at(Src, graded_undeclared(H))
     ).
 
-sensor_clauses(s(A, H, E, B, q(Id, H, QB, Scale, paper(G), _), Src), Items) :-
-    get_dict(qualities, Scale, Qualities),
+sensor_clauses(s(A, H, E, B, q(Id, H, QB, Scale, Model, _), Src), Items) :-
     Body = (B, QB),
-    Sensed = [ (senses(A, seen(H)) :- Body),
-               (senses(A, Q, belief(H), Q, true) :-
+    Common = [ (senses(A, seen(H)) :- Body),
+               (qgolog_graded_sim_sensor(A, H, E) :- Body)
+             ],
+    model_sensing_clauses(Model, Id, Scale, A, H, E, Body, Sensed),
+    append(Common, Sensed, Clauses),
+    maplist(at_src(Src), Clauses, Items).
+
+model_sensing_clauses(paper(G), Id, Scale, A, H, _, Body, Clauses) :-
+    paper_sensing_clauses(G, Id, Scale, A, H, Body, Clauses).
+model_sensing_clauses(interval, Id, Scale, A, H, E, Body, Clauses) :-
+    interval_sensing_clauses(Id, Scale, A, H, E, Body, Clauses).
+model_sensing_clauses(probability(_), Id, Scale, A, H, E, Body, Clauses) :-
+    probability_sensing_clauses(Id, Scale, A, H, E, Body, Clauses).
+
+%   The paper's observation: the belief reset to the prototype of the
+%   quality seen.
+
+paper_sensing_clauses(G, Id, Scale, A, H, Body, Clauses) :-
+    get_dict(qualities, Scale, Qualities),
+    Sensed = [ (senses(A, Q, belief(H), Q, true) :-
                     Body,
                     qgolog_graded_sim_scale(Id, _, Qs),
                     memberchk(q(Q, _, _), Qs)),
@@ -164,8 +195,7 @@ sensor_clauses(s(A, H, E, B, q(Id, H, QB, Scale, paper(G), _), Src), Items) :-
                     Body,
                     qgolog_graded_sim_scale(Id, G, Qs),
                     nth0(J, Qs, q(Q, _, _)),
-                    P is G*J),
-               (qgolog_graded_sim_sensor(A, H, E) :- Body)
+                    P is G*J)
              ],
     findall((senses(A, Q, degree(H, Qk), D, true) :-
                  Body,
@@ -177,8 +207,7 @@ sensor_clauses(s(A, H, E, B, q(Id, H, QB, Scale, paper(G), _), Src), Items) :-
                  )),
             member(q(Qk, _, _), Qualities),
             Degrees),
-    append(Sensed, Degrees, Clauses),
-    maplist(at_src(Src), Clauses, Items).
+    append(Sensed, Degrees, Clauses).
 
 at_src(Src, C, item(C, Src)).
 
@@ -218,19 +247,18 @@ world_effect(item(T, Src), item(qgolog_graded_sim_effect(A, H, K, Cond), Src)) :
     ;   K = K0
     ).
 
-%   The world's scale fact carries the paper model's granularity; the
-%   exact models have none (the world then refuses to run, see
-%   qgolog_qbelief_graded_sim).
-model_granularity(paper(G), G) :-
-    !.
-model_granularity(Model, none(Name)) :-
-    functor(Model, Name, _).
+%   The world's scale fact carries the paper model's granularity, or the
+%   name of the exact model (qgolog_qbelief_graded_sim builds the truth
+%   state of the model from it).
+model_granularity(paper(G), G).
+model_granularity(interval, interval).
+model_granularity(probability(_), probability).
 
 at(Src, What) :-
     throw(error(qgolog(at(Src, What)), _)).
 
-prolog:message(error(qgolog(graded_senses_model(M)), _)) -->
-    [ 'graded_senses is generated for the paper model only; this domain uses the ~w model (graded_model/1 or --model).'-[M] ].
+prolog:message(error(qgolog(graded_inconsistent_observation(H, Q, Counts)), _)) -->
+    [ 'Seeing ~p as ~w is impossible under the belief (counts ~w): the sensor or the world contradicts the belief model.'-[H, Q, Counts] ].
 prolog:message(error(qgolog(graded_bad_sensing_noise(N)), _)) -->
     [ 'the sensor noise ~p of a graded_senses declaration must be noise(E) with E a number at least 0 and below 0.5.'-[N] ].
 prolog:message(error(qgolog(graded_two_sensed(A, H1, H2)), _)) -->

@@ -23,10 +23,14 @@ the facts the generator writes (qgolog_qbelief_graded_sensing).
     or from the whole scale 0..top if it has none.
   - **The truth as a belief.** Before each action the world builds the
     domain state in which every graded quantity is *believed exactly at
-    its true quality* (degree 1 for the quality whose interval holds the
-    count, the top quality above the scale; belief_position at its
-    prototype); the ordinary fluents hold their true values (the
-    world's own progression of the domain's laws).
+    its true count*, in the fluents of the domain's model.  Paper:
+    degree 1 for the quality whose interval holds the count (the top
+    quality above the scale), belief_position at its prototype.
+    Interval: belief_low = belief_high = the count; probability:
+    belief_distribution = [Count-1]; for both, degree 1 for the
+    quality of the count, or degree_above = 1 and belief `above` for a
+    count above the top of the scale.  The ordinary fluents hold their
+    true values (the world's own progression of the domain's laws).
   - **Failure.** An action whose precondition (poss/2) does not hold in
     that state fails: nothing happens, the result is `failed`.  So
     `neg(believed(height(X), zero))` makes a move from a truly empty
@@ -42,13 +46,21 @@ the facts the generator writes (qgolog_qbelief_graded_sensing).
   - **Sensing.** An action declared `graded_senses(A, H, noise(E))`
     returns the quality of H's true count, at an interval border the
     neighbouring quality with probability E (qgolog_qbelief_noise); the
-    option `noise(E)` overrides every sensor's E.  Other actions return
+    option `noise(E)` overrides every sensor's E (the agent's exact
+    model still conditions on the declared E).  Other actions return
     `true`.
   - **Reproducible.** All draws come from a Park-Miller generator held in
     the world term, seeded by `seed(S)` (default 1).
 
     ?- graded_online('domains/approach.pl', careful,
                      [true(['distance(cup)'-6]), slip(0.3), seed(2)], R).
+
+An exact-model agent whose belief the world contradicts (an action
+that failed or slipped unnoticed moved its belief away from the truth,
+or the sensor is noisier than declared) may see a quality no possible
+count gives: the run then stops with the error of
+qgolog_qbelief_graded_sensing (graded_inconsistent_observation), as
+the blocks robot's model_observe/6 does.
 */
 
 :- use_module(library(error)).
@@ -59,7 +71,7 @@ the facts the generator writes (qgolog_qbelief_graded_sensing).
 :- use_module(library(yall)).
 :- use_module(library(aggregate)).
 :- use_module(library(qgolog/qbelief/noise)).
-:- use_module(library(qgolog/qbelief/graded), []).
+:- use_module(library(qgolog/qbelief/graded), [with_graded_model/2]).
 :- use_module(library(qgolog/golog/domain)).
 :- use_module(library(qgolog/golog/state)).
 :- use_module(library(qgolog/golog/eval)).
@@ -84,9 +96,7 @@ the facts the generator writes (qgolog_qbelief_graded_sensing).
 %   sensor's declared noise).
 %
 %   @error qgolog(graded_sim_no_quantity) if Domain declares no graded
-%   quantity; qgolog(graded_sim_model(M)) if it uses an exact model M
-%   (the world simulates paper-model domains only);
-%   qgolog(graded_sim_unknown_quantity(H, Hs)) for a true
+%   quantity; qgolog(graded_sim_unknown_quantity(H, Hs)) for a true
 %   value of a term that is none; qgolog(graded_sim_bad_count(H, N));
 %   qgolog(bad_slip(P)); qgolog(bad_noise(E)).
 
@@ -106,10 +116,6 @@ graded_world_initial(Domain, Options, world(Domain, Truth, State, Noise, Slip, X
     findall(H-Id, world_fact(Domain, qgolog_graded_sim_quantity(H, Id)), HIds),
     (   HIds == []
     ->  throw(error(qgolog(graded_sim_no_quantity), _))
-    ;   true
-    ),
-    (   world_fact(Domain, qgolog_graded_sim_scale(_, none(Model), _))
-    ->  throw(error(qgolog(graded_sim_model(Model)), _))
     ;   true
     ),
     pairs_keys(HIds, Hs),
@@ -234,24 +240,48 @@ truth_state(D, Truth, S0, S) :-
 
 truth_pairs(D, t(H, Id, N), Pairs0, Pairs) :-
     qualities(D, Id, G, Qs),
-    true_index(Qs, N, J),
-    nth0(J, Qs, q(Q, _, _)),
-    P is G*J,
+    model_truth(G, Qs, H, N, Own, J, Q),
     findall(degree(H, Qk)-Dk,
             ( nth0(K, Qs, q(Qk, _, _)),
-              ( K =:= J -> Dk = 1 ; Dk = 0 ) ),
+              ( K == J -> Dk = 1 ; Dk = 0 ) ),
             Degrees),
     append(Degrees, Pairs, Rest),
-    Pairs0 = [belief(H)-Q, belief_position(H)-P|Rest].
+    append([belief(H)-Q|Own], Rest, Pairs0).
 
-true_index(Qs, N, J) :-
-    (   nth0(J0, Qs, q(_, Low, High)),
-        N >= Low,
-        N =< High
+%   model_truth(+G, +Qs, +H, +N, -Own, -J, -Q): the model's own fluents
+%   Own of H believed exactly at count N, J the index of the quality of
+%   degree 1 (none above the top of an exact model), Q the main belief.
+%   G is the paper model's granularity or the exact model's name
+%   (qgolog_qbelief_graded_sensing).
+model_truth(G, Qs, H, N, [belief_position(H)-P], J, Q) :-
+    integer(G),
+    !,
+    (   count_index(Qs, N, J0)
     ->  J = J0
     ;   length(Qs, L),
         J is L - 1
-    ).
+    ),
+    nth0(J, Qs, q(Q, _, _)),
+    P is G*J.
+model_truth(Model, Qs, H, N, Own, J, Q) :-
+    (   count_index(Qs, N, J)
+    ->  nth0(J, Qs, q(Q, _, _)),
+        Above = 0
+    ;   J = none,
+        Q = above,
+        Above = 1
+    ),
+    exact_truth(Model, H, N, Own0),
+    Own = [degree_above(H)-Above|Own0].
+
+exact_truth(interval, H, N, [belief_low(H)-N, belief_high(H)-N]).
+exact_truth(probability, H, N, [belief_distribution(H)-[N-1]]).
+
+count_index(Qs, N, J) :-
+    nth0(J, Qs, q(_, Low, High)),
+    N >= Low,
+    N =< High,
+    !.
 
 %!  graded_world_truth(+World, -Pairs) is det.
 %
@@ -274,8 +304,9 @@ graded_world_log(world(_, _, _, _, _, _, Log), Truths) :-
 %!  graded_world_fluents(+World, -Pairs) is det.
 %
 %   The true values `F-V` of the world's ordinary fluents (all but the
-%   belief fluents degree/2, belief/1, belief_position/1 and seen/1 of
-%   the graded quantities).
+%   belief fluents of the graded quantities: degree/2, belief/1, seen/1
+%   and the model's own, belief_position/1, belief_low/1, belief_high/1,
+%   belief_distribution/1, degree_above/1).
 
 graded_world_fluents(world(_, T, S, _, _, _, _), Pairs) :-
     state_pairs(S, Pairs0),
@@ -289,6 +320,10 @@ graded_fluent(degree(H, _), H).
 graded_fluent(belief(H), H).
 graded_fluent(belief_position(H), H).
 graded_fluent(seen(H), H).
+graded_fluent(belief_low(H), H).
+graded_fluent(belief_high(H), H).
+graded_fluent(belief_distribution(H), H).
+graded_fluent(degree_above(H), H).
 
                  /*******************************
                  *       RUNNING A PROGRAM      *
@@ -299,26 +334,34 @@ graded_fluent(seen(H), H).
 %   Load the graded domain File and run its procedure Proc online (the
 %   program is the policy: qgolog_golog_online:program_decision/2)
 %   against the simulated world.  Options: those of
-%   graded_world_initial/3 and `max_steps(N)` (default 100).  Result
-%   has plain JSON values:
+%   graded_world_initial/3, `max_steps(N)` (default 100) and
+%   `model(M)` (load the domain with the belief model M, paper,
+%   interval or probability, whatever its graded_model/1 says:
+%   with_graded_model/2).  Result has plain JSON values:
 %
 %       _{events: [_{step, action, result, truth, beliefs, fluents}],
 %         stopped, steps, failed, slipped, truth, fluents}
 %
 %   `truth` maps quantities to true counts, `beliefs` maps them to
 %   `_{belief, degrees}` (the agent's, after the step; degrees above 0
-%   only), `fluents` the agent's other fluents (at the top level: the
-%   world's true ones).
+%   only, with the key `above` for the share above the top of the
+%   scale of the exact models), `fluents` the agent's other fluents (at
+%   the top level: the world's true ones).
 %
 %   @error qgolog(no_procedure(Proc)) when the domain has no such
-%   procedure; the errors of graded_world_initial/3.
+%   procedure; qgolog(unknown_model(M, Names)) for a bad model; the
+%   errors of graded_world_initial/3.
 
 graded_online(File, Proc, Options, Result) :-
     must_be(list, Options),
     option(max_steps(Max), Options, 100),
     must_be(nonneg, Max),
+    (   option(model(Model), Options)
+    ->  Load = with_graded_model(Model, domain_load(File, Domain))
+    ;   Load = domain_load(File, Domain)
+    ),
     setup_call_cleanup(
-        domain_load(File, Domain),
+        Load,
         run_procedure(Domain, Proc, Options, Max, Result),
         domain_unload(Domain)).
 
@@ -368,7 +411,13 @@ event_dict(T, event(Step, Action, Outcome0, Agent), Truth,
             ( member(t(H, _, _), T),
               format(atom(HK), "~q", [H]),
               ( memberchk(belief(H)-B0, Pairs) -> json_plain(B0, B) ; B = null ),
-              findall(Q-Dg, ( member(degree(H, Q)-Dg, Pairs), Dg =\= 0 ), DPairs),
+              findall(Q-Dg,
+                      (   member(degree(H, Q)-Dg, Pairs)
+                      ;   member(degree_above(H)-Dg, Pairs),
+                          Q = above
+                      ),
+                      DPairs0),
+              exclude([_-Dx]>>(Dx =:= 0), DPairs0, DPairs),
               json_object(DPairs, DD) ),
             BPairs),
     dict_pairs(BD, _, BPairs),
@@ -396,8 +445,6 @@ json_plain(V, J) :-
 
 prolog:message(error(qgolog(bad_slip(Slip)), _)) -->
     [ 'Bad slip probability ~q: it must be a number at least 0 and below 1.'-[Slip] ].
-prolog:message(error(qgolog(graded_sim_model(M)), _)) -->
-    [ 'The simulated world runs graded domains of the paper model only; this domain uses the ~w model.'-[M] ].
 prolog:message(error(qgolog(graded_sim_no_quantity), _)) -->
     [ 'The domain declares no graded quantity, so there is nothing to simulate (declare one with graded/2).' ].
 prolog:message(error(qgolog(graded_sim_unknown_quantity(H, Hs)), _)) -->
