@@ -28,8 +28,12 @@ top_file(Rel, File) :-
     directory_file_path(Top, Rel, File).
 
 with_tank(D, Goal) :-
+    with_tank(paper, D, Goal).
+
+%   The tank under the belief model Model (with_graded_model/2).
+with_tank(Model, D, Goal) :-
     top_file('domains/tank.pl', File),
-    setup_call_cleanup(domain_load(File, D),
+    setup_call_cleanup(with_graded_model(Model, domain_load(File, D)),
                        once(Goal),
                        domain_unload(D)).
 
@@ -91,6 +95,31 @@ test(sensing_online_update) :-
                    value(S, belief_position(level(tank)), P) )),
     assertion(B-P == full-9).
 
+%   The exact models condition on the reading (model_observe/6): after
+%   one fill the level is 2..4 (low 2/3); the float gauge (noise 1/10)
+%   reads half, which counts 3..7 can give: interval 3..4, half 1/2
+%   (the tie goes to half); probability 3 (a border of low, seen half
+%   one time in ten) and 4 (seen half nine times in ten): 1/10, 9/10.
+test(sensing_exact_models) :-
+    with_tank(interval, D,
+              ( initial_state(D, S0),
+                state_after(D, fill(tank), S0, S1),
+                state_sensed(D, read_level(tank), half, S1, S),
+                maplist(value(S), [belief_low(level(tank)), belief_high(level(tank)),
+                                   belief(level(tank)), seen(level(tank))], VI),
+                level_degrees(S, DI) )),
+    assertion(VI == [3, 4, half, half]),
+    assertion(DI == [empty-0, low-1r2, half-1r2, full-0]),
+    with_tank(probability, DP,
+              ( initial_state(DP, P0),
+                state_after(DP, fill(tank), P0, P1),
+                state_sensed(DP, read_level(tank), half, P1, P),
+                maplist(value(P), [belief_distribution(level(tank)),
+                                   belief(level(tank))], VP),
+                level_degrees(P, DPs) )),
+    assertion(VP == [[3-1r10, 4-9r10], half]),
+    assertion(DPs == [empty-0, low-1r10, half-9r10, full-0]).
+
 test(sensing_seen_only_for_sensed) :-
     with_tank(D, ( domain_fluents(D, Fs) )),
     include([F]>>(F = seen(_)), Fs, Seen),
@@ -139,21 +168,14 @@ test(sensing_two_quantities_one_action) :-
     refused_domain("graded_senses(look(T), h(T)). graded(w(T), scale(paper)) :- t(T). graded_senses(look(T), w(T)).",
                    "look(A) would sense both h(A) and w(A); a sensing action returns one quality").
 
-test(sensing_exact_model_refused) :-
-    refused_domain("graded_senses(look(T), h(T)). graded_model(interval).",
-                   "graded_senses is generated for the paper model only; this domain uses the interval model").
+%   The declarations are checked the same under the exact models.
+test(sensing_exact_model_bad_noise) :-
+    refused_domain("graded_senses(look(T), h(T), noise(0.7)). graded_model(interval).",
+                   "the sensor noise noise(0.7) of a graded_senses declaration must be noise(E)").
 
-%   The simulated world runs paper-model domains only: one sentence.
-test(world_exact_model_refused) :-
-    format(string(Text),
-           "t(1).~nprim_action(up(T)) :- t(T).~ngraded(h(T), scale(paper)) :- t(T).~ngraded_model(probability).~ngraded_effect(up(T), h(T), 1).~nposs(up(_), true).~nproc(main, [up(1)]).~n",
-           []),
-    tmp_file(exact, F0),
-    file_name_extension(F0, pl, File),
-    setup_call_cleanup(open(File, write, S), write(S, Text), close(S)),
-    call_cleanup(cli_run([online, '--domain', File], Status, _, Err), delete_file(File)),
-    assertion(Status == 2),
-    assertion(sub_string(Err, _, _, _, "The simulated world runs graded domains of the paper model only; this domain uses the probability model.")).
+test(sensing_exact_model_undeclared) :-
+    refused_domain("graded_senses(look(T), w(T)). graded_model(probability).",
+                   "w(_) is not a declared graded quantity (declare it with graded/2).").
 
 :- end_tests(graded_sensing_errors).
 
@@ -176,6 +198,20 @@ run_steps_([], W, [], W).
 run_steps_([A|As], W0, [R|Rs], W) :-
     graded_world_step(A, W0, ok(R), W1),
     run_steps_(As, W1, Rs, W).
+
+%   A gauge h on the paper scale that may go up unless believed large.
+up_text(Model, Text) :-
+    format(string(Text),
+           "t(1).~nprim_action(up(T)) :- t(T).~ngraded(h(T), scale(paper)) :- t(T).~ngraded_model(~w).~ngraded_effect(up(T), h(T), 1).~nposs(up(T), neg(believed(h(T), large))).~ngraded_initially(h(1), medium).~nproc(main, [up(1)]).~n",
+           [Model]).
+
+with_up(Model, D, Goal) :-
+    up_text(Model, Text),
+    tmp_file(up, F0),
+    file_name_extension(F0, pl, File),
+    setup_call_cleanup(open(File, write, S), write(S, Text), close(S)),
+    setup_call_cleanup(domain_load(File, D), once(Goal),
+                       ( domain_unload(D), delete_file(File) )).
 
 :- begin_tests(graded_world).
 
@@ -265,6 +301,28 @@ test(world_initial_truth_drawn) :-
     sort(LTs, Distinct),
     assertion(length(Distinct, 3)).
 
+%   Under the exact models the world's truth state believes the true
+%   count exactly: up_text/2 is a gauge h (below).  True 12 is large
+%   (certain): up fails; true 8 and 13 (above the top: degree_above 1,
+%   belief above) go up.
+test(world_exact_truth_state, [forall(member(M, [interval, probability]))]) :-
+    with_up(M, D,
+            findall(N-R-T,
+                    ( member(N, [8, 12, 13]),
+                      graded_world_initial(D, [true([h(1)-N])], W0),
+                      graded_world_step(up(1), W0, ok(R), W),
+                      graded_world_truth(W, [h(1)-T]) ),
+                    Rs)),
+    assertion(Rs == [8-true-9, 12-failed-12, 13-true-14]).
+
+%   The tank's preconditions on the truth under the exact models.
+test(world_exact_tank_preconditions, [forall(member(M, [interval, probability]))]) :-
+    with_tank(M, D, ( tank_world(D, [level(tank)-0, temp(tank)-2], [], W0),
+                      run_steps([drain(tank), fill(tank), heat(tank)], W0, Rs, W),
+                      graded_world_truth(W, T) )),
+    assertion(Rs == [failed, true, true]),
+    assertion(T == [level(tank)-1, temp(tank)-2]).
+
 test(world_unknown_quantity,
      [error(qgolog(graded_sim_unknown_quantity(level(mug), [level(tank), temp(tank)])))]) :-
     with_tank(D, tank_world(D, [level(mug)-1], [], _)).
@@ -330,6 +388,35 @@ test(tank_control_many_seeds) :-
              assertion(Last.result == warm)
            )).
 
+%   The run of docs/GRADED.md under the probability model: level 1 is
+%   seen low (1..3, the gauge's borders 1 and 3 seen low 9 times in
+%   10: 9/28, 10/28, 9/28), three fills make it certainly half (4..6),
+%   three heats warm (3); both readings agree, the goal is believed.
+test(tank_control_probability) :-
+    online('domains/tank.pl', control,
+           [true([level(tank)-1, temp(tank)-0]), seed(1), model(probability)], R),
+    event_actions(R, As),
+    assertion(As == ["read_level(tank)", "read_temp(tank)",
+                     "fill(tank)", "fill(tank)", "fill(tank)",
+                     "heat(tank)", "heat(tank)", "heat(tank)",
+                     "read_level(tank)", "read_temp(tank)"]),
+    nth1(3, R.events, E3),
+    assertion(E3.beliefs.'level(tank)'.degrees.half =:= 9/28),
+    assertion(R.stopped == "final"),
+    dict_pairs(R.truth, _, Truth),
+    assertion(Truth == ['level(tank)'-4, 'temp(tank)'-3]).
+
+%   Under the exact models (no slip, the declared noise) the robot ends
+%   certain of the goal, and the truth is in it: level half (4..6),
+%   temperature warm (3..4).
+test(tank_control_exact_many_seeds, [forall(member(M, [interval, probability]))]) :-
+    forall(between(1, 8, Seed),
+           ( online('domains/tank.pl', control, [seed(Seed), model(M)], R),
+             assertion(R.stopped == "final"),
+             assertion(between(4, 6, R.truth.'level(tank)')),
+             assertion(between(3, 4, R.truth.'temp(tank)'))
+           )).
+
 %   The paper's Table 3 through the graded domain, online against the
 %   true counts 7 2 0 11 6: the final counts of the paper.
 test(blocks_graded_table3_online) :-
@@ -372,6 +459,41 @@ test(cli_tank_json) :-
     assertion(R.stopped == "final"),
     R.events = [E1|_],
     assertion(E1.action == "read_level(tank)").
+
+test(cli_tank_model_probability) :-
+    top_file('domains/tank.pl', File),
+    cli_run([online, '--domain', File, '--proc', control, '--model', probability,
+             '--true', 'level(tank)=1,temp(tank)=0', '--seed', '1'], 0, Out),
+    assertion(sub_string(Out, _, _, _, "True at the end: level(tank)=4 temp(tank)=3\n")),
+    assertion(sub_string(Out, _, _, _, "Steps: 10 (failed: 0, slipped: 0)")),
+    assertion(sub_string(Out, _, _, _, "level(tank): low (half 0.32, low 0.68); temp(tank): cold (cold 1)")).
+
+test(cli_model_unknown) :-
+    top_file('domains/tank.pl', File),
+    cli_run([online, '--domain', File, '--model', fuzzy], 2, _, Err),
+    assertion(sub_string(Err, _, _, _, "Unknown belief model fuzzy (the models are: paper, interval, probability).")).
+
+%   A domain of an exact model (graded_model/1 in the file) runs online.
+test(cli_exact_model_domain) :-
+    up_text(probability, Text),
+    tmp_file(exact, F0),
+    file_name_extension(F0, pl, File),
+    setup_call_cleanup(open(File, write, S), write(S, Text), close(S)),
+    call_cleanup(cli_run([online, '--domain', File, '--true', 'h(1)=6'], Status, Out),
+                 delete_file(File)),
+    assertion(Status == 0),
+    assertion(sub_string(Out, _, _, _, "h(1): medium (large 0.25, medium 0.75)")),
+    assertion(sub_string(Out, _, _, _, "True at the end: h(1)=7\n")).
+
+%   A world noisier than the declared thermometer (exact) contradicts
+%   the interval belief: one sentence, exit 2.
+test(cli_exact_inconsistent_observation) :-
+    top_file('domains/tank.pl', File),
+    cli_run([online, '--domain', File, '--proc', control, '--model', interval,
+             '--noise', '0.3', '--seed', '1'], 2, _, Err),
+    assertion(sub_string(Err, _, _, _, "Seeing temp(tank) as cool is impossible under the belief (counts 0..0): the sensor or the world contradicts the belief model.")),
+    split_string(Err, "\n", "", Ls),
+    exclude(==(""), Ls, [_]).
 
 test(cli_unknown_quantity) :-
     top_file('domains/tank.pl', File),
