@@ -21,6 +21,7 @@ benchmark('bench_web_load.pl',   "web API under concurrent load").
 benchmark('bench_online.pl',     "online robot: decisions per second, sampled experiment").
 benchmark('bench_graded_online.pl', "graded sensing and the simulated world of graded domains").
 benchmark('bench_graded.pl',     "graded declarations: 100 quantities x 100 qualities, Table 3").
+benchmark('bench_graded_exact.pl', "graded sensing and the simulated world under the exact models").
 
 main :-
     describe_machine,
