@@ -400,9 +400,29 @@ test(tank_control_probability) :-
                      "fill(tank)", "fill(tank)", "fill(tank)",
                      "heat(tank)", "heat(tank)", "heat(tank)",
                      "read_level(tank)", "read_temp(tank)"]),
+    R.events = [E1|_],
+    assertion(E1.beliefs.'level(tank)'.counts == "1:9/28 2:5/14 3:9/28"),
     nth1(3, R.events, E3),
     assertion(E3.beliefs.'level(tank)'.degrees.half =:= 9/28),
+    last(R.events, E10),
+    assertion(E10.beliefs.'level(tank)'.counts == "4:81/262 5:50/131 6:81/262"),
+    assertion(E10.beliefs.'temp(tank)'.counts == "3:1"),
     assertion(R.stopped == "final"),
+    dict_pairs(R.truth, _, Truth),
+    assertion(Truth == ['level(tank)'-4, 'temp(tank)'-3]).
+
+%   The noisy gauge reads half at level 3 (seed 20): of 1..3 (initially
+%   low) only the border count 3 can look half, so the interval robot
+%   knows the level exactly (counts "3", still low), and one fill makes
+%   it half.
+test(tank_noisy_reading_interval) :-
+    online('domains/tank.pl', control,
+           [true([level(tank)-3, temp(tank)-0]), seed(20), model(interval)], R),
+    R.events = [E1|_],
+    assertion(E1.result == half),
+    assertion(E1.beliefs.'level(tank)'.counts == "3"),
+    assertion(E1.beliefs.'level(tank)'.belief == low),
+    assertion(R.steps == 8),
     dict_pairs(R.truth, _, Truth),
     assertion(Truth == ['level(tank)'-4, 'temp(tank)'-3]).
 

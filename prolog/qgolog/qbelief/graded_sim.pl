@@ -345,7 +345,9 @@ graded_fluent(degree_above(H), H).
 %   `truth` maps quantities to true counts, `beliefs` maps them to
 %   `_{belief, degrees}` (the agent's, after the step; degrees above 0
 %   only, with the key `above` for the share above the top of the
-%   scale of the exact models), `fluents` the agent's other fluents (at
+%   scale of the exact models; and for them `counts`, the possible
+%   counts as a string, "2..4" or "3:1/10 4:9/10"), `fluents` the
+%   agent's other fluents (at
 %   the top level: the world's true ones).
 %
 %   @error qgolog(no_procedure(Proc)) when the domain has no such
@@ -407,7 +409,7 @@ event_dict(T, event(Step, Action, Outcome0, Agent), Truth,
     json_object(Truth, TD),
     program_agent_state(Agent, State),
     state_pairs(State, Pairs),
-    findall(HK-_{belief:B, degrees:DD},
+    findall(HK-BDict,
             ( member(t(H, _, _), T),
               format(atom(HK), "~q", [H]),
               ( memberchk(belief(H)-B0, Pairs) -> json_plain(B0, B) ; B = null ),
@@ -418,11 +420,37 @@ event_dict(T, event(Step, Action, Outcome0, Agent), Truth,
                       ),
                       DPairs0),
               exclude([_-Dx]>>(Dx =:= 0), DPairs0, DPairs),
-              json_object(DPairs, DD) ),
+              json_object(DPairs, DD),
+              (   belief_counts(Pairs, H, Counts)
+              ->  BDict = _{belief:B, degrees:DD, counts:Counts}
+              ;   BDict = _{belief:B, degrees:DD}
+              ) ),
             BPairs),
     dict_pairs(BD, _, BPairs),
     exclude(graded_pair(T), Pairs, Others),
     json_object(Others, FD).
+
+%   belief_counts(+Pairs, +H, -Text): the counts an exact model holds
+%   possible, "2..4" (interval) or "3:1/10 4:9/10" (probability).
+belief_counts(Pairs, H, Text) :-
+    (   memberchk(belief_low(H)-L, Pairs),
+        memberchk(belief_high(H)-U, Pairs),
+        integer(L), integer(U)
+    ->  (   L =:= U
+        ->  format(string(Text), "~w", [L])
+        ;   format(string(Text), "~w..~w", [L, U])
+        )
+    ;   memberchk(belief_distribution(H)-Dist, Pairs),
+        is_list(Dist)
+    ->  maplist([N-P, W]>>( rational(P, A, B),
+                            (   B =:= 1
+                            ->  format(string(W), "~w:~w", [N, A])
+                            ;   format(string(W), "~w:~w/~w", [N, A, B])
+                            ) ),
+                Dist, Ws),
+        atomic_list_concat(Ws, ' ', Atom),
+        atom_string(Atom, Text)
+    ).
 
 json_object(Pairs, Dict) :-
     maplist(pair_json, Pairs, JPairs),
