@@ -542,4 +542,16 @@ test(cli_scenario_true_string) :-
     assertion(Status == 0),
     assertion(sub_string(Out, _, _, _, "True at the end: level(tank)=5 temp(tank)=4\n")).
 
+test(cli_scenario_model) :-
+    top_file('domains/tank.pl', Dom),
+    format(string(Text),
+           "{\"domain\": \"~w\", \"proc\": \"control\", \"true\": \"level(tank)=1,temp(tank)=0\", \"model\": \"probability\"}",
+           [Dom]),
+    tmp_file(scen, F0),
+    file_name_extension(F0, json, File),
+    setup_call_cleanup(open(File, write, S), write(S, Text), close(S)),
+    call_cleanup(cli_run([online, '--scenario', File], Status, Out), delete_file(File)),
+    assertion(Status == 0),
+    assertion(sub_string(Out, _, _, _, "True at the end: level(tank)=4 temp(tank)=3\n")).
+
 :- end_tests(graded_online_cli).
