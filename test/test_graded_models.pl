@@ -26,6 +26,7 @@
 :- use_module(library(qgolog/qbelief/scale)).
 :- use_module(library(qgolog/qbelief/model)).
 :- use_module(library(qgolog/qbelief/noise)).
+:- use_module(library(qgolog/qbelief/probability), [uniform_distribution/3]).
 :- use_module(library(pairs)).
 :- use_module(library(qgolog/cli/qgolog)).
 :- use_module(tier).
@@ -233,6 +234,45 @@ test(sensing_worked_values) :-
                                   degree(height(2), small), degree(height(2), medium),
                                   belief(height(2))], VP) )),
     assertion(VP == [[2-1r3, 3-1r3, 4-3r10, 5-1r30], 29r30, 1r30, small]).
+
+%   A quantity with no initial belief (no graded_initially/2) is sensed
+%   from the prior over the whole scale 0..12, as the blocks robot's
+%   unknown column: model_observe/6 from iv(0, 12, zero) / uniform 0..12.
+test(sensing_without_initial_belief, [forall(member(Model, [interval, probability]))]) :-
+    paper_scale(Scale),
+    format(string(Text),
+           "graded_model(~w).~nt(1).~nprim_action(look(T)) :- t(T).~ngraded(h(T), scale(paper)) :- t(T).~ngraded_senses(look(T), h(T), noise(1r10)).~nposs(look(_), true).~n",
+           [Model]),
+    (   Model == interval
+    ->  B0 = iv(0, 12, zero)
+    ;   uniform_distribution(0, 12, Dist0),
+        B0 = pd(Dist0, zero)
+    ),
+    model_observe(Model, Scale, medium, 1r10, B0, B1),
+    model_observe(Model, Scale, large, 1r10, B1, B2),
+    with_text_domain(Text, D,
+      ( initial_state(D, S0),
+        assertion(\+ state_value(S0, belief(h(1)), _)),
+        state_sensed(D, look(1), medium, S0, S1),
+        state_sensed(D, look(1), large, S1, S2),
+        maplist(same_h_belief(Model, Scale), [S1, S2], [B1, B2]) )).
+
+same_h_belief(Model, Scale, S, B) :-
+    (   Model == interval
+    ->  B = iv(L, U, _),
+        state_value(S, belief_low(h(1)), GL),
+        state_value(S, belief_high(h(1)), GU),
+        assertion(GL-GU == L-U)
+    ;   B = pd(Dist, _),
+        state_value(S, belief_distribution(h(1)), GD),
+        assertion(GD == Dist)
+    ),
+    model_degrees(Model, Scale, B, Pairs),
+    forall(( member(Q-DQ, Pairs), Q \== above ),
+           ( state_value(S, degree(h(1), Q), G), assertion(G =:= DQ) )),
+    model_main(Model, Scale, B, Main),
+    state_value(S, belief(h(1)), GM),
+    assertion(GM == Main).
 
 %   An observation the belief holds impossible is an error, as for
 %   model_observe/6; an outcome that is no quality changes seen/1 only.

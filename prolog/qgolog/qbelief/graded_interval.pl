@@ -34,7 +34,8 @@ is the observation of qgolog_qbelief_interval (interval_observe/5):
 seeing Q keeps the possible counts that can be seen as Q -- Q's
 interval, widened by one count at each border with a neighbour when
 E > 0, unbounded upwards when Q is the top quality (counts above the
-top are seen as it) -- and the main belief goes to Q on a tie.  An
+top are seen as it) -- and the main belief goes to Q on a tie; a
+quantity with no belief yet starts from 0..top of its scale.  An
 observation no possible count can give is an error
 (qgolog(graded_inconsistent_observation(H, Q, Counts))).
 
@@ -128,14 +129,20 @@ interval_goal_term(H, Lo, Hi, g(belief_high(H), belief_low(H), Lo, Hi)).
 %   the quantity's bodies: one per belief fluent.  The clause body finds
 %   the sensed quality (the outcome; no clause applies to an outcome
 %   that is no quality of the scale), the condition computes the new
-%   interval L..U from the fluents (after the action's causal laws).
+%   interval L..U from the fluents (after the action's causal laws).  A
+%   quantity with no belief yet (no graded_initially/2) is sensed from
+%   the prior 0..top of its scale (as the blocks robot's unknown column,
+%   and as the simulated world draws its truth).
 
 interval_sensing_clauses(Id, Scale, A, H, E, Body, Clauses) :-
     last(Scale.qualities, q(_, _, Top)),
     Above is Top + 1,
     Span = qgolog_graded_seen_span(Id, Q, E, J, SLo, SHi),
-    Seen = qgolog_graded_iv_seen(Id, H, J, SLo, SHi,
-                                 belief_low(H), belief_high(H), L, U),
+    Seen = or(and(know(belief_low(H)),
+                  qgolog_graded_iv_seen(Id, H, J, SLo, SHi,
+                                        belief_low(H), belief_high(H), L, U)),
+              and(neg(know(belief_low(H))),
+                  qgolog_graded_iv_seen(Id, H, J, SLo, SHi, 0, Top, L, U))),
     findall(C,
             (   (   F = belief_low(H),
                     Cond = and(Seen, V = L)

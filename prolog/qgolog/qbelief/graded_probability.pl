@@ -36,7 +36,8 @@ Bayesian conditioning of the distribution on seeing Q, the likelihood
 of Q from each count that of qgolog_qbelief_noise (E at an interval
 border for the neighbouring quality, counts above the top always seen
 as the top quality), exact rationals, renormalised; the degrees, the
-share above and the main belief (ties go to Q) are recomputed.  An
+share above and the main belief (ties go to Q) are recomputed; a quantity with no belief yet
+starts from the uniform distribution over 0..top of its scale.  An
 observation of probability 0 is an error
 (qgolog(graded_inconsistent_observation(H, Q, Support))).
 
@@ -128,13 +129,19 @@ probability_goal_term(H, Lo, Hi, Conf, d(belief_distribution(H), Lo, Hi, Whole))
 %   family Id on Scale (Body as for interval_sensing_clauses/7 of
 %   qgolog_qbelief_graded_interval): one per belief fluent, each
 %   conditioning the distribution (after the action's causal laws) on
-%   the sensed quality.
+%   the sensed quality; a quantity with no belief yet (no
+%   graded_initially/2) is conditioned from the uniform prior over
+%   0..top of its scale.
 
 probability_sensing_clauses(Id, Scale, A, H, E, Body, Clauses) :-
     last(Scale.qualities, q(_, _, Top)),
     Above is Top + 1,
     Span = qgolog_graded_seen_span(Id, Q, E, J, _, _),
-    Seen = qgolog_graded_pd_seen(Id, H, J, E, belief_distribution(H), D),
+    Seen = or(and(know(belief_distribution(H)),
+                  qgolog_graded_pd_seen(Id, H, J, E, belief_distribution(H), D)),
+              and(neg(know(belief_distribution(H))),
+                  and(qgolog_graded_uniform(0, Top, D0),
+                      qgolog_graded_pd_seen(Id, H, J, E, D0, D)))),
     findall(C,
             (   (   F = belief_distribution(H),
                     Cond = and(Seen, V = D)
