@@ -4,7 +4,10 @@
     docs/GRADED.md): the generated laws of the moving-blocks domain equal
     model_take/4 and model_put/4 of qbelief/model.pl on seeded random move
     sequences (beliefs, degrees, the share above the scale, the main
-    belief, and which moves are possible); effects of any size on a
+    belief, and which moves are possible); sensing (graded_senses/3)
+    equal to model_observe/6 on seeded random walks of moves and
+    observations, worked values, the prior of an unknown quantity and
+    inconsistent observations; effects of any size on a
     scale the paper model cannot use; believed/2 with a confidence; the
     search bound against the search without it; `qgolog run --trace`
     against the degrees of the paper's Table 3 plan; bad input.  */
