@@ -807,8 +807,7 @@ initial_values(M) :-
     M:'$golog_fluents'(Fluents),
     maplist(initial_value(M), Fluents, Vs),
     unknown_value(U),
-    forall(( nth1(I, Fluents, F),
-             nth1(I, Vs, V),
+    forall(( nth1(I, Fluents, F, Vs, V),
              (   V == U
              ;   forgettable(M, F)
              )
@@ -824,6 +823,17 @@ initial_values(M) :-
                   qgolog_golog_eval:bounded_call(M, initially(F, V)),
                   ground(F-V),
                   \+ '$golog_fluent'(F, _))).
+
+%   nth1(?I, +Xs, ?X, +Ys, ?Y): X and Y are the I-th elements of the
+%   lists Xs and Ys of one length (in one walk, not one walk per I).
+nth1(I, Xs, X, Ys, Y) :-
+    nth1_pair(Xs, Ys, 1, I, X, Y).
+
+nth1_pair([X0|Xs], [Y0|Ys], I0, I, X, Y) :-
+    (   I = I0, X = X0, Y = Y0
+    ;   I1 is I0 + 1,
+        nth1_pair(Xs, Ys, I1, I, X, Y)
+    ).
 
 %   The first initially/2 that gives F a value; none: F is unknown.
 

@@ -391,8 +391,8 @@ effect_items(probability(_), Id, Scale, A, H, K, Cond, Src, Items) :-
     !,
     probability_effect_clauses(Id, Scale, A, H, K, Cond, Cs),
     src_items(Cs, Src, Items).
-effect_items(paper(G), _, Scale, A, H, K, Cond, Src, Items) :-
-    paper_effect_clauses(G, Scale, A, H, K, Cond, Cs),
+effect_items(paper(_), Id, Scale, A, H, K, Cond, Src, Items) :-
+    paper_effect_clauses(Id, Scale, A, H, K, Cond, Cs),
     src_items(Cs, Src, Items).
 
 src_items(Cs, Src, Items) :-

@@ -19,6 +19,8 @@ any clause of the file, and need nothing of qbelief at run time):
         degrees_main/3 of qgolog_qbelief_interval
     qgolog_graded_iv_main(Id, Low, High, Main0, Main)
         the main belief of the interval Low..High (expressions)
+    qgolog_graded_iv_share(Low, High, Lo, Hi, Share)
+        the share of the counts Low..High (expressions) inside Lo..Hi
     qgolog_graded_pd_shift(Dist0, K, Dist)
         every count N of Dist0 moved to max(0, N+K), equal counts merged
     qgolog_graded_pd_mass(Dist0, K, Lo, Hi, Mass)
@@ -101,6 +103,10 @@ helper((qgolog_graded_iv_main(Id, L0, H0, Main0, Main) :-
             A is max(0, H - max(L, Top + 1) + 1),
             qgolog_graded_above(A, W, Pairs0, Pairs),
             qgolog_graded_best(Pairs, Main0, Main))).
+helper((qgolog_graded_iv_share(L0, H0, Lo, Hi, D) :-
+            L is L0,
+            H is H0,
+            D is max(0, min(H, Hi) - max(L, Lo) + 1) rdiv (H - L + 1))).
 helper(qgolog_graded_iv_pairs([], _, _, _, [])).
 helper((qgolog_graded_iv_pairs([q(N, Lo, Hi)|Qs], L, H, W, [N-D|Ps]) :-
             D is max(0, min(H, Hi) - max(L, Lo) + 1) rdiv W,

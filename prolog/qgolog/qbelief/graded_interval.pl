@@ -24,10 +24,11 @@ count N to max(0, N+K): puts are unbounded upwards (counts above the top
 of the scale belong to no quality: degree_above), a take from an empty
 column moves nothing.  So one effect of K is |K| unit effects of
 qgolog_qbelief_interval, and for K = +1 / -1 the laws are exactly
-interval_put/3 and interval_take/3.  The degree laws are plain
-arithmetic; the main belief calls qgolog_graded_iv_main/5 (written by
-qgolog_qbelief_graded_exact): the largest degree, ties keeping the
-previous main belief when tied, else the lowest tied quality.
+interval_put/3 and interval_take/3.  The degree laws call
+qgolog_graded_iv_share/5, the main belief qgolog_graded_iv_main/5 (both
+written by qgolog_qbelief_graded_exact, so that a law's condition stays
+small on a large scale): the largest degree, ties keeping the previous
+main belief when tied, else the lowest tied quality.
 
 Sensing (`graded_senses(A, H, noise(E))`, qgolog_qbelief_graded_sensing)
 is the observation of qgolog_qbelief_interval (interval_observe/5):
@@ -78,8 +79,7 @@ interval_effect_clauses(Id, Scale, A, H, K, Cond, Clauses) :-
             ;   C = causal_val(A, belief_high(H), V, and(Cond, V is U))
             ;   member(q(N, Lo, Hi), Scale.qualities),
                 C = causal_val(A, degree(H, N), V,
-                               and(Cond, V is max(0, min(U, Hi) - max(L, Lo) + 1)
-                                              rdiv (U - L + 1)))
+                               and(Cond, qgolog_graded_iv_share(L, U, Lo, Hi, V)))
             ;   C = causal_val(A, degree_above(H), V,
                                and(Cond, V is max(0, U - max(L, Above) + 1)
                                               rdiv (U - L + 1)))
