@@ -43,6 +43,8 @@ qgolog_blocks_online_probe's.
             ]).
 :- use_module(library(qgolog/blocks/online_belief),
             [ goal_mass/4, observation_outcomes/3, replace_nth1/4 ]).
+:- use_module(library(qgolog/blocks/online_probe),
+            [ noisy_probe/2, top_overflow_mass/3 ]).
 
 %!  agent_decision(+Agent, -Decision) is det.
 %
@@ -59,6 +61,22 @@ agent_decision(Agent, Decision) :-
     ).
 
 known_decision(Agent, Dists, Masses, Decision) :-
+    Agent = agent(Scale, Model, E, Cost, Conf, Goal, Beliefs, State, Intent),
+    (   Intent = [settle(C, _)|Rest],
+        \+ unsettled_column(Agent, C)
+    ->  Agent1 = agent(Scale, Model, E, Cost, Conf, Goal, Beliefs, State, Rest),
+        known_decision(Agent1, Dists, Masses, Decision1),
+        revised_decision(Decision1, Agent1, Decision)
+    ;   known_decision_(Agent, Dists, Masses, Decision)
+    ).
+
+%   revised_decision(+Decision0, +Agent, -Decision): Decision0 made by
+%   Agent, which revised the agent's state.
+revised_decision(do(Action), Agent, do(Action, Agent)).
+revised_decision(do(Action, Agent), _, do(Action, Agent)).
+revised_decision(stop(Reason), _, stop(Reason)).
+
+known_decision_(Agent, Dists, Masses, Decision) :-
     Agent = agent(Scale, _, E, Cost, Conf, Goal, _, _, Intent),
     (   forall(member(M, Masses), M >= Conf)
     ->  Decision = stop(goal)
@@ -71,13 +89,17 @@ known_decision(Agent, Dists, Masses, Decision) :-
         ;   R.guaranteed == true
         ->  R.plan = [Move|_],
             Decision = do(Move)
-        ;   Intent = [Next|_]
-        ->  Decision = do(Next)
+        ;   Intent = [Next|_],
+            Next \== gambled
+        ->  (   Next = settle(C, _)
+            ->  Decision = do(observe(C))
+            ;   Decision = do(Next)
+            )
         ;   achievable_mass(Scale, Goal, Dists, A),
             A < 1r2,
             achievability_observation(Agent, Dists, A, Column)
         ->  Decision = do(observe(Column))
-        ;   careful_plan(Scale, Dists, Goal, R, Plan),
+        ;   acting_plan(Agent, Dists, R, Plan),
             Plan = [move(F, T)|_],
             (   risky_look(Agent, T)
             ->  Column = T
@@ -90,12 +112,18 @@ known_decision(Agent, Dists, Masses, Decision) :-
         ;   best_observation(Agent, R.p_success, Gain, Column),
             Gain > Cost
         ->  Decision = do(observe(Column))
-        ;   careful_plan(Scale, Dists, Goal, R, [Move|_])
+        ;   acting_plan(Agent, Dists, R, [Move|_])
         ->  (   E =:= 0,
                 Move = move(_, T),
                 may_pass_top(Agent, T),
                 learning_decision(Agent, Learn)
             ->  Decision = Learn
+            ;   E > 0,
+                Move = move(_, T),
+                top_overflow_mass(Agent, T, Over),
+                Over > 1 - Conf,
+                noisy_probe(Agent, Probe)
+            ->  probe_decision(Agent, Probe, Decision)
             ;   Decision = do(Move)
             )
         ;   confidence_observation(Agent, Masses, Column)
@@ -105,6 +133,12 @@ known_decision(Agent, Dists, Masses, Decision) :-
         ->  Decision = Learn
         ;   informative_column(Agent, Column)
         ->  Decision = do(observe(Column))
+        ;   E > 0,
+            noisy_probe(Agent, Probe)
+        ->  probe_decision(Agent, Probe, Decision)
+        ;   R.plan = [Move|_]
+        ->  Agent = agent(S, M, E, Cost, Conf, Goal, Bs, St, _),
+            Decision = do(Move, agent(S, M, E, Cost, Conf, Goal, Bs, St, [gambled]))
         ;   Decision = stop(uncertain)
         )
     ).
@@ -120,6 +154,26 @@ learning_decision(Agent, Decision) :-
         ;   best_probe(Agent, gain, [Probe|Probes])
         )
     ->  Decision = do(Probe, agent(Scale, Model, E, Cost, Conf, Goal, Beliefs, State, [Probe|Probes]))
+    ).
+
+%   probe_decision(+Agent, +Actions, -Decision): commit to the actions of
+%   a probe and do the first (a mark `gambled` stays).
+probe_decision(Agent, [First|Actions], do(First, Agent1)) :-
+    Agent = agent(Scale, Model, E, Cost, Conf, Goal, Beliefs, State, Intent),
+    (   memberchk(gambled, Intent)
+    ->  append([First|Actions], [gambled], Intent1)
+    ;   Intent1 = [First|Actions]
+    ),
+    Agent1 = agent(Scale, Model, E, Cost, Conf, Goal, Beliefs, State, Intent1).
+
+%   acting_plan(+Agent, +Dists, +R, -Plan): the plan the robot acts on:
+%   the careful plan, or after its last gamble (rule 12) the robust plan
+%   R, so that it does not undo the gamble.
+acting_plan(Agent, Dists, R, Plan) :-
+    Agent = agent(Scale, _, _, _, _, Goal, _, _, Intent),
+    (   memberchk(gambled, Intent)
+    ->  Plan = R.plan
+    ;   careful_plan(Scale, Dists, Goal, R, Plan)
     ).
 
 %   may_pass_top(+Agent, +T): a block put on T may take it above the top

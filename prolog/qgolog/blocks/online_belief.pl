@@ -42,7 +42,11 @@ each action (agent_after/4), and the outcomes an observation may have
                  *******************************/
 
 %   agent(Scale, Model, E, Cost, Conf, Goal, Beliefs, GologState, Intent)
-%   Intent: the moves of a probe still to do (rule 7 of the policy).
+%   Intent: the actions of a probe still to do (rules 8, 11 and 12 of
+%   the policy): moves, `observe(C)` and `settle(C, L)` (look at C until
+%   sure of its quality, at most L more times), possibly followed by the
+%   mark `gambled` (rule 12: the robot has taken its last gamble and
+%   acts on the robust plan from then on).
 %   Beliefs: one entry per column, `unknown` or a belief of Model.
 
 %!  online_agent(+Scale, +Model, +Noise, +Cost, +Goal:list(atom), -Agent) is det.
@@ -255,12 +259,29 @@ beliefs_after(move(F, T), ok(Moved), Scale, Model, _, Beliefs0, Beliefs) :-
         replace_nth1(F, Beliefs0, BF, Beliefs)
     ).
 
-%   A probe goes on while its moves succeed and it is followed.
-intent_after(move(F, T), ok(true), [move(F, T)|Intent], Intent) :-
+%   A probe goes on while its moves succeed and it is followed; the mark
+%   `gambled` at the end stays.
+intent_after(Action, Outcome, Intent0, Intent) :-
+    (   append(Actions0, [gambled], Intent0)
+    ->  Mark = [gambled]
+    ;   Actions0 = Intent0,
+        Mark = []
+    ),
+    intent_actions_after(Action, Outcome, Actions0, Actions),
+    append(Actions, Mark, Intent).
+
+intent_actions_after(move(F, T), ok(true), [move(F, T)|Intent], Intent) :-
     !.
-intent_after(observe(C), ok(_), [observe(C)|Intent], Intent) :-
+intent_actions_after(observe(C), ok(_), [observe(C)|Intent], Intent) :-
     !.
-intent_after(_, _, _, []).
+intent_actions_after(observe(C), ok(_), [settle(C, Looks0)|Intent0], Intent) :-
+    !,
+    Looks is Looks0 - 1,
+    (   Looks > 0
+    ->  Intent = [settle(C, Looks)|Intent0]
+    ;   Intent = Intent0
+    ).
+intent_actions_after(_, _, _, []).
 
 %   The belief of a column about which nothing is known: every count of
 %   the scale equally possible.

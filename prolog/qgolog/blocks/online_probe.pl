@@ -1,0 +1,213 @@
+:- module(qgolog_blocks_online_probe,
+          [ noisy_probe/2,              % +Agent, -Actions
+            probe_candidate/2,          % +Agent, ?Column
+            top_overflow_mass/3,        % +Agent, +Column, -Mass
+            quality_outcomes/3          % +Agent, +Column, -Outcomes
+          ]).
+
+/** <module> The online robot's probes under noise
+
+Under noise the sensor cannot tell apart two counts that it sees the
+same way: every count above the top of the scale and the top count
+itself (all are seen as the top quality, always), or two inner counts
+of one quality.  Looking again does not help; moving blocks does.  A
+*probe* moves k blocks from a column F to a column T, which brings F's
+counts in question down to a border of the scale's qualities, where
+the sensor tells them apart, and then looks at F until the robot is
+sure of F's quality (the intent `settle(F, L)` of qgolog_blocks_online_agent):
+each look at a border count multiplies the odds by (1 - E) / E.
+
+noisy_probe/2 chooses the probe by the expected success probability of
+the best robust plan (qgolog_blocks_robust) after it, counting the
+repeated looks as one noiseless look at F (quality_outcomes/3): under
+noise, looks repeated until the robot is sure of the quality tell it
+the quality, as one look without noise would.  The robot then plans
+again; its plan moves the blocks back where they are needed.
+docs/ONLINE.md (rules 8 and 12) says when the policy probes.
+*/
+
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(pairs)).
+:- use_module(library(yall)).
+:- use_module(library(qgolog/qbelief/scale)).
+:- use_module(library(qgolog/qbelief/model)).
+:- use_module(library(qgolog/qbelief/noise)).
+:- use_module(library(qgolog/blocks/robust)).
+:- use_module(library(qgolog/blocks/online_belief)).
+
+%!  noisy_probe(+Agent, -Actions:list) is semidet.
+%
+%   The shortest probe under noise, k equal moves from a column F to
+%   another column T (k at most the widest quality interval of the
+%   scale) followed by `settle(F, L)` (look at F until sure of its
+%   quality, at most L times), whose expected success probability of the best plan
+%   afterwards exceeds the one now relatively by more than the cost of
+%   an observation (P * (1 + Cost)) and absolutely by more than
+%   1 - confidence, and after whose moves (if they all succeed) F can
+%   be seen as two qualities at least; among probes of one length the one
+%   of largest expected success, then the first.  F is a candidate
+%   column (probe_candidate/2).  Fails if there is none.
+
+noisy_probe(Agent, Actions) :-
+    Agent = agent(Scale, Model, _, Cost, Conf, Goal, Beliefs, _, _),
+    maplist(model_dist(Model), Beliefs, Dists),
+    robust_plan_distributions(Scale, Dists, Goal, R),
+    PNow = R.p_success,
+    Threshold is max(PNow * (1 + Cost), PNow + 1 - Conf),
+    findall(F, probe_candidate(Agent, F), Fs),
+    Fs \== [],
+    length(Beliefs, N),
+    findall(W, ( member(q(_, L, H), Scale.qualities), W is H - L + 1 ), Ws),
+    max_list(Ws, K),
+    between(1, K, Length),
+    findall(V-Probe,
+            ( member(F, Fs),
+              between(1, N, T),
+              T =\= F,
+              length(Ms, Length),
+              maplist(=(move(F, T)), Ms),
+              probe_success(Agent, Ms, F, V),
+              V > Threshold,
+              settle_looks(Looks),
+              append(Ms, [settle(F, Looks)], Probe)
+            ),
+            [V0-P0|Pairs]),
+    !,
+    foldl(better_value, Pairs, V0-P0, _-Actions).
+
+%   The most looks of a settle intent.
+settle_looks(8).
+
+better_value(V-M, V0-M0, B) :-
+    (   V > V0
+    ->  B = V-M
+    ;   B = V0-M0
+    ).
+
+%!  probe_candidate(+Agent, ?Column) is nondet.
+%
+%   Column is worth a probe: it has at least two counts that the sensor
+%   sees the same way (so looking cannot tell them apart) and its count
+%   matters: it is not in its goal with probability at least the
+%   confidence, or it may hold the top count of the scale or more
+%   (probability above 1 - confidence), where one more block would take
+%   it out of the sensor's view.
+
+probe_candidate(Agent, Column) :-
+    Agent = agent(Scale, Model, E, _, Conf, Goal, Beliefs, _, _),
+    nth1(Column, Beliefs, B),
+    model_dist(Model, B, Dist),
+    model_take_possible(Model, Scale, B),
+    nth1(Column, Goal, G),
+    (   goal_mass(Scale, G, Dist, M),
+        M < Conf
+    ->  true
+    ;   top_count_mass(Scale, Dist, MTop),
+        MTop > 1 - Conf
+    ),
+    alike_counts(Scale, E, Dist).
+
+%   top_count_mass(+Scale, +Dist, -Mass): the probability of the top
+%   count of the scale or more.
+top_count_mass(Scale, Dist, Mass) :-
+    scale_top_count(Scale, Top),
+    foldl({Top}/[N-P, S0, S]>>( N >= Top -> S is S0 + P ; S = S0 ), Dist, 0, Mass).
+
+%!  top_overflow_mass(+Agent, +Column, -Mass) is det.
+%
+%   Mass is the probability that one more block on Column takes it above
+%   the top of the scale (that it holds the top count or more now).
+
+top_overflow_mass(Agent, Column, Mass) :-
+    Agent = agent(Scale, Model, _, _, _, _, Beliefs, _, _),
+    nth1(Column, Beliefs, B),
+    model_dist(Model, B, Dist),
+    top_count_mass(Scale, Dist, Mass).
+
+%   alike_counts(+Scale, +E, +Dist): two counts of Dist are seen alike
+%   (the same distribution of qualities).
+alike_counts(Scale, E, Dist) :-
+    pairs_keys(Dist, Ns),
+    maplist({Scale, E}/[N, S]>>seen_distribution(Scale, E, N, S), Ns, Sigs),
+    msort(Sigs, Sorted),
+    append(_, [S1, S2|_], Sorted),
+    S1 == S2,
+    !.
+
+%   probe_success(+Agent, +Moves, +F, -V): the expected success
+%   probability of the best plan after Moves (each move's outcome seen;
+%   a failed move proves F empty and ends the probe) and then learning
+%   F's quality.  Fails if, the moves done, F's quality is already
+%   certain.
+probe_success(Agent, [], F, V) :-
+    Agent = agent(Scale, Model, _, _, _, Goal, Beliefs, _, _),
+    quality_outcomes(Agent, F, Outcomes),
+    Outcomes = [_, _|_],
+    foldl(outcome_success(Scale, Model, Goal, Beliefs, F), Outcomes, 0, V).
+probe_success(Agent, [Move|Moves], F, V) :-
+    Agent = agent(_, Model, _, _, _, _, Beliefs, _, _),
+    nth1(F, Beliefs, BF),
+    model_dist(Model, BF, DF),
+    (   DF = [0-P0|_]
+    ->  true
+    ;   P0 = 0
+    ),
+    P1 is 1 - P0,
+    (   P0 > 0
+    ->  agent_after(Move, ok(false), Agent, AgentF),
+        empty_success(AgentF, VF)
+    ;   VF = 0
+    ),
+    P1 > 0,
+    agent_after(Move, ok(true), Agent, AgentT),
+    probe_success(AgentT, Moves, F, VT),
+    V is P0 * VF + P1 * VT.
+
+%   empty_success(+Agent, -V): the success probability of the best plan
+%   after a failed move of the probe (its column proven empty).
+empty_success(Agent, V) :-
+    Agent = agent(Scale, Model, _, _, _, Goal, Beliefs, _, _),
+    maplist(model_dist(Model), Beliefs, Dists),
+    robust_plan_distributions(Scale, Dists, Goal, R),
+    V = R.p_success.
+
+%   empty_success(+Agent, -V): the success probability of the best plan
+%   after a failed move of the probe (its column proven empty).
+empty_success(Agent, V) :-
+    Agent = agent(Scale, Model, _, _, _, Goal, Beliefs, _, _),
+    maplist(model_dist(Model), Beliefs, Dists),
+    robust_plan_distributions(Scale, Dists, Goal, R),
+    V = R.p_success.
+
+outcome_success(Scale, Model, Goal, Beliefs, F, PQ-B, V0, V) :-
+    replace_nth1(F, Beliefs, B, Beliefs1),
+    maplist(model_dist(Model), Beliefs1, Dists),
+    robust_plan_distributions(Scale, Dists, Goal, R),
+    V is V0 + PQ * R.p_success.
+
+%!  quality_outcomes(+Agent, +Column, -Outcomes:list) is det.
+%
+%   What learning Column's quality can give: `P-Belief` for every
+%   quality that the column's counts have with positive probability P
+%   (counts above the top count as the top quality), Belief the belief
+%   conditioned on that quality, as after one look without noise.
+
+quality_outcomes(Agent, Column, Outcomes) :-
+    Agent = agent(Scale, Model, _, _, _, _, Beliefs, _, _),
+    nth1(Column, Beliefs, B),
+    model_dist(Model, B, Dist),
+    scale_quality_names(Scale, Names),
+    findall(PQ-B1,
+            ( member(Q, Names),
+              foldl(quality_mass(Scale, Q), Dist, 0, PQ),
+              PQ > 0,
+              model_observe(Model, Scale, Q, 0, B, B1)
+            ),
+            Outcomes).
+
+quality_mass(Scale, Q, N-P, S0, S) :-
+    (   seen_distribution(Scale, 0, N, [Q-_])
+    ->  S is S0 + P
+    ;   S = S0
+    ).
