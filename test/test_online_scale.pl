@@ -19,6 +19,7 @@
 :- use_module(library(http/json)).
 :- use_module(library(qgolog/qbelief/scale)).
 :- use_module(library(qgolog/blocks/online)).
+:- use_module(library(qgolog/blocks/online_probe)).
 :- use_module(library(qgolog/experiments/setting)).
 :- use_module(library(qgolog/experiments/online_sample)).
 
@@ -251,3 +252,107 @@ test(cli_online_flag_needs_online_planner) :-
     assertion(sub_string(Err, _, _, _, "--planner online")).
 
 :- end_tests(online_experiment).
+
+:- begin_tests(online_noise_rules).
+
+width2(S) :-
+    width_scale(2, [zero, small, large], S).
+
+%   The width-2 scale (zero 0, small 1-2, large 3-4), noise 0.1, goal
+%   large, zero, small: column 1 seen large (2, 3 or 4 blocks), column
+%   2 seen small, column 3 seen small, then a block moved from column 2
+%   to column 1, which now holds 3, 4 or 5 blocks: 5 is above the top,
+%   and the sensor sees 4 and 5 alike (large, always).
+above_top_agent(A) :-
+    width2(S),
+    online_agent(S, probability, 0.1, 0.05, 0.99, [large, zero, small], A0),
+    foldl([Act-O, X0, X]>>agent_after(Act, ok(O), X0, X),
+          [observe(1)-large, observe(2)-small, observe(3)-small, move(2, 1)-true],
+          A0, A).
+
+test(above_top_beliefs) :-
+    above_top_agent(A),
+    agent_beliefs(A, [pd(D1, _), pd(D2, _), pd(D3, _)]),
+    assertion(D1 == [3-1r20, 4-9r20, 5-1r2]),
+    assertion(D2 == [0-9r19, 1-9r19, 2-1r19]),
+    assertion(D3 == [0-1r20, 1-9r20, 2-9r20, 3-1r20]),
+    top_overflow_mass(A, 1, M1),
+    assertion(M1 == 19r20),
+    top_overflow_mass(A, 3, M3),
+    assertion(M3 == 0).
+
+%   Learning a quality, as a noiseless look (or looks repeated until
+%   sure) would tell it: 3, 4 and 5 are all large (nothing to learn);
+%   column 3 is zero, small or large.
+test(quality_outcomes) :-
+    above_top_agent(A),
+    quality_outcomes(A, 1, O1),
+    assertion(O1 = [1-pd([3-1r20, 4-9r20, 5-1r2], large)]),
+    quality_outcomes(A, 3, O3),
+    assertion(O3 = [1r20-pd([0-1], _), 9r10-pd([1-1r2, 2-1r2], _), 1r20-pd([3-1], _)]).
+
+%   Only column 1 has counts the sensor sees alike, and its count
+%   matters (it may hold the top count or more).
+test(probe_candidates) :-
+    above_top_agent(A),
+    findall(C, probe_candidate(A, C), Cs),
+    assertion(Cs == [1]).
+
+%   The probe: one block from column 1 to column 2 (3, 4, 5 become
+%   2, 3, 4: small tells 3 from the rest), then look at column 1 until
+%   sure of its quality (at most 8 looks).
+test(noisy_probe_chosen) :-
+    above_top_agent(A),
+    noisy_probe(A, Probe),
+    assertion(Probe == [move(1, 2), settle(1, 8)]).
+
+%   No probe when the sensor tells every possible count of every column
+%   apart (seen zero: 0 or 1 block; seen small: 0 to 3 blocks, each seen
+%   small with its own probability).
+test(no_noisy_probe_without_a_candidate) :-
+    width2(S),
+    online_agent(S, probability, 0.1, 0.05, 0.99, [zero, small], A0),
+    agent_after(observe(1), ok(zero), A0, A1),
+    agent_after(observe(2), ok(small), A1, A2),
+    assertion(\+ noisy_probe(A2, _)).
+
+%   The last gamble (rule 12): columns 1 (1 or 2 blocks) and 2 (3 or 4)
+%   with goal zero, large; the careful plan, which counts a column above
+%   the top as a miss, moves nothing, so the robot gambles on the robust
+%   plan, marks that it did, and does not undo the move afterwards.
+test(last_gamble_is_not_undone) :-
+    width2(S),
+    online_agent(S, probability, 0.1, 0.05, 0.99, [zero, large], A0),
+    foldl([Act-O, X0, X]>>agent_after(Act, ok(O), X0, X),
+          [observe(1)-small, observe(2)-large, observe(1)-small, observe(2)-large],
+          A0, A),
+    agent_decision(A, D),
+    assertion(D = do(move(1, 2), _)),
+    D = do(_, A1),
+    agent_after(move(1, 2), ok(true), A1, A2),
+    agent_decision(A2, D2),
+    assertion(\+ D2 = do(move(2, 1))),
+    assertion(\+ D2 = do(move(2, 1), _)).
+
+%   A pair of the full setting (noise 0.1, seed 1's pair 325) that
+%   stopped `uncertain` with column 2 at 13 blocks before the probes
+%   under noise: now the robot moves blocks out of a column that may be
+%   above the top, looks, moves them back, and reaches the goal.
+test(probe_reaches_goal) :-
+    paper_scale(S),
+    Req = _{scale:S, goal:[large, large, zero, zero, medium], noise:0.1,
+            observe_cost:0.05, max_steps:100, initial:[9, 12, 4, 6, 0],
+            seed:1000328},
+    online_solve(Req, R),
+    assertion(R.stopped == goal),
+    assertion(R.achieved == [true, true, true, true, true]),
+    assertion(R.final == [11, 12, 0, 0, 8]),
+    findall(F, ( append(_, [M1, M2, O|_], R.events),
+                 M1.action == move, M2.action == move,
+                 M1.from == M2.from, M1.to == M2.to,
+                 O.action == observe, O.column == M1.from,
+                 F = M1.from ),
+            Probed),
+    assertion(Probed \== []).
+
+:- end_tests(online_noise_rules).

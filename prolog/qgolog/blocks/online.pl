@@ -34,7 +34,11 @@ two columns of a move until their qualities are sure); with nothing to
 move, observe the column least likely in its goal that looks can make
 sure; without noise settle the question by an observation or a probe
 (k equal moves, then a look), which is how a column above the top is
-brought back into view; else stop `uncertain`.
+brought back into view; under noise probe too (k equal moves that bring
+counts the sensor sees alike to a quality border, then looks until sure
+of the quality; qgolog_blocks_online_probe), also before a put that may
+take a column past the top; else gamble on the robust plan (and keep
+to it), or stop `uncertain` when it has no moves.
 
 The executor's step bound ends the run otherwise (`bound`).
 
