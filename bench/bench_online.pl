@@ -11,7 +11,7 @@
        decisions per second, the mean, 95th percentile and largest
        decision time.
     2. Experiment: `experiment success --planner online --sample SAMPLE`
-       (default 200) on the full setting, without noise and with noise
+       (default 200; 0 skips it) on the full setting, without noise and with noise
        0.1, on 2 jobs: the figures with their 95% intervals, wall and
        CPU time (of the whole process: every thread).
 
@@ -42,8 +42,11 @@ main(Argv) :-
     format("~w~t~14|~w~t~28|~w~t~40|~w~t~52|~w~t~64|~w~t~76|~w~n",
            [noise, model, decisions, 'per s', 'mean ms', 'p95 ms', 'max ms']),
     forall(member(Noise, [0, 0.1]), decision_times(Pairs, Noise)),
-    format("~n## experiment success --planner online --sample ~D (seed 1, 2 jobs)~n~n", [Sample]),
-    forall(member(Noise, [0, 0.1]), sample_run(Sample, Noise)).
+    (   Sample > 0
+    ->  format("~n## experiment success --planner online --sample ~D (seed 1, 2 jobs)~n~n", [Sample]),
+        forall(member(Noise, [0, 0.1]), sample_run(Sample, Noise))
+    ;   true
+    ).
 
 decision_times(NPairs, Noise) :-
     experiment_setting([planner(online), seed(1)], S),

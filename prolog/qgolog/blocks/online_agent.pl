@@ -44,7 +44,7 @@ qgolog_blocks_online_probe's.
 :- use_module(library(qgolog/blocks/online_belief),
             [ goal_mass/4, observation_outcomes/3, replace_nth1/4 ]).
 :- use_module(library(qgolog/blocks/online_probe),
-            [ noisy_probe/2, top_overflow_mass/3 ]).
+            [ noisy_probe/2, noisy_probe/3, top_overflow_mass/3 ]).
 
 %!  agent_decision(+Agent, -Decision) is det.
 %
@@ -122,7 +122,7 @@ known_decision_(Agent, Dists, Masses, Decision) :-
                 Move = move(_, T),
                 top_overflow_mass(Agent, T, Over),
                 Over > 1 - Conf,
-                noisy_probe(Agent, Probe)
+                noisy_probe(Agent, [T], Probe)
             ->  probe_decision(Agent, Probe, Decision)
             ;   Decision = do(Move)
             )

@@ -1,5 +1,6 @@
 :- module(qgolog_blocks_online_probe,
           [ noisy_probe/2,              % +Agent, -Actions
+            noisy_probe/3,              % +Agent, +Columns, -Actions
             probe_candidate/2,          % +Agent, ?Column
             top_overflow_mass/3,        % +Agent, +Column, -Mass
             quality_outcomes/3          % +Agent, +Column, -Outcomes
@@ -38,25 +39,35 @@ docs/ONLINE.md (rules 8 and 12) says when the policy probes.
 
 %!  noisy_probe(+Agent, -Actions:list) is semidet.
 %
-%   The shortest probe under noise, k equal moves from a column F to
+%   The shortest probe under noise: k equal moves from a column F to
 %   another column T (k at most the widest quality interval of the
 %   scale) followed by `settle(F, L)` (look at F until sure of its
-%   quality, at most L times), whose expected success probability of the best plan
-%   afterwards exceeds the one now relatively by more than the cost of
-%   an observation (P * (1 + Cost)) and absolutely by more than
-%   1 - confidence, and after whose moves (if they all succeed) F can
-%   be seen as two qualities at least; among probes of one length the one
-%   of largest expected success, then the first.  F is a candidate
-%   column (probe_candidate/2).  Fails if there is none.
+%   quality, at most L times).  After the moves (if they all succeed) F
+%   must have two qualities possible, and the expected success
+%   probability of the best plan afterwards must exceed the one now, P,
+%   relatively by more than the cost of an observation (P * (1 + Cost))
+%   and absolutely by more than 1 - confidence.  Among probes of one
+%   length the one of largest expected success, then the first.  F is a
+%   candidate column (probe_candidate/2).  Fails if there is none.
+%
+%!  noisy_probe(+Agent, +Columns:list, -Actions:list) is semidet.
+%
+%   As noisy_probe/2, with F one of Columns that is a candidate.
 
 noisy_probe(Agent, Actions) :-
+    Agent = agent(_, _, _, _, _, _, Beliefs, _, _),
+    length(Beliefs, N),
+    numlist(1, N, Columns),
+    noisy_probe(Agent, Columns, Actions).
+
+noisy_probe(Agent, Columns, Actions) :-
     Agent = agent(Scale, Model, _, Cost, Conf, Goal, Beliefs, _, _),
+    include(probe_candidate(Agent), Columns, Fs),
+    Fs \== [],
     maplist(model_dist(Model), Beliefs, Dists),
     robust_plan_distributions(Scale, Dists, Goal, R),
     PNow = R.p_success,
     Threshold is max(PNow * (1 + Cost), PNow + 1 - Conf),
-    findall(F, probe_candidate(Agent, F), Fs),
-    Fs \== [],
     length(Beliefs, N),
     findall(W, ( member(q(_, L, H), Scale.qualities), W is H - L + 1 ), Ws),
     max_list(Ws, K),
@@ -87,25 +98,20 @@ better_value(V-M, V0-M0, B) :-
 
 %!  probe_candidate(+Agent, ?Column) is nondet.
 %
-%   Column is worth a probe: it has at least two counts that the sensor
-%   sees the same way (so looking cannot tell them apart) and its count
-%   matters: it is not in its goal with probability at least the
-%   confidence, or it may hold the top count of the scale or more
-%   (probability above 1 - confidence), where one more block would take
-%   it out of the sensor's view.
+%   Column is worth a probe: it may hold the top count of the scale or
+%   more (probability above 1 - confidence), where the sensor sees every
+%   count as the top quality and one more block takes it out of view,
+%   and it has at least two counts that the sensor sees the same way (so
+%   looking cannot tell them apart).
 
 probe_candidate(Agent, Column) :-
-    Agent = agent(Scale, Model, E, _, Conf, Goal, Beliefs, _, _),
+    Agent = agent(Scale, Model, E, _, Conf, _, Beliefs, _, _),
     nth1(Column, Beliefs, B),
+    B \== unknown,
     model_dist(Model, B, Dist),
     model_take_possible(Model, Scale, B),
-    nth1(Column, Goal, G),
-    (   goal_mass(Scale, G, Dist, M),
-        M < Conf
-    ->  true
-    ;   top_count_mass(Scale, Dist, MTop),
-        MTop > 1 - Conf
-    ),
+    top_count_mass(Scale, Dist, MTop),
+    MTop > 1 - Conf,
     alike_counts(Scale, E, Dist).
 
 %   top_count_mass(+Scale, +Dist, -Mass): the probability of the top
@@ -154,14 +160,14 @@ probe_success(Agent, [Move|Moves], F, V) :-
     ;   P0 = 0
     ),
     P1 is 1 - P0,
+    P1 > 0,
+    agent_after(Move, ok(true), Agent, AgentT),
+    probe_success(AgentT, Moves, F, VT),
     (   P0 > 0
     ->  agent_after(Move, ok(false), Agent, AgentF),
         empty_success(AgentF, VF)
     ;   VF = 0
     ),
-    P1 > 0,
-    agent_after(Move, ok(true), Agent, AgentT),
-    probe_success(AgentT, Moves, F, VT),
     V is P0 * VF + P1 * VT.
 
 %   empty_success(+Agent, -V): the success probability of the best plan
