@@ -106,6 +106,7 @@ naming the limit.
 :- use_module(library(qgolog/blocks/belief_table)).
 :- use_module(library(qgolog/blocks/words)).
 :- use_module(library(qgolog/blocks/plan_bound)).
+:- use_module(library(qgolog/blocks/optimal_types)).
 
 :- multifile prolog:message//1.
 
@@ -180,23 +181,46 @@ optimal_plan_(Scale, Observed, Goal, Plan, Reached, Method) :-
     ;   \+ ( member(c(_, _, B0, _), Cols), take_possible(Scale, B0) )
     ->  Plan = [], Reached = false, Method = stuck
     ;   length(Cols, N),
+        per_column_first(N)
+    ->  (   words_plan(Scale, Observed, Goal, Plan0, Key)
+        ->  Method = words
+        ;   types_plan(Scale, Observed, Goal, Plan0, Key)
+        ->  Method = types
+        ;   reduced_search(Scale, Observed, Goal, Plan0, Reached0)
+        ->  Method = search,
+            Key = k(F0, _, _),
+            ( Reached0 == true -> F0 = 0 ; F0 = 1 )
+        ),
+        Plan = Plan0,
+        key_reached(Key, Reached)
+    ;   types_plan(Scale, Observed, Goal, Plan0, Key)
+    ->  Plan = Plan0, Method = types,
+        key_reached(Key, Reached)
+    ;   length(Cols, N),
         words_column_limit(MaxWords),
         N > MaxWords
     ->  throw(error(qgolog(optimal_limit(words, N, MaxWords)), _))
-    ;   words_plan(Scale, Observed, Goal, Plan0, k(F, _, _))
-    ->  Plan = Plan0,
-        (   F =:= 0
-        ->  Reached = true
-        ;   Reached = false
-        ),
-        Method = words
+    ;   words_plan(Scale, Observed, Goal, Plan0, Key)
+    ->  Plan = Plan0, Method = words,
+        key_reached(Key, Reached)
     ;   length(Cols, N),
         search_column_limit(MaxSearch),
-        N > MaxSearch
-    ->  throw(error(qgolog(optimal_limit(search, N, MaxSearch)), _))
-    ;   reduced_search(Scale, Observed, Goal, Plan, Reached),
-        Method = search
+        throw(error(qgolog(optimal_limit(search, N, MaxSearch)), _))
     ).
+
+key_reached(k(F, _, _), Reached) :-
+    (   F =:= 0
+    ->  Reached = true
+    ;   Reached = false
+    ).
+
+%   Up to this many columns the per-column methods (words, then exact
+%   search) come before the type-level one, as they did before it
+%   existed: the plans of small scenarios (the experiments' multisets)
+%   stay the same.
+per_column_first(N) :-
+    search_column_limit(Max),
+    N =< Max.
 
 %   The sizes the optimal planner takes on.  Monotone and absorbing
 %   plans (the goals the believed blocks reach with at most one column

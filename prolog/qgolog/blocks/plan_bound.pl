@@ -1,7 +1,8 @@
 :- module(qgolog_blocks_plan_bound,
           [ plan_lower_bound/4,         % +Scale, +Observed, +Goal, -Key
             table_lower_bound/5,        % +Table, +Goal, +Beliefs0, -Key, -Relaxed
-            coupled_bound/2             % +Relaxed, -Key
+            coupled_bound/2,            % +Relaxed, -Key
+            belief_distances/5          % +Trans, +Belief0, +TakeCost, +PutCost, -Dist
           ]).
 
 /** <module> A lower bound on every plan's closeness and length (paper model)
@@ -125,6 +126,17 @@ column_metrics(Trans, Close, Top-FromTop, G, B0, Metrics) :-
               get_assoc(G-B, Close, c(F, D))
             ),
             Metrics).
+
+%!  belief_distances(+Trans, +Belief0, +TakeCost:nonneg, +PutCost:nonneg,
+%!                   -Dist) is det.
+%
+%   Dist is an assoc from every belief one column reaches from Belief0
+%   (over the transitions Trans of qgolog_blocks_belief_table) to the
+%   least cost of a word that ends there, a take costing TakeCost and a
+%   put PutCost.
+
+belief_distances(Trans, B0, WT, WP, Dist) :-
+    shortest(Trans, B0, WT, WP, Dist).
 
 %   Shortest paths from B0 over the column's automaton, a take costing
 %   WT and a put WP (Bellman-Ford; a column has few beliefs).
