@@ -14,7 +14,10 @@
                    destroyed at the top of one column)
       closest      random qualities seen, the goal one quality higher:
                    the believed blocks cannot reach it, the closest
-                   situation (refused beyond 64 columns)
+                   situation (qgolog_blocks_optimal_types)
+      random       random qualities seen, random goal qualities: the
+                   method that answers is printed (`refused` when no
+                   proof applies beyond 64 columns)
 
     Figures, not assertions.
 */
@@ -43,12 +46,10 @@ main(Argv) :-
     ;   option(max(Max), Options, 1_000_000),
         format("~w~t~13|~w~t~23|~w~t~33|~w~t~45|~w~t~57|~w~t~71|~w~n",
                [case, columns, 'plan s', moves, method, 'peak MB', 'bytes/col']),
-        forall(( member(Case, [permutation, absorbing]),
+        forall(( member(Case, [permutation, absorbing, closest, random]),
                  member(N, [100, 1000, 10000, 100000, 1000000]),
                  N =< Max ),
-               child_row(Case, N)),
-        forall(member(N, [10, 20, 40, 64]),
-               child_row(closest, N))
+               child_row(Case, N))
     ).
 
 child_row(Case, N) :-
@@ -68,7 +69,9 @@ one_row(Case, N) :-
     garbage_collect,
     peak_rss(Peak0),
     statistics(cputime, T0),
-    optimal_plan(Scale, Observed, Goal, Plan, _, Method),
+    catch(optimal_plan(Scale, Observed, Goal, Plan, _, Method),
+          error(qgolog(optimal_limit(_, _, _)), _),
+          ( Plan = [], Method = refused )),
     statistics(cputime, T1),
     peak_rss(Peak1),
     Time is T1 - T0,
@@ -90,6 +93,13 @@ case_input(absorbing, _, N, Observed, Goal) :-
     maplist(=(large), Observed),
     length(Goal, N),
     maplist(=(small), Goal).
+case_input(random, Scale, N, Observed, Goal) :-
+    set_random(seed(N)),
+    scale_quality_names(Scale, Names),
+    length(Observed, N),
+    maplist({Names}/[Q]>>random_member(Q, Names), Observed),
+    length(Goal, N),
+    maplist({Names}/[Q]>>random_member(Q, Names), Goal).
 case_input(closest, Scale, N, Observed, Goal) :-
     set_random(seed(N)),
     scale_quality_names(Scale, Names),

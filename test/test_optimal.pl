@@ -21,6 +21,8 @@
 :- use_module(library(qgolog/blocks/brute)).
 :- use_module(library(qgolog/blocks/words)).
 :- use_module(library(qgolog/blocks/plan_bound)).
+:- use_module(library(qgolog/blocks/optimal_types)).
+:- use_module(library(yall)).
 :- use_module(library(aggregate)).
 :- use_module(tier).
 
@@ -377,3 +379,94 @@ test(two_turns_fall_back_to_search, [Method-N-C == search-15-(1-1)]) :-
     plan_outcome(S, O, G, P, outcome(N, C)).
 
 :- end_tests(optimal_words).
+
+%   ---------------------------------------------------------------
+%   The type-level method (qgolog_blocks_optimal_types)
+%   ---------------------------------------------------------------
+
+%   The type-level bound never exceeds the brute-force optimum, and a
+%   type-level plan, when there is one, replays to exactly the optimum
+%   (same closeness, same length) and to the key it claims.
+types_agree(Seed, Result) :-
+    set_random(seed(Seed)),
+    random_case(Scale, Observed, Goal),
+    brute_plan(Scale, Observed, Goal, BP, _),
+    plan_outcome(Scale, Observed, Goal, BP, outcome(BN, BF-BD)),
+    types_lower_bound(Scale, Observed, Goal, Bound),
+    (   Bound @> k(BF, BD, BN)
+    ->  Result = bad(bound, Seed, Observed, Goal, Bound, BN-BF-BD)
+    ;   types_plan(Scale, Observed, Goal, TP, Key)
+    ->  plan_outcome(Scale, Observed, Goal, TP, TO),
+        (   TO == outcome(BN, BF-BD), Key == k(BF, BD, BN), Key == Bound
+        ->  Result = ok(types)
+        ;   Result = bad(plan, Seed, Observed, Goal, Key, TO, BN-BF-BD)
+        )
+    ;   Result = ok(none)
+    ).
+
+%   On the paper's scale, 9 to 16 columns (too many for brute force):
+%   where the per-column words solver proves a plan too, both proofs
+%   give the same closeness and length.
+types_words_agree(Seed, Result) :-
+    set_random(seed(Seed)),
+    paper_scale(Scale),
+    scale_quality_names(Scale, Names),
+    random_between(9, 16, N),
+    random_qualities(Names, N, Observed),
+    random_qualities(Names, N, Goal),
+    (   types_plan(Scale, Observed, Goal, TP, Key)
+    ->  plan_outcome(Scale, Observed, Goal, TP, outcome(TN, TC)),
+        Key = k(F, D, L),
+        (   TN =:= L, TC == F-D
+        ->  (   words_plan(Scale, Observed, Goal, _, WKey)
+            ->  (   WKey == Key
+                ->  Result = ok(both)
+                ;   Result = bad(Seed, Observed, Goal, Key, WKey)
+                )
+            ;   Result = ok(types)
+            )
+        ;   Result = bad(replay, Seed, Observed, Goal, Key, TN-TC)
+        )
+    ;   Result = ok(none)
+    ).
+
+:- begin_tests(optimal_types).
+
+test(documented_example, K == k(2, 6, 6)) :-
+    paper_scale(S),
+    types_plan(S, [small,small,medium,zero], [large,large,large,small], _, K).
+test(too_few_blocks, [K-O == k(1, 2, 3)-outcome(3, 1-2)]) :-
+    paper_scale(S),
+    types_plan(S, [small,zero], [medium,small], P, K),
+    plan_outcome(S, [small,zero], [medium,small], P, O).
+%   Blocks must be destroyed (the DESIGN example): the bound allows it,
+%   the plan never does, so the method declines and says nothing.
+test(declines_when_blocks_are_destroyed, [fail]) :-
+    paper_scale(S),
+    types_plan(S, [small,zero,small,large,small],
+               [small,zero,zero,small,small], _, _).
+%   Many: the method answers enough cases (a third) that the comparison
+%   is not vacuous (305 of the first 600 seeds).
+test(types_against_brute_force, Bad-Many == []-true) :-
+    seeds(1, 150, 3000, To),
+    findall(R, ( between(1, To, Seed), types_agree(Seed, R) ), Rs),
+    exclude([R]>>( R = ok(_) ), Rs, Bad),
+    include(==(ok(types)), Rs, Ts),
+    length(Rs, Cases),
+    length(Ts, Types),
+    (   Types * 3 > Cases
+    ->  Many = true
+    ;   Many = Types/Cases
+    ).
+test(types_against_words_9_to_16_columns, Bad-Many == []-true) :-
+    seeds(9001, 20, 200, To),
+    findall(R, ( between(9001, To, Seed), types_words_agree(Seed, R) ), Rs),
+    exclude([R]>>( R = ok(_) ), Rs, Bad),
+    include(==(ok(both)), Rs, Both),
+    length(Both, NB),
+    (   NB > 0
+    ->  Many = true
+    ;   Many = NB
+    ).
+
+:- end_tests(optimal_types).

@@ -16,6 +16,8 @@
 :- use_module(library(qgolog/qbelief/paper)).
 :- use_module(library(qgolog/blocks/optimal)).
 :- use_module(library(qgolog/blocks/brute)).
+:- use_module(library(qgolog/blocks/optimal_types)).
+:- use_module(library(yall)).
 :- use_module(library(qgolog/experiments/setting)).
 :- use_module(library(qgolog/experiments/success)).
 :- use_module(cli_capture).
@@ -88,6 +90,35 @@ permutation_case(N, Seed, Scale, Observed, Goal) :-
     maplist(count_quality(Scale), Counts, Observed),
     random_permutation(Observed, Goal).
 
+closeness(Scale, Beliefs, Goal, F-D) :-
+    scale_quality_names(Scale, Names),
+    foldl(column_closeness(Scale, Names), Beliefs, Goal, 0-0, F-D).
+
+column_closeness(Scale, Names, B, G, F0-D0, F-D) :-
+    (   goal_holds(Scale, B, G)
+    ->  F = F0
+    ;   F is F0 + 1
+    ),
+    B = pb(_, Main),
+    nth0(IM, Names, Main), !,
+    nth0(IG, Names, G), !,
+    D is D0 + abs(IM - IG).
+
+%   Random qualities seen, the goal one quality higher (large stays).
+one_higher_case(N, Seed, Scale, Observed, Goal) :-
+    set_random(seed(Seed)),
+    paper_scale(Scale),
+    scale_quality_names(Scale, Names),
+    length(Observed, N),
+    maplist({Names}/[Q]>>random_member(Q, Names), Observed),
+    maplist(one_higher(Names), Observed, Goal).
+
+one_higher(Names, Q, G) :-
+    once(nth0(I, Names, Q)),
+    length(Names, K),
+    J is min(K - 1, I + 1),
+    nth0(J, Names, G).
+
 message_line(E, Text) :-
     message_to_codes(E, Codes),
     string_codes(Text, Codes).
@@ -151,14 +182,62 @@ test(permutation_goals_equal_brute_force, [forall(between(1, 12, Seed))]) :-
     length(BPlan, BL),
     assertion(L =:= BL).
 
-test(closest_situation_refused_beyond_limit) :-
+%   Every column seen small (position 4), goal large (11..12): a column
+%   gives at most 3 blocks (down to 1) and needs 7 to reach its goal, so
+%   at most K = floor(3N/10) columns reach it (7K =< 3(N-K)).  The other
+%   U = N - K end at distance 3 (1, zero) if they give 3 and 2 if they
+%   give less, and the S = 3U - 7K spare blocks let S of them give only 2:
+%   D = 3U - S, L = 7K moves (raising one to medium, distance 1, costs 3
+%   blocks for one unit of distance).  The planner meets exactly that, at
+%   any size.
+test(closest_small_to_large_many_columns, [forall(member(N, [65, 10000]))]) :-
     paper_scale(Scale),
-    length(Observed, 65),
+    length(Observed, N),
     maplist(=(small), Observed),
-    length(Goal, 65),
+    length(Goal, N),
     maplist(=(large), Goal),
+    optimal_plan(Scale, Observed, Goal, Plan, Reached, Method),
+    assertion(Reached == false),
+    assertion(Method == types),
+    K is (3 * N) // 10,
+    U is N - K,
+    S is 3 * U - 7 * K,
+    D is 3 * U - S,
+    L is 7 * K,
+    replay(Scale, Observed, Plan, Beliefs),
+    closeness(Scale, Beliefs, Goal, F1-D1),
+    length(Plan, L1),
+    assertion(F1-D1-L1 == U-D-L).
+
+%   Random qualities seen, the goal one quality higher (the believed
+%   blocks cannot reach it): the plan is valid, its length and closeness
+%   are the key it claims, and that key is the type-level lower bound
+%   on every plan (so the plan is optimal).
+test(closest_one_higher_many_columns, [forall(member(N-Seed, [2000-1, 20000-2]))]) :-
+    one_higher_case(N, Seed, Scale, Observed, Goal),
+    optimal_plan(Scale, Observed, Goal, Plan, Reached, Method),
+    assertion(Reached == false),
+    assertion(Method == types),
+    types_plan(Scale, Observed, Goal, Plan1, Key),
+    assertion(Plan1 == Plan),
+    types_lower_bound(Scale, Observed, Goal, Bound),
+    assertion(Key == Bound),
+    replay(Scale, Observed, Plan, Beliefs),
+    closeness(Scale, Beliefs, Goal, F-D),
+    length(Plan, L),
+    assertion(k(F, D, L) == Key).
+
+%   Blocks must be destroyed at the top of several columns: no linear
+%   method proves a plan, and beyond 64 columns the per-column proof is
+%   refused up front with its limit and reason.
+test(destroying_goal_refused_beyond_limit) :-
+    paper_scale(Scale),
+    length(Observed, 70),
+    maplist(=(large), Observed),
+    length(Goal, 70),
+    maplist(=(zero), Goal),
     catch(optimal_plan(Scale, Observed, Goal, _, _), E, true),
-    assertion(E = error(qgolog(optimal_limit(words, 65, 64)), _)),
+    assertion(E = error(qgolog(optimal_limit(words, 70, 64)), _)),
     message_line(E, Text),
     assertion(sub_string(Text, _, _, _, "at most 64 columns")),
     assertion(sub_string(Text, _, _, 0, ".")).
@@ -266,12 +345,25 @@ test(solve_time_limit_not_hit) :-
     assertion(Status =:= 0),
     assertion(sub_string(Out, _, _, _, "\"reached\":true")).
 
-test(solve_closest_refused_beyond_limit) :-
+test(solve_closest_beyond_64_columns) :-
     length(Cs, 70),
     maplist(=(1), Cs),
     atomic_list_concat(Cs, ',', Initial),
     length(Gs, 70),
     maplist(=('L'), Gs),
+    atomic_list_concat(Gs, ',', Goal),
+    cli_run([solve, '--initial', Initial, '--goal', Goal, '--planner', optimal,
+             '--format', json],
+            Status, Out, _),
+    assertion(Status =:= 0),
+    assertion(sub_string(Out, _, _, _, "\"reached\":false")).
+
+test(solve_destroying_refused_beyond_limit) :-
+    length(Cs, 70),
+    maplist(=(12), Cs),
+    atomic_list_concat(Cs, ',', Initial),
+    length(Gs, 70),
+    maplist(=('Z'), Gs),
     atomic_list_concat(Gs, ',', Goal),
     cli_run([solve, '--initial', Initial, '--goal', Goal, '--planner', optimal],
             Status, _, Err),

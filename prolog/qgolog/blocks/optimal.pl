@@ -65,30 +65,43 @@ several absorbing rounds) is ever shorter is not proven, it is checked
 against the brute-force planner (qgolog_blocks_brute) on thousands of random
 cases, with no counterexample.
 
-**4. Everything else** (no goal-reaching plan of shapes 1 and 3: the
-unreachable goals' closest situation, or plans needing several
-absorbing columns) goes to qgolog_blocks_words, which chooses one word per
-column with at most one turn, checks that the words interleave (a
-two-machine flow shop, Johnson's rule) and proves the plan optimal by
-meeting a lower bound that holds for every plan.  Of 400 random
-5-column cases on the paper's scale, 187 needed it; it answered 182 of
-them, in 18 ms on average (83 ms at most).  When it cannot prove a
-plan optimal (the bound is not tight, or a word needs two turns), an
-exact breadth-first search over joint states answers, reduced by symmetry (columns with the same goal
-and belief are interchangeable, so only one of each class is tried as X
-or Y, and visited states are compared as multisets) and stopped at a
-proven lower bound on closeness; when no column can give at all it
-answers at once.
+**4. Over column types** (qgolog_blocks_optimal_types).  Everything
+else - the unreachable goals' closest situation, and goals that need
+more than shapes 1 and 3 - is first reasoned over the column types
+(observed quality x goal, at most Q x Q of them) with their counts: a
+lower bound on every plan (the closeness and the takes of the columns'
+ends, with sum of position changes =< 0, a knapsack over the types solved
+exactly: LP, then a search over deviations from it whose size depends on
+the scale only) and a plan of one-turn words that destroys no block and
+meets it.  Work linear in the columns.  It covers about half of random
+small cases (every one equal to brute force in the tests), among them
+the goals the believed blocks cannot reach for lack of blocks, at any
+number of columns.
+
+**5. Per-column methods, for small scenarios.**  When the type-level
+plan does not meet its bound (blocks must be destroyed at the top, a
+lender or a word of two turns is needed), qgolog_blocks_words chooses
+one word per column with at most one turn, checks that the words
+interleave (a two-machine flow shop, Johnson's rule) and proves the plan
+optimal by meeting a lower bound that holds for every plan.  When it
+cannot (the bound is not tight, or a word needs two turns), an exact
+breadth-first search over joint states answers, reduced by symmetry
+(columns with the same goal and belief are interchangeable, so only one
+of each class is tried as X or Y, and visited states are compared as
+multisets) and stopped at a proven lower bound on closeness; when no
+column can give at all it answers at once.  Up to 8 columns these come
+first (words, then types, then search), so that the plans of small
+scenarios - the experiments' multisets - stay what they were.
 
 optimal_plan/6 also returns the Method used: monotone, absorbing,
-words, search or stuck.
+types, words, search or stuck.
 
-**Sizes.**  Shapes 1 and 3 take time and memory linear in the columns
-(bench/bench_optimal.pl: 100,000 columns in under a second, 1,000,000
-in 5-10 s).  The words solver grows quadratically with the columns and
-the exact search exponentially, so a scenario that needs them is refused
-up front beyond 64 columns (words) or 8 columns (search), with an error
-naming the limit.
+**Sizes.**  Shapes 1, 3 and the type-level method take time and memory
+linear in the columns (bench/bench_optimal.pl, docs/PLANNERS.md).  The
+words solver grows quadratically with the columns and the exact search
+exponentially, so a scenario that only they can answer is refused up
+front beyond 64 columns (words) or 8 columns (search), with an error
+naming the limit and the reason.
 
     ?- paper_scale(S), optimal_plan(S, [small,zero,small,large,small],
                                      [small,zero,zero,small,small], P, R),
@@ -126,16 +139,16 @@ naming the limit.
 %          paper model.
 %   @error qgolog(optimal_limit(Stage, N, Max)) when the scenario's N
 %          columns are more than the Max that the words solver (Stage =
-%          `words`, 64) or the exact search (`search`, 8) takes on; goals
-%          reached by monotone or absorbing plans have no limit.
+%          `words`, 64) or the exact search (`search`, 8) takes on and
+%          no linear method (monotone, absorbing, types) proves a plan.
 
 optimal_plan(Scale, Observed, Goal, Plan, Reached) :-
     optimal_plan(Scale, Observed, Goal, Plan, Reached, _).
 
 %!  optimal_plan(+Scale, +Observed, +Goal, -Plan, -Reached, -Method) is det.
 %
-%   As optimal_plan/5; Method is `monotone`, `absorbing`, `words`,
-%   `search` or `stuck` (see the module comment).
+%   As optimal_plan/5; Method is `monotone`, `absorbing`, `types`,
+%   `words`, `search` or `stuck` (see the module comment).
 
 optimal_plan(Scale, Observed, Goal, Plan, Reached, Method) :-
     check_input(Scale, Observed, Goal),
@@ -222,18 +235,16 @@ per_column_first(N) :-
     search_column_limit(Max),
     N =< Max.
 
-%   The sizes the optimal planner takes on.  Monotone and absorbing
-%   plans (the goals the believed blocks reach with at most one column
-%   absorbing at the top) are linear in the columns and have no limit.
-%   The words solver (closest situations and several absorbing columns)
-%   grows quadratically with the columns (40 columns about 1 s, 100
-%   about 10 s); the exact search, when no plan of words meets the lower
-%   bound, exponentially (5 columns up to seconds).
+%   The sizes the per-column methods take on.  Monotone, absorbing and
+%   type-level plans are linear in the columns and have no limit.  The
+%   words solver grows quadratically with the columns (40 columns about
+%   1 s, 100 about 10 s); the exact search, when no plan of words meets
+%   the lower bound, exponentially (5 columns up to seconds).
 words_column_limit(64).
 search_column_limit(8).
 
 prolog:message(error(qgolog(optimal_limit(words, N, Max)), _)) -->
-    [ 'The optimal planner answers a goal that no plan with at most one absorbing column reaches (the closest situation) for at most ~D columns, and this scenario has ~D: its proof of optimality grows quadratically with the columns.'-
+    [ 'The optimal planner proves a plan optimal at any size when blocks need not be destroyed at the top of a column and one-turn words suffice; this goal needs more, which its per-column proof handles for at most ~D columns, and this scenario has ~D: that proof grows quadratically with the columns.'-
       [Max, N] ].
 prolog:message(error(qgolog(optimal_limit(search, N, Max)), _)) -->
     [ 'The optimal planner needs its exact search of the joint beliefs here, which it does for at most ~D columns, and this scenario has ~D: that search grows exponentially with the columns.'-

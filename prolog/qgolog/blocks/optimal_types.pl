@@ -10,64 +10,61 @@ interchangeable: they start in the same belief, have the same automaton
 (qgolog_blocks_belief_table) and the same closeness to their goal.  This
 module reasons over these *types* (at most Q x Q of them, 16 on the
 paper's scale) and their counts, never over single columns, apart from
-reading the input and writing the plan: its work is linear in the columns
-plus two small integer programs over the types, whose size does not grow
-with the columns.
+reading the input and writing the plan: its work is linear in the
+columns, plus a search whose size depends on the scale, not on the
+columns.
 
 **Ends.**  For a type, an *end* is a belief its column can reach (a
 position and, at a tie between two qualities, a main belief).  Every end
 e has its closeness c(F, D) to the goal, its change of position Dl, the
-fewest takes T(e) and the fewest puts P(e) of any word that ends there,
-and A(e), the fewest non-absorbed letters of a word that visits the top
-prototype on the way there (the puts from the start up to the top, then
-the shortest way down to e).
+fewest takes T(e) of any word that ends there, and possibly a *word*:
+a word of at most one turn (nothing, t^a, p^b, t^a p^b, p^b t^a) that
+ends there with exactly T(e) takes and the fewest puts P(e) of any word
+that ends there, absorbing none.
 
 **The lower bound (every plan).**  Let a plan of L moves end with column
-i in end e_i, K >= 0 puts absorbed at the top, and S = sum Dl(e_i).
-Then, as in qgolog_blocks_plan_bound:
+i in end e_i.  Every take removes a block from one column and every put
+that is not absorbed at the top adds one to another, so S = sum Dl(e_i)
+=< 0; and L, the number of takes, is >= sum T(e_i).  So k(F, D, L) of
+every plan is at least (standard order) the optimum of the relaxation
 
-  1. S = -K: every take removes a block from one column and every
-     non-absorbed put adds one to another.  So S =< 0.
-  2. When K > 0, S >= Least: right after the last absorbed put its column
-     stands at the top and every other column at no less than its lowest
-     reachable position, and no block is destroyed after that.
-  3. L = number of takes >= sum T(e_i), and L = number of puts
-     >= sum (P(e_i) - Dl(e_i)) + ... precisely: the takes of column i are
-     its puts minus its absorbed puts minus Dl(e_i), and it has at least
-     P(e_i) non-absorbed puts, so L >= sum P(e_i) - S.
-  4. When K > 0, let X be the column of the last absorbed put: L >= K +
-     A(e_X).  The K moves that absorb a put, the moves of X's non-absorbed
-     puts before it stood at the top (a move has one put) and the moves of
-     X's letters after the last absorbed put are all different moves.
+    minimise  sum over columns of (F(e_i), D(e_i), T(e_i))   (in that order)
+    subject to  sum Dl(e_i) =< 0,
 
-The integer program B below minimises (F, D, L) in lexicographic order
-(one objective W1 F + W2 D + L, W1 and W2 larger than any D and L) over
-the counts x(t, e) of columns of type t ending in e (summing to the
-type's count), with the constraints 1-4 (4 through one designated column
-z(t, e) =< x(t, e), sum z = 1, in the branch S =< -1; the branch S = 0
-drops 2 and 4).  Every plan gives a feasible point of B, so B's optimum
-k(F, D, L) is a lower bound on every plan's closeness and length.
+a multiple-choice knapsack: one option per column, weight Dl - the
+type's least Dl, budget minus the sum of the least Dls.  Its cost is
+the one number W1 F + W2 D + T (W1, W2 larger than any D, T sum), and
+knapsack/6 solves it exactly over the types with their counts: the LP
+optimum (per type the lower convex hull of its options, the steps of
+all hulls in order of saving per unit of weight), rounded down, then a
+search over the deviations from it that provably contains an optimum
+(its comment has the proof; the search's size depends on the largest
+weight, at most twice the top position, not on the counts).
 
-**The plan (meets the bound).**  The program P is B restricted to plans
-that this module builds: every column ends in an end e with a word of at
-most one turn (nothing, t^a, p^b, t^a p^b or p^b t^a) that has exactly
-T(e) takes and P(e) puts, and, when S < 0, one column X instead takes
-the word p^r (K absorbed puts) t^m: up to the top, absorb, down to its end.
-The counts of P give the words; the words interleave iff the takes-first
-words (t^a p^b, a two-machine flow shop of takes then puts) and the
-puts-first words (p^b t^a) each have a Johnson makespan of at most L
-(qgolog_blocks_words explains why; the plan pairs the take sequence
-tp-takes, t-takes, pt-takes with the put sequence pt-puts, p-puts,
-tp-puts).  When P's optimum equals B's, and the words interleave, the
-plan is optimal: it meets a lower bound that holds for every plan.
-types_plan/5 fails otherwise (B's relaxation is not tight, e.g. the
-lenders of an absorbing column, several absorbing columns, or a word of
-two turns are needed), and qgolog_blocks_optimal falls back on its exact
-per-column methods when the scenario is small.
+**The plan (meets the bound).**  The same knapsack with only the ends
+that have a word and with sum Dl = 0 (no block destroyed) is searched
+for a choice whose cost equals the bound.  Its words have sum T(e) takes
+and as many puts (each word's puts minus takes is its Dl), so the plan
+has L = sum T(e) moves and the bound's closeness.  The words interleave
+iff the takes-first words (t^a p^b, a two-machine flow shop of takes
+then puts) and the puts-first words (p^b t^a) each have a Johnson
+makespan of at most L (qgolog_blocks_words explains why); the plan pairs
+the take sequence tp-takes, t-takes, pt-takes with the put sequence
+pt-puts, p-puts, tp-puts.  Such a plan meets a lower bound that holds
+for every plan, so it is optimal.
 
-The integer programs are solved by library(simplex) (exact rational
-arithmetic, branch and bound): at most 2 Q^4 variables and Q^2 + 6
-constraints, whatever the number of columns.
+**Not covered.**  types_plan/5 fails when no such plan meets the bound:
+when blocks must be destroyed (the bound allows S < 0 without asking how;
+the plan never destroys), when a column needs a word of two turns or a
+lender's word with more letters than its end needs, or when the words do
+not interleave.  qgolog_blocks_optimal then falls back on its exact
+per-column methods (words up to 64 columns, joint search up to 8); of
+3,600 seeded random cases of 2-5 columns on 1-6 wide scales, about half
+are covered, and every covered one equals brute force.
+
+    ?- paper_scale(S), types_plan(S, [small,small,medium,zero],
+                                  [large,large,large,small], P, K).
+    K = k(2, 6, 6).
 */
 
 :- use_module(library(lists)).
@@ -91,7 +88,7 @@ constraints, whatever the number of columns.
 %   fails otherwise.  The input is trusted (qgolog_blocks_optimal checks it).
 
 types_plan(Scale, Observed, Goal, Plan, Key) :-
-    column_types(Scale, Observed, Goal, Types, _Least),
+    column_types(Scale, Observed, Goal, Types),
     program_weights(Scale, Types, Weights),
     bound_key(Types, Weights, Bound),
     plan_counts(Types, Weights, Bound, Counts),
@@ -109,7 +106,7 @@ types_plan(Scale, Observed, Goal, Plan, Key) :-
 %   on the closeness and length of every plan's end.
 
 types_lower_bound(Scale, Observed, Goal, Key) :-
-    column_types(Scale, Observed, Goal, Types, _Least),
+    column_types(Scale, Observed, Goal, Types),
     program_weights(Scale, Types, Weights),
     bound_key(Types, Weights, Key).
 
@@ -118,29 +115,17 @@ types_lower_bound(Scale, Observed, Goal, Key) :-
 %   ---------------------------------------------------------------
 
 %   Types: ty(Id, Count, Start, Indices, Ends), Ends a list of
-%   e(Id, F, D, Dl, T, P, A, Word, AbsWord) (A, Word, AbsWord are `none`
-%   when there is none); Least as in point 2 of the module comment.
-column_types(Scale, Observed, Goal, Types, Least) :-
+%   e(Id, F, D, Dl, T, Word), Word = w(Shape, T, P) or none.
+column_types(Scale, Observed, Goal, Types) :-
     foldl(keyed_column, Observed, Goal, Keyed, 1, _),
     keysort(Keyed, Sorted),
     group_pairs_by_key(Sorted, Groups),
-    foldl(type_data(Scale), Groups, Types0, 1, _),
-    Types0 = [ty(_, _, _, _, _, Top-_)|_],
-    maplist(strip_top, Types0, Types),
-    foldl(least_sums, Types0, 0-0-0, SumLow-MaxLow-SumStart),
-    Least is Top + SumLow - MaxLow - SumStart.
+    foldl(type_data(Scale), Groups, Types, 1, _).
 
 keyed_column(Q, G, (Q-G)-I, I, I1) :-
     I1 is I + 1.
 
-strip_top(ty(Id, N, S, Is, Ends, _), ty(Id, N, S, Is, Ends)).
-
-least_sums(ty(_, N, S, _, _, _-Low), SL0-ML0-SS0, SL-ML-SS) :-
-    SL is SL0 + N * Low,
-    ML is max(ML0, Low),
-    SS is SS0 + N * S.
-
-type_data(Scale, (Q-G)-Is, ty(Id, N, S, Is, Ends, Top-Low), Id, Id1) :-
+type_data(Scale, (Q-G)-Is, ty(Id, N, S, Is, Ends), Id, Id1) :-
     Id1 is Id + 1,
     length(Is, N),
     observed_belief(Scale, Q, B0),
@@ -148,44 +133,26 @@ type_data(Scale, (Q-G)-Is, ty(Id, N, S, Is, Ends, Top-Low), Id, Id1) :-
     belief_table(Scale, [G], [B0], table(Trans, Close)),
     take_chain(Trans, B0, Down),
     put_chain(Trans, B0, Up),
-    last([B0|Up], TopB),
-    TopB = pb(Top, _),
-    take_chain(Trans, TopB, TopDown),
-    length(Up, R),
     belief_distances(Trans, B0, 1, 0, ByT),
     belief_distances(Trans, B0, 0, 1, ByP),
-    belief_distances(Trans, TopB, 1, 1, FromTop),
     assoc_to_list(ByT, Pairs),
-    Chains = chains(Trans, B0, Down, Up, TopB, TopDown, R),
-    foldl(end_data(Chains, Close, G, S, Top, ByP, FromTop), Pairs, Ends, 1, _),
-    foldl(lowest_end(S), Ends, 1000000000, Low).
+    Chains = chains(Trans, B0, Down, Up),
+    foldl(end_data(Chains, Close, G, S, ByP), Pairs, Ends, 1, _).
 
-lowest_end(S, e(_, _, _, Dl, _, _, _, _, _), L0, L) :-
-    L is min(L0, S + Dl).
-
-end_data(Chains, Close, G, S, Top, ByP, FromTop, B-T,
-         e(Id, F, D, Dl, T, P, A, Word, Abs), Id, Id1) :-
+end_data(Chains, Close, G, S, ByP, B-T, e(Id, F, D, Dl, T, Word), Id, Id1) :-
     Id1 is Id + 1,
     get_assoc(B, ByP, P),
     get_assoc(G-B, Close, c(F, D)),
     B = pb(Pos, _),
     Dl is Pos - S,
-    (   get_assoc(B, FromTop, Down0)
-    ->  A is Top - S + Down0
-    ;   A = none
-    ),
     (   end_word(Chains, B, T, P, Shape)
     ->  Word = w(Shape, T, P)
     ;   Word = none
-    ),
-    (   absorber_word(Chains, B, AShape, AT, AP)
-    ->  Abs = a(AShape, AT, AP)
-    ;   Abs = none
     ).
 
 %   A word of at most one turn from the start to B with exactly T takes
-%   and P puts.
-end_word(chains(Trans, B0, Down, Up, _, _, _), B, T, P, Shape) :-
+%   and P puts, no put absorbed.
+end_word(chains(Trans, B0, Down, Up), B, T, P, Shape) :-
     (   T =:= 0, P =:= 0, B == B0, Shape = n
     ;   P =:= 0, T > 0, nth1(T, Down, B1), B1 == B, Shape = t
     ;   T =:= 0, P > 0, nth1(P, Up, B1), B1 == B, Shape = p
@@ -196,16 +163,6 @@ end_word(chains(Trans, B0, Down, Up, _, _, _), B, T, P, Shape) :-
         Shape = pt
     ),
     !.
-
-%   The absorbing column's word: R puts up to the top (then the absorbed
-%   ones), then M takes down to B.
-absorber_word(chains(_, _, _, _, TopB, TopDown, R), B, Shape, M, R) :-
-    (   B == TopB
-    ->  Shape = p, M = 0
-    ;   nth1(M, TopDown, B1),
-        B1 == B
-    ->  Shape = pt
-    ).
 
 %   The beliefs after 1, 2, ... takes while takes are possible.
 take_chain(Trans, B0, Bs) :-
@@ -256,17 +213,17 @@ type_group(Which, W1, W2, ty(Id, N, _, _, Ends), g(Id, N, Opts), B0, B) :-
     Used \== [],
     foldl(min_dl, Ends, 1000000000, MinDl),
     findall(o(E, W, C),
-            ( member(e(E, F, D, Dl, T, _, _, _, _), Used),
+            ( member(e(E, F, D, Dl, T, _), Used),
               W is Dl - MinDl,
               C is W1 * F + W2 * D + T ),
             Opts),
     B is B0 - N * MinDl.
 
-min_dl(e(_, _, _, Dl, _, _, _, _, _), M0, M) :-
+min_dl(e(_, _, _, Dl, _, _), M0, M) :-
     M is min(M0, Dl).
 
 end_in(bound, _).
-end_in(plan, e(_, _, _, _, _, _, _, Word, _)) :-
+end_in(plan, e(_, _, _, _, _, Word)) :-
     Word \== none.
 
 %   The lower bound: the optimum of the relaxation sum Dl =< 0, L >= sum
@@ -389,11 +346,14 @@ pop_concave([B, A|H], P, H1) :-
     pop_concave([A|H], P, H1).
 pop_concave(H, _, H).
 
-hull_steps([_], []).
-hull_steps([WA-CA-EA, WB-CB-EB|Ps], [s(EA, EB, DW, DC)|Ss]) :-
+hull_steps([P|Ps], Steps) :-
+    hull_steps_(Ps, P, Steps).
+
+hull_steps_([], _, []).
+hull_steps_([WB-CB-EB|Ps], WA-CA-EA, [s(EA, EB, DW, DC)|Ss]) :-
     DW is WB - WA,
     DC is CB - CA,
-    hull_steps([WB-CB-EB|Ps], Ss).
+    hull_steps_(Ps, WB-CB-EB, Ss).
 
 %   lp_rounded(+Hulls, +Budget, -R, -Lambda, -Slack)
 lp_rounded(Hulls, Budget, R, Lambda, Slack) :-
@@ -572,7 +532,7 @@ add_count(Id-E, Add, R0, R) :-
 
 %   The plan: buildable words, sum Dl = 0 (no block destroyed), meeting
 %   the bound.
-plan_counts(Types, Weights, Bound, counts(Pos, none, 0)) :-
+plan_counts(Types, Weights, Bound, Pos) :-
     groups(plan, Types, Weights, Groups, Budget),
     length(Groups, NG),
     length(Types, NG),
@@ -583,7 +543,7 @@ plan_counts(Types, Weights, Bound, counts(Pos, none, 0)) :-
             ( member(Id-E-Cnt, Counts),
               Cnt > 0,
               memberchk(ty(Id, _, _, _, Ends), Types),
-              End = e(E, _, _, _, _, _, _, _, _),
+              End = e(E, _, _, _, _, _),
               memberchk(End, Ends) ),
             Pos).
 
@@ -592,26 +552,18 @@ plan_counts(Types, Weights, Bound, counts(Pos, none, 0)) :-
 %   ---------------------------------------------------------------
 
 %   Words: w(Column, Shape, Takes, Puts) per column with letters; L the
-%   takes in all (= the puts, absorbed ones included).
-counts_words(Types, counts(Pos, Absorber, K), Words, L) :-
-    foldl(type_words(Pos, Absorber, K), Types, Words0-0, []-L),
+%   takes in all (= the puts).
+counts_words(Types, Pos, Words, L) :-
+    foldl(type_words(Pos), Types, Words0-0, []-L),
     exclude(empty_word, Words0, Words).
 
 empty_word(w(_, n, _, _)).
 
-type_words(Pos, Absorber, K, ty(Id, _, _, Is, Ends), W0-L0, W-L) :-
-    (   Absorber = Id-E
-    ->  memberchk(e(E, _, _, _, _, _, _, _, a(AShape, AT, AP)), Ends),
-        Is = [IA|Is1],
-        AP1 is AP + K,
-        W0 = [w(IA, AShape, AT, AP1)|W1],
-        L1 is L0 + AT
-    ;   Is1 = Is, W1 = W0, L1 = L0
-    ),
+type_words(Pos, ty(Id, _, _, Is, _), W0-L0, W-L) :-
     findall(C-w(Shape, T, P),
-            member(x(Id, _)-e(_, _, _, _, _, _, _, w(Shape, T, P), _)-C, Pos),
+            member(x(Id, _)-e(_, _, _, _, _, w(Shape, T, P))-C, Pos),
             Groups),
-    foldl(group_words, Groups, Is1-W1-L1, []-W-L).
+    foldl(group_words, Groups, Is-W0-L0, []-W-L).
 
 group_words(C-w(Shape, T, P), Is0-W0-L0, Is-W-L) :-
     length(Front, C),
