@@ -319,9 +319,11 @@ aggregate_profiles(Cols, sums(SumLo, SumHi, AnySink, AllTyped)) :-
     foldl(add_profile, Cols, s(0, 0, false, true),
           s(SumLo, SumHi, AnySink, AllTyped)).
 
-add_profile(c(_, _, _, none), s(L, H, S, _), s(L, H, S, false)).
-add_profile(c(_, _, _, prof(Lo, Hi, _, _, Sink, _, _)),
-            s(L0, H0, S0, T), s(L, H, S, T)) :-
+add_profile(c(_, _, _, Prof), S0, S) :-
+    add_profile_(Prof, S0, S).
+
+add_profile_(none, s(L, H, S, _), s(L, H, S, false)).
+add_profile_(prof(Lo, Hi, _, _, Sink, _, _), s(L0, H0, S0, T), s(L, H, S, T)) :-
     L is L0 + Lo,
     H is H0 + Hi,
     (   Sink == true
@@ -344,7 +346,7 @@ monotone_plan(Cols, Plan) :-
         foldl(absorb_change, Cols, Ds1, Ds, Left, 0)
     ),
     changes_lists(Cols, Ds, Takes, Puts),
-    pair_moves(Takes, Puts, Plan).
+    runs_moves(Takes, Puts, Plan, []).
 
 initial_change(c(_, _, _, prof(Lo, Hi, _, _, _, _, _)), D) :-
     D is max(Lo, min(Hi, 0)).
@@ -382,7 +384,7 @@ absorb_change(c(_, _, _, prof(_, _, _, _, Sink, _, _)), D0, D, W0, W) :-
     ;   D = D0, W = W0
     ).
 
-%   Takes and Puts: column indices, one per take / put, in column order.
+%   Takes and Puts: runs Column-Count of takes / puts, in column order.
 changes_lists(Cols, Ds, Takes, Puts) :-
     foldl(change_letters, Cols, Ds, Takes-Puts, []-[]).
 
@@ -395,14 +397,14 @@ change_letters(c(I, _, _, _), D, T0-P0, T-P) :-
 repeat_index(N, I, L0, L) :-
     (   N =:= 0
     ->  L0 = L
-    ;   L0 = [I|L1],
-        N1 is N - 1,
-        repeat_index(N1, I, L1, L)
+    ;   L0 = [I-N|L]
     ).
 
-pair_moves([], [], []).
-pair_moves([X|Xs], [Y|Ys], [move(X,Y)|Ms]) :-
-    pair_moves(Xs, Ys, Ms).
+run_letters(Runs, N) :-
+    foldl(add_run, Runs, 0, N).
+
+add_run(_-K, N0, N) :-
+    N is N0 + K.
 
 %   ---------------------------------------------------------------
 %   3. One absorbing column
@@ -483,35 +485,52 @@ absorbing_construct(Cols, X, R, M, Plan) :-
     E is max(0, M - P),
     foldl(lend, Others, Ds, Es, E, 0),
     loan_lists(Others, Ds, Es, Takes, Puts),
-    length(Takes, NT),
-    length(Puts, NP),
+    run_letters(Takes, NT),
+    run_letters(Puts, NP),
     O is NP - M,
     K is NT - O,
     O >= 0,
     K >= R,
-    phase_one(K, Takes, Puts, X, Plan).
+    split_runs(K, Takes, ToX, Paired),
+    split_runs(O, Puts, PairedPuts, FromX),
+    foldl(moves_to(X), ToX, Plan, Plan1),
+    runs_moves(Paired, PairedPuts, Plan1, Plan2),
+    foldl(moves_from(X), FromX, Plan2, []).
 
 %   The first K takes go to X (phase 1), the other takes pair with the
 %   first puts (there are O of each), and X gives the remaining puts
-%   (phase 2); one pass, no intermediate lists.
-phase_one(K, Takes, Puts, X, Plan) :-
+%   (phase 2).  split_runs(+K, +Runs, -Front, -Back): the first K
+%   letters of Runs, and the others.
+split_runs(K, Runs, Front, Back) :-
     (   K =:= 0
-    ->  phase_pairs(Takes, Puts, X, Plan)
-    ;   Takes = [I|Takes1],
-        Plan = [move(I, X)|Plan1],
-        K1 is K - 1,
-        phase_one(K1, Takes1, Puts, X, Plan1)
+    ->  Front = [], Back = Runs
+    ;   Runs = [I-N|Runs1],
+        (   N =< K
+        ->  Front = [I-N|Front1],
+            K1 is K - N,
+            split_runs(K1, Runs1, Front1, Back)
+        ;   Front = [I-K],
+            N1 is N - K,
+            Back = [I-N1|Runs1]
+        )
     ).
 
-phase_pairs([], Puts, X, Plan) :-
-    maplist(move_from(X), Puts, Plan).
-phase_pairs([I|Is], [J|Js], X, [move(I, J)|Plan]) :-
-    phase_pairs(Is, Js, X, Plan).
+moves_to(X, I-N, Moves0, Moves) :-
+    repeat_move(N, I, X, Moves0, Moves).
+
+moves_from(X, J-N, Moves0, Moves) :-
+    repeat_move(N, X, J, Moves0, Moves).
+
+repeat_move(N, X, Y, Moves0, Moves) :-
+    (   N =:= 0
+    ->  Moves0 = Moves
+    ;   Moves0 = [move(X, Y)|Moves1],
+        N1 is N - 1,
+        repeat_move(N1, X, Y, Moves1, Moves)
+    ).
 
 column_index(X, c(I, _, _, _)) :-
     I =:= X.
-
-move_from(X, J, move(X, J)).
 
 profile_up_room(Prof-N, U0, U) :-
     profile_totals(Prof, t(_, _, U1, _, _)),

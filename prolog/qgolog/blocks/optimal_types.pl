@@ -1,6 +1,7 @@
 :- module(qgolog_blocks_optimal_types,
           [ types_plan/5,               % +Scale, +Observed, +Goal, -Plan, -Key
-            types_lower_bound/4         % +Scale, +Observed, +Goal, -Key
+            types_lower_bound/4,        % +Scale, +Observed, +Goal, -Key
+            runs_moves/4                % +TakeRuns, +PutRuns, -Moves, ?Tail
           ]).
 
 /** <module> Closest situations and shortest plans over column types
@@ -582,20 +583,21 @@ interleave_ok(Words, L) :-
     JP =< L.
 
 %   The take sequence: tp-takes, t-takes, pt-takes; the put sequence:
-%   pt-puts, p-puts, tp-puts; tp and pt words in Johnson's order.
+%   pt-puts, p-puts, tp-puts; tp and pt words in Johnson's order.  Both
+%   are lists of runs Column-Count (one per word), zipped into moves.
 words_moves(Words, Plan) :-
     partition(shape_is(tp), Words, TP0, Rest1),
     partition(shape_is(pt), Rest1, PT0, Rest2),
     partition(shape_is(t), Rest2, Ts, Ps),
     johnson_words(TP0, take_first, TP),
     johnson_words(PT0, put_first, PT),
-    letters(TP, takes, Takes, Takes1),
-    letters(Ts, takes, Takes1, Takes2),
-    letters(PT, takes, Takes2, []),
-    letters(PT, puts, Puts, Puts1),
-    letters(Ps, puts, Puts1, Puts2),
-    letters(TP, puts, Puts2, []),
-    maplist(make_move, Takes, Puts, Plan).
+    runs(TP, takes, Takes, Takes1),
+    runs(Ts, takes, Takes1, Takes2),
+    runs(PT, takes, Takes2, []),
+    runs(PT, puts, Puts, Puts1),
+    runs(Ps, puts, Puts1, Puts2),
+    runs(TP, puts, Puts2, []),
+    runs_moves(Takes, Puts, Plan, []).
 
 shape_is(S, w(_, S, _, _)).
 
@@ -618,21 +620,43 @@ first_op(put_first, w(_, _, _, P), P).
 second_op_desc(take_first, w(_, _, _, P), K) :- K is -P.
 second_op_desc(put_first, w(_, _, T, _), K) :- K is -T.
 
-letters([], _, L, L).
-letters([w(I, _, T, P)|Ws], Kind, L0, L) :-
+runs([], _, L, L).
+runs([w(I, _, T, P)|Ws], Kind, L0, L) :-
     (   Kind == takes
     ->  N = T
     ;   N = P
     ),
-    repeat_index(N, I, L0, L1),
-    letters(Ws, Kind, L1, L).
-
-repeat_index(N, I, L0, L) :-
     (   N =:= 0
-    ->  L0 = L
-    ;   L0 = [I|L1],
+    ->  L0 = L1
+    ;   L0 = [I-N|L1]
+    ),
+    runs(Ws, Kind, L1, L).
+
+%!  runs_moves(+TakeRuns:list(pair), +PutRuns:list(pair), -Moves:list,
+%!             ?Tail:list) is det.
+%
+%   Moves (a difference list ending in Tail) pairs the K-th take with the
+%   K-th put: TakeRuns and PutRuns are lists of Column-Count, a column
+%   repeated Count times, with the same number of letters in all.
+
+runs_moves([], [], Moves, Moves).
+runs_moves([X-NX|Xs], [Y-NY|Ys], Moves0, Moves) :-
+    N is min(NX, NY),
+    same_moves(N, X, Y, Moves0, Moves1),
+    NX1 is NX - N,
+    NY1 is NY - N,
+    rest_run(NX1, X, Xs, Xs1),
+    rest_run(NY1, Y, Ys, Ys1),
+    runs_moves(Xs1, Ys1, Moves1, Moves).
+
+rest_run(0, _, Rs, Rs) :- !.
+rest_run(N, I, Rs, [I-N|Rs]).
+
+same_moves(N, X, Y, Moves0, Moves) :-
+    (   N =:= 0
+    ->  Moves0 = Moves
+    ;   Moves0 = [move(X, Y)|Moves1],
         N1 is N - 1,
-        repeat_index(N1, I, L1, L)
+        same_moves(N1, X, Y, Moves1, Moves)
     ).
 
-make_move(X, Y, move(X, Y)).
