@@ -108,7 +108,7 @@ case_input(closest, Scale, N, Observed, Goal) :-
     maplist(one_higher(Names), Observed, Goal).
 
 one_higher(Names, Q, G) :-
-    nth0(I, Names, Q),
+    once(nth0(I, Names, Q)),
     length(Names, K),
     J is min(K - 1, I + 1),
     nth0(J, Names, G).

@@ -182,14 +182,14 @@ prolog:message(error(qgolog(column_count_mismatch(NO, NG)), _)) -->
       [NG, NO] ].
 
 optimal_plan_(Scale, Observed, Goal, Plan, Reached, Method) :-
-    column_profiles(Scale, Observed, Goal, Cols),
+    column_profiles(Scale, Observed, Goal, Cols, Counts),
     aggregate_profiles(Cols, Sums),
     Sums = sums(SumLo, SumHi, AnySink, AllTyped),
     (   AllTyped == true, SumLo =< 0, ( SumHi >= 0 ; AnySink == true )
     ->  monotone_plan(Cols, Plan),
         Reached = true, Method = monotone
     ;   AllTyped == true, SumLo =< 0,
-        absorbing_plan(Cols, Plan)
+        absorbing_plan(Cols, Counts, Plan)
     ->  Reached = true, Method = absorbing
     ;   \+ ( member(c(_, _, B0, _), Cols), take_possible(Scale, B0) )
     ->  Plan = [], Reached = false, Method = stuck
@@ -254,14 +254,27 @@ prolog:message(error(qgolog(optimal_limit(search, N, Max)), _)) -->
 %   Column profiles, computed with the model once per type
 %   ---------------------------------------------------------------
 
-%   Cols: list of c(Index, Goal, Belief0, Profile).
-column_profiles(Scale, Observed, Goal, Cols) :-
+%   Cols: list of c(Index, Goal, Belief0, Profile); Counts: each
+%   distinct profile with its number of columns (columns of one type add
+%   the same totals), from the counts of the types.
+column_profiles(Scale, Observed, Goal, Cols, Counts) :-
     pairs_keys_values(Types0, Observed, Goal),
-    sort(Types0, Types),
+    msort(Types0, Sorted),
+    clumped(Sorted, TypeCounts),
+    pairs_keys(TypeCounts, Types),
     maplist(type_profile(Scale), Types, Profiles),
     pairs_keys_values(TP, Types, Profiles),
     list_to_assoc(TP, Assoc),
-    foldl(column_profile(Assoc), Observed, Goal, Cols, 1, _).
+    foldl(column_profile(Assoc), Observed, Goal, Cols, 1, _),
+    findall(Prof-N, ( member(T-N, TypeCounts),
+                      get_assoc(T, Assoc, _-Prof) ),
+            ProfCounts0),
+    msort(ProfCounts0, ProfCounts1),
+    group_pairs_by_key(ProfCounts1, Grouped),
+    maplist(sum_group, Grouped, Counts).
+
+sum_group(Prof-Ns, Prof-N) :-
+    sum_list(Ns, N).
 
 column_profile(Assoc, Q, G, c(I, G, B0, Prof), I, I1) :-
     get_assoc(Q-G, Assoc, B0-Prof),
@@ -410,9 +423,9 @@ add_run(_-K, N0, N) :-
 %   3. One absorbing column
 %   ---------------------------------------------------------------
 
-absorbing_plan(Cols, Plan) :-
-    \+ memberchk(c(_, _, _, none), Cols),
-    type_totals(Cols, Types, Totals),
+absorbing_plan(Cols, Counts, Plan) :-
+    \+ memberchk(none-_, Counts),
+    type_totals(Cols, Counts, Types, Totals),
     findall(L-cand(X, R, M),
             ( member(Prof-X, Types),
               Prof = prof(_, _, _, R, _, MMin, MMax),
@@ -424,23 +437,31 @@ absorbing_plan(Cols, Plan) :-
             Cands0),
     keysort(Cands0, Cands),
     member(_-cand(X, R, M), Cands),
-    absorbing_construct(Cols, X, R, M, Plan),
+    absorbing_construct(Cols, Counts, X, R, M, Plan),
     !.
 
 %   Types: Prof-FirstIndex for every distinct profile; Totals the sums
 %   over all columns of t(F+, F-, Up room, Down room, Caps).
-type_totals(Cols, Types, Totals) :-
-    findall(Prof-I, member(c(I, _, _, Prof), Cols), Pairs0),
-    sort(1, @<, Pairs0, Types),
-    profile_counts(Cols, Counts),
+type_totals(Cols, Counts, Types, Totals) :-
+    findall(Prof-I, ( member(Prof-_, Counts),
+                      first_index(Cols, Prof, I) ),
+            Types),
     foldl(add_totals, Counts, t(0,0,0,0,0), Totals).
 
-%   Each distinct profile with its number of columns (columns of one
-%   type add the same totals).
-profile_counts(Cols, Counts) :-
-    findall(Prof, member(c(_, _, _, Prof), Cols), Profs0),
-    msort(Profs0, Profs),
-    clumped(Profs, Counts).
+first_index([c(I, _, _, P)|Cs], Prof, First) :-
+    (   P == Prof
+    ->  First = I
+    ;   first_index(Cs, Prof, First)
+    ).
+
+%   The counts without one column of profile Prof.
+counts_without(Counts0, Prof, Counts) :-
+    selectchk(Prof-N, Counts0, Rest),
+    (   N =:= 1
+    ->  Counts = Rest
+    ;   N1 is N - 1,
+        Counts = [Prof-N1|Rest]
+    ).
 
 add_totals(Prof-N, T0, T) :-
     profile_totals(Prof, t(A,B,C,D,E)),
@@ -469,11 +490,12 @@ absorbing_cost(t(FP, FM, U, V, C), R, M, L) :-
     L is G + E + M.
 
 %   Build the plan for absorbing column X (raised by R, gives M).
-absorbing_construct(Cols, X, R, M, Plan) :-
+absorbing_construct(Cols, Counts, X, R, M, Plan) :-
     exclude(column_index(X), Cols, Others),
     maplist(initial_change, Others, D0s),
     sum_changes(D0s, FP, FM),
-    profile_counts(Others, OtherCounts),
+    nth1(X, Cols, c(X, _, _, XProf)),
+    counts_without(Counts, XProf, OtherCounts),
     foldl(profile_up_room, OtherCounts, 0, U),
     P is max(FP, min(M, FP + U)),
     W1 is P - FP,
