@@ -272,12 +272,17 @@ key_cost(w(W1, W2), k(F, D, L), Cost) :-
 %   R is the unconstrained optimum and fits), and then C(Z) =< C(R) gives
 %   Lambda sum delta >= sum Gamma >= 0, so fewer than M.  So some optimum
 %   has at most 4M deviations, every partial sum of their deltas lies in
-%   [-4M^2, 4M^2], and each has Gamma =< sum Gamma =< Lambda Slack.  The
-%   search enumerates exactly these (per type and placement in R at most
-%   min(count, 4M) deviations, sums of deltas in that window, Gamma sums
-%   at most Lambda Slack), keeping per sum of deltas the least cost, so
-%   it finds an optimum.  (Mode = eq only needs a choice that meets
-%   Target, found the same way; it proves nothing.)
+%   [-4M^2, 4M^2], and sum Gamma =< Lambda Slack, so a target option of
+%   Gamma > 0 is used at most Lambda Slack / Gamma times.  The search
+%   enumerates all choices within these limits (per type and placement
+%   in R at most min(count, 4M) deviations, sums of deltas in that
+%   window, Gamma sums at most Lambda Slack), keeping per sum of deltas
+%   the least cost (for one sum of deltas, a lower cost is a lower Gamma
+%   sum), so it finds an optimum.  Here M is the largest |delta| of the
+%   targets with Gamma =< Lambda Slack, at most twice the top position:
+%   the search's size does not depend on the counts.  (Mode = eq only
+%   needs a choice that meets Target, found the same way; it proves
+%   nothing, the bound does.)
 knapsack(Mode, Groups, Budget, Target, Cost, Counts) :-
     maplist(group_hull, Groups, Hulls),
     lp_rounded(Hulls, Budget, R, Lambda, Slack),
