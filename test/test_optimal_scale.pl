@@ -21,6 +21,7 @@
 :- use_module(library(qgolog/experiments/setting)).
 :- use_module(library(qgolog/experiments/success)).
 :- use_module(cli_capture).
+:- use_module(tier).
 
 %   replay(+Scale, +Observed, +Plan, -Beliefs): the beliefs after Plan,
 %   every take checked against the precondition (fails if one is not
@@ -103,6 +104,13 @@ column_closeness(Scale, Names, B, G, F0-D0, F-D) :-
     nth0(IM, Names, Main), !,
     nth0(IG, Names, G), !,
     D is D0 + abs(IM - IG).
+
+%   scale_size(+Quick, +Full, -Size): the sizes of a test in this tier.
+scale_size(Quick, Full, Size) :-
+    (   tier(full)
+    ->  member(Size, Full)
+    ;   member(Size, Quick)
+    ).
 
 %   Random qualities seen, the goal one quality higher (large stays).
 one_higher_case(N, Seed, Scale, Observed, Goal) :-
@@ -190,7 +198,7 @@ test(permutation_goals_equal_brute_force, [forall(between(1, 12, Seed))]) :-
 %   D = 3U - S, L = 7K moves (raising one to medium, distance 1, costs 3
 %   blocks for one unit of distance).  The planner meets exactly that, at
 %   any size.
-test(closest_small_to_large_many_columns, [forall(member(N, [65, 10000]))]) :-
+test(closest_small_to_large_many_columns, [forall(scale_size([65, 3000], [65, 3000, 30000], N))]) :-
     paper_scale(Scale),
     length(Observed, N),
     maplist(=(small), Observed),
@@ -213,7 +221,7 @@ test(closest_small_to_large_many_columns, [forall(member(N, [65, 10000]))]) :-
 %   blocks cannot reach it): the plan is valid, its length and closeness
 %   are the key it claims, and that key is the type-level lower bound
 %   on every plan (so the plan is optimal).
-test(closest_one_higher_many_columns, [forall(member(N-Seed, [2000-1, 20000-2]))]) :-
+test(closest_one_higher_many_columns, [forall(scale_size([2000-1], [2000-1, 20000-2], N-Seed))]) :-
     one_higher_case(N, Seed, Scale, Observed, Goal),
     optimal_plan(Scale, Observed, Goal, Plan, Reached, Method),
     assertion(Reached == false),
