@@ -448,7 +448,7 @@ test(declines_when_blocks_are_destroyed, [fail]) :-
 %   Many: the method answers enough cases (a third) that the comparison
 %   is not vacuous (305 of the first 600 seeds).
 test(types_against_brute_force, Bad-Many == []-true) :-
-    seeds(1, 150, 3000, To),
+    seeds(1, 250, 3000, To),
     findall(R, ( between(1, To, Seed), types_agree(Seed, R) ), Rs),
     exclude([R]>>( R = ok(_) ), Rs, Bad),
     include(==(ok(types)), Rs, Ts),

@@ -183,7 +183,7 @@ prolog:message(error(qgolog(column_count_mismatch(NO, NG)), _)) -->
 
 optimal_plan_(Scale, Observed, Goal, Plan, Reached, Method) :-
     column_profiles(Scale, Observed, Goal, Cols, Counts),
-    aggregate_profiles(Cols, Sums),
+    aggregate_profiles(Counts, Sums),
     Sums = sums(SumLo, SumHi, AnySink, AllTyped),
     (   AllTyped == true, SumLo =< 0, ( SumHi >= 0 ; AnySink == true )
     ->  monotone_plan(Cols, Plan),
@@ -328,17 +328,19 @@ put_chain(Scale, B0, Bs, Top) :-
         put_chain(Scale, B1, Bs1, Top)
     ).
 
-aggregate_profiles(Cols, sums(SumLo, SumHi, AnySink, AllTyped)) :-
-    foldl(add_profile, Cols, s(0, 0, false, true),
+%   The sums over all columns, from each profile's count.
+aggregate_profiles(Counts, sums(SumLo, SumHi, AnySink, AllTyped)) :-
+    foldl(add_profile, Counts, s(0, 0, false, true),
           s(SumLo, SumHi, AnySink, AllTyped)).
 
-add_profile(c(_, _, _, Prof), S0, S) :-
-    add_profile_(Prof, S0, S).
+add_profile(Prof-N, S0, S) :-
+    add_profile_(Prof, N, S0, S).
 
-add_profile_(none, s(L, H, S, _), s(L, H, S, false)).
-add_profile_(prof(Lo, Hi, _, _, Sink, _, _), s(L0, H0, S0, T), s(L, H, S, T)) :-
-    L is L0 + Lo,
-    H is H0 + Hi,
+add_profile_(none, _, s(L, H, S, _), s(L, H, S, false)).
+add_profile_(prof(Lo, Hi, _, _, Sink, _, _), N, s(L0, H0, S0, T),
+             s(L, H, S, T)) :-
+    L is L0 + N * Lo,
+    H is H0 + N * Hi,
     (   Sink == true
     ->  S = true
     ;   S = S0
