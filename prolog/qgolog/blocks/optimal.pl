@@ -256,29 +256,46 @@ prolog:message(error(qgolog(optimal_limit(search, N, Max)), _)) -->
 
 %   Cols: list of c(Index, Goal, Belief0, Profile); Counts: each
 %   distinct profile with its number of columns (columns of one type add
-%   the same totals), from the counts of the types.
+%   the same totals), from the counts of the types.  A type is coded as
+%   the integer IQ * NQ + IG (quality indices), so that counting the
+%   types sorts integers.
 column_profiles(Scale, Observed, Goal, Cols, Counts) :-
-    pairs_keys_values(Types0, Observed, Goal),
-    msort(Types0, Sorted),
-    clumped(Sorted, TypeCounts),
-    pairs_keys(TypeCounts, Types),
-    maplist(type_profile(Scale), Types, Profiles),
-    pairs_keys_values(TP, Types, Profiles),
-    list_to_assoc(TP, Assoc),
-    foldl(column_profile(Assoc), Observed, Goal, Cols, 1, _),
-    findall(Prof-N, ( member(T-N, TypeCounts),
-                      get_assoc(T, Assoc, _-Prof) ),
-            ProfCounts0),
+    scale_quality_names(Scale, Names),
+    length(Names, NQ),
+    numlist(1, NQ, Is),
+    pairs_keys_values(NameIs, Names, Is),
+    list_to_assoc(NameIs, IndexOf),
+    maplist(type_code(IndexOf, NQ), Observed, Goal, Codes),
+    msort(Codes, Sorted),
+    clumped(Sorted, CodeCounts),
+    NT is NQ * NQ,
+    functor(Table, types, NT),
+    NameTerm =.. [names|Names],
+    maplist(code_profile(Scale, NQ, NameTerm, Table), CodeCounts, ProfCounts0),
+    foldl(column_profile(Table), Codes, Goal, Cols, 1, _),
     msort(ProfCounts0, ProfCounts1),
     group_pairs_by_key(ProfCounts1, Grouped),
     maplist(sum_group, Grouped, Counts).
 
+type_code(IndexOf, NQ, Q, G, Code) :-
+    get_assoc(Q, IndexOf, IQ),
+    get_assoc(G, IndexOf, IG),
+    Code is (IQ - 1) * NQ + IG.
+
+code_profile(Scale, NQ, NameTerm, Table, Code-N, Prof-N) :-
+    IQ is (Code - 1) // NQ + 1,
+    IG is (Code - 1) mod NQ + 1,
+    arg(IQ, NameTerm, Q),
+    arg(IG, NameTerm, G),
+    type_profile(Scale, Q-G, B0-Prof),
+    arg(Code, Table, B0-Prof).
+
+column_profile(Table, Code, G, c(I, G, B0, Prof), I, I1) :-
+    arg(Code, Table, B0-Prof),
+    I1 is I + 1.
+
 sum_group(Prof-Ns, Prof-N) :-
     sum_list(Ns, N).
-
-column_profile(Assoc, Q, G, c(I, G, B0, Prof), I, I1) :-
-    get_assoc(Q-G, Assoc, B0-Prof),
-    I1 is I + 1.
 
 %   prof(Lo, Hi, Cap, Up, Sink, MMin, MMax) or none (goal not reachable
 %   by a monotone word).  MMin/MMax are `none` when the goal cannot be

@@ -118,13 +118,31 @@ types_lower_bound(Scale, Observed, Goal, Key) :-
 %   Types: ty(Id, Count, Start, Indices, Ends), Ends a list of
 %   e(Id, F, D, Dl, T, Word), Word = w(Shape, T, P) or none.
 column_types(Scale, Observed, Goal, Types) :-
-    foldl(keyed_column, Observed, Goal, Keyed, 1, _),
+    scale_quality_names(Scale, Names),
+    length(Names, NQ),
+    numlist(1, NQ, Is),
+    pairs_keys_values(NameIs, Names, Is),
+    list_to_assoc(NameIs, IndexOf),
+    NameTerm =.. [names|Names],
+    foldl(keyed_column(IndexOf, NQ), Observed, Goal, Keyed, 1, _),
     keysort(Keyed, Sorted),
-    group_pairs_by_key(Sorted, Groups),
+    group_pairs_by_key(Sorted, Groups0),
+    maplist(code_type(NQ, NameTerm), Groups0, Groups),
     foldl(type_data(Scale), Groups, Types, 1, _).
 
-keyed_column(Q, G, (Q-G)-I, I, I1) :-
+%   A column keyed by its type's code IQ * NQ + IG (quality indices), so
+%   that grouping the columns sorts integers.
+keyed_column(IndexOf, NQ, Q, G, Code-I, I, I1) :-
+    get_assoc(Q, IndexOf, IQ),
+    get_assoc(G, IndexOf, IG),
+    Code is (IQ - 1) * NQ + IG,
     I1 is I + 1.
+
+code_type(NQ, NameTerm, Code-Is, (Q-G)-Is) :-
+    IQ is (Code - 1) // NQ + 1,
+    IG is (Code - 1) mod NQ + 1,
+    arg(IQ, NameTerm, Q),
+    arg(IG, NameTerm, G).
 
 type_data(Scale, (Q-G)-Is, ty(Id, N, S, Is, Ends), Id, Id1) :-
     Id1 is Id + 1,
