@@ -89,9 +89,10 @@ breadth-first search over joint states answers, reduced by symmetry
 (columns with the same goal and belief are interchangeable, so only one
 of each class is tried as X or Y, and visited states are compared as
 multisets) and stopped at a proven lower bound on closeness; when no
-column can give at all it answers at once.  Up to 8 columns these come
-first (words, then types, then search), so that the plans of small
-scenarios - the experiments' multisets - stay what they were.
+column can give at all it answers at once.  Up to 8 columns these two
+answer instead of the type-level method (words, then search), so that
+the plans of small scenarios - the experiments' multisets - stay what
+they were.
 
 optimal_plan/6 also returns the Method used: monotone, absorbing,
 types, words, search or stuck.
@@ -196,16 +197,11 @@ optimal_plan_(Scale, Observed, Goal, Plan, Reached, Method) :-
     ;   length(Cols, N),
         per_column_first(N)
     ->  (   words_plan(Scale, Observed, Goal, Plan0, Key)
-        ->  Method = words
-        ;   types_plan(Scale, Observed, Goal, Plan0, Key)
-        ->  Method = types
-        ;   reduced_search(Scale, Observed, Goal, Plan0, Reached0)
-        ->  Method = search,
-            Key = k(F0, _, _),
-            ( Reached0 == true -> F0 = 0 ; F0 = 1 )
-        ),
-        Plan = Plan0,
-        key_reached(Key, Reached)
+        ->  Plan = Plan0, Method = words,
+            key_reached(Key, Reached)
+        ;   reduced_search(Scale, Observed, Goal, Plan, Reached),
+            Method = search
+        )
     ;   types_plan(Scale, Observed, Goal, Plan0, Key)
     ->  Plan = Plan0, Method = types,
         key_reached(Key, Reached)
@@ -228,9 +224,9 @@ key_reached(k(F, _, _), Reached) :-
     ).
 
 %   Up to this many columns the per-column methods (words, then exact
-%   search) come before the type-level one, as they did before it
-%   existed: the plans of small scenarios (the experiments' multisets)
-%   stay the same.
+%   search) answer, as they did before the type-level method existed:
+%   the plans of small scenarios (the experiments' multisets, whose
+%   figures docs/EXPERIMENTS.md reports to the last digit) stay the same.
 per_column_first(N) :-
     search_column_limit(Max),
     N =< Max.
