@@ -65,30 +65,44 @@ several absorbing rounds) is ever shorter is not proven, it is checked
 against the brute-force planner (qgolog_blocks_brute) on thousands of random
 cases, with no counterexample.
 
-**4. Everything else** (no goal-reaching plan of shapes 1 and 3: the
-unreachable goals' closest situation, or plans needing several
-absorbing columns) goes to qgolog_blocks_words, which chooses one word per
-column with at most one turn, checks that the words interleave (a
-two-machine flow shop, Johnson's rule) and proves the plan optimal by
-meeting a lower bound that holds for every plan.  Of 400 random
-5-column cases on the paper's scale, 187 needed it; it answered 182 of
-them, in 18 ms on average (83 ms at most).  When it cannot prove a
-plan optimal (the bound is not tight, or a word needs two turns), an
-exact breadth-first search over joint states answers, reduced by symmetry (columns with the same goal
-and belief are interchangeable, so only one of each class is tried as X
-or Y, and visited states are compared as multisets) and stopped at a
-proven lower bound on closeness; when no column can give at all it
-answers at once.
+**4. Over column types** (qgolog_blocks_optimal_types).  Everything
+else - the unreachable goals' closest situation, and goals that need
+more than shapes 1 and 3 - is first reasoned over the column types
+(observed quality x goal, at most Q x Q of them) with their counts: a
+lower bound on every plan (the closeness and the takes of the columns'
+ends, with sum of position changes =< 0, a knapsack over the types solved
+exactly: LP, then a search over deviations from it whose size depends on
+the scale only) and a plan of one-turn words that destroys no block and
+meets it.  Work linear in the columns.  It covers about half of random
+small cases (every one equal to brute force in the tests), among them
+the goals the believed blocks cannot reach for lack of blocks, at any
+number of columns.
+
+**5. Per-column methods, for small scenarios.**  When the type-level
+plan does not meet its bound (blocks must be destroyed at the top, a
+lender or a word of two turns is needed), qgolog_blocks_words chooses
+one word per column with at most one turn, checks that the words
+interleave (a two-machine flow shop, Johnson's rule) and proves the plan
+optimal by meeting a lower bound that holds for every plan.  When it
+cannot (the bound is not tight, or a word needs two turns), an exact
+breadth-first search over joint states answers, reduced by symmetry
+(columns with the same goal and belief are interchangeable, so only one
+of each class is tried as X or Y, and visited states are compared as
+multisets) and stopped at a proven lower bound on closeness; when no
+column can give at all it answers at once.  Up to 8 columns these two
+answer instead of the type-level method (words, then search), so that
+the plans of small scenarios - the experiments' multisets - stay what
+they were.
 
 optimal_plan/6 also returns the Method used: monotone, absorbing,
-words, search or stuck.
+types, words, search or stuck.
 
-**Sizes.**  Shapes 1 and 3 take time and memory linear in the columns
-(bench/bench_optimal.pl: 100,000 columns in under a second, 1,000,000
-in 5-10 s).  The words solver grows quadratically with the columns and
-the exact search exponentially, so a scenario that needs them is refused
-up front beyond 64 columns (words) or 8 columns (search), with an error
-naming the limit.
+**Sizes.**  Shapes 1, 3 and the type-level method take time and memory
+linear in the columns (bench/bench_optimal.pl, docs/PLANNERS.md).  The
+words solver grows quadratically with the columns and the exact search
+exponentially, so a scenario that only they can answer is refused up
+front beyond 64 columns (words) or 8 columns (search), with an error
+naming the limit and the reason.
 
     ?- paper_scale(S), optimal_plan(S, [small,zero,small,large,small],
                                      [small,zero,zero,small,small], P, R),
@@ -106,6 +120,7 @@ naming the limit.
 :- use_module(library(qgolog/blocks/belief_table)).
 :- use_module(library(qgolog/blocks/words)).
 :- use_module(library(qgolog/blocks/plan_bound)).
+:- use_module(library(qgolog/blocks/optimal_types)).
 
 :- multifile prolog:message//1.
 
@@ -125,16 +140,16 @@ naming the limit.
 %          paper model.
 %   @error qgolog(optimal_limit(Stage, N, Max)) when the scenario's N
 %          columns are more than the Max that the words solver (Stage =
-%          `words`, 64) or the exact search (`search`, 8) takes on; goals
-%          reached by monotone or absorbing plans have no limit.
+%          `words`, 64) or the exact search (`search`, 8) takes on and
+%          no linear method (monotone, absorbing, types) proves a plan.
 
 optimal_plan(Scale, Observed, Goal, Plan, Reached) :-
     optimal_plan(Scale, Observed, Goal, Plan, Reached, _).
 
 %!  optimal_plan(+Scale, +Observed, +Goal, -Plan, -Reached, -Method) is det.
 %
-%   As optimal_plan/5; Method is `monotone`, `absorbing`, `words`,
-%   `search` or `stuck` (see the module comment).
+%   As optimal_plan/5; Method is `monotone`, `absorbing`, `types`,
+%   `words`, `search` or `stuck` (see the module comment).
 
 optimal_plan(Scale, Observed, Goal, Plan, Reached, Method) :-
     check_input(Scale, Observed, Goal),
@@ -168,48 +183,64 @@ prolog:message(error(qgolog(column_count_mismatch(NO, NG)), _)) -->
       [NG, NO] ].
 
 optimal_plan_(Scale, Observed, Goal, Plan, Reached, Method) :-
-    column_profiles(Scale, Observed, Goal, Cols),
-    aggregate_profiles(Cols, Sums),
+    column_profiles(Scale, Observed, Goal, Cols, Counts),
+    aggregate_profiles(Counts, Sums),
     Sums = sums(SumLo, SumHi, AnySink, AllTyped),
     (   AllTyped == true, SumLo =< 0, ( SumHi >= 0 ; AnySink == true )
     ->  monotone_plan(Cols, Plan),
         Reached = true, Method = monotone
     ;   AllTyped == true, SumLo =< 0,
-        absorbing_plan(Cols, Plan)
+        absorbing_plan(Cols, Counts, Plan)
     ->  Reached = true, Method = absorbing
     ;   \+ ( member(c(_, _, B0, _), Cols), take_possible(Scale, B0) )
     ->  Plan = [], Reached = false, Method = stuck
     ;   length(Cols, N),
+        per_column_first(N)
+    ->  (   words_plan(Scale, Observed, Goal, Plan0, Key)
+        ->  Plan = Plan0, Method = words,
+            key_reached(Key, Reached)
+        ;   reduced_search(Scale, Observed, Goal, Plan, Reached),
+            Method = search
+        )
+    ;   types_plan(Scale, Observed, Goal, Plan0, Key)
+    ->  Plan = Plan0, Method = types,
+        key_reached(Key, Reached)
+    ;   length(Cols, N),
         words_column_limit(MaxWords),
         N > MaxWords
     ->  throw(error(qgolog(optimal_limit(words, N, MaxWords)), _))
-    ;   words_plan(Scale, Observed, Goal, Plan0, k(F, _, _))
-    ->  Plan = Plan0,
-        (   F =:= 0
-        ->  Reached = true
-        ;   Reached = false
-        ),
-        Method = words
+    ;   words_plan(Scale, Observed, Goal, Plan0, Key)
+    ->  Plan = Plan0, Method = words,
+        key_reached(Key, Reached)
     ;   length(Cols, N),
         search_column_limit(MaxSearch),
-        N > MaxSearch
-    ->  throw(error(qgolog(optimal_limit(search, N, MaxSearch)), _))
-    ;   reduced_search(Scale, Observed, Goal, Plan, Reached),
-        Method = search
+        throw(error(qgolog(optimal_limit(search, N, MaxSearch)), _))
     ).
 
-%   The sizes the optimal planner takes on.  Monotone and absorbing
-%   plans (the goals the believed blocks reach with at most one column
-%   absorbing at the top) are linear in the columns and have no limit.
-%   The words solver (closest situations and several absorbing columns)
-%   grows quadratically with the columns (40 columns about 1 s, 100
-%   about 10 s); the exact search, when no plan of words meets the lower
-%   bound, exponentially (5 columns up to seconds).
+key_reached(k(F, _, _), Reached) :-
+    (   F =:= 0
+    ->  Reached = true
+    ;   Reached = false
+    ).
+
+%   Up to this many columns the per-column methods (words, then exact
+%   search) answer, as they did before the type-level method existed:
+%   the plans of small scenarios (the experiments' multisets, whose
+%   figures docs/EXPERIMENTS.md reports to the last digit) stay the same.
+per_column_first(N) :-
+    search_column_limit(Max),
+    N =< Max.
+
+%   The sizes the per-column methods take on.  Monotone, absorbing and
+%   type-level plans are linear in the columns and have no limit.  The
+%   words solver grows quadratically with the columns (40 columns about
+%   1 s, 100 about 10 s); the exact search, when no plan of words meets
+%   the lower bound, exponentially (5 columns up to seconds).
 words_column_limit(64).
 search_column_limit(8).
 
 prolog:message(error(qgolog(optimal_limit(words, N, Max)), _)) -->
-    [ 'The optimal planner answers a goal that no plan with at most one absorbing column reaches (the closest situation) for at most ~D columns, and this scenario has ~D: its proof of optimality grows quadratically with the columns.'-
+    [ 'The optimal planner proves a plan optimal at any size when blocks need not be destroyed at the top of a column and one-turn words suffice; this goal needs more, which its per-column proof handles for at most ~D columns, and this scenario has ~D: that proof grows quadratically with the columns.'-
       [Max, N] ].
 prolog:message(error(qgolog(optimal_limit(search, N, Max)), _)) -->
     [ 'The optimal planner needs its exact search of the joint beliefs here, which it does for at most ~D columns, and this scenario has ~D: that search grows exponentially with the columns.'-
@@ -219,18 +250,48 @@ prolog:message(error(qgolog(optimal_limit(search, N, Max)), _)) -->
 %   Column profiles, computed with the model once per type
 %   ---------------------------------------------------------------
 
-%   Cols: list of c(Index, Goal, Belief0, Profile).
-column_profiles(Scale, Observed, Goal, Cols) :-
-    pairs_keys_values(Types0, Observed, Goal),
-    sort(Types0, Types),
-    maplist(type_profile(Scale), Types, Profiles),
-    pairs_keys_values(TP, Types, Profiles),
-    list_to_assoc(TP, Assoc),
-    foldl(column_profile(Assoc), Observed, Goal, Cols, 1, _).
+%   Cols: list of c(Index, Goal, Belief0, Profile); Counts: each
+%   distinct profile with its number of columns (columns of one type add
+%   the same totals), from the counts of the types.  A type is coded as
+%   the integer IQ * NQ + IG (quality indices), so that counting the
+%   types sorts integers.
+column_profiles(Scale, Observed, Goal, Cols, Counts) :-
+    scale_quality_names(Scale, Names),
+    length(Names, NQ),
+    numlist(1, NQ, Is),
+    pairs_keys_values(NameIs, Names, Is),
+    list_to_assoc(NameIs, IndexOf),
+    maplist(type_code(IndexOf, NQ), Observed, Goal, Codes),
+    msort(Codes, Sorted),
+    clumped(Sorted, CodeCounts),
+    NT is NQ * NQ,
+    functor(Table, types, NT),
+    NameTerm =.. [names|Names],
+    maplist(code_profile(Scale, NQ, NameTerm, Table), CodeCounts, ProfCounts0),
+    foldl(column_profile(Table), Codes, Goal, Cols, 1, _),
+    msort(ProfCounts0, ProfCounts1),
+    group_pairs_by_key(ProfCounts1, Grouped),
+    maplist(sum_group, Grouped, Counts).
 
-column_profile(Assoc, Q, G, c(I, G, B0, Prof), I, I1) :-
-    get_assoc(Q-G, Assoc, B0-Prof),
+type_code(IndexOf, NQ, Q, G, Code) :-
+    get_assoc(Q, IndexOf, IQ),
+    get_assoc(G, IndexOf, IG),
+    Code is (IQ - 1) * NQ + IG.
+
+code_profile(Scale, NQ, NameTerm, Table, Code-N, Prof-N) :-
+    IQ is (Code - 1) // NQ + 1,
+    IG is (Code - 1) mod NQ + 1,
+    arg(IQ, NameTerm, Q),
+    arg(IG, NameTerm, G),
+    type_profile(Scale, Q-G, B0-Prof),
+    arg(Code, Table, B0-Prof).
+
+column_profile(Table, Code, G, c(I, G, B0, Prof), I, I1) :-
+    arg(Code, Table, B0-Prof),
     I1 is I + 1.
+
+sum_group(Prof-Ns, Prof-N) :-
+    sum_list(Ns, N).
 
 %   prof(Lo, Hi, Cap, Up, Sink, MMin, MMax) or none (goal not reachable
 %   by a monotone word).  MMin/MMax are `none` when the goal cannot be
@@ -280,15 +341,19 @@ put_chain(Scale, B0, Bs, Top) :-
         put_chain(Scale, B1, Bs1, Top)
     ).
 
-aggregate_profiles(Cols, sums(SumLo, SumHi, AnySink, AllTyped)) :-
-    foldl(add_profile, Cols, s(0, 0, false, true),
+%   The sums over all columns, from each profile's count.
+aggregate_profiles(Counts, sums(SumLo, SumHi, AnySink, AllTyped)) :-
+    foldl(add_profile, Counts, s(0, 0, false, true),
           s(SumLo, SumHi, AnySink, AllTyped)).
 
-add_profile(c(_, _, _, none), s(L, H, S, _), s(L, H, S, false)).
-add_profile(c(_, _, _, prof(Lo, Hi, _, _, Sink, _, _)),
-            s(L0, H0, S0, T), s(L, H, S, T)) :-
-    L is L0 + Lo,
-    H is H0 + Hi,
+add_profile(Prof-N, S0, S) :-
+    add_profile_(Prof, N, S0, S).
+
+add_profile_(none, _, s(L, H, S, _), s(L, H, S, false)).
+add_profile_(prof(Lo, Hi, _, _, Sink, _, _), N, s(L0, H0, S0, T),
+             s(L, H, S, T)) :-
+    L is L0 + N * Lo,
+    H is H0 + N * Hi,
     (   Sink == true
     ->  S = true
     ;   S = S0
@@ -309,7 +374,7 @@ monotone_plan(Cols, Plan) :-
         foldl(absorb_change, Cols, Ds1, Ds, Left, 0)
     ),
     changes_lists(Cols, Ds, Takes, Puts),
-    pair_moves(Takes, Puts, Plan).
+    runs_moves(Takes, Puts, Plan, []).
 
 initial_change(c(_, _, _, prof(Lo, Hi, _, _, _, _, _)), D) :-
     D is max(Lo, min(Hi, 0)).
@@ -347,7 +412,7 @@ absorb_change(c(_, _, _, prof(_, _, _, _, Sink, _, _)), D0, D, W0, W) :-
     ;   D = D0, W = W0
     ).
 
-%   Takes and Puts: column indices, one per take / put, in column order.
+%   Takes and Puts: runs Column-Count of takes / puts, in column order.
 changes_lists(Cols, Ds, Takes, Puts) :-
     foldl(change_letters, Cols, Ds, Takes-Puts, []-[]).
 
@@ -360,22 +425,22 @@ change_letters(c(I, _, _, _), D, T0-P0, T-P) :-
 repeat_index(N, I, L0, L) :-
     (   N =:= 0
     ->  L0 = L
-    ;   L0 = [I|L1],
-        N1 is N - 1,
-        repeat_index(N1, I, L1, L)
+    ;   L0 = [I-N|L]
     ).
 
-pair_moves([], [], []).
-pair_moves([X|Xs], [Y|Ys], [move(X,Y)|Ms]) :-
-    pair_moves(Xs, Ys, Ms).
+run_letters(Runs, N) :-
+    foldl(add_run, Runs, 0, N).
+
+add_run(_-K, N0, N) :-
+    N is N0 + K.
 
 %   ---------------------------------------------------------------
 %   3. One absorbing column
 %   ---------------------------------------------------------------
 
-absorbing_plan(Cols, Plan) :-
-    \+ memberchk(c(_, _, _, none), Cols),
-    type_totals(Cols, Types, Totals),
+absorbing_plan(Cols, Counts, Plan) :-
+    \+ memberchk(none-_, Counts),
+    type_totals(Cols, Counts, Types, Totals),
     findall(L-cand(X, R, M),
             ( member(Prof-X, Types),
               Prof = prof(_, _, _, R, _, MMin, MMax),
@@ -387,23 +452,31 @@ absorbing_plan(Cols, Plan) :-
             Cands0),
     keysort(Cands0, Cands),
     member(_-cand(X, R, M), Cands),
-    absorbing_construct(Cols, X, R, M, Plan),
+    absorbing_construct(Cols, Counts, X, R, M, Plan),
     !.
 
 %   Types: Prof-FirstIndex for every distinct profile; Totals the sums
 %   over all columns of t(F+, F-, Up room, Down room, Caps).
-type_totals(Cols, Types, Totals) :-
-    findall(Prof-I, member(c(I, _, _, Prof), Cols), Pairs0),
-    sort(1, @<, Pairs0, Types),
-    profile_counts(Cols, Counts),
+type_totals(Cols, Counts, Types, Totals) :-
+    findall(Prof-I, ( member(Prof-_, Counts),
+                      first_index(Cols, Prof, I) ),
+            Types),
     foldl(add_totals, Counts, t(0,0,0,0,0), Totals).
 
-%   Each distinct profile with its number of columns (columns of one
-%   type add the same totals).
-profile_counts(Cols, Counts) :-
-    findall(Prof, member(c(_, _, _, Prof), Cols), Profs0),
-    msort(Profs0, Profs),
-    clumped(Profs, Counts).
+first_index([c(I, _, _, P)|Cs], Prof, First) :-
+    (   P == Prof
+    ->  First = I
+    ;   first_index(Cs, Prof, First)
+    ).
+
+%   The counts without one column of profile Prof.
+counts_without(Counts0, Prof, Counts) :-
+    selectchk(Prof-N, Counts0, Rest),
+    (   N =:= 1
+    ->  Counts = Rest
+    ;   N1 is N - 1,
+        Counts = [Prof-N1|Rest]
+    ).
 
 add_totals(Prof-N, T0, T) :-
     profile_totals(Prof, t(A,B,C,D,E)),
@@ -432,11 +505,12 @@ absorbing_cost(t(FP, FM, U, V, C), R, M, L) :-
     L is G + E + M.
 
 %   Build the plan for absorbing column X (raised by R, gives M).
-absorbing_construct(Cols, X, R, M, Plan) :-
+absorbing_construct(Cols, Counts, X, R, M, Plan) :-
     exclude(column_index(X), Cols, Others),
     maplist(initial_change, Others, D0s),
     sum_changes(D0s, FP, FM),
-    profile_counts(Others, OtherCounts),
+    nth1(X, Cols, c(X, _, _, XProf)),
+    counts_without(Counts, XProf, OtherCounts),
     foldl(profile_up_room, OtherCounts, 0, U),
     P is max(FP, min(M, FP + U)),
     W1 is P - FP,
@@ -448,35 +522,52 @@ absorbing_construct(Cols, X, R, M, Plan) :-
     E is max(0, M - P),
     foldl(lend, Others, Ds, Es, E, 0),
     loan_lists(Others, Ds, Es, Takes, Puts),
-    length(Takes, NT),
-    length(Puts, NP),
+    run_letters(Takes, NT),
+    run_letters(Puts, NP),
     O is NP - M,
     K is NT - O,
     O >= 0,
     K >= R,
-    phase_one(K, Takes, Puts, X, Plan).
+    split_runs(K, Takes, ToX, Paired),
+    split_runs(O, Puts, PairedPuts, FromX),
+    foldl(moves_to(X), ToX, Plan, Plan1),
+    runs_moves(Paired, PairedPuts, Plan1, Plan2),
+    foldl(moves_from(X), FromX, Plan2, []).
 
 %   The first K takes go to X (phase 1), the other takes pair with the
 %   first puts (there are O of each), and X gives the remaining puts
-%   (phase 2); one pass, no intermediate lists.
-phase_one(K, Takes, Puts, X, Plan) :-
+%   (phase 2).  split_runs(+K, +Runs, -Front, -Back): the first K
+%   letters of Runs, and the others.
+split_runs(K, Runs, Front, Back) :-
     (   K =:= 0
-    ->  phase_pairs(Takes, Puts, X, Plan)
-    ;   Takes = [I|Takes1],
-        Plan = [move(I, X)|Plan1],
-        K1 is K - 1,
-        phase_one(K1, Takes1, Puts, X, Plan1)
+    ->  Front = [], Back = Runs
+    ;   Runs = [I-N|Runs1],
+        (   N =< K
+        ->  Front = [I-N|Front1],
+            K1 is K - N,
+            split_runs(K1, Runs1, Front1, Back)
+        ;   Front = [I-K],
+            N1 is N - K,
+            Back = [I-N1|Runs1]
+        )
     ).
 
-phase_pairs([], Puts, X, Plan) :-
-    maplist(move_from(X), Puts, Plan).
-phase_pairs([I|Is], [J|Js], X, [move(I, J)|Plan]) :-
-    phase_pairs(Is, Js, X, Plan).
+moves_to(X, I-N, Moves0, Moves) :-
+    repeat_move(N, I, X, Moves0, Moves).
+
+moves_from(X, J-N, Moves0, Moves) :-
+    repeat_move(N, X, J, Moves0, Moves).
+
+repeat_move(N, X, Y, Moves0, Moves) :-
+    (   N =:= 0
+    ->  Moves0 = Moves
+    ;   Moves0 = [move(X, Y)|Moves1],
+        N1 is N - 1,
+        repeat_move(N1, X, Y, Moves1, Moves)
+    ).
 
 column_index(X, c(I, _, _, _)) :-
     I =:= X.
-
-move_from(X, J, move(X, J)).
 
 profile_up_room(Prof-N, U0, U) :-
     profile_totals(Prof, t(_, _, U1, _, _)),
