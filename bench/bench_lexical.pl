@@ -10,6 +10,20 @@
     with the situations each expanded: mean and worst per size.  Then
     the cases measured in issue 11.  Figures only; nothing is checked
     but that the lexical and engine plans agree.
+
+    Worst cases:
+
+        swipl -p library=prolog bench/bench_lexical.pl --sample=2000 --seed=1
+        swipl -p library=prolog bench/bench_lexical.pl --multisets [--every=K]
+
+    `--sample=N` times N seeded random (observed, goal) pairs of
+    `--columns=C` (default 5) columns; `--multisets` every multiset of
+    (observed, goal) column types of 5 columns on the paper's scale
+    (15,504; the planner's work depends on the column order only through
+    the lexical choice, so a multiset in sorted order stands for its
+    arrangements for timing), or every K-th of them.  Both print the mean
+    and maximum CPU time of lexical_plan/6 (target included), how many
+    took more than 50 ms, and the 10 slowest cases.
 */
 
 :- initialization(main, main).
@@ -17,11 +31,21 @@
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(random)).
+:- use_module(library(option)).
+:- use_module(library(pairs)).
+:- use_module(library(aggregate)).
 :- use_module(library(qgolog/qbelief/scale)).
 :- use_module(library(qgolog/blocks/lexical)).
 :- use_module(library(qgolog/blocks/optimal)).
 :- use_module(library(qgolog/blocks/search_planner)).
 
+main :-
+    current_prolog_flag(argv, Argv),
+    Argv \== [],
+    !,
+    argv_options(Argv, _, Opts),
+    paper_scale(Scale),
+    worst_cases(Scale, Opts).
 main :-
     paper_scale(Scale),
     scale_quality_names(Scale, Names),
@@ -113,3 +137,67 @@ cpu(Goal, T) :-
     once(Goal),
     statistics(cputime, T1),
     T is T1 - T0.
+
+%   ---------------------------------------------------------------
+%   Worst cases: a large sample or every multiset
+%   ---------------------------------------------------------------
+
+worst_cases(Scale, Opts) :-
+    scale_quality_names(Scale, Names),
+    (   option(multisets(true), Opts)
+    ->  option(every(Every), Opts, 1),
+        findall(O-G, multiset_case(Names, 5, O, G), All),
+        every_kth(All, Every, Cases),
+        What = multisets
+    ;   option(sample(Count), Opts, 300),
+        option(seed(Seed), Opts, 1),
+        option(columns(N), Opts, 5),
+        set_random(seed(Seed)),
+        length(Cases, Count),
+        maplist(random_case(Names, N), Cases),
+        What = sample(Seed)
+    ),
+    length(Cases, NC),
+    format("~w: ~D cases~n", [What, NC]),
+    maplist(time_lexical(Scale), Cases, Rows),
+    findall(T, member(T-_, Rows), Ts),
+    sum_list(Ts, Sum),
+    max_list(Ts, Max),
+    Mean is Sum / NC,
+    aggregate_all(count, ( member(T, Ts), T > 0.05 ), Over),
+    format("lexical_plan CPU: total ~3f s, mean ~4f s, max ~4f s; ~D above 50 ms~n",
+           [Sum, Mean, Max, Over]),
+    msort(Rows, Sorted),
+    reverse(Sorted, Desc),
+    length(Worst, 10),
+    (   append(Worst, _, Desc) -> true ; Worst = Desc ),
+    format("slowest:~n"),
+    forall(member(T-c(O, G, L, R, St), Worst),
+           format("  ~4f s  ~w -> ~w  ~w moves, reached ~w, ~w~n",
+                  [T, O, G, L, R, St])).
+
+time_lexical(Scale, O-G, T-c(O, G, L, R, St)) :-
+    garbage_collect,
+    cpu(lexical_plan(Scale, O, G, P, R, St0), T),
+    length(P, L),
+    del_dict(closeness, St0, _, St1),
+    St = St1.put(closeness, St0.closeness).
+
+multiset_case(Names, N, O, G) :-
+    findall(Ob-Go, ( member(Ob, Names), member(Go, Names) ), Types0),
+    msort(Types0, Types),
+    type_multiset(N, Types, Key),
+    pairs_keys_values(Key, O, G).
+
+type_multiset(0, _, Key) :-
+    !,
+    Key = [].
+type_multiset(K, [T|Ts], Key) :-
+    (   Key = [T|Key1],
+        K1 is K - 1,
+        type_multiset(K1, [T|Ts], Key1)
+    ;   type_multiset(K, Ts, Key)
+    ).
+
+every_kth(All, K, Some) :-
+    findall(X, ( nth0(I, All, X), I mod K =:= 0 ), Some).

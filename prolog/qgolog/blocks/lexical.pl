@@ -2,7 +2,8 @@
           [ lexical_plan/5,             % +Scale, +Observed, +Goal, -Plan, -Reached
             lexical_plan/6,             % +Scale, +Observed, +Goal, -Plan, -Reached, -Stats
             lexical_context/2,          % +Scale, -Context
-            lexical_plan_in/7           % +Context, +Observed, +Goal, +Best, +Method, -Plan, -Stats
+            lexical_plan_in/6,          % +Context, +Observed, +Goal, -Plan, -Reached, -Stats
+            lexical_class_plans/3       % +Context, +Arrangements, -Plans
           ]).
 
 /** <module> The paper's planner, exact: the lexical-first shortest plan
@@ -16,28 +17,43 @@ holds, then the smallest sum of quality-index distances between main
 belief and goal, then the fewest moves, and among those plans the first
 in lexical order.  This module returns exactly that plan, fast.
 
-**Target and length.**  qgolog_blocks_optimal answers, in the columns'
-own terms, how close the goal can be reached (Failing-Distance) and how
-many moves that takes at least (L).  The target set is every joint
-belief with that closeness.  The lower bound of qgolog_blocks_plan_bound
-(or, when its closeness differs, a cheap bound below) gives the first
-length tried.
+**Target.**  qgolog_blocks_plan_bound gives a lower bound Fail-Dist on
+the closeness of every reachable situation and a lower bound on the
+moves.  The target is first that closeness: if some plan reaches it, it
+is the closest (nothing is closer), and the iterative deepening below
+finds the shortest such plan.  Only when no plan reaches it within a
+few moves more than the lower bounds (or within a node budget) does the
+planner ask qgolog_blocks_optimal for the closest situation and its
+length, and search again towards that.
 
-**Lexical descent.**  A depth-first search in lexical order of moves with
-a budget of R moves: at each situation, take the first move after which
-the target is still reachable within the budget left.  The first plan
-found with budget R is the lexically first plan of length R; the budget
-starts at the lower bound and grows by one until a plan is found, so a
-failed budget proves that no shorter plan exists and the plan is the
-lexical-first *shortest* one.  A situation is dropped when an admissible
-lower bound on its remaining moves (needed takes, needed puts, blocks
-that must be destroyed at the top and the column that must rise to the
-top to destroy them) exceeds the budget left, or when it already failed
-with at least that budget.  Failures are remembered under the multiset
-of the columns' (goal, belief): columns with the same goal and belief
-are interchangeable for how far the target is, although not for the
-lexical order of the moves, so only the memory, not the order, is
-reduced by symmetry.
+**Iterative deepening, lexical order.**  A depth-first search in
+lexical order of moves with a budget of R moves: at each situation,
+take the first move after which the target is still reachable within
+the budget left.  The first plan found with budget R is the lexically
+first plan of at most R moves; the budget starts at a lower bound and
+grows by one until a plan is found, so a failed budget proves that no
+shorter plan exists and the plan is the lexical-first *shortest* one.
+A situation is dropped when the admissible lower bound of
+qgolog_blocks_lexical_context exceeds the budget left, or when it
+already failed with at least that budget.
+
+**Symmetry.**  Columns with the same goal and belief are
+interchangeable for how far the target is, though not for the lexical
+order, so the memory of the search (failed budgets, budgets known to
+suffice, the moves known to stay on a shortest plan) is kept under the
+multiset of the columns' (goal, belief), and at each situation a move
+between columns of the same two kinds as a move already tried there is
+not searched again.
+
+**Shared work (lexical_class_plans/3).**  The suffix of a lexical-first
+shortest plan is the lexical-first shortest plan of the situation it
+starts from, and which moves keep a plan shortest depends only on the
+multiset.  So the arrangements of one multiset of (observed, goal)
+column types share one memory: after the first arrangement's plan, each
+further plan is a walk that takes, at each situation, the lexically
+first move between two kinds of columns known to lead one move closer
+(computed once per multiset situation).  The experiments plan every
+(observation, goal) pair this way.
 
     ?- paper_scale(S), lexical_plan(S, [medium,small,zero,large,medium],
                                      [small,small,medium,medium,small], P, R).
@@ -49,12 +65,10 @@ reduced by symmetry.
 :- use_module(library(error)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
-:- use_module(library(assoc)).
-:- use_module(library(pairs)).
-:- use_module(library(aggregate)).
 :- use_module(library(qgolog/qbelief/scale)).
 :- use_module(library(qgolog/qbelief/paper)).
-:- use_module(library(qgolog/blocks/belief_table)).
+:- use_module(library(qgolog/blocks/lexical_context)).
+:- use_module(library(qgolog/blocks/plan_bound)).
 :- use_module(library(qgolog/blocks/optimal)).
 
 :- multifile prolog:message//1.
@@ -83,36 +97,48 @@ lexical_plan(Scale, Observed, Goal, Plan, Reached) :-
 %!  lexical_plan(+Scale, +Observed, +Goal, -Plan, -Reached, -Stats) is det.
 %
 %   As lexical_plan/5; Stats is a dict `_{nodes:N, budgets:B,
-%   closeness:F-D}`: N situations expanded by the lexical descent, B the
-%   budgets tried (1 when the lower bound is the plan's length), F-D the
-%   failing columns and the sum of distances at the end of the plan.
+%   closeness:F-D, target:T}`: N situations expanded by the search, B
+%   the budgets tried, F-D the failing columns and the sum of distances
+%   at the end of the plan, T `bound` when the closeness bound was the
+%   target, `optimal` when the optimal planner gave it.
 
 lexical_plan(Scale, Observed, Goal, Plan, Reached, Stats) :-
-    must_be(list, Observed),
+    check_input(Scale, Observed, Goal),
+    lexical_context(Scale, SC),
+    lexical_plan_in(SC, Observed, Goal, Plan, Reached, Stats).
+
+check_input(Scale, Observed, Goal) :-
+    must_be(dict, Scale),
+    must_be(list(atom), Observed),
+    must_be(list(atom), Goal),
     length(Observed, N),
+    length(Goal, NG),
+    (   N =:= NG
+    ->  true
+    ;   throw(error(qgolog(column_count_mismatch(N, NG)), _))
+    ),
     max_columns(Max),
     (   N =< Max
     ->  true
     ;   throw(error(qgolog(lexical_too_many_columns(N, Max)), _))
     ),
-    lexical_scale_check(Scale),
-    optimal_plan(Scale, Observed, Goal, Best, Reached0, Method),
-    lexical_context(Scale, SC),
-    lexical_plan_in(SC, Observed, Goal, Best, Method, Plan0, Stats0),
-    Plan = Plan0,
-    Reached = Reached0,
-    Stats = Stats0.
+    scale_quality_names(Scale, Names),
+    append(Observed, Goal, All),
+    sort(All, Used),
+    forall(member(Q, Used),
+           (   memberchk(Q, Names)
+           ->  true
+           ;   throw(error(qgolog(unknown_quality(Q, Names)), _))
+           )).
 
-%   The most columns the lexical descent plans: it tries the moves
+%   The most columns the lexical search plans: it tries the moves
 %   between every two columns at each step, and its bound splits the
-%   closeness over the columns; beyond 12 columns an unreachable goal
-%   may take minutes (16 columns: up to 67 s measured).
+%   closeness over the columns.
 max_columns(12).
 
-%   The largest top count of a scale the lexical descent plans on: its
+%   The largest top count of a scale the lexical search plans on: its
 %   context tabulates figures for every pair of belief positions, which
-%   grows about as the cube of the positions (top count 100: 2 s; 1,000:
-%   more than a minute).
+%   grows about as the cube of the positions.
 max_top_count(100).
 
 lexical_scale_check(Scale) :-
@@ -126,48 +152,96 @@ lexical_scale_check(Scale) :-
 %!  lexical_context(+Scale, -Context) is det.
 %
 %   The figures of every belief and goal quality of Scale that the
-%   lexical descent needs, computed once for many plans
-%   (lexical_plan_in/7; the experiments build it once per run).  Not
-%   tabled: a tabled context answered in the web server's worker
-%   threads crashed SWI-Prolog 9.0.4's garbage collector (3 of 8 runs
-%   of test/test_load.pl; none without the table).  Building it takes
-%   about 40 ms on the paper's scale.
+%   lexical search needs (qgolog_blocks_lexical_context:scale_context/3),
+%   computed once for many plans.  Not tabled: a tabled context answered
+%   in the web server's worker threads crashed SWI-Prolog 9.0.4's
+%   garbage collector.  A few milliseconds on the paper's scale.
 
 lexical_context(Scale, SC) :-
     lexical_scale_check(Scale),
     scale_quality_names(Scale, Names),
     maplist(observed_belief(Scale), Names, Bs0),
-    scale_context(Scale, Bs0, Names, SC).
+    scale_context(Scale, Bs0, SC).
 
-%!  lexical_plan_in(+Context, +Observed, +Goal, +Best, +Method, -Plan,
-%!                  -Stats) is det.
+%!  lexical_plan_in(+Context, +Observed, +Goal, -Plan, -Reached, -Stats)
+%!  is det.
 %
-%   As lexical_plan/6, in a Context of lexical_context/2, with Best and
-%   Method the plan and method of qgolog_blocks_optimal:optimal_plan/6
-%   for Observed and Goal (checked input).
+%   As lexical_plan/6, in a Context of lexical_context/2 (input checked
+%   by the caller).
 
-lexical_plan_in(SC, Observed, Goal, Best, Method, Plan, Stats) :-
-    SC = sc(Scale, Index, _, _, _, _, _),
-    maplist(observed_belief(Scale), Observed, Bs0),
-    maplist(belief_id(Index), Bs0, Ids0),
-    length(Best, Length),
-    pair_context(SC, Goal, F-D, Ctx),
-    replay(Best, Ctx, Ids0, IdsEnd),
-    end_closeness(Ctx, IdsEnd, F-D),
-    first_budget(Method, Ctx, Ids0, Length, R0),
-    Counter = nodes(0),
+lexical_plan_in(SC, Observed, Goal, Plan, Reached, Stats) :-
     setup_call_cleanup(
-        trie_new(Dead),
-        budgets(R0, Length, Ctx, Dead, Counter, Ids0, Plan, 1, Budgets),
-        trie_destroy(Dead)),
-    arg(1, Counter, Nodes),
-    Stats = _{nodes:Nodes, budgets:Budgets, closeness:F-D}.
+        memo_new(M),
+        class_first(SC, Observed, Goal, M, Plan, Reached, _, Stats),
+        memo_free(M)).
 
-%   The first budget tried.  The optimal planner proves its length
-%   minimal for every method but `absorbing` (DESIGN.md, optimal.pl), so
-%   then the lexical descent needs only that budget; for `absorbing` the
-%   budgets grow from the descent's own lower bound, and a failed budget
-%   proves that no shorter plan exists.
+%!  lexical_class_plans(+Context, +Arrangements:list, -Plans:list) is det.
+%
+%   Arrangements is a list of Observed-Goal pairs whose columns are
+%   permutations of one another (the same multiset of observed-goal
+%   column types); Plans has, for each, Plan-Reached as lexical_plan/5
+%   gives it.  The plans share one memory (see the module comment).
+
+lexical_class_plans(_, [], []) :-
+    !.
+lexical_class_plans(SC, [O-G|Arrs], [Plan-Reached|Plans]) :-
+    setup_call_cleanup(
+        memo_new(M),
+        ( class_first(SC, O, G, M, Plan, Reached, Target, _),
+          length(Plan, R0),
+          maplist(class_walk(SC, M, Target, R0, Reached), Arrs, Plans)
+        ),
+        memo_free(M)).
+
+class_walk(SC, M, Target, R0, Reached, O-G, Plan-Reached) :-
+    pair_context(SC, G, Target, Ctx),
+    context_ids(SC, O, Ids),
+    walk(Ctx, M, Ids, R0, Plan).
+
+%   class_first(+SC, +O, +G, +M, -Plan, -Reached, -Target, -Stats): the
+%   plan of one pair, with the target closeness it reaches.
+class_first(SC, Observed, Goal, M, Plan, Reached, F-D, Stats) :-
+    SC = sc(Scale, _, _, _, _, _, _),
+    context_ids(SC, Observed, Ids0),
+    plan_lower_bound(Scale, Observed, Goal, k(F0, D0, L0)),
+    pair_context(SC, Goal, F0-D0, Ctx0),
+    state_lower(Ctx0, Ids0, H0),
+    (   H0 \== inf,
+        R0 is max(L0, H0),
+        slack(Slack),
+        Max is R0 + Slack,
+        node_budget(Nodes),
+        budgets(R0, Max, Ctx0, M, Ids0, Nodes, Plan0, 1, Budgets)
+    ->  Target = F0-D0,
+        How = bound
+    ;   memo_reset(M),
+        optimal_plan(Scale, Observed, Goal, Best, _, Method),
+        pair_context(SC, Goal, Target, Ctx),
+        replay_ids(Ctx, Best, Ids0, IdsEnd),
+        ids_closeness(Ctx, IdsEnd, Target),
+        length(Best, Length),
+        first_budget(Method, Ctx, Ids0, Length, R1),
+        budgets(R1, Length, Ctx, M, Ids0, inf, Plan0, 1, Budgets),
+        How = optimal
+    ),
+    Plan = Plan0,
+    Target = F-D,
+    (   F =:= 0
+    ->  Reached = true
+    ;   Reached = false
+    ),
+    memo_nodes(M, N),
+    Stats = _{nodes:N, budgets:Budgets, closeness:F-D, target:How}.
+
+%   How many budgets above the lower bounds the search tries towards the
+%   closeness bound, and how many situations it expands, before it asks
+%   the optimal planner (the bound's closeness may be out of reach).
+slack(3).
+node_budget(20000).
+
+%   The first budget towards the optimal planner's closeness: it proves
+%   its length minimal for every method but `absorbing`; for `absorbing`
+%   the budgets grow from the search's own lower bound.
 first_budget(Method, Ctx, Ids0, Length, R0) :-
     (   Method \== absorbing
     ->  R0 = Length
@@ -175,354 +249,207 @@ first_budget(Method, Ctx, Ids0, Length, R0) :-
         R0 is min(Length, H0)
     ).
 
-%   The optimal plan's end, replayed on belief ids.
-replay([], _, Ids, Ids).
-replay([move(X, Y)|Ms], Ctx, Ids0, Ids) :-
-    arg(3, Ctx, TakeT),
-    arg(4, Ctx, PutT),
-    nth1(X, Ids0, BX),
-    arg(BX, TakeT, TX),
-    TX > 0,
-    nth1(Y, Ids0, BY),
-    arg(BY, PutT, PY),
-    set_two(Ids0, 1, X, TX, Y, PY, Ids1),
-    replay(Ms, Ctx, Ids1, Ids).
-
-end_closeness(Ctx, Ids, F-D) :-
-    arg(5, Ctx, Close),
-    foldl(add_close, Close, Ids, 0-0, F-D).
-
-%   Budgets R0, R0+1, ..., Max: the first that admits a plan.  Max, the
-%   optimal planner's length, always does.
-budgets(R, Max, Ctx, Dead, Counter, Ids0, Plan, B, Budgets) :-
-    (   descent(Ctx, Dead, Counter, Ids0, R, Plan0)
+%   Budgets R0, R0+1, ..., Max: the first that admits a plan; fails when
+%   none does or the search expanded more than Nodes situations.
+budgets(R, Max, Ctx, M, Ids0, Nodes, Plan, B, Budgets) :-
+    (   descent(Ctx, M, Ids0, R, Plan0)
     ->  Plan = Plan0,
         Budgets = B
-    ;   R < Max
+    ;   R < Max,
+        memo_nodes(M, N),
+        N =< Nodes
     ->  R1 is R + 1,
         B1 is B + 1,
-        budgets(R1, Max, Ctx, Dead, Counter, Ids0, Plan, B1, Budgets)
-    ;   throw(error(qgolog(lexical_no_plan(Max)), _))
+        budgets(R1, Max, Ctx, M, Ids0, Nodes, Plan, B1, Budgets)
+    ;   Nodes == inf
+    ->  throw(error(qgolog(lexical_no_plan(Max)), _))
     ).
 
 %   ---------------------------------------------------------------
-%   The context: beliefs numbered 1..K, per-goal column figures
+%   The memory: failed budgets, sufficient budgets, good moves
 %   ---------------------------------------------------------------
 
-%   sc(Scale, Index, TakeT, PutT, Top, K, Goals): the beliefs reachable
-%   from the start beliefs, numbered 1..K (Index: assoc belief -> id);
-%   TakeT, PutT: terms of arity K with the id after a take (0:
-%   impossible) and after a put; Top the top position; Goals a list of
-%   Quality-g(Number, Close, Outcomes) for the goal qualities, Close a
-%   term of arity K with k(Fail, Dist) of each belief for that goal and
-%   Outcomes its outcomes (goal_outcomes/5).
-scale_context(Scale, Bs0, GoalSet, sc(Scale, Index, TakeT, PutT, Top, K, Goals)) :-
-    belief_table(Scale, GoalSet, Bs0, table(Trans, _)),
-    assoc_to_keys(Trans, Beliefs),
-    length(Beliefs, K),
-    numlist(1, K, Ids),
-    pairs_keys_values(IdPairs, Beliefs, Ids),
-    list_to_assoc(IdPairs, Index),
-    maplist(transition_ids(Trans, Index), Beliefs, Takes, Puts),
-    TakeT =.. [t|Takes],
-    PutT =.. [p|Puts],
-    scale_granularity(Scale, G),
-    scale_top_index(Scale, TopIndex),
-    Top is G * TopIndex,
-    last(Scale.qualities, q(TopQuality, _, _)),
-    TopBelief = pb(Top, TopQuality),
-    length(GoalSet, NG),
-    NG1 is NG - 1,
-    numlist(0, NG1, GoalNumbers),
-    maplist(goal_entry(Scale, Trans, Beliefs, TopBelief), GoalSet, GoalNumbers,
-            Goals).
+%   memo(Dead, Ok, Good, Nodes): tries from a state's key to the largest
+%   budget known to fail, the least budget known to suffice, and the
+%   kinds of moves X-Y (column codes) known to lead one move closer;
+%   Nodes counts the situations expanded.
+memo_new(memo(Dead, Ok, Good, 0)) :-
+    trie_new(Dead),
+    trie_new(Ok),
+    trie_new(Good).
 
-goal_entry(Scale, Trans, Beliefs, TopBelief, Goal, Number,
-           Goal-g(Number, Close, Outcomes)) :-
-    goal_close(Scale, Beliefs, Goal, Close),
-    goal_outcomes(Trans, Beliefs, TopBelief, Close, Outcomes).
+memo_free(memo(Dead, Ok, Good, _)) :-
+    trie_destroy(Dead),
+    trie_destroy(Ok),
+    trie_destroy(Good).
 
-%   ctx(N, Index, TakeT, PutT, Close, Codes-Base, Top, Target, ColumnOutcomes)
-%   for the columns' goals: Close per column; Codes: per column its
-%   goal's number times K+1, and Base the number of such codes (for the
-%   symmetric key); Target = F-D (set after the optimal plan's end is
-%   known); ColumnOutcomes: per column the outcomes of its goal.
-pair_context(sc(_, Index, TakeT, PutT, Top, K, Goals), Goal, Target, Ctx) :-
-    length(Goal, N),
-    length(Goals, NG),
-    Base is NG * (K + 1),
-    maplist(column_entry(Goals, K), Goal, Close, Codes, ColumnOutcomes),
-    Ctx = ctx(N, Index, TakeT, PutT, Close, Codes-Base, Top, Target,
-              ColumnOutcomes).
+memo_reset(M) :-
+    memo_free(M),
+    trie_new(Dead),
+    trie_new(Ok),
+    trie_new(Good),
+    nb_setarg(1, M, Dead),
+    nb_setarg(2, M, Ok),
+    nb_setarg(3, M, Good).
 
-column_entry(Goals, K, G, Close, Code, Outcomes) :-
-    memberchk(G-g(Number, Close, Outcomes), Goals),
-    Code is Number * (K + 1).
+memo_nodes(M, N) :-
+    arg(4, M, N).
 
-transition_ids(Trans, Index, B, Take, Put) :-
-    get_assoc(B, Trans, t(BT, BP)),
-    (   BT == none
-    ->  Take = 0
-    ;   get_assoc(BT, Index, Take)
-    ),
-    get_assoc(BP, Index, Put).
+count_node(M) :-
+    arg(4, M, N0),
+    N is N0 + 1,
+    nb_setarg(4, M, N).
 
-goal_close(Scale, Beliefs, Goal, Term) :-
-    scale_quality_index(Scale, Goal, J),
-    maplist(belief_close(Scale, Goal, J), Beliefs, Ks),
-    Term =.. [k|Ks].
+dead_within(M, Key, R) :-
+    arg(1, M, Dead),
+    trie_lookup(Dead, Key, RDead),
+    RDead >= R.
 
-belief_close(Scale, Goal, J, B, k(F, D)) :-
-    (   goal_holds(Scale, B, Goal)
-    ->  F = 0
-    ;   F = 1
-    ),
-    B = pb(_, Main),
-    scale_quality_index(Scale, Main, I),
-    D is abs(I - J).
-
-%   The outcomes of a column with goal Goal: o(Fail, Dist, Term), one
-%   per closeness Fail-Dist that some belief has, with Term giving, for
-%   every belief B, c(NeedTake, NeedPut, Pos, High, Low, Up, Down):
-%   the fewest takes and the fewest puts of any walk of the column from
-%   B into the outcome's beliefs, B's position, the highest and lowest
-%   position of the outcome's beliefs, the fewest puts from B to the
-%   top belief and the fewest takes from the top belief into the
-%   outcome (`inf` when there is no such walk).
-goal_outcomes(Trans, Beliefs, TopBelief, Close, Outcomes) :-
-    Close =.. [k|Ks],
-    sort(Ks, Kinds),
-    length(Beliefs, N),
-    maplist(walk_costs(Trans, puts, [TopBelief], N), Beliefs, Ups),
-    maplist(kind_outcome(Trans, Beliefs, Ks, TopBelief, Ups), Kinds, Outcomes).
-
-kind_outcome(Trans, Beliefs, Ks, TopBelief, Ups, k(F, D), o(F, D, Term)) :-
-    pairs_keys_values(BKs, Beliefs, Ks),
-    findall(B, member(B-k(F, D), BKs), Set),
-    findall(P, member(pb(P, _), Set), Ps),
-    min_list(Ps, Low),
-    max_list(Ps, High),
-    length(Beliefs, N),
-    walk_costs(Trans, takes, Set, N, TopBelief, Down),
-    maplist(belief_need(Trans, Set, N, Low, High, Down), Beliefs, Ups, Cs),
-    Term =.. [c|Cs].
-
-belief_need(Trans, Set, N, Low, High, Down, B, Up,
-            c(NT, NP, P, High, Low, Up, Down)) :-
-    B = pb(P, _),
-    walk_costs(Trans, takes, Set, N, B, NT),
-    walk_costs(Trans, puts, Set, N, B, NP).
-
-%   walk_costs(+Trans, +Letter, +Set, +N, +B, -Cost): the fewest Letters
-%   (takes or puts) on a walk of one column from B into Set; `inf` when
-%   Set cannot be reached.  Bellman-Ford over the N beliefs.
-walk_costs(Trans, Letter, Set, N, B, Cost) :-
-    (   memberchk(B, Set)
-    ->  Cost = 0
-    ;   walk_rounds(N, Trans, Letter, Set, [B-0], [B-0], Costs),
-        aggregate_all(min(C), ( member(S-C, Costs), memberchk(S, Set) ), Cost0),
-        (   number(Cost0)
-        ->  Cost = Cost0
-        ;   Cost = inf
-        )
+mark_dead(M, Key, R) :-
+    arg(1, M, Dead),
+    (   trie_lookup(Dead, Key, R0), R0 >= R
+    ->  true
+    ;   trie_update(Dead, Key, R)
     ).
 
-%   Relax the costs of the beliefs reached from B, N rounds at most.
-walk_rounds(Round, Trans, Letter, Set, Front, Costs0, Costs) :-
-    (   ( Round =:= 0 ; Front == [] )
-    ->  Costs = Costs0
-    ;   findall(S1-C1,
-                ( member(S-C, Front),
-                  get_assoc(S, Trans, t(BT, BP)),
-                  (   BT \== none,
-                      S1 = BT,
-                      (   Letter == takes -> C1 is C + 1 ; C1 = C )
-                  ;   S1 = BP,
-                      (   Letter == puts -> C1 is C + 1 ; C1 = C )
-                  )
-                ),
-                Steps),
-        improved(Steps, Costs0, Costs1, Better),
-        Round1 is Round - 1,
-        walk_rounds(Round1, Trans, Letter, Set, Better, Costs1, Costs)
-    ).
+ok_within(M, Key, R) :-
+    arg(2, M, Ok),
+    trie_lookup(Ok, Key, ROk),
+    ROk =< R.
 
-improved([], Costs, Costs, []).
-improved([S-C|Steps], Costs0, Costs, Better) :-
-    (   memberchk(S-C0, Costs0),
-        C0 =< C
-    ->  improved(Steps, Costs0, Costs, Better)
-    ;   ( selectchk(S-_, Costs0, Costs1) -> true ; Costs1 = Costs0 ),
-        Better = [S-C|Better1],
-        improved(Steps, [S-C|Costs1], Costs, Better1)
+mark_ok(M, Key, R) :-
+    arg(2, M, Ok),
+    (   trie_lookup(Ok, Key, R0), R0 =< R
+    ->  true
+    ;   trie_update(Ok, Key, R)
     ).
-
-belief_id(Index, B, Id) :-
-    get_assoc(B, Index, Id).
 
 %   ---------------------------------------------------------------
-%   The descent
+%   The search
 %   ---------------------------------------------------------------
 
-%   descent(+Ctx, +Dead, +Counter, +Ids, +R, -Plan): Plan is the
-%   lexically first plan of at most R moves from Ids to the target.
-descent(Ctx, Dead, Counter, Ids, R, Plan) :-
+%   descent(+Ctx, +M, +Ids, +R, -Plan): Plan is the lexically first plan
+%   of at most R moves from Ids to the target.
+descent(Ctx, M, Ids, R, Plan) :-
     (   on_target(Ctx, Ids)
     ->  Plan = []
     ;   R > 0,
-        within_budget(Ctx, Ids, R),
         state_key(Ctx, Ids, Key),
-        \+ ( trie_lookup(Dead, Key, RDead), RDead >= R ),
-        arg(1, Counter, N0),
-        N1 is N0 + 1,
-        nb_setarg(1, Counter, N1),
+        \+ dead_within(M, Key, R),
+        (   ok_within(M, Key, R)
+        ->  true
+        ;   within_budget(Ctx, Ids, R)
+        ->  true
+        ;   mark_dead(M, Key, R),
+            fail
+        ),
+        count_node(M),
         R1 is R - 1,
-        (   lexical_move(Ctx, Ids, Move, Ids1),
-            descent(Ctx, Dead, Counter, Ids1, R1, Plan1)
-        ->  Plan = [Move|Plan1]
-        ;   trie_update(Dead, Key, R),
+        column_types(Ctx, Ids, Types),
+        numbered(Ids, Types, 1, Cols),
+        arg(3, Ctx, TakeT),
+        (   first_move(Cols, Cols, TakeT, Ctx, M, Ids, R1, [], found(Move, Plan1))
+        ->  mark_ok(M, Key, R),
+            Plan = [Move|Plan1]
+        ;   mark_dead(M, Key, R),
             fail
         )
     ).
 
-%   The possible moves in lexical order, with the ids after each.
-lexical_move(Ctx, Ids, move(X, Y), Ids1) :-
-    Ctx = ctx(N, _, TakeT, PutT, _, _, _, _, _),
-    between(1, N, X),
-    nth1(X, Ids, BX),
-    arg(BX, TakeT, TX),
-    TX > 0,
-    between(1, N, Y),
-    Y =\= X,
-    nth1(Y, Ids, BY),
-    arg(BY, PutT, PY),
-    set_two(Ids, 1, X, TX, Y, PY, Ids1).
-
-set_two([], _, _, _, _, _, []).
-set_two([B|Bs], I, X, BX, Y, BY, [B1|Bs1]) :-
-    (   I =:= X
-    ->  B1 = BX
-    ;   I =:= Y
-    ->  B1 = BY
-    ;   B1 = B
-    ),
+numbered([], [], _, []).
+numbered([Id|Ids], [T|Ts], I, [c(I, Id, T)|Cs]) :-
     I1 is I + 1,
-    set_two(Bs, I1, X, BX, Y, BY, Bs1).
+    numbered(Ids, Ts, I1, Cs).
 
-%   The multiset of the columns' (goal, belief), as one integer.
-state_key(Ctx, Ids, Key) :-
-    arg(6, Ctx, Codes-Base),
-    maplist(plus, Codes, Ids, Cs),
-    msort(Cs, Sorted),
-    foldl(key_digit(Base), Sorted, 0, Key).
-
-key_digit(Base, C, K0, K) :-
-    K is K0 * Base + C.
-
-on_target(Ctx, Ids) :-
-    arg(5, Ctx, Close),
-    arg(8, Ctx, F-D),
-    foldl(add_close, Close, Ids, 0-0, F-D).
-
-add_close(Term, Id, F0-D0, F-D) :-
-    arg(Id, Term, k(F1, D1)),
-    F is F0 + F1,
-    D is D0 + D1.
-
-%   An admissible lower bound on the moves from a situation to the
-%   target: the least, over the ways to make the target's closeness
-%   from per-column outcomes (each an interval Low..High of end
-%   positions), of a bound for reaching those intervals.  Every column
-%   must end inside its interval, so the plan has at least the needed
-%   takes and the needed puts.  When the positions sum above the sum of
-%   the Highs, blocks must be destroyed by puts absorbed at the top (T).
-%   Let X be the column at the top at the last absorbed put: it had to
-%   rise to the top (T - P_X puts) and comes down to its interval
-%   (T - High_X takes); after that moment the sum of positions is kept,
-%   so the other columns stood at positions summing to at most their
-%   Highs + High_X - T, and took at least their positions now minus
-%   that.  The bound is the least over the candidates X.  Positions
-%   summing below the Lows cannot rise: no plan.
-%   within_budget(+Ctx, +Ids, +R): some way to make the target's
-%   closeness from per-column outcomes has a bound of at most R.  The
-%   ways are tried depth first over the columns, dropping a partial one
-%   as soon as its needed takes or puts exceed R; the first way within
-%   R ends the test.
-within_budget(Ctx, Ids, R) :-
-    Ctx = ctx(_, _, _, _, _, _, Top, F-D, ColumnOutcomes),
-    outcome_way(ColumnOutcomes, Ids, F, D, R, f(0, 0, 0, 0, 0), Sums, Cs),
-    sums_lower(Top, Sums, Cs, H),
-    H =< R,
-    !.
-
-%   state_lower(+Ctx, +Ids, -H): the least bound over all the ways.
-state_lower(Ctx, Ids, H) :-
-    Ctx = ctx(_, _, _, _, _, _, Top, F-D, ColumnOutcomes),
-    aggregate_all(min(H1),
-                  ( outcome_way(ColumnOutcomes, Ids, F, D, inf,
-                                f(0, 0, 0, 0, 0), Sums, Cs),
-                    sums_lower(Top, Sums, Cs, H1)
-                  ),
-                  H),
-    number(H).
-
-outcome_way(Oss, Ids, F, D, R, Sums0, Sums, Cs) :-
-    length(Oss, Left),
-    outcome_way(Oss, Ids, Left, F, D, R, Sums0, Sums, Cs).
-
-%   Left: the columns still to choose, each failing at most once, so a
-%   partial way that leaves more failing columns than columns is dropped;
-%   a way with no failing column left has no distance left.
-outcome_way([], [], _, 0, 0, _, Sums, Sums, []).
-outcome_way([Os|Oss], [Id|Ids], Left0, F0, D0, R, Sums0, Sums, [C|Cs]) :-
-    Left is Left0 - 1,
-    member(o(F1, D1, Term), Os),
-    F is F0 - F1,
-    F >= 0,
-    F =< Left,
-    D is D0 - D1,
-    D >= 0,
-    (   F =:= 0
-    ->  D =:= 0
-    ;   true
+%   first_move(+Xs, +Cols, +TakeT, +Ctx, +M, +Ids, +R1, +Tried, -Result):
+%   the first move from a column of Xs, in lexical order, after which a
+%   plan of R1 moves exists (Result = found(Move, Plan)); moves between
+%   the same kinds of columns as one in Tried are not searched again.
+first_move([c(X, IdX, TX)|Xs], Cols, TakeT, Ctx, M, Ids, R1, Tried0, Result) :-
+    arg(IdX, TakeT, Next),
+    (   Next > 0
+    ->  try_to(Cols, X, TX, Ctx, M, Ids, R1, Tried0, Result0)
+    ;   Result0 = none(Tried0)
     ),
-    arg(Id, Term, C),
-    C = c(NT1, NP1, _, _, _, _, _),
-    NT1 \== inf,
-    NP1 \== inf,
-    add_figure(C, Sums0, Sums1),
-    Sums1 = f(NT, NP, _, _, _),
-    NT =< R,
-    NP =< R,
-    outcome_way(Oss, Ids, Left, F, D, R, Sums1, Sums, Cs).
-
-sums_lower(Top, f(NT, NP, S, SH, SL), Cs, H) :-
-    S >= SL,
-    E is S - SH,
-    (   E =< 0
-    ->  H is max(NT, NP)
-    ;   foldl(absorber_lower(Top, NT, NP, S, SH, E), Cs, inf, H)
+    (   Result0 = none(Tried1)
+    ->  first_move(Xs, Cols, TakeT, Ctx, M, Ids, R1, Tried1, Result)
+    ;   Result = Result0
     ).
 
-column_figure(Term, Id, C) :-
-    arg(Id, Term, C).
+try_to([], _, _, _, _, _, _, Tried, none(Tried)).
+try_to([c(Y, _, TY)|Ys], X, TX, Ctx, M, Ids, R1, Tried0, Result) :-
+    (   Y =:= X
+    ->  try_to(Ys, X, TX, Ctx, M, Ids, R1, Tried0, Result)
+    ;   Pair = TX-TY,
+        memberchk(Pair, Tried0)
+    ->  try_to(Ys, X, TX, Ctx, M, Ids, R1, Tried0, Result)
+    ;   moved_ids(Ctx, Ids, X, Y, Ids1),
+        descent(Ctx, M, Ids1, R1, Plan1)
+    ->  Result = found(move(X, Y), Plan1)
+    ;   try_to(Ys, X, TX, Ctx, M, Ids, R1, [TX-TY|Tried0], Result)
+    ).
 
-add_figure(c(NT1, NP1, P1, H1, L1, _, _), f(NT0, NP0, S0, SH0, SL0),
-           f(NT, NP, S, SH, SL)) :-
-    NT is NT0 + NT1,
-    NP is NP0 + NP1,
-    S is S0 + P1,
-    SH is SH0 + H1,
-    SL is SL0 + L1.
+%   reach(+Ctx, +M, +Ids, +R): some plan of at most R moves reaches the
+%   target from Ids.
+reach(Ctx, M, Ids, R) :-
+    (   on_target(Ctx, Ids)
+    ->  true
+    ;   R > 0,
+        state_key(Ctx, Ids, Key),
+        (   ok_within(M, Key, R)
+        ->  true
+        ;   \+ dead_within(M, Key, R),
+            descent(Ctx, M, Ids, R, _)
+        )
+    ).
 
-absorber_lower(Top, NT, NP, S, SH, E, c(NTX, NPX, PX, HX, _, Up, Down),
-               H0, H) :-
-    (   ( Up == inf ; Down == inf )
-    ->  H = H0
-    ;   Others is max(NT - NTX, S - PX - (SH - HX) + Top - HX),
-        Takes is Others + max(NTX, Down),
-        Puts is NP - NPX + Up + E,
-        H is min(H0, max(Takes, Puts))
+%   walk(+Ctx, +M, +Ids, +R, -Plan): Ids is R moves from the target (no
+%   fewer); Plan is its lexical-first shortest plan, one move at a time:
+%   the lexically first move between two kinds of columns known to lead
+%   one move closer.
+walk(Ctx, M, Ids, R, Plan) :-
+    (   R =:= 0
+    ->  Plan = []
+    ;   state_key(Ctx, Ids, Key),
+        good_moves(Ctx, M, Ids, Key, R, Good),
+        column_types(Ctx, Ids, Types),
+        numbered(Ids, Types, 1, Cols),
+        once(( member(c(X, _, TX), Cols),
+               memberchk(TX-_, Good),
+               member(c(Y, _, TY), Cols),
+               Y =\= X,
+               memberchk(TX-TY, Good) )),
+        moved_ids(Ctx, Ids, X, Y, Ids1),
+        R1 is R - 1,
+        Plan = [move(X, Y)|Plan1],
+        walk(Ctx, M, Ids1, R1, Plan1)
+    ).
+
+%   The kinds of moves X-Y (column codes) after which the target is R-1
+%   moves away, known or computed once per situation.
+good_moves(Ctx, M, Ids, Key, R, Good) :-
+    arg(3, M, Trie),
+    (   trie_lookup(Trie, Key, Good0)
+    ->  Good = Good0
+    ;   column_types(Ctx, Ids, Types),
+        numbered(Ids, Types, 1, Cols),
+        arg(3, Ctx, TakeT),
+        R1 is R - 1,
+        findall(TX-TY-X-Y,
+                ( member(c(X, IdX, TX), Cols),
+                  arg(IdX, TakeT, Next),
+                  Next > 0,
+                  member(c(Y, _, TY), Cols),
+                  Y =\= X ),
+                Moves0),
+        sort(1, @<, Moves0, Moves),
+        findall(TX-TY,
+                ( member(TX-TY-X-Y, Moves),
+                  moved_ids(Ctx, Ids, X, Y, Ids1),
+                  reach(Ctx, M, Ids1, R1) ),
+                Good),
+        Good \== [],
+        trie_insert(Trie, Key, Good)
     ).
 
 prolog:message(error(qgolog(lexical_too_many_columns(N, Max)), _)) -->

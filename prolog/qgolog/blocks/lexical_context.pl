@@ -1,0 +1,404 @@
+:- module(qgolog_blocks_lexical_context,
+          [ scale_context/3,            % +Scale, +Beliefs0, -Context
+            context_ids/3,              % +Context, +Observed, -Ids
+            pair_context/4,             % +Context, +Goal, ?Target, -PairContext
+            on_target/2,                % +PairContext, +Ids
+            ids_closeness/3,            % +PairContext, +Ids, -FailDist
+            replay_ids/4,               % +PairContext, +Plan, +Ids0, -Ids
+            column_types/3,             % +PairContext, +Ids, -Types
+            state_key/3,                % +PairContext, +Ids, -Key
+            moved_ids/5,                % +PairContext, +Ids, +X, +Y, -Ids1
+            within_budget/3,            % +PairContext, +Ids, +R
+            state_lower/3               % +PairContext, +Ids, -H
+          ]).
+
+/** <module> The figures of the lexical planner: beliefs, closeness, a bound
+
+qgolog_blocks_lexical searches joint beliefs of the columns, each column
+belief numbered 1..K.  This module computes, once per scale, each
+belief's successor after a take and after a put, its closeness to each
+goal quality and, per goal and closeness, the figures of an admissible
+lower bound on the moves still needed (within_budget/3, state_lower/3);
+and, per (observation, goal) pair, the columns' codes: two columns with
+the same goal and belief are interchangeable for the distance to the
+target, so a state's key is the multiset of its columns' codes.
+
+The bound takes the least, over the ways to make the target's closeness
+from per-column outcomes (each an interval Low..High of end positions),
+of a bound for reaching those intervals.  Every column must end inside
+its interval, so the plan has at least the needed takes and the needed
+puts.  When the positions sum above the sum of the Highs, blocks must be
+destroyed by puts absorbed at the top (T).  Let X be the column at the
+top at the last absorbed put: it had to rise to the top (T - P_X puts)
+and comes down to its interval (T - High_X takes); after that moment the
+sum of positions is kept, so the other columns stood at positions
+summing to at most their Highs + High_X - T, and took at least their
+positions now minus that.  The bound is the least over the candidates
+X.  Positions summing below the Lows cannot rise: no plan.
+*/
+
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(assoc)).
+:- use_module(library(pairs)).
+:- use_module(library(aggregate)).
+:- use_module(library(qgolog/qbelief/scale)).
+:- use_module(library(qgolog/qbelief/paper)).
+:- use_module(library(qgolog/blocks/belief_table)).
+
+%!  scale_context(+Scale, +Beliefs0:list, -Context) is det.
+%
+%   Context is sc(Scale, Index, TakeT, PutT, Top, K, Goals): the beliefs
+%   reachable from Beliefs0, numbered 1..K (Index: assoc belief -> id);
+%   TakeT, PutT: terms of arity K with the id after a take (0:
+%   impossible) and after a put; Top the top position; Goals a list of
+%   Quality-g(Number, Close, Outcomes) for every quality of Scale, Close
+%   a term of arity K with k(Fail, Dist) of each belief for that goal and
+%   Outcomes its outcomes (goal_outcomes/6).
+
+scale_context(Scale, Bs0, sc(Scale, Index, TakeT, PutT, Top, K, Goals)) :-
+    scale_quality_names(Scale, GoalSet),
+    belief_table(Scale, GoalSet, Bs0, table(Trans, _)),
+    assoc_to_keys(Trans, Beliefs),
+    length(Beliefs, K),
+    numlist(1, K, Ids),
+    pairs_keys_values(IdPairs, Beliefs, Ids),
+    list_to_assoc(IdPairs, Index),
+    maplist(transition_ids(Trans, Index), Beliefs, Takes, Puts),
+    TakeT =.. [t|Takes],
+    PutT =.. [p|Puts],
+    scale_granularity(Scale, G),
+    scale_top_index(Scale, TopIndex),
+    Top is G * TopIndex,
+    last(Scale.qualities, q(TopQuality, _, _)),
+    get_assoc(pb(Top, TopQuality), Index, TopId),
+    walk_table(K, TakeT, PutT, takes, TakeW),
+    walk_table(K, TakeT, PutT, puts, PutW),
+    W = w(TakeW, PutW, TopId),
+    length(GoalSet, NG),
+    NG1 is NG - 1,
+    numlist(0, NG1, GoalNumbers),
+    maplist(goal_entry(Scale, Beliefs, W), GoalSet, GoalNumbers, Goals).
+
+%!  context_ids(+Context, +Observed:list(atom), -Ids:list(integer)) is det.
+%
+%   The belief ids of the columns observed as Observed.
+
+context_ids(sc(Scale, Index, _, _, _, _, _), Observed, Ids) :-
+    maplist(observed_id(Scale, Index), Observed, Ids).
+
+observed_id(Scale, Index, Q, Id) :-
+    observed_belief(Scale, Q, B),
+    get_assoc(B, Index, Id).
+
+goal_entry(Scale, Beliefs, W, Goal, Number, Goal-g(Number, Close, Outcomes)) :-
+    goal_close(Scale, Beliefs, Goal, Close),
+    goal_outcomes(Beliefs, W, Close, Outcomes).
+
+transition_ids(Trans, Index, B, Take, Put) :-
+    get_assoc(B, Trans, t(BT, BP)),
+    (   BT == none
+    ->  Take = 0
+    ;   get_assoc(BT, Index, Take)
+    ),
+    get_assoc(BP, Index, Put).
+
+goal_close(Scale, Beliefs, Goal, Term) :-
+    scale_quality_index(Scale, Goal, J),
+    maplist(belief_close(Scale, Goal, J), Beliefs, Ks),
+    Term =.. [k|Ks].
+
+belief_close(Scale, Goal, J, B, k(F, D)) :-
+    (   goal_holds(Scale, B, Goal)
+    ->  F = 0
+    ;   F = 1
+    ),
+    B = pb(_, Main),
+    scale_quality_index(Scale, Main, I),
+    D is abs(I - J).
+
+%   The outcomes of a column with a goal: o(Fail, Dist, Term), one per
+%   closeness Fail-Dist that some belief has, with Term giving, for
+%   every belief B, c(NeedTake, NeedPut, Pos, High, Low, Up, Down): the
+%   fewest takes and the fewest puts of any walk of the column from B
+%   into the outcome's beliefs, B's position, the highest and lowest
+%   position of the outcome's beliefs, the fewest puts from B to the top
+%   belief and the fewest takes from the top belief into the outcome
+%   (`inf` when there is no such walk).
+goal_outcomes(Beliefs, W, Close, Outcomes) :-
+    Close =.. [k|Ks],
+    sort(Ks, Kinds),
+    length(Beliefs, N),
+    numlist(1, N, Ids),
+    pairs_keys_values(IdKs, Ids, Ks),
+    maplist(kind_outcome(Beliefs, IdKs, W), Kinds, Outcomes).
+
+kind_outcome(Beliefs, IdKs, W, k(F, D), o(F, D, Term)) :-
+    findall(I, member(I-k(F, D), IdKs), Set),
+    findall(P, ( member(I, Set), nth1(I, Beliefs, pb(P, _)) ), Ps),
+    min_list(Ps, Low),
+    max_list(Ps, High),
+    W = w(TakeW, _, TopId),
+    walk_into(TakeW, TopId, Set, Down),
+    length(Beliefs, N),
+    numlist(1, N, Ids),
+    maplist(belief_need(Beliefs, W, Set, Low, High, Down), Ids, Cs),
+    Term =.. [c|Cs].
+
+belief_need(Beliefs, w(TakeW, PutW, TopId), Set, Low, High, Down, I,
+            c(NT, NP, P, High, Low, Up, Down)) :-
+    nth1(I, Beliefs, pb(P, _)),
+    walk_into(TakeW, I, Set, NT),
+    walk_into(PutW, I, Set, NP),
+    walk_into(PutW, I, [TopId], Up).
+
+%   walk_into(+Table, +From, +Set, -Cost): the least cost in Table from
+%   belief From to a belief of Set (`inf` when none is reachable).
+walk_into(Table, From, Set, Cost) :-
+    arg(From, Table, Row),
+    foldl(row_min(Row), Set, inf, Cost).
+
+row_min(Row, I, C0, C) :-
+    arg(I, Row, C1),
+    (   C0 == inf -> C = C1
+    ;   C1 == inf -> C = C0
+    ;   C is min(C0, C1)
+    ).
+
+%   walk_table(+K, +TakeT, +PutT, +Letter, -Table): Table's argument From
+%   is a term of arity K whose argument To is the fewest Letters (takes
+%   or puts) on a walk of one column from belief From to To, `inf` when
+%   To cannot be reached: a breadth-first search with 0/1 costs from
+%   every belief.
+walk_table(K, TakeT, PutT, Letter, Table) :-
+    numlist(1, K, Ids),
+    maplist(walk_row(K, TakeT, PutT, Letter), Ids, Rows),
+    Table =.. [w|Rows].
+
+walk_row(K, TakeT, PutT, Letter, From, Row) :-
+    functor(Row, r, K),
+    walk_levels([From], 0, TakeT, PutT, Letter, Row),
+    Row =.. [r|Cs],
+    maplist(unreached, Cs).
+
+unreached(C) :-
+    (   var(C)
+    ->  C = inf
+    ;   true
+    ).
+
+walk_levels([], _, _, _, _, _) :-
+    !.
+walk_levels(Front, C, TakeT, PutT, Letter, Row) :-
+    walk_closure(Front, C, TakeT, PutT, Letter, Row, [], Next),
+    C1 is C + 1,
+    walk_levels(Next, C1, TakeT, PutT, Letter, Row).
+
+%   Every belief reached from Front by free steps gets cost C; the
+%   beliefs one costly step away are the next front.
+walk_closure([], _, _, _, _, _, Next, Next).
+walk_closure([I|Is], C, TakeT, PutT, Letter, Row, Next0, Next) :-
+    arg(I, Row, Seen),
+    (   nonvar(Seen)
+    ->  walk_closure(Is, C, TakeT, PutT, Letter, Row, Next0, Next)
+    ;   Seen = C,
+        arg(I, TakeT, T),
+        arg(I, PutT, P),
+        (   Letter == takes
+        ->  Free = [P],
+            (   T > 0 -> Next1 = [T|Next0] ; Next1 = Next0 )
+        ;   Next1 = [P|Next0],
+            (   T > 0 -> Free = [T] ; Free = [] )
+        ),
+        append(Free, Is, Is1),
+        walk_closure(Is1, C, TakeT, PutT, Letter, Row, Next1, Next)
+    ).
+
+%!  pair_context(+Context, +Goal:list(atom), ?Target, -PairContext) is det.
+%
+%   PairContext is ctx(N, Index, TakeT, PutT, Close, Codes-Base, Top,
+%   Target, ColumnOutcomes) for the columns' goals: Close per column;
+%   Codes: per column its goal's number times K+1, and Base the number of
+%   such codes (for the key); Target = Fail-Dist, the closeness to reach
+%   (may be bound later); ColumnOutcomes: per column its goal's outcomes.
+
+pair_context(sc(_, Index, TakeT, PutT, Top, K, Goals), Goal, Target, Ctx) :-
+    length(Goal, N),
+    length(Goals, NG),
+    Base is NG * (K + 1),
+    maplist(column_entry(Goals, K), Goal, Close, Codes, ColumnOutcomes),
+    Ctx = ctx(N, Index, TakeT, PutT, Close, Codes-Base, Top, Target,
+              ColumnOutcomes).
+
+column_entry(Goals, K, G, Close, Code, Outcomes) :-
+    memberchk(G-g(Number, Close, Outcomes), Goals),
+    Code is Number * (K + 1).
+
+%!  on_target(+PairContext, +Ids) is semidet.
+%
+%   The columns' closeness is the target's.
+
+on_target(Ctx, Ids) :-
+    arg(8, Ctx, Target),
+    ids_closeness(Ctx, Ids, Target).
+
+%!  ids_closeness(+PairContext, +Ids, -FailDist) is det.
+
+ids_closeness(Ctx, Ids, F-D) :-
+    arg(5, Ctx, Close),
+    foldl(add_close, Close, Ids, 0-0, F-D).
+
+add_close(Term, Id, F0-D0, F-D) :-
+    arg(Id, Term, k(F1, D1)),
+    F is F0 + F1,
+    D is D0 + D1.
+
+%!  replay_ids(+PairContext, +Plan, +Ids0, -Ids) is semidet.
+%
+%   Ids after Plan from Ids0 (fails when a move is not possible).
+
+replay_ids(_, [], Ids, Ids).
+replay_ids(Ctx, [move(X, Y)|Ms], Ids0, Ids) :-
+    moved_ids(Ctx, Ids0, X, Y, Ids1),
+    replay_ids(Ctx, Ms, Ids1, Ids).
+
+%!  moved_ids(+PairContext, +Ids, +X, +Y, -Ids1) is semidet.
+%
+%   Ids1 after move(X, Y); fails when column X cannot give.
+
+moved_ids(Ctx, Ids0, X, Y, Ids) :-
+    X =\= Y,
+    arg(3, Ctx, TakeT),
+    arg(4, Ctx, PutT),
+    nth1(X, Ids0, BX),
+    arg(BX, TakeT, TX),
+    TX > 0,
+    nth1(Y, Ids0, BY),
+    arg(BY, PutT, PY),
+    set_two(Ids0, 1, X, TX, Y, PY, Ids).
+
+set_two([], _, _, _, _, _, []).
+set_two([B|Bs], I, X, BX, Y, BY, [B1|Bs1]) :-
+    (   I =:= X
+    ->  B1 = BX
+    ;   I =:= Y
+    ->  B1 = BY
+    ;   B1 = B
+    ),
+    I1 is I + 1,
+    set_two(Bs, I1, X, BX, Y, BY, Bs1).
+
+%!  column_types(+PairContext, +Ids, -Types) is det.
+%
+%   Each column's code (goal and belief): columns of equal code are
+%   interchangeable for the distance to the target.
+
+column_types(Ctx, Ids, Types) :-
+    arg(6, Ctx, Codes-_),
+    maplist(plus, Codes, Ids, Types).
+
+%!  state_key(+PairContext, +Ids, -Key) is det.
+%
+%   The multiset of the columns' codes, as one integer.
+
+state_key(Ctx, Ids, Key) :-
+    arg(6, Ctx, Codes-Base),
+    maplist(plus, Codes, Ids, Cs),
+    msort(Cs, Sorted),
+    foldl(key_digit(Base), Sorted, 0, Key).
+
+key_digit(Base, C, K0, K) :-
+    K is K0 * Base + C.
+
+%!  within_budget(+PairContext, +Ids, +R) is semidet.
+%
+%   Some way to make the target's closeness from per-column outcomes
+%   has a bound of at most R.  The ways are tried depth first over the
+%   columns, dropping a partial one as soon as its needed takes or puts
+%   exceed R; the first way within R ends the test.
+
+within_budget(Ctx, Ids, R) :-
+    Ctx = ctx(_, _, _, _, _, _, Top, F-D, ColumnOutcomes),
+    outcome_way(ColumnOutcomes, Ids, F, D, R, f(0, 0, 0, 0, 0), Sums, Cs),
+    sums_lower(Top, Sums, Cs, H),
+    H =< R,
+    !.
+
+%!  state_lower(+PairContext, +Ids, -H) is det.
+%
+%   H is the least bound over all the ways, `inf` when there is none
+%   (the target cannot be reached).
+
+state_lower(Ctx, Ids, H) :-
+    Ctx = ctx(_, _, _, _, _, _, Top, F-D, ColumnOutcomes),
+    aggregate_all(min(H1),
+                  ( outcome_way(ColumnOutcomes, Ids, F, D, inf,
+                                f(0, 0, 0, 0, 0), Sums, Cs),
+                    sums_lower(Top, Sums, Cs, H1),
+                    H1 \== inf
+                  ),
+                  H0),
+    (   number(H0)
+    ->  H = H0
+    ;   H = inf
+    ).
+
+outcome_way(Oss, Ids, F, D, R, Sums0, Sums, Cs) :-
+    length(Oss, Left),
+    outcome_way(Oss, Ids, Left, F, D, R, Sums0, Sums, Cs).
+
+%   Left: the columns still to choose, each failing at most once, so a
+%   partial way that leaves more failing columns than columns is dropped;
+%   a way with no failing column left has no distance left.
+outcome_way([], [], _, 0, 0, _, Sums, Sums, []).
+outcome_way([Os|Oss], [Id|Ids], Left0, F0, D0, R, Sums0, Sums, [C|Cs]) :-
+    Left is Left0 - 1,
+    member(o(F1, D1, Term), Os),
+    F is F0 - F1,
+    F >= 0,
+    F =< Left,
+    D is D0 - D1,
+    D >= 0,
+    (   F =:= 0
+    ->  D =:= 0
+    ;   true
+    ),
+    arg(Id, Term, C),
+    C = c(NT1, NP1, _, _, _, _, _),
+    NT1 \== inf,
+    NP1 \== inf,
+    add_figure(C, Sums0, Sums1),
+    Sums1 = f(NT, NP, _, _, _),
+    NT =< R,
+    NP =< R,
+    outcome_way(Oss, Ids, Left, F, D, R, Sums1, Sums, Cs).
+
+sums_lower(Top, f(NT, NP, S, SH, SL), Cs, H) :-
+    S >= SL,
+    E is S - SH,
+    (   E =< 0
+    ->  H is max(NT, NP)
+    ;   foldl(absorber_lower(Top, NT, NP, S, SH, E), Cs, inf, H)
+    ).
+
+add_figure(c(NT1, NP1, P1, H1, L1, _, _), f(NT0, NP0, S0, SH0, SL0),
+           f(NT, NP, S, SH, SL)) :-
+    NT is NT0 + NT1,
+    NP is NP0 + NP1,
+    S is S0 + P1,
+    SH is SH0 + H1,
+    SL is SL0 + L1.
+
+absorber_lower(Top, NT, NP, S, SH, E, c(NTX, NPX, PX, HX, _, Up, Down),
+               H0, H) :-
+    (   ( Up == inf ; Down == inf )
+    ->  H = H0
+    ;   Others is max(NT - NTX, S - PX - (SH - HX) + Top - HX),
+        Takes is Others + max(NTX, Down),
+        Puts is NP - NPX + Up + E,
+        H1 is max(Takes, Puts),
+        (   H0 == inf
+        ->  H = H1
+        ;   H is min(H0, H1)
+        )
+    ).
