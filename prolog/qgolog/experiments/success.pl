@@ -109,6 +109,11 @@ success_experiment(Setting, Options, Result) :-
         Setting.goals == all,
         Method == factored
     ->  multiset_counts(Setting, Progress, Acc, Planner)
+    ;   Planner0 = search(_, _),
+        Setting.goals == all,
+        Method == factored
+    ->  lexical_class_counts(Setting, Planner0, Progress, Acc),
+        Planner = Planner0
     ;   pairwise_counts(Setting, Planner0, Method, Progress, Acc, Planner)
     ),
     get_time(T1),
@@ -245,18 +250,9 @@ planner_plan(optimal(Scale, Table), Observed, Goal, Plan, Reached) :-
         qgolog_blocks_optimal:optimal_plan(Scale, CO, CG, CanonicalPlan, Reached)
     ),
     maplist(renumbered_move(Order), CanonicalPlan, Plan).
-planner_plan(search(Scale, _), Observed, Goal, Plan, Reached) :-
-    qgolog_blocks_lexical:lexical_plan(Scale, Observed, Goal, Plan, Reached).
-planner_plan(search(Scale, Context, Table), Observed, Goal, Plan, Reached) :-
-    column_order(Observed, Goal, Key, Order),
-    (   get_assoc(Key, Table, Target)
-    ->  true
-    ;   canonical_target(Scale, Key, Target)
-    ),
-    Target = t(CanonicalPlan, Reached, Method),
-    maplist(renumbered_move(Order), CanonicalPlan, Best),
-    qgolog_blocks_lexical:lexical_plan_in(Context, Observed, Goal, Best, Method,
-                                          Plan, _).
+planner_plan(search(_, Context), Observed, Goal, Plan, Reached) :-
+    qgolog_blocks_lexical:lexical_plan_in(Context, Observed, Goal, Plan,
+                                          Reached, _).
 planner_plan(brute(Scale), Observed, Goal, Plan, Reached) :-
     qgolog_blocks_brute:brute_plan(Scale, Observed, Goal, Plan, Reached).
 planner_plan(robust(Model, Scale), Observed, Goal, Plan, Reached) :-
@@ -291,24 +287,6 @@ symmetric_plans(optimal(Scale), Observations, Goals, Jobs, Progress,
           0, _),
     append(PlanChunks, Plans),
     pairs_keys_values(Pairs, Keys, Plans),
-    list_to_assoc(Pairs, Table).
-%   The lexical-first planner (`search`) is not symmetric, but the
-%   optimal plan it descends within is: the optimal plans (with their
-%   method) are tabled per multiset the same way, and the lexical
-%   descent runs per pair (qgolog_blocks_lexical:lexical_plan_in/7).
-symmetric_plans(search(Scale, Context), Observations, Goals, Jobs, Progress,
-                search(Scale, Context, Table)) :-
-    !,
-    empty_assoc(Keys0),
-    foldl(observation_keys(Goals), Observations, Keys0, KeySet),
-    assoc_to_keys(KeySet, Keys),
-    length(Keys, NK),
-    progress_line(Progress, "planning ~D distinct column multisets", [NK]),
-    (   Jobs > 1
-    ->  workers_maplist(canonical_target(Scale), Keys, Targets)
-    ;   maplist(canonical_target(Scale), Keys, Targets)
-    ),
-    pairs_keys_values(Pairs, Keys, Targets),
     list_to_assoc(Pairs, Table).
 symmetric_plans(Planner, _, _, _, _, Planner).
 
@@ -420,6 +398,109 @@ weighted_row(Count, Row, Sums0, Sums) :-
 add_weighted(Count, W, S0, S) :-
     S is S0 + Count * W.
 
+%   The lexical-first planner (`search`) with every goal.  Its plans are
+%   not symmetric in the columns, but the pairs whose column types are
+%   arrangements of one multiset are planned together, sharing one
+%   search memory (qgolog_blocks_lexical:lexical_class_plans/3), and each
+%   arrangement's plan is counted on its own, through the canonical
+%   order: a plan renumbered to the multiset's sorted columns is counted
+%   once per multiset (counting is equivariant under renumbering), and
+%   its per-column counts go back to the arrangement's columns.  Every
+%   pair is one arrangement of exactly one multiset, so the figures are
+%   exactly those of pairwise_counts/6.
+lexical_class_counts(Setting, search(Scale, Context), Progress, Acc) :-
+    Names = Setting.qualities,
+    Columns = Setting.columns,
+    Jobs = Setting.jobs,
+    findall(O-G, ( member(O, Names), member(G, Names) ), Types0),
+    msort(Types0, Types),
+    findall(Key, type_multiset(Columns, Types, Key), Keys),
+    length(Keys, NK),
+    progress_line(Progress,
+                  "planning ~D column multisets, every arrangement (lexical-first)",
+                  [NK]),
+    Parts is 50 * Jobs,
+    dealt(Keys, Parts, Hands),
+    maplist(class_hand_goal(Scale, Context, Columns, Queue), Hands, Accs, Work),
+    setup_call_cleanup(progress_start(NK, Progress, Queue, Printer),
+                       workers_run(Jobs, Work),
+                       ( progress_stop(Queue, Printer),
+                         progress_clear(Progress) )),
+    empty_acc(Columns, Acc0),
+    foldl(acc_sum, Accs, Acc0, Acc).
+
+class_hand_goal(Scale, Context, Columns, Queue, Keys, Acc,
+                qgolog_experiment_success:class_hand_acc(Scale, Context, Columns,
+                                                         Queue, Keys, Acc)).
+
+%!  class_hand_acc(+Scale, +Context, +Columns, +Queue, +Keys, -Acc) is det.
+%
+%   The counts of every arrangement of a list of multisets, planned by
+%   the lexical-first planner (run in a worker thread).
+
+class_hand_acc(Scale, Context, Columns, Queue, Keys, Acc) :-
+    empty_acc(Columns, Acc0),
+    foldl(class_acc(Scale, Context), Keys, Acc0, Acc),
+    length(Keys, N),
+    progress_done(Queue, N).
+
+class_acc(Scale, Context, Key, Acc0, Acc) :-
+    findall(Arr, distinct_permutation(Key, Arr), Arrs),
+    maplist(arrangement_pair, Arrs, Pairs),
+    qgolog_blocks_lexical:lexical_class_plans(Context, Pairs, Plans),
+    canonical_columns(Key, CO, CG),
+    quality_box(Scale, CO, CBoxes),
+    goal_entry(Scale, CG, g(_, CGoalBox, Low, High)),
+    box_sums(CBoxes, Sums),
+    sums_between(Sums, Low, High, Bound),
+    empty_assoc(Cache0),
+    foldl(arrangement_acc(CBoxes, CGoalBox, Bound), Pairs, Plans,
+          Acc0-Cache0, Acc-_).
+
+arrangement_pair(Arr, O-G) :-
+    pairs_keys_values(Arr, O, G).
+
+arrangement_acc(CBoxes, CGoalBox, Bound, O-G, Plan-Reached,
+                Acc0-Cache0, Acc-Cache) :-
+    column_order(O, G, _, Order),
+    length(Order, N),
+    length(Position, N),
+    foldl(inverse_entry(Position), Order, 1, _),
+    maplist(renumbered_move(Position), Plan, CPlan),
+    (   get_assoc(CPlan, Cache0, CCounts)
+    ->  Cache = Cache0
+    ;   plan_counts(CBoxes, CGoalBox, CPlan, CCounts),
+        put_assoc(CPlan, Cache0, CCounts, Cache)
+    ),
+    CCounts = counts(P, A, CCols, F, M),
+    maplist(column_count(CCols), Position, Cols),
+    length(Plan, Length),
+    L is Length * P,
+    (   Reached == true
+    ->  R = P
+    ;   R = 0
+    ),
+    acc_sum(Acc0, acc(1, counts(P, A, Cols, F, M), R, L, Bound), Acc).
+
+%   Position lists, for each column of the arrangement, its position in
+%   the canonical order (Order's inverse).
+inverse_entry(Position, Column, A, A1) :-
+    nth1(Column, Position, A),
+    A1 is A + 1.
+
+column_count(CCols, A, C) :-
+    nth1(A, CCols, C).
+
+%   distinct_permutation(+Sorted, -Perm): the distinct arrangements of a
+%   sorted list, each once, on backtracking.
+distinct_permutation([], []) :-
+    !.
+distinct_permutation(List, [X|Perm]) :-
+    sort(List, Distinct),
+    member(X, Distinct),
+    selectchk(X, List, Rest),
+    distinct_permutation(Rest, Perm).
+
 %   arrangement_weights(+Key, -Total, -Rows): Total sequences of column
 %   types have the multiset Key; Rows has, per position a of Key, the
 %   number of them in which a lands on column j, for j = 1..C.
@@ -473,11 +554,6 @@ binomial(N0, K0, B) :-
         factorial(NK, FNK),
         B is FN // (FK * FNK)
     ).
-
-canonical_target(Scale, Key, t(Plan, Reached, Method)) :-
-    canonical_columns(Key, Observed, Goal),
-    qgolog_blocks_optimal:optimal_plan(Scale, Observed, Goal, Plan, Reached,
-                                       Method).
 
 plan_key_chunk(Scale, Jobs, Progress, NK, Keys, Plans, Done0, Done) :-
     (   Jobs > 1
