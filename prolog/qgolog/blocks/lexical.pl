@@ -3,7 +3,10 @@
             lexical_plan/6,             % +Scale, +Observed, +Goal, -Plan, -Reached, -Stats
             lexical_context/2,          % +Scale, -Context
             lexical_plan_in/6,          % +Context, +Observed, +Goal, -Plan, -Reached, -Stats
-            lexical_class_plans/3       % +Context, +Arrangements, -Plans
+            lexical_class_plans/3,      % +Context, +Arrangements, -Plans
+            lexical_class_plans/4,      % +Context, +Memory, +Arrangements, -Plans
+            lexical_memory_new/1,       % -Memory
+            lexical_memory_free/1       % +Memory
           ]).
 
 /** <module> The paper's planner, exact: the lexical-first shortest plan
@@ -182,16 +185,36 @@ lexical_plan_in(SC, Observed, Goal, Plan, Reached, Stats) :-
 %   column types); Plans has, for each, Plan-Reached as lexical_plan/5
 %   gives it.  The plans share one memory (see the module comment).
 
-lexical_class_plans(_, [], []) :-
-    !.
-lexical_class_plans(SC, [O-G|Arrs], [Plan-Reached|Plans]) :-
+lexical_class_plans(SC, Arrs, Plans) :-
     setup_call_cleanup(
-        memo_new(M),
-        ( class_first(SC, O, G, M, Plan, Reached, Target, _),
-          length(Plan, R0),
-          maplist(class_walk(SC, M, Target, R0, Reached), Arrs, Plans)
-        ),
-        memo_free(M)).
+        lexical_memory_new(M),
+        lexical_class_plans(SC, M, Arrs, Plans),
+        lexical_memory_free(M)).
+
+%!  lexical_class_plans(+Context, +Memory, +Arrangements, -Plans) is det.
+%
+%   As lexical_class_plans/3 in a Memory of lexical_memory_new/1, which
+%   may be shared by many calls with the same number of columns: its
+%   entries are kept under the target's closeness and the multiset of
+%   the columns' goals and beliefs, so they hold for every pair.
+
+lexical_class_plans(_, _, [], []) :-
+    !.
+lexical_class_plans(SC, M, [O-G|Arrs], [Plan-Reached|Plans]) :-
+    class_first(SC, O, G, M, Plan, Reached, Target, _),
+    length(Plan, R0),
+    maplist(class_walk(SC, M, Target, R0, Reached), Arrs, Plans).
+
+%!  lexical_memory_new(-Memory) is det.
+%!  lexical_memory_free(+Memory) is det.
+%
+%   A search memory for lexical_class_plans/4 (tries; free it when done).
+
+lexical_memory_new(M) :-
+    memo_new(M).
+
+lexical_memory_free(M) :-
+    memo_free(M).
 
 class_walk(SC, M, Target, R0, Reached, O-G, Plan-Reached) :-
     pair_context(SC, G, Target, Ctx),
@@ -214,8 +237,7 @@ class_first(SC, Observed, Goal, M, Plan, Reached, F-D, Stats) :-
         budgets(R0, Max, Ctx0, M, Ids0, Nodes, Plan0, 1, Budgets)
     ->  Target = F0-D0,
         How = bound
-    ;   memo_reset(M),
-        optimal_plan(Scale, Observed, Goal, Best, _, Method),
+    ;   optimal_plan(Scale, Observed, Goal, Best, _, Method),
         pair_context(SC, Goal, Target, Ctx),
         replay_ids(Ctx, Best, Ids0, IdsEnd),
         ids_closeness(Ctx, IdsEnd, Target),
@@ -270,9 +292,9 @@ budgets(R, Max, Ctx, M, Ids0, Nodes, Plan, B, Budgets) :-
 %   ---------------------------------------------------------------
 
 %   memo(Dead, Ok, Good, Nodes): tries from a state's key to the largest
-%   budget known to fail, the least budget known to suffice, and the
-%   kinds of moves X-Y (column codes) known to lead one move closer;
-%   Nodes counts the situations expanded.
+%   budget known to fail and the least budget known to suffice, and from
+%   a state's key and a kind of move (column codes) to 1 when that move
+%   leads one move closer, else 0; Nodes counts the situations expanded.
 memo_new(memo(Dead, Ok, Good, 0)) :-
     trie_new(Dead),
     trie_new(Ok),
@@ -282,15 +304,6 @@ memo_free(memo(Dead, Ok, Good, _)) :-
     trie_destroy(Dead),
     trie_destroy(Ok),
     trie_destroy(Good).
-
-memo_reset(M) :-
-    memo_free(M),
-    trie_new(Dead),
-    trie_new(Ok),
-    trie_new(Good),
-    nb_setarg(1, M, Dead),
-    nb_setarg(2, M, Ok),
-    nb_setarg(3, M, Good).
 
 memo_nodes(M, N) :-
     arg(4, M, N).
@@ -405,51 +418,44 @@ reach(Ctx, M, Ids, R) :-
 
 %   walk(+Ctx, +M, +Ids, +R, -Plan): Ids is R moves from the target (no
 %   fewer); Plan is its lexical-first shortest plan, one move at a time:
-%   the lexically first move between two kinds of columns known to lead
-%   one move closer.
+%   the lexically first move after which the target is R-1 moves away.
+%   Whether a kind of move (the codes of its two columns) does that in a
+%   situation is remembered under the situation's key, so the
+%   arrangements of a multiset decide it once.
 walk(Ctx, M, Ids, R, Plan) :-
     (   R =:= 0
     ->  Plan = []
     ;   state_key(Ctx, Ids, Key),
-        good_moves(Ctx, M, Ids, Key, R, Good),
         column_types(Ctx, Ids, Types),
         numbered(Ids, Types, 1, Cols),
-        once(( member(c(X, _, TX), Cols),
-               memberchk(TX-_, Good),
+        arg(3, Ctx, TakeT),
+        R1 is R - 1,
+        once(( member(c(X, IdX, TX), Cols),
+               arg(IdX, TakeT, Next),
+               Next > 0,
                member(c(Y, _, TY), Cols),
                Y =\= X,
-               memberchk(TX-TY, Good) )),
-        moved_ids(Ctx, Ids, X, Y, Ids1),
-        R1 is R - 1,
+               good_move(Ctx, M, Ids, Key, R1, X-TX, Y-TY, Ids1) )),
         Plan = [move(X, Y)|Plan1],
         walk(Ctx, M, Ids1, R1, Plan1)
     ).
 
-%   The kinds of moves X-Y (column codes) after which the target is R-1
-%   moves away, known or computed once per situation.
-good_moves(Ctx, M, Ids, Key, R, Good) :-
+%   good_move(+Ctx, +M, +Ids, +Key, +R1, +X-TX, +Y-TY, -Ids1): after
+%   move(X, Y) (Ids1) the target is R1 moves away; known or decided once
+%   per situation and kind of move.
+good_move(Ctx, M, Ids, Key, R1, X-TX, Y-TY, Ids1) :-
     arg(3, M, Trie),
-    (   trie_lookup(Trie, Key, Good0)
-    ->  Good = Good0
-    ;   column_types(Ctx, Ids, Types),
-        numbered(Ids, Types, 1, Cols),
-        arg(3, Ctx, TakeT),
-        R1 is R - 1,
-        findall(TX-TY-X-Y,
-                ( member(c(X, IdX, TX), Cols),
-                  arg(IdX, TakeT, Next),
-                  Next > 0,
-                  member(c(Y, _, TY), Cols),
-                  Y =\= X ),
-                Moves0),
-        sort(1, @<, Moves0, Moves),
-        findall(TX-TY,
-                ( member(TX-TY-X-Y, Moves),
-                  moved_ids(Ctx, Ids, X, Y, Ids1),
-                  reach(Ctx, M, Ids1, R1) ),
-                Good),
-        Good \== [],
-        trie_insert(Trie, Key, Good)
+    arg(6, Ctx, _-Base),
+    PairKey is (Key * Base + TX) * Base + TY,
+    (   trie_lookup(Trie, PairKey, Good)
+    ->  Good == 1,
+        moved_ids(Ctx, Ids, X, Y, Ids1)
+    ;   moved_ids(Ctx, Ids, X, Y, Ids1),
+        (   reach(Ctx, M, Ids1, R1)
+        ->  trie_insert(Trie, PairKey, 1)
+        ;   trie_insert(Trie, PairKey, 0),
+            fail
+        )
     ).
 
 prolog:message(error(qgolog(lexical_too_many_columns(N, Max)), _)) -->

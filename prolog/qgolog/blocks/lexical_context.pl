@@ -52,9 +52,10 @@ X.  Positions summing below the Lows cannot rise: no plan.
 %   reachable from Beliefs0, numbered 1..K (Index: assoc belief -> id);
 %   TakeT, PutT: terms of arity K with the id after a take (0:
 %   impossible) and after a put; Top the top position; Goals a list of
-%   Quality-g(Number, Close, Outcomes) for every quality of Scale, Close
+%   Quality-g(Number, Close, Options) for every quality of Scale, Close
 %   a term of arity K with k(Fail, Dist) of each belief for that goal and
-%   Outcomes its outcomes (goal_outcomes/6).
+%   Options a term of arity K with the outcomes each belief can reach
+%   (belief_options/3).
 
 scale_context(Scale, Bs0, sc(Scale, Index, TakeT, PutT, Top, K, Goals)) :-
     scale_quality_names(Scale, GoalSet),
@@ -91,9 +92,23 @@ observed_id(Scale, Index, Q, Id) :-
     observed_belief(Scale, Q, B),
     get_assoc(B, Index, Id).
 
-goal_entry(Scale, Beliefs, W, Goal, Number, Goal-g(Number, Close, Outcomes)) :-
+goal_entry(Scale, Beliefs, W, Goal, Number, Goal-g(Number, Close, Options)) :-
     goal_close(Scale, Beliefs, Goal, Close),
-    goal_outcomes(Beliefs, W, Close, Outcomes).
+    goal_outcomes(Beliefs, W, Close, Outcomes),
+    length(Beliefs, K),
+    numlist(1, K, Ids),
+    maplist(belief_options(Outcomes), Ids, OptionLists),
+    Options =.. [o|OptionLists].
+
+%   The outcomes a column in belief Id can still reach, as terms
+%   f(Fail, Dist, NeedTake, NeedPut, Pos, High, Low, Up, Down).
+belief_options(Outcomes, Id, Options) :-
+    findall(f(F, D, NT, NP, P, H, L, Up, Down),
+            ( member(o(F, D, Term), Outcomes),
+              arg(Id, Term, c(NT, NP, P, H, L, Up, Down)),
+              NT \== inf,
+              NP \== inf ),
+            Options).
 
 transition_ids(Trans, Index, B, Take, Put) :-
     get_assoc(B, Trans, t(BT, BP)),
@@ -217,21 +232,21 @@ walk_closure([I|Is], C, TakeT, PutT, Letter, Row, Next0, Next) :-
 %!  pair_context(+Context, +Goal:list(atom), ?Target, -PairContext) is det.
 %
 %   PairContext is ctx(N, Index, TakeT, PutT, Close, Codes-Base, Top,
-%   Target, ColumnOutcomes) for the columns' goals: Close per column;
+%   Target, ColumnOptions) for the columns' goals: Close per column;
 %   Codes: per column its goal's number times K+1, and Base the number of
 %   such codes (for the key); Target = Fail-Dist, the closeness to reach
-%   (may be bound later); ColumnOutcomes: per column its goal's outcomes.
+%   (may be bound later); ColumnOptions: per column its goal's Options.
 
 pair_context(sc(_, Index, TakeT, PutT, Top, K, Goals), Goal, Target, Ctx) :-
     length(Goal, N),
     length(Goals, NG),
     Base is NG * (K + 1),
-    maplist(column_entry(Goals, K), Goal, Close, Codes, ColumnOutcomes),
+    maplist(column_entry(Goals, K), Goal, Close, Codes, ColumnOptions),
     Ctx = ctx(N, Index, TakeT, PutT, Close, Codes-Base, Top, Target,
-              ColumnOutcomes).
+              ColumnOptions).
 
-column_entry(Goals, K, G, Close, Code, Outcomes) :-
-    memberchk(G-g(Number, Close, Outcomes), Goals),
+column_entry(Goals, K, G, Close, Code, Options) :-
+    memberchk(G-g(Number, Close, Options), Goals),
     Code is Number * (K + 1).
 
 %!  on_target(+PairContext, +Ids) is semidet.
@@ -246,12 +261,14 @@ on_target(Ctx, Ids) :-
 
 ids_closeness(Ctx, Ids, F-D) :-
     arg(5, Ctx, Close),
-    foldl(add_close, Close, Ids, 0-0, F-D).
+    add_close(Close, Ids, 0, F, 0, D).
 
-add_close(Term, Id, F0-D0, F-D) :-
+add_close([], [], F, F, D, D).
+add_close([Term|Terms], [Id|Ids], F0, F, D0, D) :-
     arg(Id, Term, k(F1, D1)),
-    F is F0 + F1,
-    D is D0 + D1.
+    F2 is F0 + F1,
+    D2 is D0 + D1,
+    add_close(Terms, Ids, F2, F, D2, D).
 
 %!  replay_ids(+PairContext, +Plan, +Ids0, -Ids) is semidet.
 %
@@ -295,20 +312,31 @@ set_two([B|Bs], I, X, BX, Y, BY, [B1|Bs1]) :-
 
 column_types(Ctx, Ids, Types) :-
     arg(6, Ctx, Codes-_),
-    maplist(plus, Codes, Ids, Types).
+    add_codes(Codes, Ids, Types).
 
 %!  state_key(+PairContext, +Ids, -Key) is det.
 %
-%   The multiset of the columns' codes, as one integer.
+%   The target's closeness and the multiset of the columns' codes, as
+%   one integer (its digits in base Base: the closeness, then the sorted
+%   codes): a key is only compared with keys of as many columns.
 
 state_key(Ctx, Ids, Key) :-
     arg(6, Ctx, Codes-Base),
-    maplist(plus, Codes, Ids, Cs),
+    arg(8, Ctx, F-D),
+    add_codes(Codes, Ids, Cs),
     msort(Cs, Sorted),
-    foldl(key_digit(Base), Sorted, 0, Key).
+    Key0 is F * 100000 + D + 1,
+    key_digits(Sorted, Base, Key0, Key).
 
-key_digit(Base, C, K0, K) :-
-    K is K0 * Base + C.
+add_codes([], [], []).
+add_codes([C|Cs], [I|Is], [T|Ts]) :-
+    T is C + I,
+    add_codes(Cs, Is, Ts).
+
+key_digits([], _, Key, Key).
+key_digits([C|Cs], Base, K0, Key) :-
+    K1 is K0 * Base + C,
+    key_digits(Cs, Base, K1, Key).
 
 %!  within_budget(+PairContext, +Ids, +R) is semidet.
 %
@@ -351,9 +379,12 @@ outcome_way(Oss, Ids, F, D, R, Sums0, Sums, Cs) :-
 %   partial way that leaves more failing columns than columns is dropped;
 %   a way with no failing column left has no distance left.
 outcome_way([], [], _, 0, 0, _, Sums, Sums, []).
-outcome_way([Os|Oss], [Id|Ids], Left0, F0, D0, R, Sums0, Sums, [C|Cs]) :-
+outcome_way([Os|Oss], [Id|Ids], Left0, F0, D0, R, f(NT0, NP0, S0, SH0, SL0),
+            Sums, [C|Cs]) :-
     Left is Left0 - 1,
-    member(o(F1, D1, Term), Os),
+    arg(Id, Os, Options),
+    member(C, Options),
+    C = f(F1, D1, NT1, NP1, P1, H1, L1, _, _),
     F is F0 - F1,
     F >= 0,
     F =< Left,
@@ -363,15 +394,14 @@ outcome_way([Os|Oss], [Id|Ids], Left0, F0, D0, R, Sums0, Sums, [C|Cs]) :-
     ->  D =:= 0
     ;   true
     ),
-    arg(Id, Term, C),
-    C = c(NT1, NP1, _, _, _, _, _),
-    NT1 \== inf,
-    NP1 \== inf,
-    add_figure(C, Sums0, Sums1),
-    Sums1 = f(NT, NP, _, _, _),
+    NT is NT0 + NT1,
     NT =< R,
+    NP is NP0 + NP1,
     NP =< R,
-    outcome_way(Oss, Ids, Left, F, D, R, Sums1, Sums, Cs).
+    S is S0 + P1,
+    SH is SH0 + H1,
+    SL is SL0 + L1,
+    outcome_way(Oss, Ids, Left, F, D, R, f(NT, NP, S, SH, SL), Sums, Cs).
 
 sums_lower(Top, f(NT, NP, S, SH, SL), Cs, H) :-
     S >= SL,
@@ -381,15 +411,7 @@ sums_lower(Top, f(NT, NP, S, SH, SL), Cs, H) :-
     ;   foldl(absorber_lower(Top, NT, NP, S, SH, E), Cs, inf, H)
     ).
 
-add_figure(c(NT1, NP1, P1, H1, L1, _, _), f(NT0, NP0, S0, SH0, SL0),
-           f(NT, NP, S, SH, SL)) :-
-    NT is NT0 + NT1,
-    NP is NP0 + NP1,
-    S is S0 + P1,
-    SH is SH0 + H1,
-    SL is SL0 + L1.
-
-absorber_lower(Top, NT, NP, S, SH, E, c(NTX, NPX, PX, HX, _, Up, Down),
+absorber_lower(Top, NT, NP, S, SH, E, f(_, _, NTX, NPX, PX, HX, _, Up, Down),
                H0, H) :-
     (   ( Up == inf ; Down == inf )
     ->  H = H0

@@ -419,8 +419,7 @@ lexical_class_counts(Setting, search(Scale, Context), Progress, Acc) :-
     progress_line(Progress,
                   "planning ~D column multisets, every arrangement (lexical-first)",
                   [NK]),
-    Parts is 50 * Jobs,
-    dealt(Keys, Parts, Hands),
+    goal_groups(Keys, Hands),
     maplist(class_hand_goal(Scale, Context, Columns, Queue), Hands, Accs, Work),
     setup_call_cleanup(progress_start(NK, Progress, Queue, Printer),
                        workers_run(Jobs, Work),
@@ -440,14 +439,29 @@ class_hand_goal(Scale, Context, Columns, Queue, Keys, Acc,
 
 class_hand_acc(Scale, Context, Columns, Queue, Keys, Acc) :-
     empty_acc(Columns, Acc0),
-    foldl(class_acc(Scale, Context), Keys, Acc0, Acc),
-    length(Keys, N),
-    progress_done(Queue, N).
+    setup_call_cleanup(
+        qgolog_blocks_lexical:lexical_memory_new(Memory),
+        foldl(class_acc(Scale, Context, Memory, Queue), Keys, Acc0, Acc),
+        qgolog_blocks_lexical:lexical_memory_free(Memory)).
 
-class_acc(Scale, Context, Key, Acc0, Acc) :-
+%   goal_groups(+Keys, -Groups): the multisets grouped by the multiset
+%   of their goals, whose plans meet in common situations (one search
+%   memory per group).
+goal_groups(Keys, Groups) :-
+    map_list_to_pairs(key_goals, Keys, Tagged),
+    keysort(Tagged, Sorted),
+    group_pairs_by_key(Sorted, ByGoals),
+    pairs_values(ByGoals, Groups).
+
+key_goals(Key, Goals) :-
+    pairs_values(Key, Goals0),
+    msort(Goals0, Goals).
+
+class_acc(Scale, Context, Memory, Queue, Key, Acc0, Acc) :-
     findall(Arr, distinct_permutation(Key, Arr), Arrs),
     maplist(arrangement_pair, Arrs, Pairs),
-    qgolog_blocks_lexical:lexical_class_plans(Context, Pairs, Plans),
+    qgolog_blocks_lexical:lexical_class_plans(Context, Memory, Pairs, Plans),
+    progress_done(Queue, 1),
     canonical_columns(Key, CO, CG),
     quality_box(Scale, CO, CBoxes),
     goal_entry(Scale, CG, g(_, CGoalBox, Low, High)),
