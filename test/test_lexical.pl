@@ -17,6 +17,9 @@
 :- use_module(library(qgolog/blocks/brute)).
 :- use_module(library(qgolog/blocks/search_planner)).
 :- use_module(library(qgolog/blocks/solve)).
+:- use_module(library(qgolog/experiments/setting)).
+:- use_module(library(qgolog/experiments/success)).
+:- use_module(tier).
 
 scale_named(paper, S) :-
     paper_scale(S).
@@ -139,7 +142,21 @@ test(paper_three_columns_vs_brute) :-
 
 test(paper_four_columns_vs_brute) :-
     paper_scale(S),
-    random_cases(S, 13, 4, 3, Cases),
+    tier_cases(3, 40, N),
+    random_cases(S, 13, 4, N, Cases),
+    maplist(same_as_brute(S), Cases).
+
+%   Unreachable goals only (the closest situation), 3 columns.
+test(paper_unreachable_vs_brute) :-
+    paper_scale(S),
+    tier_cases(15, 200, N),
+    random_cases(S, 18, 3, 200, Cases0),
+    include(unreachable(S), Cases0, Cases1),
+    length(Cases1, Len),
+    Take is min(N, Len),
+    length(Cases, Take),
+    append(Cases, _, Cases1),
+    assertion(Take >= 10),
     maplist(same_as_brute(S), Cases).
 
 test(width3_vs_brute) :-
@@ -166,6 +183,92 @@ test(paper_vs_engine) :-
              assertion(P-R == P2-R2) )).
 
 :- end_tests(lexical_random).
+
+unreachable(S, O-G) :-
+    lexical_plan(S, O, G, _, false).
+
+%   The plans of a multiset's arrangements, planned together with one
+%   memory (as the experiments do), are the plans of each pair alone.
+:- begin_tests(lexical_class).
+
+test(class_plans_equal_single_plans) :-
+    paper_scale(S),
+    lexical_context(S, C),
+    tier_cases(4, 40, N),
+    random_cases(S, 21, 5, N, Cases),
+    forall(member(O-G, Cases),
+           ( class_of(O, G, Arrs),
+             lexical_class_plans(C, Arrs, Plans),
+             forall(nth1(I, Arrs, O1-G1),
+                    ( nth1(I, Plans, Plan),
+                      lexical_plan(S, O1, G1, P1, R1),
+                      assertion(Plan == P1-R1) )) )).
+
+%   One memory shared by many multisets (the experiment shares one per
+%   goal multiset): its entries carry the target, so plans do not change.
+test(shared_memory_equal_single_plans) :-
+    paper_scale(S),
+    lexical_context(S, C),
+    tier_cases(6, 60, N),
+    random_cases(S, 22, 4, N, Cases),
+    lexical_memory_new(M),
+    call_cleanup(
+        forall(member(O-G, Cases),
+               ( class_of(O, G, Arrs0),
+                 first_arrangements(Arrs0, 6, Arrs),
+                 lexical_class_plans(C, M, Arrs, Plans),
+                 forall(nth1(I, Arrs, O1-G1),
+                        ( nth1(I, Plans, Plan),
+                          lexical_plan(S, O1, G1, P1, R1),
+                          assertion(Plan == P1-R1) )) )),
+        lexical_memory_free(M)).
+
+%   The experiment with every goal plans per multiset class and counts
+%   through the canonical order; per pair (method brute: each pair
+%   planned alone and run on every configuration) it gives the same
+%   counts.
+test(experiment_class_counts_equal_pairwise) :-
+    Options = [columns(3), max(4), width(2), planner(search), jobs(2)],
+    experiment_setting(Options, Setting),
+    success_experiment(Setting, [], R1),
+    success_experiment(Setting, [method(brute)], R2),
+    assertion(R1.counts == R2.counts),
+    assertion(R1.plans == R2.plans).
+
+%   The same for the brute-force oracle's plans (pairwise).
+test(experiment_search_equals_brute_planner) :-
+    experiment_setting([columns(2), max(6), width(2), planner(search)], S1),
+    experiment_setting([columns(2), max(6), width(2), planner(brute)], S2),
+    success_experiment(S1, [], R1),
+    success_experiment(S2, [], R2),
+    assertion(R1.counts == R2.counts).
+
+:- end_tests(lexical_class).
+
+%   Every distinct arrangement of the columns of O-G, O-G first.
+class_of(O, G, [O-G|Arrs]) :-
+    pairs_keys_values(Cols, O, G),
+    msort(Cols, Sorted),
+    findall(P, distinct_permutation(Sorted, P), Ps),
+    findall(O1-G1,
+            ( member(P, Ps), pairs_keys_values(P, O1, G1), O1-G1 \== O-G ),
+            Arrs).
+
+distinct_permutation([], []) :-
+    !.
+distinct_permutation(List, [X|Perm]) :-
+    sort(List, Distinct),
+    member(X, Distinct),
+    selectchk(X, List, Rest),
+    distinct_permutation(Rest, Perm).
+
+first_arrangements(Arrs, N, First) :-
+    length(Arrs, Len),
+    (   Len =< N
+    ->  First = Arrs
+    ;   length(First, N),
+        append(First, _, Arrs)
+    ).
 
 :- begin_tests(lexical_solve).
 
@@ -198,7 +301,7 @@ test(too_many_columns, error(qgolog(lexical_too_many_columns(13, 12)), _)) :-
     lexical_plan(S, O, O, _, _).
 
 test(too_many_columns_message) :-
-    message_to_codes(error(qgolog(lexical_too_many_columns(13, 12)), _), Text),
+    once(message_to_codes(error(qgolog(lexical_too_many_columns(13, 12)), _), Text)),
     assertion(sub_string(Text, _, _, _, "at most 12 columns, not 13")).
 
 :- end_tests(lexical_solve).
