@@ -94,21 +94,15 @@ observed_id(Scale, Index, Q, Id) :-
 
 goal_entry(Scale, Beliefs, W, Goal, Number, Goal-g(Number, Close, Options)) :-
     goal_close(Scale, Beliefs, Goal, Close),
-    goal_outcomes(Beliefs, W, Close, Outcomes),
+    Close =.. [k|Ks],
+    sort(Ks, Kinds),
     length(Beliefs, K),
     numlist(1, K, Ids),
-    maplist(belief_options(Outcomes), Ids, OptionLists),
+    pairs_keys_values(IdKs, Ids, Ks),
+    findall(P, member(pb(P, _), Beliefs), Ps),
+    PosT =.. [p|Ps],
+    maplist(belief_options(Kinds, IdKs, PosT, W), Ids, OptionLists),
     Options =.. [o|OptionLists].
-
-%   The outcomes a column in belief Id can still reach, as terms
-%   f(Fail, Dist, NeedTake, NeedPut, Pos, High, Low, Up, Down).
-belief_options(Outcomes, Id, Options) :-
-    findall(f(F, D, NT, NP, P, H, L, Up, Down),
-            ( member(o(F, D, Term), Outcomes),
-              arg(Id, Term, c(NT, NP, P, H, L, Up, Down)),
-              NT \== inf,
-              NP \== inf ),
-            Options).
 
 transition_ids(Trans, Index, B, Take, Put) :-
     get_assoc(B, Trans, t(BT, BP)),
@@ -132,40 +126,65 @@ belief_close(Scale, Goal, J, B, k(F, D)) :-
     scale_quality_index(Scale, Main, I),
     D is abs(I - J).
 
-%   The outcomes of a column with a goal: o(Fail, Dist, Term), one per
-%   closeness Fail-Dist that some belief has, with Term giving, for
-%   every belief B, c(NeedTake, NeedPut, Pos, High, Low, Up, Down): the
-%   fewest takes and the fewest puts of any walk of the column from B
-%   into the outcome's beliefs, B's position, the highest and lowest
-%   position of the outcome's beliefs, the fewest puts from B to the top
-%   belief and the fewest takes from the top belief into the outcome
-%   (`inf` when there is no such walk).
-goal_outcomes(Beliefs, W, Close, Outcomes) :-
-    Close =.. [k|Ks],
-    sort(Ks, Kinds),
-    length(Beliefs, N),
-    numlist(1, N, Ids),
-    pairs_keys_values(IdKs, Ids, Ks),
-    maplist(kind_outcome(Beliefs, IdKs, W), Kinds, Outcomes).
+%   belief_options(+Kinds, +IdKs, +PosT, +W, +B, -Options): the ends a
+%   column in belief B can reach, grouped as terms f(Fail, Dist,
+%   NeedTake, NeedPut, Pos, High, Low, Up, Down).  A group is the
+%   beliefs of one closeness Fail-Dist, within one run of consecutive
+%   positions, that B reaches with the same excess of takes over a
+%   straight walk (a 1/2 tie entered from the wrong side needs an
+%   overshoot: one take and one put more).  NeedTake and NeedPut are the
+%   fewest takes and puts of a walk from B into the group (the walk with
+%   the fewest takes to an end also has the fewest puts: their
+%   difference is the change of position), Low..High the positions of
+%   its beliefs, Pos B's position, Up the fewest puts from B to the top
+%   belief and Down the fewest takes from the top belief into the group
+%   (`inf` when there is no such walk).  Every end B reaches is in one
+%   group, and the bound of a group holds for each of its ends.
+belief_options(Kinds, IdKs, PosT, w(TakeW, PutW, TopId), B, Options) :-
+    arg(B, PosT, PB),
+    walk_into(PutW, B, [TopId], Up),
+    arg(B, TakeW, Row),
+    findall(f(F, D, NT, NP, PB, High, Low, Up, Down),
+            ( member(k(F, D), Kinds),
+              findall(P, ( member(E-k(F, D), IdKs), arg(E, PosT, P) ), Ps0),
+              sort(Ps0, Ps),
+              position_runs(Ps, Runs),
+              member(Lo-Hi, Runs),
+              findall(X-e(E, P, T),
+                      ( member(E-k(F, D), IdKs),
+                        arg(E, PosT, P),
+                        P >= Lo, P =< Hi,
+                        arg(E, Row, T),
+                        T \== inf,
+                        X is T - max(0, PB - P) ),
+                      XEs0),
+              keysort(XEs0, XEs),
+              group_pairs_by_key(XEs, Groups),
+              member(_-Es, Groups),
+              end_group(Es, PB, NT, NP, Low, High),
+              findall(E, member(e(E, _, _), Es), GroupIds),
+              walk_into(TakeW, TopId, GroupIds, Down) ),
+            Options).
 
-kind_outcome(Beliefs, IdKs, W, k(F, D), o(F, D, Term)) :-
-    findall(I, member(I-k(F, D), IdKs), Set),
-    findall(P, ( member(I, Set), nth1(I, Beliefs, pb(P, _)) ), Ps),
+end_group(Es, PB, NT, NP, Low, High) :-
+    findall(T, member(e(_, _, T), Es), Ts),
+    min_list(Ts, NT),
+    findall(Q, ( member(e(_, P, T), Es), Q is T + P - PB ), Qs),
+    min_list(Qs, NP),
+    findall(P, member(e(_, P, _), Es), Ps),
     min_list(Ps, Low),
-    max_list(Ps, High),
-    W = w(TakeW, _, TopId),
-    walk_into(TakeW, TopId, Set, Down),
-    length(Beliefs, N),
-    numlist(1, N, Ids),
-    maplist(belief_need(Beliefs, W, Set, Low, High, Down), Ids, Cs),
-    Term =.. [c|Cs].
+    max_list(Ps, High).
 
-belief_need(Beliefs, w(TakeW, PutW, TopId), Set, Low, High, Down, I,
-            c(NT, NP, P, High, Low, Up, Down)) :-
-    nth1(I, Beliefs, pb(P, _)),
-    walk_into(TakeW, I, Set, NT),
-    walk_into(PutW, I, Set, NP),
-    walk_into(PutW, I, [TopId], Up).
+position_runs([P|Ps], Runs) :-
+    position_runs(Ps, P, P, Runs).
+
+position_runs([], Low, High, [Low-High]).
+position_runs([P|Ps], Low, High, Runs) :-
+    (   P =:= High + 1
+    ->  position_runs(Ps, Low, P, Runs)
+    ;   Runs = [Low-High|Runs1],
+        position_runs(Ps, P, P, Runs1)
+    ).
 
 %   walk_into(+Table, +From, +Set, -Cost): the least cost in Table from
 %   belief From to a belief of Set (`inf` when none is reachable).
