@@ -102,7 +102,17 @@ goal_entry(Scale, Beliefs, W, Goal, Number, Goal-g(Number, Close, Options)) :-
     findall(P, member(pb(P, _), Beliefs), Ps),
     PosT =.. [p|Ps],
     maplist(belief_options(Kinds, IdKs, PosT, W), Ids, OptionLists),
-    Options =.. [o|OptionLists].
+    maplist(options_entry, OptionLists, Entries),
+    Options =.. [o|Entries].
+
+%   A belief's options with their least and greatest figures
+%   (column_options/5).
+options_entry(List, e(List, Own, P)) :-
+    foldl(option_figures, List, s(inf, -1, inf, -1, inf, inf, inf), Own),
+    (   List = [f(_, _, _, _, P, _, _, _, _)|_]
+    ->  true
+    ;   P = 0                           % no option: the column fails
+    ).
 
 transition_ids(Trans, Index, B, Take, Put) :-
     get_assoc(B, Trans, t(BT, BP)),
@@ -365,8 +375,9 @@ key_digits([C|Cs], Base, K0, Key) :-
 %   exceed R; the first way within R ends the test.
 
 within_budget(Ctx, Ids, R) :-
-    Ctx = ctx(_, _, _, _, _, _, Top, F-D, ColumnOutcomes),
-    outcome_way(ColumnOutcomes, Ids, F, D, R, f(0, 0, 0, 0, 0), Sums, Cs),
+    Ctx = ctx(_, _, _, _, _, _, Top, F-D, ColumnOptions),
+    column_options(ColumnOptions, Ids, Lists, Sufs, S),
+    outcome_way(Lists, Sufs, F, D, R, S, 0, 0, 0, 0, Sums, Cs),
     sums_lower(Top, Sums, Cs, H),
     H =< R,
     !.
@@ -377,50 +388,75 @@ within_budget(Ctx, Ids, R) :-
 %   (the target cannot be reached).
 
 state_lower(Ctx, Ids, H) :-
-    Ctx = ctx(_, _, _, _, _, _, Top, F-D, ColumnOutcomes),
-    aggregate_all(min(H1),
-                  ( outcome_way(ColumnOutcomes, Ids, F, D, inf,
-                                f(0, 0, 0, 0, 0), Sums, Cs),
-                    sums_lower(Top, Sums, Cs, H1),
-                    H1 \== inf
-                  ),
-                  H0),
+    Ctx = ctx(_, _, _, _, _, _, Top, F-D, ColumnOptions),
+    (   column_options(ColumnOptions, Ids, Lists, Sufs, S)
+    ->  aggregate_all(min(H1),
+                      ( outcome_way(Lists, Sufs, F, D, inf, S, 0, 0, 0, 0,
+                                    Sums, Cs),
+                        sums_lower(Top, Sums, Cs, H1),
+                        H1 \== inf
+                      ),
+                      H0)
+    ;   H0 = none
+    ),
     (   number(H0)
     ->  H = H0
     ;   H = inf
     ).
 
-outcome_way(Oss, Ids, F, D, R, Sums0, Sums, Cs) :-
-    length(Oss, Left),
-    outcome_way(Oss, Ids, Left, F, D, R, Sums0, Sums, Cs).
+%   column_options(+ColumnOptions, +Ids, -Lists, -Sufs, -S): each
+%   column's options in its belief, the sum S of the columns' positions,
+%   and per column the figures of the columns after it that every way
+%   needs at least (or at most): s(MinF, MaxF, MinD, MaxD, MinTakes,
+%   MinPuts, MinLow).  Fails when a column has no option.
+column_options(ColumnOptions, Ids, Lists, Sufs, S) :-
+    column_entries(ColumnOptions, Ids, Lists, Owns, 0, S),
+    suffix_figures(Owns, _, Sufs).
 
-%   Left: the columns still to choose, each failing at most once, so a
-%   partial way that leaves more failing columns than columns is dropped;
-%   a way with no failing column left has no distance left.
-outcome_way([], [], _, 0, 0, _, Sums, Sums, []).
-outcome_way([Os|Oss], [Id|Ids], Left0, F0, D0, R, f(NT0, NP0, S0, SH0, SL0),
-            Sums, [C|Cs]) :-
-    Left is Left0 - 1,
-    arg(Id, Os, Options),
-    member(C, Options),
-    C = f(F1, D1, NT1, NP1, P1, H1, L1, _, _),
+column_entries([], [], [], [], S, S).
+column_entries([Os|Oss], [Id|Ids], [List|Lists], [Own|Owns], S0, S) :-
+    arg(Id, Os, e(List, Own, P)),
+    List \== [],
+    S1 is S0 + P,
+    column_entries(Oss, Ids, Lists, Owns, S1, S).
+
+suffix_figures([], s(0, 0, 0, 0, 0, 0, 0), []).
+suffix_figures([Own|Owns], Here, [After|Sufs]) :-
+    suffix_figures(Owns, After, Sufs),
+    Own = s(F0, F1, D0, D1, T0, P0, L0),
+    After = s(AF0, AF1, AD0, AD1, AT0, AP0, AL0),
+    HF0 is AF0 + F0, HF1 is AF1 + F1,
+    HD0 is AD0 + D0, HD1 is AD1 + D1,
+    HT0 is AT0 + T0, HP0 is AP0 + P0, HL0 is AL0 + L0,
+    Here = s(HF0, HF1, HD0, HD1, HT0, HP0, HL0).
+
+option_figures(f(F, D, NT, NP, _, _, L, _, _), s(F0, F1, D0, D1, T0, P0, L0),
+               s(F2, F3, D2, D3, T2, P2, L2)) :-
+    F2 is min(F0, F), F3 is max(F1, F),
+    D2 is min(D0, D), D3 is max(D1, D),
+    T2 is min(T0, NT), P2 is min(P0, NP), L2 is min(L0, L).
+
+%   The ways, depth first over the columns: a partial way is dropped as
+%   soon as the columns after it cannot make the closeness left, or its
+%   takes or puts with the least of those after it exceed R, or its
+%   lowest end positions with the least after it exceed S.
+outcome_way([], [], 0, 0, _, S, NT, NP, SH, SL, f(NT, NP, S, SH, SL), []).
+outcome_way([List|Lists], [s(AF0, AF1, AD0, AD1, AT0, AP0, AL0)|Sufs], F0, D0,
+            R, S, NT0, NP0, SH0, SL0, Sums, [C|Cs]) :-
+    member(C, List),
+    C = f(F1, D1, NT1, NP1, _, H1, L1, _, _),
     F is F0 - F1,
-    F >= 0,
-    F =< Left,
+    F >= AF0, F =< AF1,
     D is D0 - D1,
-    D >= 0,
-    (   F =:= 0
-    ->  D =:= 0
-    ;   true
-    ),
+    D >= AD0, D =< AD1,
     NT is NT0 + NT1,
-    NT =< R,
+    NT + AT0 =< R,
     NP is NP0 + NP1,
-    NP =< R,
-    S is S0 + P1,
-    SH is SH0 + H1,
+    NP + AP0 =< R,
     SL is SL0 + L1,
-    outcome_way(Oss, Ids, Left, F, D, R, f(NT, NP, S, SH, SL), Sums, Cs).
+    SL + AL0 =< S,
+    SH is SH0 + H1,
+    outcome_way(Lists, Sufs, F, D, R, S, NT, NP, SH, SL, Sums, Cs).
 
 sums_lower(Top, f(NT, NP, S, SH, SL), Cs, H) :-
     S >= SL,
