@@ -20,12 +20,13 @@ holds, then the smallest sum of quality-index distances between main
 belief and goal, then the fewest moves, and among those plans the first
 in lexical order.  This module returns exactly that plan, fast.
 
-**Target.**  qgolog_blocks_plan_bound gives a lower bound Fail-Dist on
-the closeness of every reachable situation and a lower bound on the
-moves.  The target is first that closeness: if some plan reaches it, it
-is the closest (nothing is closer), and the iterative deepening below
-finds the shortest such plan.  Only when no plan reaches it within a
-few moves more than the lower bounds (or within a node budget) does the
+**Target.**  The target is first the goal itself (closeness 0-0), when
+the bound below does not rule it out; then the lower bound Fail-Dist
+that qgolog_blocks_plan_bound gives on the closeness of every reachable
+situation (with a lower bound on the moves).  If some plan reaches the
+target, nothing is closer, and the iterative deepening below finds the
+shortest such plan.  Only when no plan reaches either within a few
+moves more than the lower bounds (or within a node budget) does the
 planner ask qgolog_blocks_optimal for the closest situation and its
 length, and search again towards that.
 
@@ -226,14 +227,22 @@ class_walk(SC, M, Target, R0, Reached, O-G, Plan-Reached) :-
 class_first(SC, Observed, Goal, M, Plan, Reached, F-D, Stats) :-
     SC = sc(Scale, _, _, _, _, _, _),
     context_ids(SC, Observed, Ids0),
-    plan_lower_bound(Scale, Observed, Goal, k(F0, D0, L0)),
-    pair_context(SC, Goal, F0-D0, Ctx0),
-    state_lower(Ctx0, Ids0, H0),
-    (   H0 \== inf,
+    pair_context(SC, Goal, 0-0, CtxGoal),
+    state_lower(CtxGoal, Ids0, HGoal),
+    slack(Slack),
+    node_budget(Nodes),
+    (   HGoal \== inf,
+        MaxGoal is HGoal + Slack,
+        budgets(HGoal, MaxGoal, CtxGoal, M, Ids0, Nodes, Plan0, 1, Budgets)
+    ->  Target = 0-0,
+        How = bound
+    ;   plan_lower_bound(Scale, Observed, Goal, k(F0, D0, L0)),
+        F0-D0 \== 0-0,
+        pair_context(SC, Goal, F0-D0, Ctx0),
+        state_lower(Ctx0, Ids0, H0),
+        H0 \== inf,
         R0 is max(L0, H0),
-        slack(Slack),
         Max is R0 + Slack,
-        node_budget(Nodes),
         budgets(R0, Max, Ctx0, M, Ids0, Nodes, Plan0, 1, Budgets)
     ->  Target = F0-D0,
         How = bound
@@ -361,7 +370,11 @@ descent(Ctx, M, Ids, R, Plan) :-
         column_types(Ctx, Ids, Types),
         numbered(Ids, Types, 1, Cols),
         arg(3, Ctx, TakeT),
-        (   first_move(Cols, Cols, TakeT, Ctx, M, Ids, R1, [], found(Move, Plan1))
+        (   single_way(Ctx, Ids, Way0)
+        ->  Way = Way0
+        ;   Way = none
+        ),
+        (   first_move(Cols, Cols, TakeT, Ctx-Way, M, Ids, R1, [], found(Move, Plan1))
         ->  mark_ok(M, Key, R),
             Plan = [Move|Plan1]
         ;   mark_dead(M, Key, R),
@@ -378,28 +391,31 @@ numbered([Id|Ids], [T|Ts], I, [c(I, Id, T)|Cs]) :-
 %   the first move from a column of Xs, in lexical order, after which a
 %   plan of R1 moves exists (Result = found(Move, Plan)); moves between
 %   the same kinds of columns as one in Tried are not searched again.
-first_move([c(X, IdX, TX)|Xs], Cols, TakeT, Ctx, M, Ids, R1, Tried0, Result) :-
+first_move([c(X, IdX, TX)|Xs], Cols, TakeT, CW, M, Ids, R1, Tried0, Result) :-
     arg(IdX, TakeT, Next),
     (   Next > 0
-    ->  try_to(Cols, X, TX, Ctx, M, Ids, R1, Tried0, Result0)
+    ->  try_to(Cols, X, TX, CW, M, Ids, R1, Tried0, Result0)
     ;   Result0 = none(Tried0)
     ),
     (   Result0 = none(Tried1)
-    ->  first_move(Xs, Cols, TakeT, Ctx, M, Ids, R1, Tried1, Result)
+    ->  first_move(Xs, Cols, TakeT, CW, M, Ids, R1, Tried1, Result)
     ;   Result = Result0
     ).
 
 try_to([], _, _, _, _, _, _, Tried, none(Tried)).
-try_to([c(Y, _, TY)|Ys], X, TX, Ctx, M, Ids, R1, Tried0, Result) :-
+try_to([c(Y, _, TY)|Ys], X, TX, CW, M, Ids, R1, Tried0, Result) :-
+    CW = Ctx-Way,
     (   Y =:= X
-    ->  try_to(Ys, X, TX, Ctx, M, Ids, R1, Tried0, Result)
+    ->  try_to(Ys, X, TX, CW, M, Ids, R1, Tried0, Result)
     ;   Pair = TX-TY,
         memberchk(Pair, Tried0)
-    ->  try_to(Ys, X, TX, Ctx, M, Ids, R1, Tried0, Result)
+    ->  try_to(Ys, X, TX, CW, M, Ids, R1, Tried0, Result)
     ;   moved_ids(Ctx, Ids, X, Y, Ids1),
+        \+ ( Way \== none,
+             child_excluded(Ctx, Way, X, Y, Ids1, R1) ),
         descent(Ctx, M, Ids1, R1, Plan1)
     ->  Result = found(move(X, Y), Plan1)
-    ;   try_to(Ys, X, TX, Ctx, M, Ids, R1, [TX-TY|Tried0], Result)
+    ;   try_to(Ys, X, TX, CW, M, Ids, R1, [TX-TY|Tried0], Result)
     ).
 
 %   reach(+Ctx, +M, +Ids, +R): some plan of at most R moves reaches the

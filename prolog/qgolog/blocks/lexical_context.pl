@@ -9,6 +9,8 @@
             state_key/3,                % +PairContext, +Ids, -Key
             moved_ids/5,                % +PairContext, +Ids, +X, +Y, -Ids1
             within_budget/3,            % +PairContext, +Ids, +R
+            single_way/3,               % +PairContext, +Ids, -Way
+            child_excluded/6,           % +PairContext, +Way, +X, +Y, +Ids1, +R
             state_lower/3               % +PairContext, +Ids, -H
           ]).
 
@@ -106,9 +108,17 @@ goal_entry(Scale, Beliefs, W, Goal, Number, Goal-g(Number, Close, Options)) :-
     Options =.. [o|Entries].
 
 %   A belief's options with their least and greatest figures
-%   (column_options/5).
-options_entry(List, e(List, Own, P)) :-
+%   (column_options/5), its position, and its only option in which the
+%   goal test holds (`none` or `many` when there is not exactly one).
+options_entry(List, e(List, Own, P, Zero)) :-
     foldl(option_figures, List, s(inf, -1, inf, -1, inf, inf, inf), Own),
+    include(zero_failing, List, Zeros),
+    (   Zeros == []
+    ->  Zero = none
+    ;   Zeros = [Zero0]
+    ->  Zero = Zero0
+    ;   Zero = many
+    ),
     (   List = [f(_, _, _, _, P, _, _, _, _)|_]
     ->  true
     ;   P = 0                           % no option: the column fails
@@ -382,6 +392,85 @@ within_budget(Ctx, Ids, R) :-
     H =< R,
     !.
 
+zero_failing(f(0, _, _, _, _, _, _, _, _)).
+
+%!  single_way(+PairContext, +Ids, -Way) is semidet.
+%
+%   When the target is the goal (closeness 0-0) and each column has
+%   only one option in which its goal test holds, there is only one way
+%   to split the target, Way = way(Options, Sums); then the bound of a
+%   situation one move away is computed from Way in constant time
+%   (child_excluded/6).
+
+single_way(Ctx, Ids, way(Cs, Sums)) :-
+    Ctx = ctx(_, _, _, _, _, _, _, 0-0, ColumnOptions),
+    single_options(ColumnOptions, Ids, Cs, f(0, 0, 0, 0, 0), Sums).
+
+single_options([], [], [], Sums, Sums).
+single_options([Os|Oss], [Id|Ids], [C|Cs], Sums0, Sums) :-
+    arg(Id, Os, e(_, _, _, C)),
+    C = f(_, _, _, _, _, _, _, _, _),
+    add_option(C, Sums0, Sums1),
+    single_options(Oss, Ids, Cs, Sums1, Sums).
+
+add_option(f(_, _, NT1, NP1, P1, H1, L1, _, _), f(NT0, NP0, S0, SH0, SL0),
+           f(NT, NP, S, SH, SL)) :-
+    NT is NT0 + NT1,
+    NP is NP0 + NP1,
+    S is S0 + P1,
+    SH is SH0 + H1,
+    SL is SL0 + L1.
+
+sub_option(f(_, _, NT1, NP1, P1, H1, L1, _, _), f(NT0, NP0, S0, SH0, SL0),
+           f(NT, NP, S, SH, SL)) :-
+    NT is NT0 - NT1,
+    NP is NP0 - NP1,
+    S is S0 - P1,
+    SH is SH0 - H1,
+    SL is SL0 - L1.
+
+%!  child_excluded(+PairContext, +Way, +X, +Y, +Ids1, +R) is semidet.
+%
+%   The situation Ids1, after move(X, Y) from a situation of single way
+%   Way (single_way/3), is proven more than R moves from the target: a
+%   moved column has no option where its goal holds, or the bound of the
+%   one way is above R.  Fails when not proven (a moved column has
+%   several options: the full bound decides).
+
+child_excluded(Ctx, way(Cs, Sums0), X, Y, Ids1, R) :-
+    arg(9, Ctx, ColumnOptions),
+    arg(7, Ctx, Top),
+    nth1(X, ColumnOptions, OsX),
+    nth1(X, Ids1, IdX),
+    arg(IdX, OsX, e(_, _, _, CX)),
+    nth1(Y, ColumnOptions, OsY),
+    nth1(Y, Ids1, IdY),
+    arg(IdY, OsY, e(_, _, _, CY)),
+    (   ( CX == none ; CY == none )
+    ->  true
+    ;   CX \== many,
+        CY \== many,
+        nth1(X, Cs, OldX),
+        nth1(Y, Cs, OldY),
+        sub_option(OldX, Sums0, Sums1),
+        sub_option(OldY, Sums1, Sums2),
+        add_option(CX, Sums2, Sums3),
+        add_option(CY, Sums3, Sums),
+        replaced_two(Cs, 1, X, CX, Y, CY, Cs1),
+        \+ ( sums_lower(Top, Sums, Cs1, H), H =< R )
+    ).
+
+replaced_two([], _, _, _, _, _, []).
+replaced_two([C|Cs], I, X, CX, Y, CY, [C1|Cs1]) :-
+    (   I =:= X
+    ->  C1 = CX
+    ;   I =:= Y
+    ->  C1 = CY
+    ;   C1 = C
+    ),
+    I1 is I + 1,
+    replaced_two(Cs, I1, X, CX, Y, CY, Cs1).
+
 %!  state_lower(+PairContext, +Ids, -H) is det.
 %
 %   H is the least bound over all the ways, `inf` when there is none
@@ -389,14 +478,15 @@ within_budget(Ctx, Ids, R) :-
 
 state_lower(Ctx, Ids, H) :-
     Ctx = ctx(_, _, _, _, _, _, Top, F-D, ColumnOptions),
-    (   column_options(ColumnOptions, Ids, Lists, Sufs, S)
-    ->  aggregate_all(min(H1),
+    (   column_options(ColumnOptions, Ids, Lists, Sufs, S),
+        aggregate_all(min(H1),
                       ( outcome_way(Lists, Sufs, F, D, inf, S, 0, 0, 0, 0,
                                     Sums, Cs),
                         sums_lower(Top, Sums, Cs, H1),
                         H1 \== inf
                       ),
-                      H0)
+                      H2)
+    ->  H0 = H2
     ;   H0 = none
     ),
     (   number(H0)
@@ -415,7 +505,7 @@ column_options(ColumnOptions, Ids, Lists, Sufs, S) :-
 
 column_entries([], [], [], [], S, S).
 column_entries([Os|Oss], [Id|Ids], [List|Lists], [Own|Owns], S0, S) :-
-    arg(Id, Os, e(List, Own, P)),
+    arg(Id, Os, e(List, Own, P, _)),
     List \== [],
     S1 is S0 + P,
     column_entries(Oss, Ids, Lists, Owns, S1, S).
