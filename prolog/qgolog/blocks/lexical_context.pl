@@ -386,7 +386,7 @@ key_digits([C|Cs], Base, K0, Key) :-
 
 within_budget(Ctx, Ids, R) :-
     Ctx = ctx(_, _, _, _, _, _, Top, F-D, ColumnOptions),
-    column_options(ColumnOptions, Ids, Lists, Sufs, S),
+    column_options(ColumnOptions, Ids, F-D, Lists, Sufs, S),
     outcome_way(Lists, Sufs, F, D, R, S, 0, 0, 0, 0, Sums, Cs),
     sums_lower(Top, Sums, Cs, H),
     H =< R,
@@ -478,7 +478,7 @@ replaced_two([C|Cs], I, X, CX, Y, CY, [C1|Cs1]) :-
 
 state_lower(Ctx, Ids, H) :-
     Ctx = ctx(_, _, _, _, _, _, Top, F-D, ColumnOptions),
-    (   column_options(ColumnOptions, Ids, Lists, Sufs, S),
+    (   column_options(ColumnOptions, Ids, F-D, Lists, Sufs, S),
         aggregate_all(min(H1),
                       ( outcome_way(Lists, Sufs, F, D, inf, S, 0, 0, 0, 0,
                                     Sums, Cs),
@@ -494,31 +494,69 @@ state_lower(Ctx, Ids, H) :-
     ;   H = inf
     ).
 
-%   column_options(+ColumnOptions, +Ids, -Lists, -Sufs, -S): each
+%   column_options(+ColumnOptions, +Ids, +F-D, -Lists, -Sufs, -S): each
 %   column's options in its belief, the sum S of the columns' positions,
-%   and per column the figures of the columns after it that every way
-%   needs at least (or at most): s(MinF, MaxF, MinD, MaxD, MinTakes,
-%   MinPuts, MinLow).  Fails when a column has no option.
-column_options(ColumnOptions, Ids, Lists, Sufs, S) :-
-    column_entries(ColumnOptions, Ids, Lists, Owns, 0, S),
-    suffix_figures(Owns, _, Sufs).
+%   and per column a table of what the columns after it can make: for
+%   each closeness Fail-Dist (up to the target's) that some choice of
+%   their options has exactly, the least takes, puts and low end
+%   positions of such a choice, as Fail-Dist-m(Takes, Puts, Low).  Fails
+%   when no choice makes the target's closeness.
+column_options(ColumnOptions, Ids, F-D, Lists, Sufs, S) :-
+    column_entries(ColumnOptions, Ids, Lists, 0, S),
+    suffix_tables(Lists, F, D, First, Sufs),
+    memberchk(F-D-_, First).
 
-column_entries([], [], [], [], S, S).
-column_entries([Os|Oss], [Id|Ids], [List|Lists], [Own|Owns], S0, S) :-
-    arg(Id, Os, e(List, Own, P, _)),
+column_entries([], [], [], S, S).
+column_entries([Os|Oss], [Id|Ids], [List|Lists], S0, S) :-
+    arg(Id, Os, e(List, _, P, _)),
     List \== [],
     S1 is S0 + P,
-    column_entries(Oss, Ids, Lists, Owns, S1, S).
+    column_entries(Oss, Ids, Lists, S1, S).
 
-suffix_figures([], s(0, 0, 0, 0, 0, 0, 0), []).
-suffix_figures([Own|Owns], Here, [After|Sufs]) :-
-    suffix_figures(Owns, After, Sufs),
-    Own = s(F0, F1, D0, D1, T0, P0, L0),
-    After = s(AF0, AF1, AD0, AD1, AT0, AP0, AL0),
-    HF0 is AF0 + F0, HF1 is AF1 + F1,
-    HD0 is AD0 + D0, HD1 is AD1 + D1,
-    HT0 is AT0 + T0, HP0 is AP0 + P0, HL0 is AL0 + L0,
-    Here = s(HF0, HF1, HD0, HD1, HT0, HP0, HL0).
+suffix_tables([], _, _, [0-0-m(0, 0, 0)], []).
+suffix_tables([List|Lists], F, D, Here, [After|Sufs]) :-
+    suffix_tables(Lists, F, D, After, Sufs),
+    Size is (F + 1) * (D + 1),
+    functor(Cells, cells, Size),
+    combine_options(List, After, F, D, Cells),
+    Cells =.. [_|Cs],
+    filled_cells(Cs, 0, D, Here).
+
+%   Cell f * (D+1) + d + 1 holds the least figures of closeness f-d.
+combine_options([], _, _, _, _).
+combine_options([f(F1, D1, NT, NP, _, _, L, _, _)|Os], After, F, D, Cells) :-
+    combine_entries(After, F1, D1, NT, NP, L, F, D, Cells),
+    combine_options(Os, After, F, D, Cells).
+
+combine_entries([], _, _, _, _, _, _, _, _).
+combine_entries([FA-DA-m(TA, PA, LA)|As], F1, D1, NT, NP, L, F, D, Cells) :-
+    F2 is F1 + FA,
+    D2 is D1 + DA,
+    (   F2 =< F,
+        D2 =< D
+    ->  I is F2 * (D + 1) + D2 + 1,
+        T2 is NT + TA, P2 is NP + PA, L2 is L + LA,
+        arg(I, Cells, Cell),
+        (   var(Cell)
+        ->  setarg(I, Cells, m(T2, P2, L2))
+        ;   Cell = m(T0, P0, L0),
+            T is min(T0, T2), P is min(P0, P2), L3 is min(L0, L2),
+            setarg(I, Cells, m(T, P, L3))
+        )
+    ;   true
+    ),
+    combine_entries(As, F1, D1, NT, NP, L, F, D, Cells).
+
+filled_cells([], _, _, []).
+filled_cells([C|Cs], I, D, Here) :-
+    I1 is I + 1,
+    (   var(C)
+    ->  filled_cells(Cs, I1, D, Here)
+    ;   F is I // (D + 1),
+        DD is I mod (D + 1),
+        Here = [F-DD-C|Here1],
+        filled_cells(Cs, I1, D, Here1)
+    ).
 
 option_figures(f(F, D, NT, NP, _, _, L, _, _), s(F0, F1, D0, D1, T0, P0, L0),
                s(F2, F3, D2, D3, T2, P2, L2)) :-
@@ -527,18 +565,20 @@ option_figures(f(F, D, NT, NP, _, _, L, _, _), s(F0, F1, D0, D1, T0, P0, L0),
     T2 is min(T0, NT), P2 is min(P0, NP), L2 is min(L0, L).
 
 %   The ways, depth first over the columns: a partial way is dropped as
-%   soon as the columns after it cannot make the closeness left, or its
-%   takes or puts with the least of those after it exceed R, or its
-%   lowest end positions with the least after it exceed S.
+%   soon as the columns after it cannot make exactly the closeness left,
+%   or its takes or puts with the least of those after it (for that
+%   closeness) exceed R, or its lowest end positions with the least
+%   after it exceed S.
 outcome_way([], [], 0, 0, _, S, NT, NP, SH, SL, f(NT, NP, S, SH, SL), []).
-outcome_way([List|Lists], [s(AF0, AF1, AD0, AD1, AT0, AP0, AL0)|Sufs], F0, D0,
-            R, S, NT0, NP0, SH0, SL0, Sums, [C|Cs]) :-
+outcome_way([List|Lists], [After|Sufs], F0, D0, R, S, NT0, NP0, SH0, SL0, Sums,
+            [C|Cs]) :-
     member(C, List),
     C = f(F1, D1, NT1, NP1, _, H1, L1, _, _),
     F is F0 - F1,
-    F >= AF0, F =< AF1,
+    F >= 0,
     D is D0 - D1,
-    D >= AD0, D =< AD1,
+    D >= 0,
+    memberchk(F-D-m(AT0, AP0, AL0), After),
     NT is NT0 + NT1,
     NT + AT0 =< R,
     NP is NP0 + NP1,
