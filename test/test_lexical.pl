@@ -243,6 +243,23 @@ test(experiment_search_equals_brute_planner) :-
     success_experiment(S2, [], R2),
     assertion(R1.counts == R2.counts).
 
+%   The fallback towards the optimal planner's closeness (used when the
+%   goal and the closeness bound are out of reach) gives the same plans.
+test(optimal_target_fallback_same_plans) :-
+    paper_scale(S),
+    lexical_context(S, C),
+    tier_cases(20, 300, N),
+    random_cases(S, 23, 4, N, Cases),
+    forall(member(O-G, Cases),
+           ( lexical_plan(S, O, G, P, _),
+             qgolog_blocks_lexical:memo_new(M),
+             call_cleanup(
+                 ( qgolog_blocks_lexical_context:context_ids(C, O, Ids0),
+                   qgolog_blocks_lexical:optimal_target_plan(C, O, G, Ids0, M,
+                                                             P2, _, _) ),
+                 qgolog_blocks_lexical:memo_free(M)),
+             assertion(P == P2) )).
+
 :- end_tests(lexical_class).
 
 %   Every distinct arrangement of the columns of O-G, O-G first.

@@ -246,13 +246,8 @@ class_first(SC, Observed, Goal, M, Plan, Reached, F-D, Stats) :-
         budgets(R0, Max, Ctx0, M, Ids0, Nodes, Plan0, 1, Budgets)
     ->  Target = F0-D0,
         How = bound
-    ;   optimal_plan(Scale, Observed, Goal, Best, _, Method),
-        pair_context(SC, Goal, Target, Ctx),
-        replay_ids(Ctx, Best, Ids0, IdsEnd),
-        ids_closeness(Ctx, IdsEnd, Target),
-        length(Best, Length),
-        first_budget(Method, Ctx, Ids0, Length, R1),
-        budgets(R1, Length, Ctx, M, Ids0, inf, Plan0, 1, Budgets),
+    ;   optimal_target_plan(SC, Observed, Goal, Ids0, M, Plan0, Target,
+                            Budgets),
         How = optimal
     ),
     Plan = Plan0,
@@ -263,6 +258,20 @@ class_first(SC, Observed, Goal, M, Plan, Reached, F-D, Stats) :-
     ),
     memo_nodes(M, N),
     Stats = _{nodes:N, budgets:Budgets, closeness:F-D, target:How}.
+
+%   optimal_target_plan(+SC, +Observed, +Goal, +Ids0, +M, -Plan, -Target,
+%                       -Budgets): the lexical-first shortest plan to the
+%   closeness of the optimal planner's plan (the closest situation),
+%   within its length.
+optimal_target_plan(SC, Observed, Goal, Ids0, M, Plan, Target, Budgets) :-
+    SC = sc(Scale, _, _, _, _, _, _),
+    optimal_plan(Scale, Observed, Goal, Best, _, Method),
+    pair_context(SC, Goal, Target, Ctx),
+    replay_ids(Ctx, Best, Ids0, IdsEnd),
+    ids_closeness(Ctx, IdsEnd, Target),
+    length(Best, Length),
+    first_budget(Method, Ctx, Ids0, Length, R1),
+    budgets(R1, Length, Ctx, M, Ids0, inf, Plan, 1, Budgets).
 
 %   How many budgets above the lower bounds the search tries towards the
 %   closeness bound, and how many situations it expands, before it asks
