@@ -230,7 +230,9 @@ class_first(SC, Observed, Goal, M, Plan, Reached, F-D, Stats) :-
     pair_context(SC, Goal, 0-0, CtxGoal),
     state_lower(CtxGoal, Ids0, HGoal),
     slack(Slack),
-    node_budget(Nodes),
+    node_budget(Budget),
+    memo_nodes(M, Nodes0),
+    Nodes is Nodes0 + Budget,
     (   HGoal \== inf,
         MaxGoal is HGoal + Slack,
         budgets(HGoal, MaxGoal, CtxGoal, M, Ids0, Nodes, Plan0, 1, Budgets)
@@ -256,7 +258,8 @@ class_first(SC, Observed, Goal, M, Plan, Reached, F-D, Stats) :-
     ->  Reached = true
     ;   Reached = false
     ),
-    memo_nodes(M, N),
+    memo_nodes(M, Nodes1),
+    N is Nodes1 - Nodes0,
     Stats = _{nodes:N, budgets:Budgets, closeness:F-D, target:How}.
 
 %   optimal_target_plan(+SC, +Observed, +Goal, +Ids0, +M, -Plan, -Target,
@@ -290,7 +293,7 @@ first_budget(Method, Ctx, Ids0, Length, R0) :-
     ).
 
 %   Budgets R0, R0+1, ..., Max: the first that admits a plan; fails when
-%   none does or the search expanded more than Nodes situations.
+%   none does or the memory's count of expanded situations passed Nodes.
 budgets(R, Max, Ctx, M, Ids0, Nodes, Plan, B, Budgets) :-
     (   descent(Ctx, M, Ids0, R, Plan0)
     ->  Plan = Plan0,
