@@ -21,7 +21,8 @@ belief and goal, then the fewest moves, and among those plans the first
 in lexical order.  This module returns exactly that plan, fast.
 
 **Target.**  The target is first the goal itself (closeness 0-0), when
-the bound below does not rule it out; then the lower bound Fail-Dist
+the bound below does not rule it out, tried with the bound's budget
+only; then the lower bound Fail-Dist
 that qgolog_blocks_plan_bound gives on the closeness of every reachable
 situation (with a lower bound on the moves).  If some plan reaches the
 target, nothing is closer, and the iterative deepening below finds the
@@ -234,12 +235,12 @@ class_first(SC, Observed, Goal, M, Plan, Reached, F-D, Stats) :-
     memo_nodes(M, Nodes0),
     Nodes is Nodes0 + Budget,
     (   HGoal \== inf,
-        MaxGoal is HGoal + Slack,
-        budgets(HGoal, MaxGoal, CtxGoal, M, Ids0, Nodes, Plan0, 1, Budgets)
+        quick_nodes(HGoal, Quick),
+        QuickNodes is Nodes0 + Quick,
+        budgets(HGoal, HGoal, CtxGoal, M, Ids0, QuickNodes, Plan0, 1, Budgets)
     ->  Target = 0-0,
         How = bound
     ;   plan_lower_bound(Scale, Observed, Goal, k(F0, D0, L0)),
-        F0-D0 \== 0-0,
         pair_context(SC, Goal, F0-D0, Ctx0),
         state_lower(Ctx0, Ids0, H0),
         H0 \== inf,
@@ -281,6 +282,12 @@ optimal_target_plan(SC, Observed, Goal, Ids0, M, Plan, Target, Budgets) :-
 %   the optimal planner (the bound's closeness may be out of reach).
 slack(3).
 node_budget(20000).
+
+%   The goal is tried first with one budget, the bound's, and few
+%   situations: most reachable goals are planned so without the
+%   closeness bound's knapsack; the others go on from there.
+quick_nodes(H, N) :-
+    N is 50 + 4 * H.
 
 %   The first budget towards the optimal planner's closeness: it proves
 %   its length minimal for every method but `absorbing`; for `absorbing`

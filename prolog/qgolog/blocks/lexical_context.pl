@@ -107,12 +107,14 @@ goal_entry(Scale, Beliefs, W, Goal, Number, Goal-g(Number, Close, Options)) :-
     maplist(options_entry, OptionLists, Entries),
     Options =.. [o|Entries].
 
-%   A belief's options with their least and greatest figures
-%   (column_options/5), its position, and its only option in which the
-%   goal test holds (`none` or `many` when there is not exactly one).
-options_entry(List, e(List, Own, P, Zero)) :-
-    foldl(option_figures, List, s(inf, -1, inf, -1, inf, inf, inf), Own),
+%   A belief's options, those in which the goal test holds, its
+%   position, its only option in which the goal test holds (`none` or
+%   `many` when there is not exactly one), and the least and greatest
+%   figures of both lists of options (column_figures/6).
+options_entry(List, e(List, Zeros, P, Zero, OwnAll, OwnZeros)) :-
     include(zero_failing, List, Zeros),
+    foldl(option_figures, List, s(inf, -1, inf, -1, inf, inf, inf), OwnAll),
+    foldl(option_figures, Zeros, s(inf, -1, inf, -1, inf, inf, inf), OwnZeros),
     (   Zeros == []
     ->  Zero = none
     ;   Zeros = [Zero0]
@@ -385,12 +387,22 @@ key_digits([C|Cs], Base, K0, Key) :-
 %   exceed R; the first way within R ends the test.
 
 within_budget(Ctx, Ids, R) :-
-    Ctx = ctx(_, _, _, _, _, _, Top, F-D, ColumnOptions),
-    column_options(ColumnOptions, Ids, F-D, Lists, Sufs, S),
-    outcome_way(Lists, Sufs, F, D, R, S, 0, 0, 0, 0, Sums, Cs),
+    Ctx = ctx(N, _, _, _, _, _, Top, F-D, ColumnOptions),
+    column_ways(N, ColumnOptions, Ids, F-D, R, Sums, Cs),
     sums_lower(Top, Sums, Cs, H),
     H =< R,
     !.
+
+%   The ways of at most R takes and R puts, pruned by closeness tables
+%   (column_options/6) from 8 columns on, by the columns' least and
+%   greatest figures (column_figures/6, cheaper to build) below.
+column_ways(N, ColumnOptions, Ids, F-D, R, Sums, Cs) :-
+    (   N >= 8
+    ->  column_options(ColumnOptions, Ids, F-D, Lists, Sufs, S),
+        outcome_way(Lists, Sufs, F, D, R, S, 0, 0, 0, 0, Sums, Cs)
+    ;   column_figures(ColumnOptions, Ids, F-D, Lists, Sufs, S),
+        figure_way(Lists, Sufs, F, D, R, S, 0, 0, 0, 0, Sums, Cs)
+    ).
 
 zero_failing(f(0, _, _, _, _, _, _, _, _)).
 
@@ -408,7 +420,8 @@ single_way(Ctx, Ids, way(Cs, Sums)) :-
 
 single_options([], [], [], Sums, Sums).
 single_options([Os|Oss], [Id|Ids], [C|Cs], Sums0, Sums) :-
-    arg(Id, Os, e(_, _, _, C)),
+    arg(Id, Os, Entry),
+    arg(4, Entry, C),
     C = f(_, _, _, _, _, _, _, _, _),
     add_option(C, Sums0, Sums1),
     single_options(Oss, Ids, Cs, Sums1, Sums).
@@ -442,10 +455,12 @@ child_excluded(Ctx, way(Cs, Sums0), X, Y, Ids1, R) :-
     arg(7, Ctx, Top),
     nth1(X, ColumnOptions, OsX),
     nth1(X, Ids1, IdX),
-    arg(IdX, OsX, e(_, _, _, CX)),
+    arg(IdX, OsX, EX),
+    arg(4, EX, CX),
     nth1(Y, ColumnOptions, OsY),
     nth1(Y, Ids1, IdY),
-    arg(IdY, OsY, e(_, _, _, CY)),
+    arg(IdY, OsY, EY),
+    arg(4, EY, CY),
     (   ( CX == none ; CY == none )
     ->  true
     ;   CX \== many,
@@ -477,11 +492,9 @@ replaced_two([C|Cs], I, X, CX, Y, CY, [C1|Cs1]) :-
 %   (the target cannot be reached).
 
 state_lower(Ctx, Ids, H) :-
-    Ctx = ctx(_, _, _, _, _, _, Top, F-D, ColumnOptions),
-    (   column_options(ColumnOptions, Ids, F-D, Lists, Sufs, S),
-        aggregate_all(min(H1),
-                      ( outcome_way(Lists, Sufs, F, D, inf, S, 0, 0, 0, 0,
-                                    Sums, Cs),
+    Ctx = ctx(N, _, _, _, _, _, Top, F-D, ColumnOptions),
+    (   aggregate_all(min(H1),
+                      ( column_ways(N, ColumnOptions, Ids, F-D, inf, Sums, Cs),
                         sums_lower(Top, Sums, Cs, H1),
                         H1 \== inf
                       ),
@@ -502,16 +515,22 @@ state_lower(Ctx, Ids, H) :-
 %   positions of such a choice, as Fail-Dist-m(Takes, Puts, Low).  Fails
 %   when no choice makes the target's closeness.
 column_options(ColumnOptions, Ids, F-D, Lists, Sufs, S) :-
-    column_entries(ColumnOptions, Ids, Lists, 0, S),
+    (   F =:= 0
+    ->  Which = 2                       % the goal is the target: its options
+    ;   Which = 1
+    ),
+    column_entries(ColumnOptions, Ids, Which, Lists, 0, S),
     suffix_tables(Lists, F, D, First, Sufs),
     memberchk(F-D-_, First).
 
-column_entries([], [], [], S, S).
-column_entries([Os|Oss], [Id|Ids], [List|Lists], S0, S) :-
-    arg(Id, Os, e(List, _, P, _)),
+column_entries([], [], _, [], S, S).
+column_entries([Os|Oss], [Id|Ids], Which, [List|Lists], S0, S) :-
+    arg(Id, Os, Entry),
+    arg(Which, Entry, List),
     List \== [],
+    arg(3, Entry, P),
     S1 is S0 + P,
-    column_entries(Oss, Ids, Lists, S1, S).
+    column_entries(Oss, Ids, Which, Lists, S1, S).
 
 suffix_tables([], _, _, [0-0-m(0, 0, 0)], []).
 suffix_tables([List|Lists], F, D, Here, [After|Sufs]) :-
@@ -558,11 +577,62 @@ filled_cells([C|Cs], I, D, Here) :-
         filled_cells(Cs, I1, D, Here1)
     ).
 
+%   column_figures(+ColumnOptions, +Ids, +F-D, -Lists, -Sufs, -S): as
+%   column_options/6, with per column the least (and greatest) figures
+%   of the columns after it, s(MinF, MaxF, MinD, MaxD, MinTakes, MinPuts,
+%   MinLow), instead of a table.
+column_figures(ColumnOptions, Ids, F-_, Lists, Sufs, S) :-
+    (   F =:= 0
+    ->  Which = 2, Own = 6
+    ;   Which = 1, Own = 5
+    ),
+    figure_entries(ColumnOptions, Ids, Which, Own, Lists, Owns, 0, S),
+    suffix_figures(Owns, _, Sufs).
+
+figure_entries([], [], _, _, [], [], S, S).
+figure_entries([Os|Oss], [Id|Ids], Which, OwnArg, [List|Lists], [Own|Owns],
+               S0, S) :-
+    arg(Id, Os, Entry),
+    arg(Which, Entry, List),
+    List \== [],
+    arg(OwnArg, Entry, Own),
+    arg(3, Entry, P),
+    S1 is S0 + P,
+    figure_entries(Oss, Ids, Which, OwnArg, Lists, Owns, S1, S).
+
+suffix_figures([], s(0, 0, 0, 0, 0, 0, 0), []).
+suffix_figures([Own|Owns], Here, [After|Sufs]) :-
+    suffix_figures(Owns, After, Sufs),
+    Own = s(F0, F1, D0, D1, T0, P0, L0),
+    After = s(AF0, AF1, AD0, AD1, AT0, AP0, AL0),
+    HF0 is AF0 + F0, HF1 is AF1 + F1,
+    HD0 is AD0 + D0, HD1 is AD1 + D1,
+    HT0 is AT0 + T0, HP0 is AP0 + P0, HL0 is AL0 + L0,
+    Here = s(HF0, HF1, HD0, HD1, HT0, HP0, HL0).
+
 option_figures(f(F, D, NT, NP, _, _, L, _, _), s(F0, F1, D0, D1, T0, P0, L0),
                s(F2, F3, D2, D3, T2, P2, L2)) :-
     F2 is min(F0, F), F3 is max(F1, F),
     D2 is min(D0, D), D3 is max(D1, D),
     T2 is min(T0, NT), P2 is min(P0, NP), L2 is min(L0, L).
+
+figure_way([], [], 0, 0, _, S, NT, NP, SH, SL, f(NT, NP, S, SH, SL), []).
+figure_way([List|Lists], [s(AF0, AF1, AD0, AD1, AT0, AP0, AL0)|Sufs], F0, D0,
+           R, S, NT0, NP0, SH0, SL0, Sums, [C|Cs]) :-
+    member(C, List),
+    C = f(F1, D1, NT1, NP1, _, H1, L1, _, _),
+    F is F0 - F1,
+    F >= AF0, F =< AF1,
+    D is D0 - D1,
+    D >= AD0, D =< AD1,
+    NT is NT0 + NT1,
+    NT + AT0 =< R,
+    NP is NP0 + NP1,
+    NP + AP0 =< R,
+    SL is SL0 + L1,
+    SL + AL0 =< S,
+    SH is SH0 + H1,
+    figure_way(Lists, Sufs, F, D, R, S, NT, NP, SH, SL, Sums, Cs).
 
 %   The ways, depth first over the columns: a partial way is dropped as
 %   soon as the columns after it cannot make exactly the closeness left,
