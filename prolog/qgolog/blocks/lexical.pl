@@ -302,7 +302,7 @@ first_budget(Method, Ctx, Ids0, Length, R0) :-
 %   Budgets R0, R0+1, ..., Max: the first that admits a plan; fails when
 %   none does or the memory's count of expanded situations passed Nodes.
 budgets(R, Max, Ctx, M, Ids0, Nodes, Plan, B, Budgets) :-
-    (   descent(Ctx, M, Ids0, R, Plan0)
+    (   limited_descent(Ctx, M, Ids0, R, Nodes, Plan0)
     ->  Plan = Plan0,
         Budgets = B
     ;   R < Max,
@@ -315,20 +315,29 @@ budgets(R, Max, Ctx, M, Ids0, Nodes, Plan, B, Budgets) :-
     ->  throw(error(qgolog(lexical_no_plan(Max)), _))
     ).
 
+%   A descent stopped (failing) when the memory's count of expanded
+%   situations passes Nodes; what it learnt stays true.
+limited_descent(Ctx, M, Ids0, R, Nodes, Plan) :-
+    setup_call_cleanup(
+        nb_setarg(5, M, Nodes),
+        catch(descent(Ctx, M, Ids0, R, Plan), qgolog_lexical_node_limit, fail),
+        nb_setarg(5, M, inf)).
+
 %   ---------------------------------------------------------------
 %   The memory: failed budgets, sufficient budgets, good moves
 %   ---------------------------------------------------------------
 
-%   memo(Dead, Ok, Good, Nodes): tries from a state's key to the largest
+%   memo(Dead, Ok, Good, Nodes, Limit): tries from a state's key to the largest
 %   budget known to fail and the least budget known to suffice, and from
 %   a state's key and a kind of move (column codes) to 1 when that move
-%   leads one move closer, else 0; Nodes counts the situations expanded.
-memo_new(memo(Dead, Ok, Good, 0)) :-
+%   leads one move closer, else 0; Nodes counts the situations expanded,
+%   and a descent stops when it passes Limit (limited_descent/6).
+memo_new(memo(Dead, Ok, Good, 0, inf)) :-
     trie_new(Dead),
     trie_new(Ok),
     trie_new(Good).
 
-memo_free(memo(Dead, Ok, Good, _)) :-
+memo_free(memo(Dead, Ok, Good, _, _)) :-
     trie_destroy(Dead),
     trie_destroy(Ok),
     trie_destroy(Good).
@@ -339,7 +348,12 @@ memo_nodes(M, N) :-
 count_node(M) :-
     arg(4, M, N0),
     N is N0 + 1,
-    nb_setarg(4, M, N).
+    nb_setarg(4, M, N),
+    arg(5, M, Limit),
+    (   N > Limit
+    ->  throw(qgolog_lexical_node_limit)
+    ;   true
+    ).
 
 dead_within(M, Key, R) :-
     arg(1, M, Dead),
