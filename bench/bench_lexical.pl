@@ -4,8 +4,8 @@
 
     For 3, 5, 8 and 12 columns of seeded random observed qualities and
     goals on the paper's scale, the CPU time of the lexical planner
-    (qgolog_blocks_lexical: the optimal planner's target, then the
-    lexical descent), of the optimal planner alone, and of the engine's
+    (qgolog_blocks_lexical, everything included), of the optimal
+    planner alone, and of the engine's
     search (`--planner engine`, only for 3 columns, where it finishes),
     with the situations each expanded: mean and worst per size.  Then
     the cases measured in issue 11.  Figures only; nothing is checked

@@ -14,7 +14,7 @@ passes on to its result.
 `search` (the default) is the paper's planner: the shortest plan that
 comes first in lexical order of moves, or the lexical-first shortest
 plan to the closest situation, exact (qgolog_blocks_lexical); it adds
-`nodes`, the situations its lexical descent expanded.  `engine` is the
+`nodes`, the situations its lexical search expanded.  `engine` is the
 same planner run as the engine's generic breadth-first search over the
 generated action theory (qgolog_blocks_search_planner): the same plans,
 much slower, bounded by `max_nodes` and `closest_nodes`; it adds `nodes`,
