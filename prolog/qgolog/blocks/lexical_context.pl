@@ -1,0 +1,681 @@
+:- module(qgolog_blocks_lexical_context,
+          [ scale_context/3,            % +Scale, +Beliefs0, -Context
+            context_ids/3,              % +Context, +Observed, -Ids
+            pair_context/4,             % +Context, +Goal, ?Target, -PairContext
+            on_target/2,                % +PairContext, +Ids
+            ids_closeness/3,            % +PairContext, +Ids, -FailDist
+            replay_ids/4,               % +PairContext, +Plan, +Ids0, -Ids
+            column_types/3,             % +PairContext, +Ids, -Types
+            state_key/3,                % +PairContext, +Ids, -Key
+            moved_ids/5,                % +PairContext, +Ids, +X, +Y, -Ids1
+            within_budget/3,            % +PairContext, +Ids, +R
+            single_way/3,               % +PairContext, +Ids, -Way
+            child_excluded/6,           % +PairContext, +Way, +X, +Y, +Ids1, +R
+            state_lower/3               % +PairContext, +Ids, -H
+          ]).
+
+/** <module> The figures of the lexical planner: beliefs, closeness, a bound
+
+qgolog_blocks_lexical searches joint beliefs of the columns, each column
+belief numbered 1..K.  This module computes, once per scale, each
+belief's successor after a take and after a put, its closeness to each
+goal quality and, per goal and closeness, the figures of an admissible
+lower bound on the moves still needed (within_budget/3, state_lower/3);
+and, per (observation, goal) pair, the columns' codes: two columns with
+the same goal and belief are interchangeable for the distance to the
+target, so a state's key is the multiset of its columns' codes.
+
+The bound takes the least, over the ways to make the target's closeness
+from per-column outcomes (each an interval Low..High of end positions),
+of a bound for reaching those intervals.  Every column must end inside
+its interval, so the plan has at least the needed takes and the needed
+puts.  When the positions sum above the sum of the Highs, blocks must be
+destroyed by puts absorbed at the top (T).  Let X be the column at the
+top at the last absorbed put: it had to rise to the top (T - P_X puts)
+and comes down to its interval (T - High_X takes); after that moment the
+sum of positions is kept, so the other columns stood at positions
+summing to at most their Highs + High_X - T, and took at least their
+positions now minus that.  The bound is the least over the candidates
+X.  Positions summing below the Lows cannot rise: no plan.
+*/
+
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(assoc)).
+:- use_module(library(pairs)).
+:- use_module(library(aggregate)).
+:- use_module(library(qgolog/qbelief/scale)).
+:- use_module(library(qgolog/qbelief/paper)).
+:- use_module(library(qgolog/blocks/belief_table)).
+
+%!  scale_context(+Scale, +Beliefs0:list, -Context) is det.
+%
+%   Context is sc(Scale, Index, TakeT, PutT, Top, K, Goals): the beliefs
+%   reachable from Beliefs0, numbered 1..K (Index: assoc belief -> id);
+%   TakeT, PutT: terms of arity K with the id after a take (0:
+%   impossible) and after a put; Top the top position; Goals a list of
+%   Quality-g(Number, Close, Options) for every quality of Scale, Close
+%   a term of arity K with k(Fail, Dist) of each belief for that goal and
+%   Options a term of arity K with the outcomes each belief can reach
+%   (belief_options/3).
+
+scale_context(Scale, Bs0, sc(Scale, Index, TakeT, PutT, Top, K, Goals)) :-
+    scale_quality_names(Scale, GoalSet),
+    belief_table(Scale, GoalSet, Bs0, table(Trans, _)),
+    assoc_to_keys(Trans, Beliefs),
+    length(Beliefs, K),
+    numlist(1, K, Ids),
+    pairs_keys_values(IdPairs, Beliefs, Ids),
+    list_to_assoc(IdPairs, Index),
+    maplist(transition_ids(Trans, Index), Beliefs, Takes, Puts),
+    TakeT =.. [t|Takes],
+    PutT =.. [p|Puts],
+    scale_granularity(Scale, G),
+    scale_top_index(Scale, TopIndex),
+    Top is G * TopIndex,
+    last(Scale.qualities, q(TopQuality, _, _)),
+    get_assoc(pb(Top, TopQuality), Index, TopId),
+    walk_table(K, TakeT, PutT, takes, TakeW),
+    walk_table(K, TakeT, PutT, puts, PutW),
+    W = w(TakeW, PutW, TopId),
+    length(GoalSet, NG),
+    NG1 is NG - 1,
+    numlist(0, NG1, GoalNumbers),
+    maplist(goal_entry(Scale, Beliefs, W), GoalSet, GoalNumbers, Goals).
+
+%!  context_ids(+Context, +Observed:list(atom), -Ids:list(integer)) is det.
+%
+%   The belief ids of the columns observed as Observed.
+
+context_ids(sc(Scale, Index, _, _, _, _, _), Observed, Ids) :-
+    maplist(observed_id(Scale, Index), Observed, Ids).
+
+observed_id(Scale, Index, Q, Id) :-
+    observed_belief(Scale, Q, B),
+    get_assoc(B, Index, Id).
+
+goal_entry(Scale, Beliefs, W, Goal, Number, Goal-g(Number, Close, Options)) :-
+    goal_close(Scale, Beliefs, Goal, Close),
+    Close =.. [k|Ks],
+    sort(Ks, Kinds),
+    length(Beliefs, K),
+    numlist(1, K, Ids),
+    pairs_keys_values(IdKs, Ids, Ks),
+    findall(P, member(pb(P, _), Beliefs), Ps),
+    PosT =.. [p|Ps],
+    maplist(belief_options(Kinds, IdKs, PosT, W), Ids, OptionLists),
+    maplist(options_entry, OptionLists, Entries),
+    Options =.. [o|Entries].
+
+%   A belief's options, those in which the goal test holds, its
+%   position, its only option in which the goal test holds (`none` or
+%   `many` when there is not exactly one), and the least and greatest
+%   figures of both lists of options (column_figures/6).
+options_entry(List, e(List, Zeros, P, Zero, OwnAll, OwnZeros)) :-
+    include(zero_failing, List, Zeros),
+    foldl(option_figures, List, s(inf, -1, inf, -1, inf, inf, inf), OwnAll),
+    foldl(option_figures, Zeros, s(inf, -1, inf, -1, inf, inf, inf), OwnZeros),
+    (   Zeros == []
+    ->  Zero = none
+    ;   Zeros = [Zero0]
+    ->  Zero = Zero0
+    ;   Zero = many
+    ),
+    (   List = [f(_, _, _, _, P, _, _, _, _)|_]
+    ->  true
+    ;   P = 0                           % no option: the column fails
+    ).
+
+transition_ids(Trans, Index, B, Take, Put) :-
+    get_assoc(B, Trans, t(BT, BP)),
+    (   BT == none
+    ->  Take = 0
+    ;   get_assoc(BT, Index, Take)
+    ),
+    get_assoc(BP, Index, Put).
+
+goal_close(Scale, Beliefs, Goal, Term) :-
+    scale_quality_index(Scale, Goal, J),
+    maplist(belief_close(Scale, Goal, J), Beliefs, Ks),
+    Term =.. [k|Ks].
+
+belief_close(Scale, Goal, J, B, k(F, D)) :-
+    (   goal_holds(Scale, B, Goal)
+    ->  F = 0
+    ;   F = 1
+    ),
+    B = pb(_, Main),
+    scale_quality_index(Scale, Main, I),
+    D is abs(I - J).
+
+%   belief_options(+Kinds, +IdKs, +PosT, +W, +B, -Options): the ends a
+%   column in belief B can reach, grouped as terms f(Fail, Dist,
+%   NeedTake, NeedPut, Pos, High, Low, Up, Down).  A group is the
+%   beliefs of one closeness Fail-Dist, within one run of consecutive
+%   positions, that B reaches with the same excess of takes over a
+%   straight walk (a 1/2 tie entered from the wrong side needs an
+%   overshoot: one take and one put more).  NeedTake and NeedPut are the
+%   fewest takes and puts of a walk from B into the group (the walk with
+%   the fewest takes to an end also has the fewest puts: their
+%   difference is the change of position), Low..High the positions of
+%   its beliefs, Pos B's position, Up the fewest puts from B to the top
+%   belief and Down the fewest takes from the top belief into the group
+%   (`inf` when there is no such walk).  Every end B reaches is in one
+%   group, and the bound of a group holds for each of its ends.
+belief_options(Kinds, IdKs, PosT, w(TakeW, PutW, TopId), B, Options) :-
+    arg(B, PosT, PB),
+    walk_into(PutW, B, [TopId], Up),
+    arg(B, TakeW, Row),
+    findall(f(F, D, NT, NP, PB, High, Low, Up, Down),
+            ( member(k(F, D), Kinds),
+              findall(P, ( member(E-k(F, D), IdKs), arg(E, PosT, P) ), Ps0),
+              sort(Ps0, Ps),
+              position_runs(Ps, Runs),
+              member(Lo-Hi, Runs),
+              findall(X-e(E, P, T),
+                      ( member(E-k(F, D), IdKs),
+                        arg(E, PosT, P),
+                        P >= Lo, P =< Hi,
+                        arg(E, Row, T),
+                        T \== inf,
+                        X is T - max(0, PB - P) ),
+                      XEs0),
+              keysort(XEs0, XEs),
+              group_pairs_by_key(XEs, Groups),
+              member(_-Es, Groups),
+              end_group(Es, PB, NT, NP, Low, High),
+              findall(E, member(e(E, _, _), Es), GroupIds),
+              walk_into(TakeW, TopId, GroupIds, Down) ),
+            Options).
+
+end_group(Es, PB, NT, NP, Low, High) :-
+    findall(T, member(e(_, _, T), Es), Ts),
+    min_list(Ts, NT),
+    findall(Q, ( member(e(_, P, T), Es), Q is T + P - PB ), Qs),
+    min_list(Qs, NP),
+    findall(P, member(e(_, P, _), Es), Ps),
+    min_list(Ps, Low),
+    max_list(Ps, High).
+
+position_runs([P|Ps], Runs) :-
+    position_runs(Ps, P, P, Runs).
+
+position_runs([], Low, High, [Low-High]).
+position_runs([P|Ps], Low, High, Runs) :-
+    (   P =:= High + 1
+    ->  position_runs(Ps, Low, P, Runs)
+    ;   Runs = [Low-High|Runs1],
+        position_runs(Ps, P, P, Runs1)
+    ).
+
+%   walk_into(+Table, +From, +Set, -Cost): the least cost in Table from
+%   belief From to a belief of Set (`inf` when none is reachable).
+walk_into(Table, From, Set, Cost) :-
+    arg(From, Table, Row),
+    foldl(row_min(Row), Set, inf, Cost).
+
+row_min(Row, I, C0, C) :-
+    arg(I, Row, C1),
+    (   C0 == inf -> C = C1
+    ;   C1 == inf -> C = C0
+    ;   C is min(C0, C1)
+    ).
+
+%   walk_table(+K, +TakeT, +PutT, +Letter, -Table): Table's argument From
+%   is a term of arity K whose argument To is the fewest Letters (takes
+%   or puts) on a walk of one column from belief From to To, `inf` when
+%   To cannot be reached: a breadth-first search with 0/1 costs from
+%   every belief.
+walk_table(K, TakeT, PutT, Letter, Table) :-
+    numlist(1, K, Ids),
+    maplist(walk_row(K, TakeT, PutT, Letter), Ids, Rows),
+    Table =.. [w|Rows].
+
+walk_row(K, TakeT, PutT, Letter, From, Row) :-
+    functor(Row, r, K),
+    walk_levels([From], 0, TakeT, PutT, Letter, Row),
+    Row =.. [r|Cs],
+    maplist(unreached, Cs).
+
+unreached(C) :-
+    (   var(C)
+    ->  C = inf
+    ;   true
+    ).
+
+walk_levels([], _, _, _, _, _) :-
+    !.
+walk_levels(Front, C, TakeT, PutT, Letter, Row) :-
+    walk_closure(Front, C, TakeT, PutT, Letter, Row, [], Next),
+    C1 is C + 1,
+    walk_levels(Next, C1, TakeT, PutT, Letter, Row).
+
+%   Every belief reached from Front by free steps gets cost C; the
+%   beliefs one costly step away are the next front.
+walk_closure([], _, _, _, _, _, Next, Next).
+walk_closure([I|Is], C, TakeT, PutT, Letter, Row, Next0, Next) :-
+    arg(I, Row, Seen),
+    (   nonvar(Seen)
+    ->  walk_closure(Is, C, TakeT, PutT, Letter, Row, Next0, Next)
+    ;   Seen = C,
+        arg(I, TakeT, T),
+        arg(I, PutT, P),
+        (   Letter == takes
+        ->  Free = [P],
+            (   T > 0 -> Next1 = [T|Next0] ; Next1 = Next0 )
+        ;   Next1 = [P|Next0],
+            (   T > 0 -> Free = [T] ; Free = [] )
+        ),
+        append(Free, Is, Is1),
+        walk_closure(Is1, C, TakeT, PutT, Letter, Row, Next1, Next)
+    ).
+
+%!  pair_context(+Context, +Goal:list(atom), ?Target, -PairContext) is det.
+%
+%   PairContext is ctx(N, Index, TakeT, PutT, Close, Codes-Base, Top,
+%   Target, ColumnOptions) for the columns' goals: Close per column;
+%   Codes: per column its goal's number times K+1, and Base the number of
+%   such codes (for the key); Target = Fail-Dist, the closeness to reach
+%   (may be bound later); ColumnOptions: per column its goal's Options.
+
+pair_context(sc(_, Index, TakeT, PutT, Top, K, Goals), Goal, Target, Ctx) :-
+    length(Goal, N),
+    length(Goals, NG),
+    Base is NG * (K + 1),
+    maplist(column_entry(Goals, K), Goal, Close, Codes, ColumnOptions),
+    Ctx = ctx(N, Index, TakeT, PutT, Close, Codes-Base, Top, Target,
+              ColumnOptions).
+
+column_entry(Goals, K, G, Close, Code, Options) :-
+    memberchk(G-g(Number, Close, Options), Goals),
+    Code is Number * (K + 1).
+
+%!  on_target(+PairContext, +Ids) is semidet.
+%
+%   The columns' closeness is the target's.
+
+on_target(Ctx, Ids) :-
+    arg(8, Ctx, Target),
+    ids_closeness(Ctx, Ids, Target).
+
+%!  ids_closeness(+PairContext, +Ids, -FailDist) is det.
+
+ids_closeness(Ctx, Ids, F-D) :-
+    arg(5, Ctx, Close),
+    add_close(Close, Ids, 0, F, 0, D).
+
+add_close([], [], F, F, D, D).
+add_close([Term|Terms], [Id|Ids], F0, F, D0, D) :-
+    arg(Id, Term, k(F1, D1)),
+    F2 is F0 + F1,
+    D2 is D0 + D1,
+    add_close(Terms, Ids, F2, F, D2, D).
+
+%!  replay_ids(+PairContext, +Plan, +Ids0, -Ids) is semidet.
+%
+%   Ids after Plan from Ids0 (fails when a move is not possible).
+
+replay_ids(_, [], Ids, Ids).
+replay_ids(Ctx, [move(X, Y)|Ms], Ids0, Ids) :-
+    moved_ids(Ctx, Ids0, X, Y, Ids1),
+    replay_ids(Ctx, Ms, Ids1, Ids).
+
+%!  moved_ids(+PairContext, +Ids, +X, +Y, -Ids1) is semidet.
+%
+%   Ids1 after move(X, Y); fails when column X cannot give.
+
+moved_ids(Ctx, Ids0, X, Y, Ids) :-
+    X =\= Y,
+    arg(3, Ctx, TakeT),
+    arg(4, Ctx, PutT),
+    nth1(X, Ids0, BX),
+    arg(BX, TakeT, TX),
+    TX > 0,
+    nth1(Y, Ids0, BY),
+    arg(BY, PutT, PY),
+    set_two(Ids0, 1, X, TX, Y, PY, Ids).
+
+set_two([], _, _, _, _, _, []).
+set_two([B|Bs], I, X, BX, Y, BY, [B1|Bs1]) :-
+    (   I =:= X
+    ->  B1 = BX
+    ;   I =:= Y
+    ->  B1 = BY
+    ;   B1 = B
+    ),
+    I1 is I + 1,
+    set_two(Bs, I1, X, BX, Y, BY, Bs1).
+
+%!  column_types(+PairContext, +Ids, -Types) is det.
+%
+%   Each column's code (goal and belief): columns of equal code are
+%   interchangeable for the distance to the target.
+
+column_types(Ctx, Ids, Types) :-
+    arg(6, Ctx, Codes-_),
+    add_codes(Codes, Ids, Types).
+
+%!  state_key(+PairContext, +Ids, -Key) is det.
+%
+%   The target's closeness and the multiset of the columns' codes, as
+%   one integer (its digits in base Base: the closeness, then the sorted
+%   codes): a key is only compared with keys of as many columns.
+
+state_key(Ctx, Ids, Key) :-
+    arg(6, Ctx, Codes-Base),
+    arg(8, Ctx, F-D),
+    add_codes(Codes, Ids, Cs),
+    msort(Cs, Sorted),
+    Key0 is F * 100000 + D + 1,
+    key_digits(Sorted, Base, Key0, Key).
+
+add_codes([], [], []).
+add_codes([C|Cs], [I|Is], [T|Ts]) :-
+    T is C + I,
+    add_codes(Cs, Is, Ts).
+
+key_digits([], _, Key, Key).
+key_digits([C|Cs], Base, K0, Key) :-
+    K1 is K0 * Base + C,
+    key_digits(Cs, Base, K1, Key).
+
+%!  within_budget(+PairContext, +Ids, +R) is semidet.
+%
+%   Some way to make the target's closeness from per-column outcomes
+%   has a bound of at most R.  The ways are tried depth first over the
+%   columns, dropping a partial one as soon as its needed takes or puts
+%   exceed R; the first way within R ends the test.
+
+within_budget(Ctx, Ids, R) :-
+    Ctx = ctx(N, _, _, _, _, _, Top, F-D, ColumnOptions),
+    column_ways(N, ColumnOptions, Ids, F-D, R, Sums, Cs),
+    sums_lower(Top, Sums, Cs, H),
+    H =< R,
+    !.
+
+%   The ways of at most R takes and R puts, pruned by closeness tables
+%   (column_options/6) from 8 columns on, by the columns' least and
+%   greatest figures (column_figures/6, cheaper to build) below.
+column_ways(N, ColumnOptions, Ids, F-D, R, Sums, Cs) :-
+    (   N >= 8
+    ->  column_options(ColumnOptions, Ids, F-D, Lists, Sufs, S),
+        outcome_way(Lists, Sufs, F, D, R, S, 0, 0, 0, 0, Sums, Cs)
+    ;   column_figures(ColumnOptions, Ids, F-D, Lists, Sufs, S),
+        figure_way(Lists, Sufs, F, D, R, S, 0, 0, 0, 0, Sums, Cs)
+    ).
+
+zero_failing(f(0, _, _, _, _, _, _, _, _)).
+
+%!  single_way(+PairContext, +Ids, -Way) is semidet.
+%
+%   When the target is the goal (closeness 0-0) and each column has
+%   only one option in which its goal test holds, there is only one way
+%   to split the target, Way = way(Options, Sums); then the bound of a
+%   situation one move away is computed from Way in constant time
+%   (child_excluded/6).
+
+single_way(Ctx, Ids, way(Cs, Sums)) :-
+    Ctx = ctx(_, _, _, _, _, _, _, 0-0, ColumnOptions),
+    single_options(ColumnOptions, Ids, Cs, f(0, 0, 0, 0, 0), Sums).
+
+single_options([], [], [], Sums, Sums).
+single_options([Os|Oss], [Id|Ids], [C|Cs], Sums0, Sums) :-
+    arg(Id, Os, Entry),
+    arg(4, Entry, C),
+    C = f(_, _, _, _, _, _, _, _, _),
+    add_option(C, Sums0, Sums1),
+    single_options(Oss, Ids, Cs, Sums1, Sums).
+
+add_option(f(_, _, NT1, NP1, P1, H1, L1, _, _), f(NT0, NP0, S0, SH0, SL0),
+           f(NT, NP, S, SH, SL)) :-
+    NT is NT0 + NT1,
+    NP is NP0 + NP1,
+    S is S0 + P1,
+    SH is SH0 + H1,
+    SL is SL0 + L1.
+
+sub_option(f(_, _, NT1, NP1, P1, H1, L1, _, _), f(NT0, NP0, S0, SH0, SL0),
+           f(NT, NP, S, SH, SL)) :-
+    NT is NT0 - NT1,
+    NP is NP0 - NP1,
+    S is S0 - P1,
+    SH is SH0 - H1,
+    SL is SL0 - L1.
+
+%!  child_excluded(+PairContext, +Way, +X, +Y, +Ids1, +R) is semidet.
+%
+%   The situation Ids1, after move(X, Y) from a situation of single way
+%   Way (single_way/3), is proven more than R moves from the target: a
+%   moved column has no option where its goal holds, or the bound of the
+%   one way is above R.  Fails when not proven (a moved column has
+%   several options: the full bound decides).
+
+child_excluded(Ctx, way(Cs, Sums0), X, Y, Ids1, R) :-
+    arg(9, Ctx, ColumnOptions),
+    arg(7, Ctx, Top),
+    nth1(X, ColumnOptions, OsX),
+    nth1(X, Ids1, IdX),
+    arg(IdX, OsX, EX),
+    arg(4, EX, CX),
+    nth1(Y, ColumnOptions, OsY),
+    nth1(Y, Ids1, IdY),
+    arg(IdY, OsY, EY),
+    arg(4, EY, CY),
+    (   ( CX == none ; CY == none )
+    ->  true
+    ;   CX \== many,
+        CY \== many,
+        nth1(X, Cs, OldX),
+        nth1(Y, Cs, OldY),
+        sub_option(OldX, Sums0, Sums1),
+        sub_option(OldY, Sums1, Sums2),
+        add_option(CX, Sums2, Sums3),
+        add_option(CY, Sums3, Sums),
+        replaced_two(Cs, 1, X, CX, Y, CY, Cs1),
+        \+ ( sums_lower(Top, Sums, Cs1, H), H =< R )
+    ).
+
+replaced_two([], _, _, _, _, _, []).
+replaced_two([C|Cs], I, X, CX, Y, CY, [C1|Cs1]) :-
+    (   I =:= X
+    ->  C1 = CX
+    ;   I =:= Y
+    ->  C1 = CY
+    ;   C1 = C
+    ),
+    I1 is I + 1,
+    replaced_two(Cs, I1, X, CX, Y, CY, Cs1).
+
+%!  state_lower(+PairContext, +Ids, -H) is det.
+%
+%   H is the least bound over all the ways, `inf` when there is none
+%   (the target cannot be reached).
+
+state_lower(Ctx, Ids, H) :-
+    Ctx = ctx(N, _, _, _, _, _, Top, F-D, ColumnOptions),
+    (   aggregate_all(min(H1),
+                      ( column_ways(N, ColumnOptions, Ids, F-D, inf, Sums, Cs),
+                        sums_lower(Top, Sums, Cs, H1),
+                        H1 \== inf
+                      ),
+                      H2)
+    ->  H0 = H2
+    ;   H0 = none
+    ),
+    (   number(H0)
+    ->  H = H0
+    ;   H = inf
+    ).
+
+%   column_options(+ColumnOptions, +Ids, +F-D, -Lists, -Sufs, -S): each
+%   column's options in its belief, the sum S of the columns' positions,
+%   and per column a table of what the columns after it can make: for
+%   each closeness Fail-Dist (up to the target's) that some choice of
+%   their options has exactly, the least takes, puts and low end
+%   positions of such a choice, as Fail-Dist-m(Takes, Puts, Low).  Fails
+%   when no choice makes the target's closeness.
+column_options(ColumnOptions, Ids, F-D, Lists, Sufs, S) :-
+    (   F =:= 0
+    ->  Which = 2                       % the goal is the target: its options
+    ;   Which = 1
+    ),
+    column_entries(ColumnOptions, Ids, Which, Lists, 0, S),
+    suffix_tables(Lists, F, D, First, Sufs),
+    memberchk(F-D-_, First).
+
+column_entries([], [], _, [], S, S).
+column_entries([Os|Oss], [Id|Ids], Which, [List|Lists], S0, S) :-
+    arg(Id, Os, Entry),
+    arg(Which, Entry, List),
+    List \== [],
+    arg(3, Entry, P),
+    S1 is S0 + P,
+    column_entries(Oss, Ids, Which, Lists, S1, S).
+
+suffix_tables([], _, _, [0-0-m(0, 0, 0)], []).
+suffix_tables([List|Lists], F, D, Here, [After|Sufs]) :-
+    suffix_tables(Lists, F, D, After, Sufs),
+    Size is (F + 1) * (D + 1),
+    functor(Cells, cells, Size),
+    combine_options(List, After, F, D, Cells),
+    Cells =.. [_|Cs],
+    filled_cells(Cs, 0, D, Here).
+
+%   Cell f * (D+1) + d + 1 holds the least figures of closeness f-d.
+combine_options([], _, _, _, _).
+combine_options([f(F1, D1, NT, NP, _, _, L, _, _)|Os], After, F, D, Cells) :-
+    combine_entries(After, F1, D1, NT, NP, L, F, D, Cells),
+    combine_options(Os, After, F, D, Cells).
+
+combine_entries([], _, _, _, _, _, _, _, _).
+combine_entries([FA-DA-m(TA, PA, LA)|As], F1, D1, NT, NP, L, F, D, Cells) :-
+    F2 is F1 + FA,
+    D2 is D1 + DA,
+    (   F2 =< F,
+        D2 =< D
+    ->  I is F2 * (D + 1) + D2 + 1,
+        T2 is NT + TA, P2 is NP + PA, L2 is L + LA,
+        arg(I, Cells, Cell),
+        (   var(Cell)
+        ->  setarg(I, Cells, m(T2, P2, L2))
+        ;   Cell = m(T0, P0, L0),
+            T is min(T0, T2), P is min(P0, P2), L3 is min(L0, L2),
+            setarg(I, Cells, m(T, P, L3))
+        )
+    ;   true
+    ),
+    combine_entries(As, F1, D1, NT, NP, L, F, D, Cells).
+
+filled_cells([], _, _, []).
+filled_cells([C|Cs], I, D, Here) :-
+    I1 is I + 1,
+    (   var(C)
+    ->  filled_cells(Cs, I1, D, Here)
+    ;   F is I // (D + 1),
+        DD is I mod (D + 1),
+        Here = [F-DD-C|Here1],
+        filled_cells(Cs, I1, D, Here1)
+    ).
+
+%   column_figures(+ColumnOptions, +Ids, +F-D, -Lists, -Sufs, -S): as
+%   column_options/6, with per column the least (and greatest) figures
+%   of the columns after it, s(MinF, MaxF, MinD, MaxD, MinTakes, MinPuts,
+%   MinLow), instead of a table.
+column_figures(ColumnOptions, Ids, F-_, Lists, Sufs, S) :-
+    (   F =:= 0
+    ->  Which = 2, Own = 6
+    ;   Which = 1, Own = 5
+    ),
+    figure_entries(ColumnOptions, Ids, Which, Own, Lists, Owns, 0, S),
+    suffix_figures(Owns, _, Sufs).
+
+figure_entries([], [], _, _, [], [], S, S).
+figure_entries([Os|Oss], [Id|Ids], Which, OwnArg, [List|Lists], [Own|Owns],
+               S0, S) :-
+    arg(Id, Os, Entry),
+    arg(Which, Entry, List),
+    List \== [],
+    arg(OwnArg, Entry, Own),
+    arg(3, Entry, P),
+    S1 is S0 + P,
+    figure_entries(Oss, Ids, Which, OwnArg, Lists, Owns, S1, S).
+
+suffix_figures([], s(0, 0, 0, 0, 0, 0, 0), []).
+suffix_figures([Own|Owns], Here, [After|Sufs]) :-
+    suffix_figures(Owns, After, Sufs),
+    Own = s(F0, F1, D0, D1, T0, P0, L0),
+    After = s(AF0, AF1, AD0, AD1, AT0, AP0, AL0),
+    HF0 is AF0 + F0, HF1 is AF1 + F1,
+    HD0 is AD0 + D0, HD1 is AD1 + D1,
+    HT0 is AT0 + T0, HP0 is AP0 + P0, HL0 is AL0 + L0,
+    Here = s(HF0, HF1, HD0, HD1, HT0, HP0, HL0).
+
+option_figures(f(F, D, NT, NP, _, _, L, _, _), s(F0, F1, D0, D1, T0, P0, L0),
+               s(F2, F3, D2, D3, T2, P2, L2)) :-
+    F2 is min(F0, F), F3 is max(F1, F),
+    D2 is min(D0, D), D3 is max(D1, D),
+    T2 is min(T0, NT), P2 is min(P0, NP), L2 is min(L0, L).
+
+figure_way([], [], 0, 0, _, S, NT, NP, SH, SL, f(NT, NP, S, SH, SL), []).
+figure_way([List|Lists], [s(AF0, AF1, AD0, AD1, AT0, AP0, AL0)|Sufs], F0, D0,
+           R, S, NT0, NP0, SH0, SL0, Sums, [C|Cs]) :-
+    member(C, List),
+    C = f(F1, D1, NT1, NP1, _, H1, L1, _, _),
+    F is F0 - F1,
+    F >= AF0, F =< AF1,
+    D is D0 - D1,
+    D >= AD0, D =< AD1,
+    NT is NT0 + NT1,
+    NT + AT0 =< R,
+    NP is NP0 + NP1,
+    NP + AP0 =< R,
+    SL is SL0 + L1,
+    SL + AL0 =< S,
+    SH is SH0 + H1,
+    figure_way(Lists, Sufs, F, D, R, S, NT, NP, SH, SL, Sums, Cs).
+
+%   The ways, depth first over the columns: a partial way is dropped as
+%   soon as the columns after it cannot make exactly the closeness left,
+%   or its takes or puts with the least of those after it (for that
+%   closeness) exceed R, or its lowest end positions with the least
+%   after it exceed S.
+outcome_way([], [], 0, 0, _, S, NT, NP, SH, SL, f(NT, NP, S, SH, SL), []).
+outcome_way([List|Lists], [After|Sufs], F0, D0, R, S, NT0, NP0, SH0, SL0, Sums,
+            [C|Cs]) :-
+    member(C, List),
+    C = f(F1, D1, NT1, NP1, _, H1, L1, _, _),
+    F is F0 - F1,
+    F >= 0,
+    D is D0 - D1,
+    D >= 0,
+    memberchk(F-D-m(AT0, AP0, AL0), After),
+    NT is NT0 + NT1,
+    NT + AT0 =< R,
+    NP is NP0 + NP1,
+    NP + AP0 =< R,
+    SL is SL0 + L1,
+    SL + AL0 =< S,
+    SH is SH0 + H1,
+    outcome_way(Lists, Sufs, F, D, R, S, NT, NP, SH, SL, Sums, Cs).
+
+sums_lower(Top, f(NT, NP, S, SH, SL), Cs, H) :-
+    S >= SL,
+    E is S - SH,
+    (   E =< 0
+    ->  H is max(NT, NP)
+    ;   foldl(absorber_lower(Top, NT, NP, S, SH, E), Cs, inf, H)
+    ).
+
+absorber_lower(Top, NT, NP, S, SH, E, f(_, _, NTX, NPX, PX, HX, _, Up, Down),
+               H0, H) :-
+    (   ( Up == inf ; Down == inf )
+    ->  H = H0
+    ;   Others is max(NT - NTX, S - PX - (SH - HX) + Top - HX),
+        Takes is Others + max(NTX, Down),
+        Puts is NP - NPX + Up + E,
+        H1 is max(Takes, Puts),
+        (   H0 == inf
+        ->  H = H1
+        ;   H is min(H0, H1)
+        )
+    ).
