@@ -124,8 +124,13 @@ cli_run(Argv, Status, Out, Err, Seconds) :-
 %   cli_case(+Argv, :OkCheck, -Outcome): ok, or bad(Why, Argv, Err).
 %   Status 0 and 1 need a stderr without errors (and OkCheck on stdout
 %   for 0); status 2 exactly one clean ERROR line.
-:- meta_predicate cli_case(+, 1, -).
+:- meta_predicate cli_case(+, 1, -), cli_case(+, 1, -, -, -).
 cli_case(Argv, OkCheck, Outcome) :-
+    cli_case(Argv, OkCheck, Outcome, _, _).
+
+%   cli_case(+Argv, :OkCheck, -Outcome, -Status, -Err): the same, and the
+%   run's status and error output.
+cli_case(Argv, OkCheck, Outcome, Status, Err) :-
     (   nb_current(fuzz_input, Input0)
     ->  true
     ;   Input0 = ""
@@ -1178,9 +1183,8 @@ test(fuzz_endless_declarations) :-
                                 close(Out)),
              %  --offline: the whole-program search enumerates every action
              %  (online, pi(A, A) just does the first one, b(1))
-             cli_case([run, File, '--offline'], any_output, Outcome),
+             cli_case([run, File, '--offline'], any_output, Outcome, Status, Err),
              assertion(Outcome == ok),
-             cli_run([run, File, '--offline'], Status, _, Err, _),
              assertion(Status == 2),
              %  "never ends": the search's own step bound (qgolog_golog_search)
              %  may stop it first; "maybe infinitely many": the bound on

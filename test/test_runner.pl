@@ -60,6 +60,24 @@ test(full_tier, Status-Last == 0-"1 passed, 0 failed") :-
     runner(['--full', 'test/fixtures/runner_tier'], Status, Lines),
     last(Lines, Last).
 
+%   Two files run in two child processes: the counts are the sum of both,
+%   and the tier reaches the children.
+test(two_processes_sum_the_counts, Status-Last == 1-"3 passed, 7 failed") :-
+    runner(['--jobs', '2', 'test/fixtures/runner_cases', 'test/fixtures/runner_tier'],
+           Status, Lines),
+    last(Lines, Last).
+
+test(two_processes_full_tier, Status-Last == 1-"4 passed, 6 failed") :-
+    runner(['--full', '--jobs', '2', 'test/fixtures/runner_cases',
+            'test/fixtures/runner_tier'],
+           Status, Lines),
+    last(Lines, Last).
+
+test(one_process_same_counts, Status-Last == 1-"3 passed, 7 failed") :-
+    runner(['--jobs', '1', 'test/fixtures/runner_cases', 'test/fixtures/runner_tier'],
+           Status, Lines),
+    last(Lines, Last).
+
 test(tier_of_a_file_loaded_alone, T == quick) :-
     (   current_prolog_flag(qgolog_test_tier, full)
     ->  T = quick               % under --full there is nothing to check
