@@ -2,7 +2,8 @@
           [ belief_table/4,             % +Scale, +Goals, +Beliefs, -Table
             belief_closure/4,           % +Beliefs, +Scale, +Seen0, -Seen
             table_move/4,               % +Table, +Move, +Beliefs0, -Beliefs
-            table_closeness/5           % +Table, +Goals, +Beliefs, +Moves, -Key
+            table_closeness/5,          % +Table, +Goals, +Beliefs, +Moves, -Key
+            list_two_replaced/6         % +List0, +X, +EX, +Y, +EY, -List
           ]).
 
 /** <module> The beliefs a column can reach, tabulated
@@ -93,7 +94,16 @@ table_move(table(Trans, _), move(X, Y), Bs0, Bs) :-
     BX1 \== none,
     nth1(Y, Bs0, BY),
     get_assoc(BY, Trans, t(_, BY1)),
-    set_two(Bs0, 1, X, BX1, Y, BY1, Bs).
+    list_two_replaced(Bs0, X, BX1, Y, BY1, Bs).
+
+%!  list_two_replaced(+List0:list, +X:integer, +EX, +Y:integer, +EY,
+%!                    -List:list) is det.
+%
+%   List is List0 with its X-th element (from 1) replaced by EX and its
+%   Y-th by EY (X and Y different): the columns of a move.
+
+list_two_replaced(List0, X, EX, Y, EY, List) :-
+    set_two(List0, 1, X, EX, Y, EY, List).
 
 set_two([], _, _, _, _, _, []).
 set_two([B|Bs], I, X, BX, Y, BY, [B1|Bs1]) :-

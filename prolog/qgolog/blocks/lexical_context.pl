@@ -333,18 +333,7 @@ moved_ids(Ctx, Ids0, X, Y, Ids) :-
     TX > 0,
     nth1(Y, Ids0, BY),
     arg(BY, PutT, PY),
-    set_two(Ids0, 1, X, TX, Y, PY, Ids).
-
-set_two([], _, _, _, _, _, []).
-set_two([B|Bs], I, X, BX, Y, BY, [B1|Bs1]) :-
-    (   I =:= X
-    ->  B1 = BX
-    ;   I =:= Y
-    ->  B1 = BY
-    ;   B1 = B
-    ),
-    I1 is I + 1,
-    set_two(Bs, I1, X, BX, Y, BY, Bs1).
+    list_two_replaced(Ids0, X, TX, Y, PY, Ids).
 
 %!  column_types(+PairContext, +Ids, -Types) is det.
 %
@@ -471,20 +460,9 @@ child_excluded(Ctx, way(Cs, Sums0), X, Y, Ids1, R) :-
         sub_option(OldY, Sums1, Sums2),
         add_option(CX, Sums2, Sums3),
         add_option(CY, Sums3, Sums),
-        replaced_two(Cs, 1, X, CX, Y, CY, Cs1),
+        list_two_replaced(Cs, X, CX, Y, CY, Cs1),
         \+ ( sums_lower(Top, Sums, Cs1, H), H =< R )
     ).
-
-replaced_two([], _, _, _, _, _, []).
-replaced_two([C|Cs], I, X, CX, Y, CY, [C1|Cs1]) :-
-    (   I =:= X
-    ->  C1 = CX
-    ;   I =:= Y
-    ->  C1 = CY
-    ;   C1 = C
-    ),
-    I1 is I + 1,
-    replaced_two(Cs, I1, X, CX, Y, CY, Cs1).
 
 %!  state_lower(+PairContext, +Ids, -H) is det.
 %

@@ -118,7 +118,7 @@ naming the limit and the reason.
 :- use_module(library(qgolog/qbelief/scale)).
 :- use_module(library(qgolog/qbelief/paper)).
 :- use_module(library(qgolog/blocks/belief_table)).
-:- use_module(library(qgolog/blocks/words)).
+:- use_module(library(qgolog/blocks/words), [words_plan/5]).
 :- use_module(library(qgolog/blocks/plan_bound)).
 :- use_module(library(qgolog/blocks/optimal_types)).
 

@@ -77,7 +77,7 @@ are covered, and every covered one equals brute force.
 :- use_module(library(qgolog/qbelief/paper)).
 :- use_module(library(qgolog/blocks/belief_table)).
 :- use_module(library(qgolog/blocks/plan_bound), [belief_distances/5]).
-:- use_module(library(qgolog/blocks/words), [johnson_makespan/2]).
+:- use_module(library(qgolog/blocks/words), [johnson_makespan/2, take_chain/3, put_chain/3]).
 :- use_module(library(qgolog/blocks/optimal_knapsack)).
 
 %!  types_plan(+Scale, +Observed:list(atom), +Goal:list(atom),
@@ -182,24 +182,6 @@ end_word(chains(Trans, B0, Down, Up), B, T, P, Shape) :-
         Shape = pt
     ),
     !.
-
-%   The beliefs after 1, 2, ... takes while takes are possible.
-take_chain(Trans, B0, Bs) :-
-    get_assoc(B0, Trans, t(B1, _)),
-    (   B1 == none
-    ->  Bs = []
-    ;   Bs = [B1|Bs1],
-        take_chain(Trans, B1, Bs1)
-    ).
-
-%   The beliefs after 1, 2, ... puts until the top (no absorbed put).
-put_chain(Trans, B0, Bs) :-
-    get_assoc(B0, Trans, t(_, B1)),
-    (   B1 == B0
-    ->  Bs = []
-    ;   Bs = [B1|Bs1],
-        put_chain(Trans, B1, Bs1)
-    ).
 
 %   ---------------------------------------------------------------
 %   The knapsack over types

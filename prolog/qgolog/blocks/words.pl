@@ -1,6 +1,8 @@
 :- module(qgolog_blocks_words,
           [ words_plan/5,               % +Scale, +Observed, +Goal, -Plan, -Key
-            johnson_makespan/2          % +Jobs, -Makespan
+            johnson_makespan/2,         % +Jobs, -Makespan
+            take_chain/3,               % +Transitions, +Belief, -Beliefs
+            put_chain/3                 % +Transitions, +Belief, -Beliefs
           ]).
 
 /** <module> Closest situations from per-column words (paper model)
@@ -131,7 +133,11 @@ column_option(Trans, Close, G, B0, o(F, D, T, P, Abs, Shape)) :-
     ),
     get_assoc(G-B, Close, c(F, D)).
 
-%   The beliefs after 1, 2, ... takes while takes are possible.
+%!  take_chain(+Transitions, +Belief, -Beliefs:list) is det.
+%
+%   Beliefs are the beliefs after 1, 2, ... takes from Belief while takes
+%   are possible; Transitions is an assoc Belief-t(AfterTake, AfterPut)
+%   (AfterTake `none` where no take is possible).
 take_chain(Trans, B0, Bs) :-
     get_assoc(B0, Trans, t(B1, _)),
     (   B1 == none
@@ -140,7 +146,10 @@ take_chain(Trans, B0, Bs) :-
         take_chain(Trans, B1, Bs1)
     ).
 
-%   The beliefs after 1, 2, ... puts until the top (no absorbed put).
+%!  put_chain(+Transitions, +Belief, -Beliefs:list) is det.
+%
+%   Beliefs are the beliefs after 1, 2, ... puts from Belief until the
+%   top (no absorbed put).
 put_chain(Trans, B0, Bs) :-
     get_assoc(B0, Trans, t(_, B1)),
     (   B1 == B0

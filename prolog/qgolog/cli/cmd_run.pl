@@ -343,17 +343,7 @@ line_term(What, File, Line0, Items, N0, N) :-
 
 json_pair(F-V, Key-J) :-
     format(atom(Key), "~q", [F]),
-    json_value(V, J).
-
-json_value(V, J) :-
-    (   rational(V), \+ integer(V)
-    ->  J is float(V)
-    ;   number(V)
-    ->  J = V
-    ;   atom(V)
-    ->  J = V
-    ;   format(string(J), "~q", [V])
-    ).
+    fluent_value_json(V, J).
 
 prolog:message(error(qgolog(no_procedure(Text)), _)) -->
     [ 'The domain has no procedure ~w.'-[Text] ].

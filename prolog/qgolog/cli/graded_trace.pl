@@ -1,7 +1,8 @@
 :- module(qgolog_cli_graded_trace,
           [ trace_steps/3,              % +Domain, +Events, -Steps
             trace_text/3,               % +Domain, +Steps, +Stream
-            trace_json/3                % +Domain, +Steps, -List
+            trace_json/3,               % +Domain, +Steps, -List
+            fluent_value_json/2         % +Value, -Json
           ]).
 
 /** <module> qgolog run --trace: the beliefs after every step of a run
@@ -296,6 +297,14 @@ figures_json(distribution(Dist), D0, D) :-
     D = D0.put(distribution, JD).
 
 json_number(V, J) :-
+    fluent_value_json(V, J).
+
+%!  fluent_value_json(+Value, -Json) is det.
+%
+%   Json is a fluent's value as JSON: a rational as a float, a number or
+%   atom as it is, any other term as its quoted text.
+
+fluent_value_json(V, J) :-
     (   rational(V), \+ integer(V)
     ->  J is float(V)
     ;   number(V)
