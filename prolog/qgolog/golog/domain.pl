@@ -807,7 +807,7 @@ initial_values(M) :-
     M:'$golog_fluents'(Fluents),
     maplist(initial_value(M), Fluents, Vs),
     unknown_value(U),
-    forall(( nth1(I, Fluents, F, Vs, V),
+    forall(( pair_nth1(I, Fluents, F, Vs, V),
              (   V == U
              ;   forgettable(M, F)
              )
@@ -824,9 +824,9 @@ initial_values(M) :-
                   ground(F-V),
                   \+ '$golog_fluent'(F, _))).
 
-%   nth1(?I, +Xs, ?X, +Ys, ?Y): X and Y are the I-th elements of the
+%   pair_nth1(?I, +Xs, ?X, +Ys, ?Y): X and Y are the I-th elements of the
 %   lists Xs and Ys of one length (in one walk, not one walk per I).
-nth1(I, Xs, X, Ys, Y) :-
+pair_nth1(I, Xs, X, Ys, Y) :-
     nth1_pair(Xs, Ys, 1, I, X, Y).
 
 nth1_pair([X0|Xs], [Y0|Ys], I0, I, X, Y) :-
