@@ -305,12 +305,9 @@ symmetric_plans(Planner, _, _, _, _, Planner).
 %   other columns.  The figures are exactly those of pairwise_counts/6.
 multiset_counts(Setting, Progress, Acc, optimal(Scale)) :-
     Scale = Setting.scale,
-    Names = Setting.qualities,
     Columns = Setting.columns,
     Jobs = Setting.jobs,
-    findall(O-G, ( member(O, Names), member(G, Names) ), Types0),
-    msort(Types0, Types),
-    findall(Key, type_multiset(Columns, Types, Key), Keys),
+    setting_multisets(Setting, Keys),
     length(Keys, NK),
     progress_line(Progress,
                   "planning and counting ~D distinct column multisets (one plan each)",
@@ -324,6 +321,14 @@ multiset_counts(Setting, Progress, Acc, optimal(Scale)) :-
                          progress_clear(Progress) )),
     empty_acc(Columns, Acc0),
     foldl(acc_sum, Accs, Acc0, Acc).
+
+%   setting_multisets(+Setting, -Keys): every multiset of (observed,
+%   goal) column types of the setting, in standard order.
+setting_multisets(Setting, Keys) :-
+    Names = Setting.qualities,
+    findall(O-G, ( member(O, Names), member(G, Names) ), Types0),
+    msort(Types0, Types),
+    findall(Key, type_multiset(Setting.columns, Types, Key), Keys).
 
 %   type_multiset(+K, +Types, -Key): Key is a sorted list of K elements
 %   of Types (with repetition); all of them on backtracking, in order.
@@ -409,12 +414,9 @@ add_weighted(Count, W, S0, S) :-
 %   pair is one arrangement of exactly one multiset, so the figures are
 %   exactly those of pairwise_counts/6.
 lexical_class_counts(Setting, search(Scale, Context), Progress, Acc) :-
-    Names = Setting.qualities,
     Columns = Setting.columns,
     Jobs = Setting.jobs,
-    findall(O-G, ( member(O, Names), member(G, Names) ), Types0),
-    msort(Types0, Types),
-    findall(Key, type_multiset(Columns, Types, Key), Keys),
+    setting_multisets(Setting, Keys),
     length(Keys, NK),
     progress_line(Progress,
                   "planning ~D column multisets, every arrangement (lexical-first)",
