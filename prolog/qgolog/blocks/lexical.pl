@@ -113,28 +113,13 @@ lexical_plan(Scale, Observed, Goal, Plan, Reached, Stats) :-
     lexical_plan_in(SC, Observed, Goal, Plan, Reached, Stats).
 
 check_input(Scale, Observed, Goal) :-
-    must_be(dict, Scale),
-    must_be(list(atom), Observed),
-    must_be(list(atom), Goal),
+    scenario_columns_check(Scale, Observed, Goal),
     length(Observed, N),
-    length(Goal, NG),
-    (   N =:= NG
-    ->  true
-    ;   throw(error(qgolog(column_count_mismatch(N, NG)), _))
-    ),
     max_columns(Max),
     (   N =< Max
     ->  true
     ;   throw(error(qgolog(lexical_too_many_columns(N, Max)), _))
-    ),
-    scale_quality_names(Scale, Names),
-    append(Observed, Goal, All),
-    sort(All, Used),
-    forall(member(Q, Used),
-           (   memberchk(Q, Names)
-           ->  true
-           ;   throw(error(qgolog(unknown_quality(Q, Names)), _))
-           )).
+    ).
 
 %   The most columns the lexical search plans: it tries the moves
 %   between every two columns at each step, and its bound splits the

@@ -1,7 +1,8 @@
 :- module(qgolog_blocks_optimal,
           [ optimal_plan/5,             % +Scale, +Observed, +Goal, -Plan, -Reached
             optimal_plan/6,             % +Scale, +Observed, +Goal, -Plan, -Reached, -Method
-            closeness_lower_bound/4     % +Scale, +Observed, +Goal, -Bound
+            closeness_lower_bound/4,    % +Scale, +Observed, +Goal, -Bound
+            scenario_columns_check/3    % +Scale, +Observed, +Goal
           ]).
 
 /** <module> Optimal planner for the moving-blocks domain (paper model)
@@ -159,6 +160,18 @@ optimal_plan(Scale, Observed, Goal, Plan, Reached, Method) :-
     Method = Method0.
 
 check_input(Scale, Observed, Goal) :-
+    scenario_columns_check(Scale, Observed, Goal),
+    scale_granularity(Scale, _).
+
+%!  scenario_columns_check(+Scale, +Observed:list, +Goal:list) is det.
+%
+%   Observed and Goal are lists of qualities of Scale, one per column.
+%
+%   @error qgolog(column_count_mismatch(NObserved, NGoal)) if the lists
+%   differ in length; qgolog(unknown_quality(Q, Names)) for a quality
+%   not on Scale; a type error if they are not lists of atoms.
+
+scenario_columns_check(Scale, Observed, Goal) :-
     must_be(dict, Scale),
     must_be(list(atom), Observed),
     must_be(list(atom), Goal),
@@ -168,7 +181,6 @@ check_input(Scale, Observed, Goal) :-
     ->  true
     ;   throw(error(qgolog(column_count_mismatch(NO, NG)), _))
     ),
-    scale_granularity(Scale, _),
     scale_quality_names(Scale, Names),
     append(Observed, Goal, All),
     sort(All, Used),
