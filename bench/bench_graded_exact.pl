@@ -25,6 +25,7 @@
 :- use_module(library(qgolog/golog/progress)).
 :- use_module(library(qgolog/qbelief/graded)).
 :- use_module(library(qgolog/qbelief/graded_sim)).
+:- use_module(sensed_domain).
 
 models([paper, interval, probability]).
 
@@ -41,7 +42,7 @@ main :-
     forall(member(M, Models), online_row(M, Tank)).
 
 load_row(M, N, Q) :-
-    domain_clauses(N, Q, Clauses),
+    sensed_domain_clauses(N, Q, Clauses),
     statistics(cputime, T0),
     with_graded_model(M, domain_from_clauses(bench_graded_exact, Clauses, D)),
     statistics(cputime, T1),
@@ -53,25 +54,6 @@ load_row(M, N, Q) :-
     Load is T1 - T0,
     Sense is Time.cpu * 1000 / 100,
     format("| ~w | ~w | ~w | ~3f | ~3f |~n", [M, N, Q, Load, Sense]).
-
-domain_clauses(N, Q, Clauses) :-
-    Top is Q - 1,
-    findall(q(Name, Low, High),
-            ( between(0, Top, K),
-              format(atom(Name), "q~w", [K]),
-              ( K =:= 0 -> Low = 0, High = 0 ; Low is 4*(K-1) + 1, High is 4*K ) ),
-            Scale),
-    Clauses = [ (c(I) :- between(1, N, I)),
-                (prim_action(put(I)) :- c(I)),
-                (prim_action(look(I)) :- c(I)),
-                (graded(h(I), scale(Scale)) :- c(I)),
-                graded_effect(put(I), h(I), +1),
-                graded_senses(look(I), h(I), noise(0.1)),
-                (graded_initially(h(I), q0) :- c(I)),
-                poss(put(_), true),
-                poss(look(_), true),
-                proc(main, [put(1), look(1)])
-              ].
 
 online_row(M, File) :-
     Runs = 50,
