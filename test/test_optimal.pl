@@ -25,6 +25,7 @@
 :- use_module(library(yall)).
 :- use_module(library(aggregate)).
 :- use_module(tier).
+:- use_module(closeness_oracle).
 
 %   seeds(+From, +Quick, +Full, -To): the last seed of a range starting
 %   at From, in this tier.
@@ -52,26 +53,11 @@ replay_move(Scale, N, move(X,Y), A0, A) :-
     put_assoc(X, A0, BX1, A1),
     put_assoc(Y, A1, BY1, A).
 
-%   closeness(+Scale, +Goal, +Beliefs, -Failing-Distance)
-closeness(Scale, Goal, Bs, Failing-Dist) :-
-    scale_quality_names(Scale, Names),
-    foldl(column_closeness(Scale, Names), Goal, Bs, 0-0, Failing-Dist).
-
-column_closeness(Scale, Names, G, B, F0-D0, F-D) :-
-    (   goal_holds(Scale, B, G)
-    ->  F = F0
-    ;   F is F0 + 1
-    ),
-    B = pb(_, Main),
-    nth0(IM, Names, Main), !,
-    nth0(IG, Names, G), !,
-    D is D0 + abs(IM - IG).
-
 %   plan_outcome(+Scale, +Observed, +Goal, +Plan, -Outcome)
 plan_outcome(Scale, Observed, Goal, Plan, Outcome) :-
     maplist(observed_belief(Scale), Observed, Bs0),
     (   replay(Scale, Bs0, Plan, Bs)
-    ->  closeness(Scale, Goal, Bs, Close),
+    ->  beliefs_closeness(Scale, Goal, Bs, Close),
         length(Plan, N),
         Outcome = outcome(N, Close)
     ;   Outcome = invalid

@@ -20,6 +20,7 @@
 :- use_module(library(yall)).
 :- use_module(library(qgolog/experiments/setting)).
 :- use_module(library(qgolog/experiments/success)).
+:- use_module(closeness_oracle).
 :- use_module(cli_capture).
 :- use_module(tier).
 
@@ -90,20 +91,6 @@ permutation_case(N, Seed, Scale, Observed, Goal) :-
     maplist([C]>>random_between(0, 12, C), Counts),
     maplist(count_quality(Scale), Counts, Observed),
     random_permutation(Observed, Goal).
-
-closeness(Scale, Beliefs, Goal, F-D) :-
-    scale_quality_names(Scale, Names),
-    foldl(column_closeness(Scale, Names), Beliefs, Goal, 0-0, F-D).
-
-column_closeness(Scale, Names, B, G, F0-D0, F-D) :-
-    (   goal_holds(Scale, B, G)
-    ->  F = F0
-    ;   F is F0 + 1
-    ),
-    B = pb(_, Main),
-    nth0(IM, Names, Main), !,
-    nth0(IG, Names, G), !,
-    D is D0 + abs(IM - IG).
 
 %   scale_size(+Quick, +Full, -Size): the sizes of a test in this tier.
 scale_size(Quick, Full, Size) :-
@@ -213,7 +200,7 @@ test(closest_small_to_large_many_columns, [forall(scale_size([65, 3000], [65, 30
     D is 3 * U - S,
     L is 7 * K,
     replay(Scale, Observed, Plan, Beliefs),
-    closeness(Scale, Beliefs, Goal, F1-D1),
+    beliefs_closeness(Scale, Goal, Beliefs, F1-D1),
     length(Plan, L1),
     assertion(F1-D1-L1 == U-D-L).
 
@@ -231,7 +218,7 @@ test(closest_one_higher_many_columns, [forall(scale_size([2000-1], [2000-1, 2000
     types_lower_bound(Scale, Observed, Goal, Bound),
     assertion(Key == Bound),
     replay(Scale, Observed, Plan, Beliefs),
-    closeness(Scale, Beliefs, Goal, F-D),
+    beliefs_closeness(Scale, Goal, Beliefs, F-D),
     length(Plan, L),
     assertion(k(F, D, L) == Key).
 
