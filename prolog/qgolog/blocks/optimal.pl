@@ -122,6 +122,7 @@ naming the limit and the reason.
 :- use_module(library(qgolog/blocks/words), [words_plan/5]).
 :- use_module(library(qgolog/blocks/plan_bound)).
 :- use_module(library(qgolog/blocks/optimal_types)).
+:- use_module(library(qgolog/blocks/optimal_destroy)).
 
 :- multifile prolog:message//1.
 
@@ -214,8 +215,13 @@ optimal_plan_(Scale, Observed, Goal, Plan, Reached, Method) :-
         ;   reduced_search(Scale, Observed, Goal, Plan, Reached),
             Method = search
         )
-    ;   types_plan(Scale, Observed, Goal, Plan0, Key)
-    ->  Plan = Plan0, Method = types,
+    ;   column_types(Scale, Observed, Goal, Types),
+        (   types_plan_of_types(Scale, Types, Plan0, Key)
+        ->  Method0 = types
+        ;   destroy_plan_of_types(Scale, Observed, Goal, Types, Plan0, Key)
+        ->  Method0 = destroying
+        )
+    ->  Plan = Plan0, Method = Method0,
         key_reached(Key, Reached)
     ;   length(Cols, N),
         words_column_limit(MaxWords),

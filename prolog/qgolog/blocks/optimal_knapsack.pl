@@ -1,5 +1,7 @@
 :- module(qgolog_blocks_optimal_knapsack,
-          [ knapsack/6                  % +Mode, +Groups, +Budget, +Target, -Cost, -Counts
+          [ knapsack/6,                 % +Mode, +Groups, +Budget, +Target, -Cost, -Counts
+            knapsack_window/5,          % +Groups, +Lo, +Hi, +Target, -Result
+            knapsack_window_lp/4        % +Groups, +Lo, +Hi, -Bound
           ]).
 
 /** <module> A multiple-choice knapsack over column types, exactly
@@ -74,12 +76,7 @@ knapsack(Mode, Groups, Budget, Target, Cost, Counts) :-
         ;   GMax is Target - CR + Lambda * Slack
         ),
         GMax >= 0,
-        deviation_items(Groups, R, Lambda, GMax, Items, M),
-        DMax is 4 * max(M, 1),
-        Window is max(DMax * max(M, 1), Slack + DMax),
-        list_to_assoc([0-v(0, 0, [])], S0),
-        foldl(group_deviations(Lambda, GMax, Window, DMax), Items, S0, States),
-        assoc_to_list(States, Final),
+        deviation_states(Groups, R, Lambda, Slack, GMax, Final),
         (   Mode == le
         ->  findall(V-Devs, ( member(K-v(V, _, Devs), Final), K =< Slack ),
                     Cands)
@@ -91,6 +88,144 @@ knapsack(Mode, Groups, Budget, Target, Cost, Counts) :-
         Cost is CR + Best,
         apply_deviations(Devs, R, Counts)
     ).
+
+%   deviation_states(+Groups, +R, +Lambda, +Slack, +GMax, -Final): the
+%   search over deviations from R of the proof above, Final a list
+%   SumOfDeltas-v(CostChange, GammaSum, Devs), the least cost change per
+%   sum of deltas.
+deviation_states(Groups, R, Lambda, Slack, GMax, Final) :-
+    deviation_items(Groups, R, Lambda, GMax, Items, M),
+    DMax is 4 * max(M, 1),
+    Window is max(DMax * max(M, 1), Slack + DMax),
+    list_to_assoc([0-v(0, 0, [])], S0),
+    foldl(group_deviations(Lambda, GMax, Window, DMax), Items, S0, States),
+    assoc_to_list(States, Final).
+
+%!  knapsack_window(+Groups:list, +Lo:integer, +Hi:integer, +Target,
+%!                  -Result) is det.
+%
+%   As knapsack/6, with the sum of weights in Lo..Hi (a window, not only
+%   a budget), and only choices of cost =< Target counted (Target =
+%   `none`: any cost).  Result is found(Cost, Counts) for the least cost
+%   (proven, as below), `none` when no choice in the window costs =<
+%   Target (proven), or `unknown` when the proof does not apply.
+%
+%   The LP of the budget Hi first (knapsack/6).  If every hull step fits
+%   (Lambda = 0), R is the unconstrained optimum: the answer when its
+%   weight is >= Lo; otherwise the weights are mirrored (W' = the type's
+%   largest weight - W, so that the window becomes Total - Hi ..
+%   Total - Lo) and the mirrored problem is solved, whose LP then stops
+%   inside its budget.  With Lambda > 0 the proof of knapsack/6 carries
+%   over: if R (weight Hi - Slack) lies in the window, an optimum Z has
+%   C(Z) =< C(R), so its deviations have sum delta in 0..Slack and the
+%   same counts and Gamma limit (Lambda Slack) hold; if R lies below Lo,
+%   sum delta lies in Lo - weight(R)..Slack, again positive and < M,
+%   and a Target gives the Gamma limit Target - C(R) + Lambda Slack
+%   (without a Target the answer is `unknown`).  The states are then
+%   filtered to the window.
+knapsack_window(Groups, Lo, Hi, Target, Result) :-
+    (   Hi < 0
+    ->  Result = none
+    ;   window_result(Groups, max(Lo, 0), Hi, Target, mirror, Result0)
+    ->  Result = Result0
+    ;   Result = unknown
+    ).
+
+window_result(Groups, Lo0, Hi, Target, Mirror, Result) :-
+    Lo is Lo0,
+    maplist(group_hull, Groups, Hulls),
+    lp_rounded(Hulls, Hi, R, Lambda, Slack),
+    SumR is Hi - Slack,
+    foldl(placement_cost(Groups), R, 0, CR),
+    (   Lo > Hi
+    ->  Result = none
+    ;   Lambda =:= 0
+    ->  (   SumR >= Lo
+        ->  (   within_target(Target, CR)
+            ->  Result = found(CR, R)
+            ;   Result = none
+            )
+        ;   Mirror == mirror,
+            foldl(mirrored_group, Groups, Groups1, 0, Total),
+            Lo1 is Total - Hi,
+            Hi1 is Total - Lo,
+            window_result(Groups1, Lo1, Hi1, Target, no, Result)
+        )
+    ;   (   SumR >= Lo
+        ->  G1 is Lambda * Slack,
+            (   Target == none
+            ->  GMax = G1
+            ;   GMax is min(G1, Target - CR + Lambda * Slack)
+            )
+        ;   Target \== none,
+            GMax is Target - CR + Lambda * Slack
+        ),
+        (   GMax < 0
+        ->  Result = none
+        ;   deviation_states(Groups, R, Lambda, Slack, GMax, Final),
+            KLo is Lo - SumR,
+            findall(V-Devs,
+                    ( member(K-v(V, _, Devs), Final),
+                      K =< Slack,
+                      K >= KLo,
+                      Cost is CR + V,
+                      within_target(Target, Cost) ),
+                    Cands),
+            (   Cands == []
+            ->  Result = none
+            ;   keysort(Cands, [Best-Devs|_]),
+                Cost is CR + Best,
+                apply_deviations(Devs, R, Counts),
+                Result = found(Cost, Counts)
+            )
+        )
+    ).
+
+%!  knapsack_window_lp(+Groups:list, +Lo:integer, +Hi:integer,
+%!                     -Bound) is det.
+%
+%   Bound is a lower bound on the least cost of knapsack_window/5 (the
+%   optimum of its LP, a number, possibly rational), `inf` when no choice
+%   lies in the window, or `-inf` when the LP of knapsack_window/5 does
+%   not apply (the cheap test a caller uses to skip a knapsack).
+
+knapsack_window_lp(Groups, Lo, Hi, Bound) :-
+    (   Hi < 0
+    ->  Bound = inf
+    ;   window_lp(Groups, max(Lo, 0), Hi, mirror, Bound0)
+    ->  Bound = Bound0
+    ;   Bound = -inf
+    ).
+
+window_lp(Groups, Lo0, Hi, Mirror, Bound) :-
+    Lo is Lo0,
+    maplist(group_hull, Groups, Hulls),
+    lp_rounded(Hulls, Hi, R, Lambda, Slack),
+    SumR is Hi - Slack,
+    foldl(placement_cost(Groups), R, 0, CR),
+    (   Lo > Hi
+    ->  Bound = inf
+    ;   Lambda =:= 0
+    ->  (   SumR >= Lo
+        ->  Bound = CR
+        ;   Mirror == mirror,
+            foldl(mirrored_group, Groups, Groups1, 0, Total),
+            Lo1 is Total - Hi,
+            Hi1 is Total - Lo,
+            window_lp(Groups1, Lo1, Hi1, no, Bound)
+        )
+    ;   Bound is CR - Lambda * Slack
+    ).
+
+within_target(none, _) :- !.
+within_target(Target, Cost) :-
+    Cost =< Target.
+
+%   The group with its weights mirrored: W' = largest W - W.
+mirrored_group(g(Id, N, Opts), g(Id, N, Opts1), T0, T) :-
+    aggregate_all(max(W), member(o(_, W, _), Opts), Max),
+    findall(o(E, W1, C), ( member(o(E, W, C), Opts), W1 is Max - W ), Opts1),
+    T is T0 + N * Max.
 
 placement_cost(Groups, Id-E-N, C0, C) :-
     memberchk(g(Id, _, Opts), Groups),
@@ -268,17 +403,22 @@ extend_piece(Delta, DC, Gamma, New, GMax, Window, K-v(V, G, Devs), S0, S) :-
     ;   S = S0
     ).
 
+%   Rounds of one more deviation each.  A state that did not change in
+%   a round gives in the next round exactly the extensions it gave in
+%   this one (already applied or beaten), so each round extends only the
+%   states the round before changed (the first round: all of them).
 add_deviations(Cap, Id, O, Ts, Lambda, GMax, Window, S0, S) :-
-    (   Cap =:= 0
+    assoc_to_list(S0, Front),
+    add_rounds(Cap, Front, Id, O, Ts, Lambda, GMax, Window, S0, S).
+
+add_rounds(Cap, Front, Id, O, Ts, Lambda, GMax, Window, S0, S) :-
+    (   ( Cap =:= 0 ; Front == [] )
     ->  S = S0
-    ;   assoc_to_list(S0, States),
-        foldl(extend_state(Id, O, Ts, GMax, Window), States, S0-false,
-              S1-Changed),
-        (   Changed == true
-        ->  Cap1 is Cap - 1,
-            add_deviations(Cap1, Id, O, Ts, Lambda, GMax, Window, S1, S)
-        ;   S = S1
-        )
+    ;   foldl(extend_state(Id, O, Ts, GMax, Window), Front, S0-[], S1-Keys),
+        sort(Keys, Changed),
+        findall(K-V, ( member(K, Changed), get_assoc(K, S1, V) ), Front1),
+        Cap1 is Cap - 1,
+        add_rounds(Cap1, Front1, Id, O, Ts, Lambda, GMax, Window, S1, S)
     ).
 
 extend_state(Id, O, Ts, GMax, Window, K-v(V, G, Devs), Acc0, Acc) :-
@@ -296,7 +436,7 @@ extend_one(Id, O, K, V, G, Devs, GMax, Window, t(E, Delta, DC, Gamma),
         ;   true
         )
     ->  put_assoc(K1, S0, v(V1, G1, [Id-O-E|Devs]), S),
-        C = true
+        C = [K1|C0]
     ;   S = S0, C = C0
     ).
 

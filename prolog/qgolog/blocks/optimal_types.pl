@@ -1,7 +1,11 @@
 :- module(qgolog_blocks_optimal_types,
           [ types_plan/5,               % +Scale, +Observed, +Goal, -Plan, -Key
+            types_plan_of_types/4,      % +Scale, +Types, -Plan, -Key
             types_lower_bound/4,        % +Scale, +Observed, +Goal, -Key
-            runs_moves/4                % +TakeRuns, +PutRuns, -Moves, ?Tail
+            runs_moves/4,               % +TakeRuns, +PutRuns, -Moves, ?Tail
+            column_types/4,             % +Scale, +Observed, +Goal, -Types
+            words_interleave/2,         % +Words, +Moves
+            words_moves/2               % +Words, -Moves
           ]).
 
 /** <module> Closest situations and shortest plans over column types
@@ -90,6 +94,13 @@ are covered, and every covered one equals brute force.
 
 types_plan(Scale, Observed, Goal, Plan, Key) :-
     column_types(Scale, Observed, Goal, Types),
+    types_plan_of_types(Scale, Types, Plan, Key).
+
+%!  types_plan_of_types(+Scale, +Types:list, -Plan:list, -Key) is semidet.
+%
+%   As types_plan/5, from the column types of column_types/4.
+
+types_plan_of_types(Scale, Types, Plan, Key) :-
     program_weights(Scale, Types, Weights),
     bound_key(Types, Weights, Bound),
     plan_counts(Types, Weights, Bound, Counts),
@@ -115,8 +126,17 @@ types_lower_bound(Scale, Observed, Goal, Key) :-
 %   Types and their ends
 %   ---------------------------------------------------------------
 
-%   Types: ty(Id, Count, Start, Indices, Ends), Ends a list of
-%   e(Id, F, D, Dl, T, Word), Word = w(Shape, T, P) or none.
+%!  column_types(+Scale, +Observed:list(atom), +Goal:list(atom),
+%!               -Types:list) is det.
+%
+%   Types has one ty(Id, Count, Start, Indices, Ends) per column type
+%   (observed quality and goal) in use, Id from 1: Count columns, at
+%   Indices, start at position Start; Ends are the beliefs a column of
+%   the type reaches, in standard order of belief, as e(EndId, F, D, Dl,
+%   T, Word): closeness c(F, D), change of position Dl, fewest takes T,
+%   and Word = w(Shape, T, P), a word of at most one turn that ends there
+%   with T takes and the fewest puts P, none absorbed, or `none`.
+
 column_types(Scale, Observed, Goal, Types) :-
     scale_quality_names(Scale, Names),
     length(Names, NQ),
@@ -286,6 +306,15 @@ group_words(C-w(Shape, T, P), Is0-W0-L0, Is-W-L) :-
 
 column_word(Shape, T, P, I, [w(I, Shape, T, P)|W], W).
 
+%!  words_interleave(+Words:list, +Moves:nonneg) is semidet.
+%
+%   The words w(Column, Shape, Takes, Puts) (Shape n, t, p, tp or pt)
+%   interleave into a plan of Moves moves (qgolog_blocks_words: both
+%   Johnson makespans at most Moves).
+
+words_interleave(Words, L) :-
+    interleave_ok(Words, L).
+
 interleave_ok(Words, L) :-
     findall(A-B, member(w(_, tp, A, B), Words), TP),
     johnson_makespan(TP, JT),
@@ -294,9 +323,14 @@ interleave_ok(Words, L) :-
     johnson_makespan(PT, JP),
     JP =< L.
 
-%   The take sequence: tp-takes, t-takes, pt-takes; the put sequence:
-%   pt-puts, p-puts, tp-puts; tp and pt words in Johnson's order.  Both
-%   are lists of runs Column-Count (one per word), zipped into moves.
+%!  words_moves(+Words:list, -Moves:list) is det.
+%
+%   Moves interleaves the words w(Column, Shape, Takes, Puts): the take
+%   sequence is tp-takes, t-takes, pt-takes, the put sequence pt-puts,
+%   p-puts, tp-puts, tp and pt words in Johnson's order; both are lists
+%   of runs Column-Count (one per word), zipped into moves.  A plan iff
+%   words_interleave/2 holds.
+
 words_moves(Words, Plan) :-
     partition(shape_is(tp), Words, TP0, Rest1),
     partition(shape_is(pt), Rest1, PT0, Rest2),
