@@ -1,6 +1,7 @@
 /*  Benchmark of the optimal planner over 10^2 .. 10^6 columns.
 
     swipl -p library=prolog bench/bench_optimal.pl [--max 1000000]
+                                                   [--cases destroy,allzero]
 
     Each size runs in a process of its own (so that its peak memory is
     its own) and prints one row: the CPU seconds of optimal_plan/6 alone
@@ -18,6 +19,12 @@
       random       random qualities seen, random goal qualities: the
                    method that answers is printed (`refused` when no
                    proof applies beyond 64 columns)
+      destroy      random qualities large or medium seen, goal zero
+                   (seeded): unreachable, blocks must be destroyed at
+                   the top of a column; the closest situation
+                   (qgolog_blocks_optimal_destroy)
+      allzero      every column seen large, goal zero: all but one
+                   column give 11 blocks each to one that absorbs them
 
     Figures, not assertions.
 */
@@ -37,6 +44,7 @@
 opt_type(max,  max,  integer).
 opt_type(case, case, atom).
 opt_type(size, size, integer).
+opt_type(cases, cases, atom).
 
 main(Argv) :-
     argv_options(Argv, _, Options, []),
@@ -46,7 +54,11 @@ main(Argv) :-
     ;   option(max(Max), Options, 1_000_000),
         format("~w~t~13|~w~t~23|~w~t~33|~w~t~45|~w~t~57|~w~t~71|~w~n",
                [case, columns, 'plan s', moves, method, 'peak MB', 'bytes/col']),
-        forall(( member(Case, [permutation, absorbing, closest, random]),
+        (   option(cases(CasesText), Options)
+        ->  atomic_list_concat(Cases, ',', CasesText)
+        ;   Cases = [permutation, absorbing, closest, random, destroy, allzero]
+        ),
+        forall(( member(Case, Cases),
                  member(N, [100, 1000, 10000, 100000, 1000000]),
                  N =< Max ),
                child_row(Case, N))
@@ -100,6 +112,17 @@ case_input(random, Scale, N, Observed, Goal) :-
     maplist({Names}/[Q]>>random_member(Q, Names), Observed),
     length(Goal, N),
     maplist({Names}/[Q]>>random_member(Q, Names), Goal).
+case_input(destroy, _, N, Observed, Goal) :-
+    set_random(seed(N)),
+    length(Observed, N),
+    maplist([Q]>>random_member(Q, [large, medium]), Observed),
+    length(Goal, N),
+    maplist(=(zero), Goal).
+case_input(allzero, _, N, Observed, Goal) :-
+    length(Observed, N),
+    maplist(=(large), Observed),
+    length(Goal, N),
+    maplist(=(zero), Goal).
 case_input(closest, Scale, N, Observed, Goal) :-
     set_random(seed(N)),
     scale_quality_names(Scale, Names),

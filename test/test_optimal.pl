@@ -22,6 +22,7 @@
 :- use_module(library(qgolog/blocks/words)).
 :- use_module(library(qgolog/blocks/plan_bound)).
 :- use_module(library(qgolog/blocks/optimal_types)).
+:- use_module(library(qgolog/blocks/optimal_destroy)).
 :- use_module(library(yall)).
 :- use_module(library(aggregate)).
 :- use_module(tier).
@@ -294,7 +295,7 @@ paper_words_agree(Seed, Result) :-
     random_qualities(Names, 4, Observed),
     random_qualities(Names, 4, Goal),
     (   optimal_plan(Scale, Observed, Goal, WP, _, words)
-    ->  qgolog_blocks_optimal:reduced_search(Scale, Observed, Goal, SP, _),
+    ->  qgolog_blocks_optimal_search:reduced_search(Scale, Observed, Goal, SP, _),
         plan_outcome(Scale, Observed, Goal, WP, WO),
         plan_outcome(Scale, Observed, Goal, SP, SO),
         (   WO == SO
@@ -456,3 +457,154 @@ test(types_against_words_9_to_16_columns, Bad-Many == []-true) :-
     ).
 
 :- end_tests(optimal_types).
+
+%   ---------------------------------------------------------------
+%   Plans that destroy blocks, over column types
+%   (qgolog_blocks_optimal_destroy)
+%   ---------------------------------------------------------------
+
+%   scale_file_named(+Name, -Scale): scales/Name.json beside test/.
+scale_file_named(Name, Scale) :-
+    source_file(test_optimal:scale_file_named(_, _), Here),
+    file_directory_name(Here, TestDir),
+    format(atom(Rel), '../scales/~w.json', [Name]),
+    directory_file_path(TestDir, Rel, File),
+    scale_from_file(File, Scale).
+
+%   destroy_agrees(+Draw, +Seed, -Result): the destroying bound never
+%   exceeds the brute-force optimum, and a destroying plan, when there
+%   is one, replays to exactly the optimum (closeness and length) and to
+%   the key it claims.  The method is forced (destroy_plan/5 directly),
+%   whatever optimal_plan/6 would choose for so few columns.
+destroy_agrees(Draw, Seed, Result) :-
+    set_random(seed(Seed)),
+    draw_case(Draw, Scale, Observed, Goal),
+    brute_plan(Scale, Observed, Goal, BP, _),
+    plan_outcome(Scale, Observed, Goal, BP, outcome(BN, BF-BD)),
+    Best = k(BF, BD, BN),
+    (   destroy_lower_bound(Scale, Observed, Goal, Bound),
+        Bound @> Best
+    ->  Result = bad(bound, Seed, Observed, Goal, Bound, Best)
+    ;   destroy_plan(Scale, Observed, Goal, DP, Key)
+    ->  plan_outcome(Scale, Observed, Goal, DP, DO),
+        (   DO == outcome(BN, BF-BD), Key == Best
+        ->  Result = ok(destroy)
+        ;   Result = bad(plan, Seed, Observed, Goal, Key, DO, Best)
+        )
+    ;   Result = ok(none)
+    ).
+
+%   draw_case(+Draw, -Scale, -Observed, -Goal): random (the scales of
+%   random_case/3), or a named scale with 2..4 columns (2..3 on the
+%   wider scales in the quick tier: brute force takes about half a
+%   second on 4 of their columns).
+draw_case(random, Scale, Observed, Goal) :-
+    random_case(Scale, Observed, Goal).
+draw_case(scale(Name), Scale, Observed, Goal) :-
+    (   Name == paper
+    ->  paper_scale(Scale)
+    ;   scale_file_named(Name, Scale)
+    ),
+    scale_quality_names(Scale, Names),
+    (   ( tier(full) ; Name == width3 )
+    ->  MaxN = 4
+    ;   MaxN = 3
+    ),
+    random_between(2, MaxN, N),
+    random_qualities(Names, N, Observed),
+    random_qualities(Names, N, Goal).
+
+destroy_sweep(Draw, From, Quick, Full, Bad, Covered, Cases) :-
+    seeds(From, Quick, Full, To),
+    findall(R, ( between(From, To, Seed), destroy_agrees(Draw, Seed, R) ), Rs),
+    exclude([R]>>( R = ok(_) ), Rs, Bad),
+    include(==(ok(destroy)), Rs, Ds),
+    length(Ds, Covered),
+    length(Rs, Cases).
+
+%   6 to 8 columns on a scale (too many for brute force): where the
+%   destroying method proves a plan, the optimal planner (for so few
+%   columns: monotone, absorbing, words or the exact search) proves the
+%   same closeness and length.
+destroy_exact_agrees(Name, Seed, Result) :-
+    set_random(seed(Seed)),
+    (   Name == paper
+    ->  paper_scale(Scale)
+    ;   scale_file_named(Name, Scale)
+    ),
+    scale_quality_names(Scale, Names),
+    random_between(6, 8, N),
+    random_qualities(Names, N, Observed),
+    random_qualities(Names, N, Goal),
+    (   destroy_plan(Scale, Observed, Goal, DP, Key)
+    ->  optimal_plan(Scale, Observed, Goal, OP, _, Method),
+        plan_outcome(Scale, Observed, Goal, DP, outcome(DN, DC)),
+        plan_outcome(Scale, Observed, Goal, OP, outcome(ON, OC)),
+        Key = k(F, D, L),
+        (   DN =:= L, DC == F-D, ON =:= L, OC == F-D
+        ->  Result = ok(Method)
+        ;   Result = bad(Seed, Observed, Goal, Key, DN-DC, Method-ON-OC)
+        )
+    ;   Result = ok(none)
+    ).
+
+:- begin_tests(optimal_destroy).
+
+%   70 columns seen large, goal zero: a column comes down to position 1
+%   (zero) at most, and none can take a block there (position 2 is a
+%   tie, not zero), so every column but the last absorbing one ends at
+%   zero: 69 * 11 moves, the absorbing column stays large (distance 3).
+test(all_large_to_zero, K-O == k(1, 3, 759)-outcome(759, 1-3)) :-
+    paper_scale(S),
+    length(Obs, 70),
+    maplist(=(large), Obs),
+    length(G, 70),
+    maplist(=(zero), G),
+    destroy_plan(S, Obs, G, P, K),
+    plan_outcome(S, Obs, G, P, O).
+test(all_large_to_zero_brute_3, K-O == k(1, 3, 22)-outcome(22, 1-3)) :-
+    paper_scale(S),
+    Obs = [large, large, large],
+    G = [zero, zero, zero],
+    destroy_plan(S, Obs, G, P, K),
+    plan_outcome(S, Obs, G, P, O),
+    brute_plan(S, Obs, G, BP, false),
+    plan_outcome(S, Obs, G, BP, O).
+%   The DESIGN example (reachable, one absorbing column, two lenders).
+test(design_example, K == k(0, 0, 14)) :-
+    paper_scale(S),
+    destroy_plan(S, [small,zero,small,large,small],
+                 [small,zero,zero,small,small], _, K).
+%   Nothing needs destroying: the method does not apply.
+test(declines_without_destroying, [fail]) :-
+    paper_scale(S),
+    destroy_plan(S, [small,zero], [medium,small], _, _).
+%   Many: the method answers a fifth of the random cases (a sixth of the
+%   cases of 2-3 columns on one scale), so the comparison is not vacuous.
+test(destroy_against_brute_force_random, Bad-Many == []-true) :-
+    destroy_sweep(random, 20001, 100, 1500, Bad, Covered, Cases),
+    (   Covered * 5 > Cases
+    ->  Many = true
+    ;   Many = Covered/Cases
+    ).
+test(destroy_against_brute_force_scales,
+     [forall(member(Name, [paper, width3, fine])), Bad-Many == []-true]) :-
+    destroy_sweep(scale(Name), 30001, 40, 600, Bad, Covered, Cases),
+    (   Covered * 6 > Cases
+    ->  Many = true
+    ;   Many = Covered/Cases
+    ).
+test(destroy_against_exact_6_to_8_columns,
+     [forall(member(Name, [paper, width3])), Bad-Many == []-true]) :-
+    seeds(40001, 12, 150, To),
+    findall(R, ( between(40001, To, Seed),
+                 destroy_exact_agrees(Name, Seed, R) ), Rs),
+    exclude([R]>>( R = ok(_) ), Rs, Bad),
+    exclude(==(ok(none)), Rs, Both),
+    length(Both, NB),
+    (   NB > 0
+    ->  Many = true
+    ;   Many = NB
+    ).
+
+:- end_tests(optimal_destroy).

@@ -17,6 +17,7 @@
 :- use_module(library(qgolog/blocks/optimal)).
 :- use_module(library(qgolog/blocks/brute)).
 :- use_module(library(qgolog/blocks/optimal_types)).
+:- use_module(library(qgolog/blocks/optimal_destroy)).
 :- use_module(library(yall)).
 :- use_module(library(qgolog/experiments/setting)).
 :- use_module(library(qgolog/experiments/success)).
@@ -222,15 +223,69 @@ test(closest_one_higher_many_columns, [forall(scale_size([2000-1], [2000-1, 2000
     length(Plan, L),
     assertion(k(F, D, L) == Key).
 
-%   Blocks must be destroyed at the top of several columns: no linear
-%   method proves a plan, and beyond 64 columns the per-column proof is
-%   refused up front with its limit and reason.
-test(destroying_goal_refused_beyond_limit) :-
+%   Every column seen large, goal zero: a column comes down at most to
+%   position 1 (zero; it cannot take there), and there it cannot take a
+%   block either (position 2 is a tie, which fails the goal test).  So
+%   no column can receive the blocks of the last column that absorbs at
+%   the top: at most N - 1 columns reach zero, each with 11 takes, and
+%   the last one stays large (distance 3).  The planner answers so at
+%   any size, beyond the 64 columns of the per-column proof.
+test(destroying_closest_many_columns,
+     [forall(scale_size([70, 5000], [70, 5000, 50000], N))]) :-
     paper_scale(Scale),
-    length(Observed, 70),
+    length(Observed, N),
     maplist(=(large), Observed),
-    length(Goal, 70),
+    length(Goal, N),
     maplist(=(zero), Goal),
+    optimal_plan(Scale, Observed, Goal, Plan, Reached, Method),
+    assertion(Reached == false),
+    assertion(Method == destroying),
+    replay(Scale, Observed, Plan, Beliefs),
+    beliefs_closeness(Scale, Goal, Beliefs, F-D),
+    length(Plan, L),
+    L0 is 11 * (N - 1),
+    assertion(F-D-L == 1-3-L0).
+
+%   Random qualities seen large or medium, goal zero (unreachable: blocks
+%   must be destroyed, and every column but one can reach zero): the
+%   plan is valid, its closeness and length are the key it claims, and
+%   that key is the destroying lower bound on every plan.
+test(destroying_random_many_columns,
+     [forall(scale_size([3000-1], [3000-1, 30000-2], N-Seed))]) :-
+    set_random(seed(Seed)),
+    paper_scale(Scale),
+    length(Observed, N),
+    maplist([Q]>>random_member(Q, [large, medium]), Observed),
+    length(Goal, N),
+    maplist(=(zero), Goal),
+    optimal_plan(Scale, Observed, Goal, Plan, Reached, Method),
+    assertion(Reached == false),
+    assertion(Method == destroying),
+    destroy_lower_bound(Scale, Observed, Goal, Bound),
+    replay(Scale, Observed, Plan, Beliefs),
+    beliefs_closeness(Scale, Goal, Beliefs, F-D),
+    length(Plan, L),
+    assertion(k(F, D, L) == Bound),
+    assertion(F =:= 1).
+
+%   Still not covered by a linear proof: 24 columns seen large, 20
+%   medium, 20 small, 6 zero, goal zero.  The destroying bound (1 column
+%   failing, distance 1, 461 moves) needs the last absorbing column to
+%   end on a tie from below, which no plan of its shape meets; beyond 64
+%   columns the per-column proof is refused up front with its limit and
+%   reason.
+uncovered_destroying_case(Observed, Goal) :-
+    maplist([N-Q, Qs]>>( length(Qs, N), maplist(=(Q), Qs) ),
+            [24-large, 20-medium, 20-small, 6-zero], Groups),
+    append(Groups, Observed),
+    length(Observed, 70),
+    length(Goal, 70),
+    maplist(=(zero), Goal).
+
+test(destroying_uncovered_refused_beyond_limit) :-
+    paper_scale(Scale),
+    uncovered_destroying_case(Observed, Goal),
+    destroy_lower_bound(Scale, Observed, Goal, k(1, 1, 461)),
     catch(optimal_plan(Scale, Observed, Goal, _, _), E, true),
     assertion(E = error(qgolog(optimal_limit(words, 70, 64)), _)),
     message_line(E, Text),
@@ -353,10 +408,24 @@ test(solve_closest_beyond_64_columns) :-
     assertion(Status =:= 0),
     assertion(sub_string(Out, _, _, _, "\"reached\":false")).
 
-test(solve_destroying_refused_beyond_limit) :-
+test(solve_destroying_beyond_64_columns) :-
     length(Cs, 70),
     maplist(=(12), Cs),
     atomic_list_concat(Cs, ',', Initial),
+    length(Gs, 70),
+    maplist(=('Z'), Gs),
+    atomic_list_concat(Gs, ',', Goal),
+    cli_run([solve, '--initial', Initial, '--goal', Goal, '--planner', optimal,
+             '--format', json],
+            Status, Out, _),
+    assertion(Status =:= 0),
+    assertion(sub_string(Out, _, _, _, "\"reached\":false")).
+
+test(solve_destroying_uncovered_refused_beyond_limit) :-
+    maplist([N-C, Cs]>>( length(Cs, N), maplist(=(C), Cs) ),
+            [24-12, 20-8, 20-4, 6-0], Groups),
+    append(Groups, Counts),
+    atomic_list_concat(Counts, ',', Initial),
     length(Gs, 70),
     maplist(=('Z'), Gs),
     atomic_list_concat(Gs, ',', Goal),

@@ -62,43 +62,52 @@ shape of the DESIGN example (S Z S L S -> S Z Z S S, 14 moves: X is
 column 4, columns 1 and 5 lend 2 blocks each).  The minimum is taken
 over the column types of X and over m.  Minimality *within* this
 shape is argued above; that no plan with several absorbing columns (or
-several absorbing rounds) is ever shorter is not proven, it is checked
-against the brute-force planner (qgolog_blocks_brute) on thousands of random
-cases, with no counterexample.
+several absorbing rounds) is ever shorter is not proven here, it is
+checked against the brute-force planner (qgolog_blocks_brute) on
+thousands of random cases, with no counterexample (method 5 proves its
+plans against a bound on every plan).
 
-**4. Over column types** (qgolog_blocks_optimal_types).  Everything
-else - the unreachable goals' closest situation, and goals that need
-more than shapes 1 and 3 - is first reasoned over the column types
-(observed quality x goal, at most Q x Q of them) with their counts: a
-lower bound on every plan (the closeness and the takes of the columns'
-ends, with sum of position changes =< 0, a knapsack over the types solved
-exactly: LP, then a search over deviations from it whose size depends on
-the scale only) and a plan of one-turn words that destroys no block and
-meets it.  Work linear in the columns.  It covers about half of random
-small cases (every one equal to brute force in the tests), among them
-the goals the believed blocks cannot reach for lack of blocks, at any
-number of columns.
+**4. Over column types** (qgolog_blocks_optimal_types).  The unreachable
+goals' closest situation, and goals that need more than shapes 1 and 3,
+are next reasoned over the column types (observed quality x goal, at
+most Q x Q of them) with their counts: a lower bound on every plan (the
+closeness and the takes of the columns' ends, with sum of position
+changes =< 0, a knapsack over the types solved exactly: LP, then a
+search over deviations from it whose size depends on the scale only)
+and a plan of one-turn words that destroys no block and meets it.  Work
+linear in the columns.  It covers the goals the believed blocks cannot
+reach for lack of blocks, at any number of columns.
 
-**5. Per-column methods, for small scenarios.**  When the type-level
-plan does not meet its bound (blocks must be destroyed at the top, a
-lender or a word of two turns is needed), qgolog_blocks_words chooses
-one word per column with at most one turn, checks that the words
-interleave (a two-machine flow shop, Johnson's rule) and proves the plan
-optimal by meeting a lower bound that holds for every plan.  When it
-cannot (the bound is not tight, or a word needs two turns), an exact
-breadth-first search over joint states answers, reduced by symmetry
-(columns with the same goal and belief are interchangeable, so only one
-of each class is tried as X or Y, and visited states are compared as
-multisets) and stopped at a proven lower bound on closeness; when no
-column can give at all it answers at once.  Up to 8 columns these two
-answer instead of the type-level method (words, then search), so that
-the plans of small scenarios - the experiments' multisets - stay what
-they were.
+**5. Destroying blocks, over column types**
+(qgolog_blocks_optimal_destroy).  When the plan must destroy blocks: a
+lower bound on every plan, per type of the column of the last absorbed
+put (it is at the top then, so the others' lowest positions bound the
+blocks destroyed; the takes of all columns, and the absorbed puts plus
+that column's way up and down, bound the length: two knapsacks over the
+types with a window on the sum of position changes), and a plan of one
+absorbing column (p^r, absorbed puts, then takes, maybe a few puts
+back), lenders and one-turn words meeting it.  Linear in the columns.
+It covers, for instance, every column seen large with goal zero at any
+size, and most unreachable goals that must destroy blocks.
+
+**6. Per-column methods, for small scenarios.**  When no type-level
+plan meets its bound (a word of two turns is needed, or the last
+absorbing column must end on a tie from below), qgolog_blocks_words
+chooses one word per column with at most one turn, checks that the
+words interleave (a two-machine flow shop, Johnson's rule) and proves
+the plan optimal by meeting a lower bound that holds for every plan.
+When it cannot (the bound is not tight, or a word needs two turns), an
+exact breadth-first search over joint states answers
+(qgolog_blocks_optimal_search), reduced by symmetry and stopped at a
+proven lower bound on closeness; when no column can give at all it
+answers at once.  Up to 8 columns these two answer instead of the
+type-level methods (words, then search), so that the plans of small
+scenarios - the experiments' multisets - stay what they were.
 
 optimal_plan/6 also returns the Method used: monotone, absorbing,
-types, words, search or stuck.
+types, destroying, words, search or stuck.
 
-**Sizes.**  Shapes 1, 3 and the type-level method take time and memory
+**Sizes.**  Shapes 1, 3 and the type-level methods take time and memory
 linear in the columns (bench/bench_optimal.pl, docs/PLANNERS.md).  The
 words solver grows quadratically with the columns and the exact search
 exponentially, so a scenario that only they can answer is refused up
@@ -118,11 +127,11 @@ naming the limit and the reason.
 :- use_module(library(pairs)).
 :- use_module(library(qgolog/qbelief/scale)).
 :- use_module(library(qgolog/qbelief/paper)).
-:- use_module(library(qgolog/blocks/belief_table)).
 :- use_module(library(qgolog/blocks/words), [words_plan/5]).
 :- use_module(library(qgolog/blocks/plan_bound)).
 :- use_module(library(qgolog/blocks/optimal_types)).
 :- use_module(library(qgolog/blocks/optimal_destroy)).
+:- use_module(library(qgolog/blocks/optimal_search)).
 
 :- multifile prolog:message//1.
 
@@ -143,7 +152,8 @@ naming the limit and the reason.
 %   @error qgolog(optimal_limit(Stage, N, Max)) when the scenario's N
 %          columns are more than the Max that the words solver (Stage =
 %          `words`, 64) or the exact search (`search`, 8) takes on and
-%          no linear method (monotone, absorbing, types) proves a plan.
+%          no linear method (monotone, absorbing, types, destroying)
+%          proves a plan.
 
 optimal_plan(Scale, Observed, Goal, Plan, Reached) :-
     optimal_plan(Scale, Observed, Goal, Plan, Reached, _).
@@ -151,7 +161,7 @@ optimal_plan(Scale, Observed, Goal, Plan, Reached) :-
 %!  optimal_plan(+Scale, +Observed, +Goal, -Plan, -Reached, -Method) is det.
 %
 %   As optimal_plan/5; Method is `monotone`, `absorbing`, `types`,
-%   `words`, `search` or `stuck` (see the module comment).
+%   `destroying`, `words`, `search` or `stuck` (see the module comment).
 
 optimal_plan(Scale, Observed, Goal, Plan, Reached, Method) :-
     check_input(Scale, Observed, Goal),
@@ -196,7 +206,7 @@ prolog:message(error(qgolog(column_count_mismatch(NO, NG)), _)) -->
       [NG, NO] ].
 
 optimal_plan_(Scale, Observed, Goal, Plan, Reached, Method) :-
-    column_profiles(Scale, Observed, Goal, Cols, Counts),
+    column_profiles(Scale, Observed, Goal, Codes, Cols, Counts),
     aggregate_profiles(Counts, Sums),
     Sums = sums(SumLo, SumHi, AnySink, AllTyped),
     (   AllTyped == true, SumLo =< 0, ( SumHi >= 0 ; AnySink == true )
@@ -215,7 +225,7 @@ optimal_plan_(Scale, Observed, Goal, Plan, Reached, Method) :-
         ;   reduced_search(Scale, Observed, Goal, Plan, Reached),
             Method = search
         )
-    ;   column_types(Scale, Observed, Goal, Types),
+    ;   column_types_of_codes(Scale, Codes, Types),
         (   types_plan_of_types(Scale, Types, Plan0, Key)
         ->  Method0 = types
         ;   destroy_plan_of_types(Scale, Observed, Goal, Types, Plan0, Key)
@@ -250,7 +260,7 @@ per_column_first(N) :-
     N =< Max.
 
 %   The sizes the per-column methods take on.  Monotone, absorbing and
-%   type-level plans are linear in the columns and have no limit.  The
+%   the type-level plans are linear in the columns and have no limit.  The
 %   words solver grows quadratically with the columns (40 columns about
 %   1 s, 100 about 10 s); the exact search, when no plan of words meets
 %   the lower bound, exponentially (5 columns up to seconds).
@@ -258,7 +268,7 @@ words_column_limit(64).
 search_column_limit(8).
 
 prolog:message(error(qgolog(optimal_limit(words, N, Max)), _)) -->
-    [ 'The optimal planner proves a plan optimal at any size when blocks need not be destroyed at the top of a column and one-turn words suffice; this goal needs more, which its per-column proof handles for at most ~D columns, and this scenario has ~D: that proof grows quadratically with the columns.'-
+    [ 'The optimal planner proves a plan optimal at any size when a plan of one-turn words, with at most one column destroying blocks at the top, meets its lower bound; this goal needs more, which its per-column proof handles for at most ~D columns, and this scenario has ~D: that proof grows quadratically with the columns.'-
       [Max, N] ].
 prolog:message(error(qgolog(optimal_limit(search, N, Max)), _)) -->
     [ 'The optimal planner needs its exact search of the joint beliefs here, which it does for at most ~D columns, and this scenario has ~D: that search grows exponentially with the columns.'-
@@ -271,15 +281,12 @@ prolog:message(error(qgolog(optimal_limit(search, N, Max)), _)) -->
 %   Cols: list of c(Index, Goal, Belief0, Profile); Counts: each
 %   distinct profile with its number of columns (columns of one type add
 %   the same totals), from the counts of the types.  A type is coded as
-%   the integer IQ * NQ + IG (quality indices), so that counting the
-%   types sorts integers.
-column_profiles(Scale, Observed, Goal, Cols, Counts) :-
+%   an integer (column_codes/4 of qgolog_blocks_optimal_types), so that
+%   counting the types sorts integers.
+column_profiles(Scale, Observed, Goal, Codes, Cols, Counts) :-
     scale_quality_names(Scale, Names),
     length(Names, NQ),
-    numlist(1, NQ, Is),
-    pairs_keys_values(NameIs, Names, Is),
-    list_to_assoc(NameIs, IndexOf),
-    maplist(type_code(IndexOf, NQ), Observed, Goal, Codes),
+    column_codes(Scale, Observed, Goal, Codes),
     msort(Codes, Sorted),
     clumped(Sorted, CodeCounts),
     NT is NQ * NQ,
@@ -290,11 +297,6 @@ column_profiles(Scale, Observed, Goal, Cols, Counts) :-
     msort(ProfCounts0, ProfCounts1),
     group_pairs_by_key(ProfCounts1, Grouped),
     maplist(sum_group, Grouped, Counts).
-
-type_code(IndexOf, NQ, Q, G, Code) :-
-    get_assoc(Q, IndexOf, IQ),
-    get_assoc(G, IndexOf, IG),
-    Code is (IQ - 1) * NQ + IG.
 
 code_profile(Scale, NQ, NameTerm, Table, Code-N, Prof-N) :-
     IQ is (Code - 1) // NQ + 1,
@@ -577,11 +579,15 @@ moves_from(X, J-N, Moves0, Moves) :-
     repeat_move(N, X, J, Moves0, Moves).
 
 repeat_move(N, X, Y, Moves0, Moves) :-
+    repeated_move(N, move(X, Y), Moves0, Moves).
+
+%   N times the same move term (one term for the run).
+repeated_move(N, Move, Moves0, Moves) :-
     (   N =:= 0
     ->  Moves0 = Moves
-    ;   Moves0 = [move(X, Y)|Moves1],
+    ;   Moves0 = [Move|Moves1],
         N1 is N - 1,
-        repeat_move(N1, X, Y, Moves1, Moves)
+        repeated_move(N1, Move, Moves1, Moves)
     ).
 
 column_index(X, c(I, _, _, _)) :-
@@ -604,27 +610,6 @@ loan_letters(c(I, _, _, _), D, E, T0-P0, T-P) :-
     repeat_index(NT, I, T0, T),
     repeat_index(NP, I, P0, P).
 
-%   ---------------------------------------------------------------
-%   4. Breadth-first search reduced by symmetry
-%   ---------------------------------------------------------------
-
-reduced_search(Scale, Observed, Goal, Plan, Reached) :-
-    maplist(observed_belief(Scale), Observed, Bs0),
-    belief_table(Scale, Goal, Bs0, Table),
-    coded_table(Table, Goal, Bs0, Coded, Codes0),
-    codes_closeness(Coded, Codes0, 0, C0),
-    Coded = coded(_, _, _, Base),
-    codes_key(Base, Codes0, Key0),
-    list_to_assoc([Key0-true], Vis0),
-    closeness_lower_bound(Scale, Observed, Goal, Bound),
-    (   C0 = k(0, _, _)
-    ->  Plan = [], Reached = true
-    ;   C0 = k(F0, D0, _), F0-D0 @=< Bound
-    ->  Plan = [], Reached = false
-    ;   search_levels([Codes0-[]], [], Coded-Bound, 0, Vis0,
-                      best(C0, []), Plan, Reached)
-    ).
-
 %!  closeness_lower_bound(+Scale, +Observed, +Goal, -Bound) is det.
 %
 %   Bound is `Failing-Distance`, a lower bound (in standard order) on
@@ -635,175 +620,3 @@ reduced_search(Scale, Observed, Goal, Plan, Reached) :-
 
 closeness_lower_bound(Scale, Observed, Goal, F-D) :-
     plan_lower_bound(Scale, Observed, Goal, k(F, D, _)).
-
-%   coded_table(+Table, +Goal, +Beliefs0, -Coded, -Codes0): the search
-%   works on small integers.  A column's code is (GoalIndex - 1) * NB +
-%   BeliefId (goals and the NB beliefs numbered from 1 in standard
-%   order), so two columns are interchangeable iff their codes are
-%   equal; a state is the list of its columns' codes, and its key the
-%   number whose digits in base NG * NB + 1 are its sorted codes.
-%   Coded is coded(Take, Put, Close, Base): terms with one argument per
-%   code, the code after a take (0 when the precondition forbids it),
-%   after a put, and c(Failing, Distance).
-coded_table(table(Trans, Close), Goal, Bs0, coded(Take, Put, CloseT, Base),
-            Codes0) :-
-    assoc_to_keys(Trans, Beliefs),
-    length(Beliefs, NB),
-    numlist(1, NB, Ids),
-    pairs_keys_values(BIs, Beliefs, Ids),
-    list_to_assoc(BIs, IdOf),
-    sort(Goal, GoalSet),
-    length(GoalSet, NG),
-    numlist(1, NG, GIs),
-    pairs_keys_values(GGIs, GoalSet, GIs),
-    list_to_assoc(GGIs, GIOf),
-    findall(T-P-C,
-            ( member(G-GI, GGIs),
-              member(B, Beliefs),
-              belief_codes(Trans, Close, IdOf, NB, G, GI, B, T, P, C)
-            ),
-            Rows),
-    maplist(arg(1), Rows, TPs),
-    maplist(arg(2), Rows, Cs),
-    maplist(arg(1), TPs, Ts),
-    maplist(arg(2), TPs, Ps),
-    Take =.. [t|Ts],
-    Put =.. [p|Ps],
-    CloseT =.. [c|Cs],
-    Base is NG * NB + 1,
-    maplist(column_code(IdOf, GIOf, NB), Goal, Bs0, Codes0).
-
-belief_codes(Trans, Close, IdOf, NB, G, GI, B, TC, PC, c(F, D)) :-
-    get_assoc(B, Trans, t(BT, BP)),
-    (   BT == none
-    ->  TC = 0
-    ;   get_assoc(BT, IdOf, TId),
-        TC is (GI - 1) * NB + TId
-    ),
-    get_assoc(BP, IdOf, PId),
-    PC is (GI - 1) * NB + PId,
-    get_assoc(G-B, Close, c(F, D)).
-
-column_code(IdOf, GIOf, NB, G, B, Code) :-
-    get_assoc(G, GIOf, GI),
-    get_assoc(B, IdOf, Id),
-    Code is (GI - 1) * NB + Id.
-
-codes_key(Base, Codes, Key) :-
-    msort(Codes, Sorted),
-    foldl(key_digit(Base), Sorted, 0, Key).
-
-key_digit(Base, C, K0, K) :-
-    K is K0 * Base + C.
-
-%   k(Failing, Distance, Moves) of a state (table_closeness/5).
-codes_closeness(coded(_, _, Close, _), Codes, Moves, k(F, D, Moves)) :-
-    foldl(code_closeness(Close), Codes, 0-0, F-D).
-
-code_closeness(Close, Code, F0-D0, F-D) :-
-    arg(Code, Close, c(F1, D1)),
-    F is F0 + F1,
-    D is D0 + D1.
-
-search_levels([], [], _, _, _, best(_, Rev), Plan, false) :-
-    !,
-    reverse(Rev, Plan).
-search_levels([], Next, Table, D0, Vis, Best, Plan, Reached) :-
-    !,
-    D is D0 + 1,
-    search_levels(Next, [], Table, D, Vis, Best, Plan, Reached).
-search_levels([Codes-Rev|Front], Next0, Table, D, Vis0, Best0,
-              Plan, Reached) :-
-    D1 is D + 1,
-    Table = Coded-_,
-    representative_moves(Coded, Codes, Moves),
-    search_expand(Moves, Codes, Rev, Table, D1, Vis0, Vis,
-                  Next0, Next, Best0, Best, Found),
-    (   Found = found(FRev)
-    ->  reverse(FRev, Plan), Reached = true
-    ;   Found = closest(FRev)
-    ->  reverse(FRev, Plan), Reached = false
-    ;   search_levels(Front, Next, Table, D, Vis, Best, Plan, Reached)
-    ).
-
-%   One move per pair of classes (equal codes: same goal, same belief)
-%   of columns: X is the first column of its class that can give, Y the
-%   first column of its class among the other columns.
-representative_moves(coded(Take, _, _, _), Codes, Moves) :-
-    numbered(Codes, 1, ICs),
-    firsts(ICs, [], Xs),
-    foldl(giver_moves(Take, ICs), Xs, Moves, []).
-
-numbered([], _, []).
-numbered([C|Cs], I, [I-C|ICs]) :-
-    I1 is I + 1,
-    numbered(Cs, I1, ICs).
-
-%   The first column of each class, in column order.
-firsts([], _, []).
-firsts([I-C|ICs], Seen, Firsts) :-
-    (   memberchk(C, Seen)
-    ->  firsts(ICs, Seen, Firsts)
-    ;   Firsts = [I-C|Firsts1],
-        firsts(ICs, [C|Seen], Firsts1)
-    ).
-
-giver_moves(Take, ICs, X-CX, Moves0, Moves) :-
-    arg(CX, Take, TX),
-    (   TX =:= 0
-    ->  Moves0 = Moves
-    ;   takers(ICs, X, [], Moves0, Moves)
-    ).
-
-takers([], _, _, Moves, Moves).
-takers([I-C|ICs], X, Seen, Moves0, Moves) :-
-    (   I =:= X
-    ->  takers(ICs, X, Seen, Moves0, Moves)
-    ;   memberchk(C, Seen)
-    ->  takers(ICs, X, Seen, Moves0, Moves)
-    ;   Moves0 = [move(X, I)|Moves1],
-        takers(ICs, X, [C|Seen], Moves1, Moves)
-    ).
-
-search_expand([], _, _, _, _, Vis, Vis, Next, Next, Best, Best, none).
-search_expand([move(X,Y)|Ms], Codes, Rev, Table, D, Vis0, Vis,
-              Next0, Next, Best0, Best, Found) :-
-    Table = Coded-Bound,
-    coded_move(Coded, X, Y, Codes, Codes1),
-    Coded = coded(_, _, _, Base),
-    codes_key(Base, Codes1, Key),
-    (   get_assoc(Key, Vis0, _)
-    ->  search_expand(Ms, Codes, Rev, Table, D, Vis0, Vis,
-                      Next0, Next, Best0, Best, Found)
-    ;   put_assoc(Key, Vis0, true, Vis1),
-        Rev1 = [move(X,Y)|Rev],
-        codes_closeness(Coded, Codes1, D, C),
-        (   C = k(0, _, _)
-        ->  Found = found(Rev1), Vis = Vis1, Next = Next0, Best = Best0
-        ;   C = k(F, Dist, _),
-            F-Dist @=< Bound
-        ->  Found = closest(Rev1), Vis = Vis1, Next = Next0, Best = Best0
-        ;   Best0 = best(C0, _),
-            (   C @< C0
-            ->  Best1 = best(C, Rev1)
-            ;   Best1 = Best0
-            ),
-            search_expand(Ms, Codes, Rev, Table, D, Vis1, Vis,
-                          [Codes1-Rev1|Next0], Next, Best1, Best, Found)
-        )
-    ).
-
-%   The codes after move(X, Y) (X can give: representative_moves/3).
-coded_move(coded(Take, Put, _, _), X, Y, Codes0, Codes) :-
-    coded_move_(Codes0, 1, X, Y, Take, Put, Codes).
-
-coded_move_([], _, _, _, _, _, []).
-coded_move_([C|Cs], I, X, Y, Take, Put, [C1|Cs1]) :-
-    (   I =:= X
-    ->  arg(C, Take, C1)
-    ;   I =:= Y
-    ->  arg(C, Put, C1)
-    ;   C1 = C
-    ),
-    I1 is I + 1,
-    coded_move_(Cs, I1, X, Y, Take, Put, Cs1).

@@ -410,13 +410,13 @@ class_plan(Data, X, Measure, XWords, Bound, Plan) :-
     Hi is -1 - Base,
     knapsack_window(Groups, Lo, Hi, Target, found(Cost, Counts)),
     cost_key(W, Cost, k(F, D, _)),
-    class_words(Types, Top, X, Counts, Words0, Sums),
-    Sums = sums(TO, PO, S, XI, XS, c(A, B), _),
+    class_sums(Types, X, Counts, sums(TO, PO, S, XI, XS, c(A, B))),
     K is -S,
     K >= 1,
     R is Top - XS,
     E is max(0, A - PO),
     L =:= TO + E + A,
+    class_words(Types, X, Counts, Words0),
     lend(Types, E, Words0, Words1),
     PX is R + K,
     (   A > 0
@@ -475,36 +475,46 @@ moves_to(X, I-C, Moves0, Moves) :-
     maplist(=(move(I, X)), Front),
     append(Front, Moves, Moves0).
 
-%   class_words(+Types, +Top, +X, +Counts, -Words, -Sums): the words of
-%   the columns other than X (x(Type, End, w(I, Shape, T, P))) for the
-%   knapsack's choice Counts (Type-End-Count); Sums = sums(Takes, Puts,
-%   S, XColumn, XStart, XTakes, XEnd) with S the sum of the ends' Dl.
-class_words(Types, _Top, X, Counts, Words, Sums) :-
+%   class_sums(+Types, +X, +Counts, -Sums): for the knapsack's choice
+%   Counts (Type-End-Count, X's end as 0-End-1), Sums = sums(Takes,
+%   Puts, S, XColumn, XStart, XWord) of the columns other than X (their
+%   words' takes and puts), S the sum of all ends' Dl, XWord = c(A, B)
+%   (X's takes and puts from the top).
+class_sums(Types, X, Counts, sums(TO, PO, S, XI, XS, XW)) :-
     memberchk(0-XE-1, Counts),
     memberchk(dt(X, _, XS, [XI|_], _, XEnds, _, _), Types),
-    memberchk(x(XE, _, _, XDl, _, _, M), XEnds),
-    foldl(type_words(X, Counts), Types, Words-s(0, 0, XDl), []-s(TO, PO, S)),
-    Sums = sums(TO, PO, S, XI, XS, M, XE).
+    memberchk(x(XE, _, _, XDl, _, _, XW), XEnds),
+    foldl(count_sums(Types), Counts, s(0, 0, XDl), s(TO, PO, S)).
 
-type_words(X, Counts, dt(Id, _, _, Is0, Ends, _, _, _), W0-A0, W-A) :-
+count_sums(Types, Id-E-Cnt, s(T0, P0, S0), s(T1, P1, S1)) :-
+    (   Id == 0
+    ->  T1 = T0, P1 = P0, S1 = S0
+    ;   memberchk(dt(Id, _, _, _, Ends, _, _, _), Types),
+        memberchk(e(E, _, _, Dl, _, w(_, T, P)), Ends),
+        T1 is T0 + Cnt * T,
+        P1 is P0 + Cnt * P,
+        S1 is S0 + Cnt * Dl
+    ).
+
+%   class_words(+Types, +X, +Counts, -Words): the words of the columns
+%   other than X, x(Type, End, w(I, Shape, T, P)), for the choice Counts.
+class_words(Types, X, Counts, Words) :-
+    foldl(type_words(X, Counts), Types, Words, []).
+
+type_words(X, Counts, dt(Id, _, _, Is0, Ends, _, _, _), W0, W) :-
     (   Id == X
     ->  Is0 = [_|Is]
     ;   Is = Is0
     ),
     findall(E-Cnt, member(Id-E-Cnt, Counts), ECs),
-    foldl(end_columns(Id, Ends), ECs, Is-W0-A0, Rest-W-A),
+    foldl(end_columns(Id, Ends), ECs, Is-W0, Rest-W),
     Rest == [].
 
-end_columns(Id, Ends, E-Cnt, Is0-W0-A0, Is-W-A) :-
-    memberchk(e(E, _, _, Dl, _, w(Shape, T, P)), Ends),
+end_columns(Id, Ends, E-Cnt, Is0-W0, Is-W) :-
+    memberchk(e(E, _, _, _, _, w(Shape, T, P)), Ends),
     length(Front, Cnt),
     append(Front, Is, Is0),
-    foldl(column_word(Id, E, Shape, T, P), Front, W0, W),
-    A0 = s(T0, P0, S0),
-    T1 is T0 + Cnt * T,
-    P1 is P0 + Cnt * P,
-    S1 is S0 + Cnt * Dl,
-    A = s(T1, P1, S1).
+    foldl(column_word(Id, E, Shape, T, P), Front, W0, W).
 
 column_word(Id, E, Shape, T, P, I, [x(Id, E, w(I, Shape, T, P))|W], W).
 
@@ -616,17 +626,26 @@ start_codes(State, dt(_, _, _, Is, _, _, _, c(Trans, _, _, B0, _)), Off, Off1) :
     Code is Off + K,
     forall(member(I, Is), nb_setarg(I, State, Code)).
 
+%   A run of equal moves is applied with the two columns' codes in hand.
 replay_moves([], _, _, _).
-replay_moves([move(X, Y)|Ms], State, TakeT, PutT) :-
+replay_moves([Move|Ms], State, TakeT, PutT) :-
+    Move = move(X, Y),
     X \== Y,
-    arg(X, State, CX),
-    arg(CX, TakeT, CX1),
+    arg(X, State, CX0),
+    arg(Y, State, CY0),
+    replay_run([Move|Ms], Move, CX0, CY0, TakeT, PutT, Rest, CX, CY),
+    nb_setarg(X, State, CX),
+    nb_setarg(Y, State, CY),
+    replay_moves(Rest, State, TakeT, PutT).
+
+replay_run([M|Ms], Move, CX0, CY0, TakeT, PutT, Rest, CX, CY) :-
+    M == Move,
+    !,
+    arg(CX0, TakeT, CX1),
     CX1 > 0,
-    nb_setarg(X, State, CX1),
-    arg(Y, State, CY),
-    arg(CY, PutT, CY1),
-    nb_setarg(Y, State, CY1),
-    replay_moves(Ms, State, TakeT, PutT).
+    arg(CY0, PutT, CY1),
+    replay_run(Ms, Move, CX1, CY1, TakeT, PutT, Rest, CX, CY).
+replay_run(Rest, _, CX, CY, _, _, Rest, CX, CY).
 
 code_closeness(CloseT, Code, F0-D0, F-D) :-
     arg(Code, CloseT, F1-D1),

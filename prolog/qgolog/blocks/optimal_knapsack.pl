@@ -132,14 +132,18 @@ knapsack_window(Groups, Lo, Hi, Target, Result) :-
     ).
 
 window_result(Groups, Lo0, Hi, Target, Mirror, Result) :-
-    Lo is Lo0,
+    Lo is max(Lo0, 0),
+    (   Lo > Hi
+    ->  Result = none
+    ;   window_result_(Groups, Lo, Hi, Target, Mirror, Result)
+    ).
+
+window_result_(Groups, Lo, Hi, Target, Mirror, Result) :-
     maplist(group_hull, Groups, Hulls),
     lp_rounded(Hulls, Hi, R, Lambda, Slack),
     SumR is Hi - Slack,
     foldl(placement_cost(Groups), R, 0, CR),
-    (   Lo > Hi
-    ->  Result = none
-    ;   Lambda =:= 0
+    (   Lambda =:= 0
     ->  (   SumR >= Lo
         ->  (   within_target(Target, CR)
             ->  Result = found(CR, R)
@@ -198,14 +202,18 @@ knapsack_window_lp(Groups, Lo, Hi, Bound) :-
     ).
 
 window_lp(Groups, Lo0, Hi, Mirror, Bound) :-
-    Lo is Lo0,
+    Lo is max(Lo0, 0),
+    (   Lo > Hi
+    ->  Bound = inf
+    ;   window_lp_(Groups, Lo, Hi, Mirror, Bound)
+    ).
+
+window_lp_(Groups, Lo, Hi, Mirror, Bound) :-
     maplist(group_hull, Groups, Hulls),
     lp_rounded(Hulls, Hi, R, Lambda, Slack),
     SumR is Hi - Slack,
     foldl(placement_cost(Groups), R, 0, CR),
-    (   Lo > Hi
-    ->  Bound = inf
-    ;   Lambda =:= 0
+    (   Lambda =:= 0
     ->  (   SumR >= Lo
         ->  Bound = CR
         ;   Mirror == mirror,

@@ -4,6 +4,8 @@
             types_lower_bound/4,        % +Scale, +Observed, +Goal, -Key
             runs_moves/4,               % +TakeRuns, +PutRuns, -Moves, ?Tail
             column_types/4,             % +Scale, +Observed, +Goal, -Types
+            column_codes/4,             % +Scale, +Observed, +Goal, -Codes
+            column_types_of_codes/3,    % +Scale, +Codes, -Types
             words_interleave/2,         % +Words, +Moves
             words_moves/2               % +Words, -Moves
           ]).
@@ -138,24 +140,42 @@ types_lower_bound(Scale, Observed, Goal, Key) :-
 %   with T takes and the fewest puts P, none absorbed, or `none`.
 
 column_types(Scale, Observed, Goal, Types) :-
+    column_codes(Scale, Observed, Goal, Codes),
+    column_types_of_codes(Scale, Codes, Types).
+
+%!  column_codes(+Scale, +Observed:list(atom), +Goal:list(atom),
+%!               -Codes:list(integer)) is det.
+%
+%   Codes has the type code (IQ - 1) * NQ + IG of each column (IQ, IG
+%   the indices from 1 of its observed and goal qualities among the NQ
+%   of Scale), so that grouping the columns sorts integers.
+
+column_codes(Scale, Observed, Goal, Codes) :-
     scale_quality_names(Scale, Names),
     length(Names, NQ),
-    numlist(1, NQ, Is),
-    pairs_keys_values(NameIs, Names, Is),
-    list_to_assoc(NameIs, IndexOf),
+    findall(Q-I, nth1(I, Names, Q), IndexOf),
+    maplist(column_code(IndexOf, NQ), Observed, Goal, Codes).
+
+column_code(IndexOf, NQ, Q, G, Code) :-
+    memberchk(Q-IQ, IndexOf),
+    memberchk(G-IG, IndexOf),
+    Code is (IQ - 1) * NQ + IG.
+
+%!  column_types_of_codes(+Scale, +Codes:list(integer), -Types:list) is det.
+%
+%   As column_types/4, from the columns' codes of column_codes/4.
+
+column_types_of_codes(Scale, Codes, Types) :-
+    scale_quality_names(Scale, Names),
+    length(Names, NQ),
     NameTerm =.. [names|Names],
-    foldl(keyed_column(IndexOf, NQ), Observed, Goal, Keyed, 1, _),
+    foldl(keyed_code, Codes, Keyed, 1, _),
     keysort(Keyed, Sorted),
     group_pairs_by_key(Sorted, Groups0),
     maplist(code_type(NQ, NameTerm), Groups0, Groups),
     foldl(type_data(Scale), Groups, Types, 1, _).
 
-%   A column keyed by its type's code IQ * NQ + IG (quality indices), so
-%   that grouping the columns sorts integers.
-keyed_column(IndexOf, NQ, Q, G, Code-I, I, I1) :-
-    get_assoc(Q, IndexOf, IQ),
-    get_assoc(G, IndexOf, IG),
-    Code is (IQ - 1) * NQ + IG,
+keyed_code(Code, Code-I, I, I1) :-
     I1 is I + 1.
 
 code_type(NQ, NameTerm, Code-Is, (Q-G)-Is) :-
@@ -398,11 +418,16 @@ runs_moves([X-NX|Xs], [Y-NY|Ys], Moves0, Moves) :-
 rest_run(0, _, Rs, Rs) :- !.
 rest_run(N, I, Rs, [I-N|Rs]).
 
+%   N times the same move term (one term for the run: a long plan
+%   takes a list cell per move, not a cell and a term).
 same_moves(N, X, Y, Moves0, Moves) :-
+    repeated(N, move(X, Y), Moves0, Moves).
+
+repeated(N, Move, Moves0, Moves) :-
     (   N =:= 0
     ->  Moves0 = Moves
-    ;   Moves0 = [move(X, Y)|Moves1],
+    ;   Moves0 = [Move|Moves1],
         N1 is N - 1,
-        same_moves(N1, X, Y, Moves1, Moves)
+        repeated(N1, Move, Moves1, Moves)
     ).
 
