@@ -39,12 +39,17 @@ k(F, D, measure b) over ends with S in Least_X .. -1: two knapsacks over
 the types with their counts (knapsack_window/5 of
 qgolog_blocks_optimal_knapsack, with X a group of one column whose ends
 are those reachable from the top).  The bound on every plan is the least
-of these over the types of X and of the class K = 0.  The method
-applies only when a destroying class is the least (the class K = 0 is
-computed with the destroying bound as target and must not be below it).
+of these over the types of X and of the class K = 0.  The classes are
+taken in order of their LP bounds and each is searched only up to the
+best so far (a class whose LP bound is above it cannot be the least).
+The method applies only when a destroying class is the least (the class
+K = 0 is searched with the destroying bound as target and must not be
+below it).
 
-**A plan meeting it.**  X's word is p^r [absorb K] t^m (r = Top -
-Start_X, m takes from the top straight down to its end); every other
+**A plan meeting it.**  X's word is p^r [absorb K] t^m p^q (r = Top -
+Start_X, m takes from the top straight down, then q puts when its end
+is a tie reached from below, m and m + q its fewest takes and letters
+from the top; ends with q = 0 are tried first); every other
 column has a one-turn word of its end with the fewest takes (n, t, p,
 tp, pt: qgolog_blocks_optimal_types).  The ends are chosen by the same
 knapsacks restricted to these words, with the bound as target.  X's m
@@ -54,15 +59,17 @@ turning their word t^a p^b into t^(a+e) p^(b+e) (same end, checked
 with the model), which lend e blocks to X before and get them back
 after.  The plan has max(measure a, measure b) moves of its choice of
 ends; the words are interleaved by Johnson's rule
-(qgolog_blocks_optimal_types:words_moves/2), and the plan is replayed
-against the model.  It is returned only when its closeness and length
+(qgolog_blocks_optimal_types:words_moves/2), X's last q puts come from
+takes of pure givers done at the very end, and the plan is replayed
+against the model (every take allowed, no move from a column to
+itself, the closeness and length promised).  It is returned only when its closeness and length
 are the bound, so it is optimal; otherwise destroy_plan/5 fails and the
 caller falls back on its exact per-column methods.
 
     ?- paper_scale(S), length(O, 70), maplist(=(large), O),
        length(G, 70), maplist(=(zero), G),
        destroy_plan(S, O, G, P, K).
-    K = k(1, 3, 828).
+    K = k(1, 3, 759).
 */
 
 :- use_module(library(lists)).
@@ -128,8 +135,9 @@ destroy_lower_bound(Scale, Observed, Goal, Key) :-
 %   data(Types, Top, Sum0, SumLowest, Weights, N): Types a list of
 %   dt(Id, N, Start, Indices, Ends, XEnds, Lowest, Coded) where XEnds
 %   are x(E, F, D, Dl, Tx, Vx, Chain) for the ends reachable from the
-%   top (Chain = m when the end is m takes straight down from the top
-%   and that is its fewest takes and letters from the top, else none),
+%   top (Chain = c(A, B) when A takes straight down from the top, then B
+%   puts, none absorbed, end there with the fewest takes A and letters
+%   A + B from the top; else none),
 %   and Coded = c(Trans, Close, Goal, Start belief, End beliefs).
 destroy_data(Scale, Observed, Goal, Types0,
              data(Types, Top, Sum0, SumLowest, W, N)) :-
@@ -154,20 +162,16 @@ type_data(Scale, ObsT, GoalT, ty(Id, N, S, Is, Ends),
     observed_belief(Scale, Q, B0),
     belief_table(Scale, [G], [B0], table(Trans, Close)),
     belief_distances(Trans, B0, 1, 0, ByT),
-    assoc_keys(ByT, EndBs),
+    assoc_to_keys(ByT, EndBs),
     put_chain(Trans, B0, Up),
     last([B0|Up], TopB),
     TopB = pb(Top, _),
     belief_distances(Trans, TopB, 1, 0, TT),
     belief_distances(Trans, TopB, 1, 1, TL),
     take_chain(Trans, TopB, DownTop),
-    foldl(x_end(Trans, TT, TL, DownTop, TopB, Top, S), Ends, EndBs, XEnds0, []),
-    XEnds = XEnds0,
+    foldl(x_end(Trans, TT, TL, DownTop, TopB, Top, S), Ends, EndBs, XEnds, []),
     foldl(min_end_dl, Ends, 1000000000, MinDl),
     Lowest is S + MinDl.
-
-assoc_keys(Assoc, Keys) :-
-    assoc_to_keys(Assoc, Keys).
 
 x_end(Trans, TT, TL, DownTop, TopB, Top, S, e(E, F, D, Dl, _, _), B, X0, X) :-
     (   get_assoc(B, TT, Tx)

@@ -12,6 +12,9 @@ columns.  knapsack/6 finds the least sum of costs under a budget on the
 sum of weights, in time that depends on the options and their weights,
 not on the counts: the LP optimum first, then a search over deviations
 from it that provably contains an optimum (the proof is at knapsack/6).
+knapsack_window/5 does the same for a window Lo..Hi on the sum of
+weights (qgolog_blocks_optimal_destroy: the blocks destroyed lie in a
+window), and knapsack_window_lp/4 gives its LP bound alone.
 */
 
 :- use_module(library(lists)).

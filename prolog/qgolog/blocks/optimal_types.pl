@@ -63,10 +63,11 @@ for every plan, so it is optimal.
 
 **Not covered.**  types_plan/5 fails when no such plan meets the bound:
 when blocks must be destroyed (the bound allows S < 0 without asking how;
-the plan never destroys), when a column needs a word of two turns or a
-lender's word with more letters than its end needs, or when the words do
-not interleave.  qgolog_blocks_optimal then falls back on its exact
-per-column methods (words up to 64 columns, joint search up to 8); of
+the plan never destroys: qgolog_blocks_optimal_destroy covers those),
+when a column needs a word of two turns or a lender's word with more
+letters than its end needs, or when the words do not interleave.
+qgolog_blocks_optimal then tries its other methods (the destroying
+plans, words up to 64 columns, joint search up to 8); of
 3,600 seeded random cases of 2-5 columns on 1-6 wide scales, about half
 are covered, and every covered one equals brute force.
 
