@@ -23,6 +23,7 @@
 :- use_module(library(qgolog/blocks/plan_bound)).
 :- use_module(library(qgolog/blocks/optimal_types)).
 :- use_module(library(qgolog/blocks/optimal_destroy)).
+:- use_module(library(qgolog/blocks/optimal_knapsack)).
 :- use_module(library(yall)).
 :- use_module(library(aggregate)).
 :- use_module(tier).
@@ -548,7 +549,100 @@ destroy_exact_agrees(Name, Seed, Result) :-
     ;   Result = ok(none)
     ).
 
+%   knapsack_window/5 against enumeration: random groups (1-3 types of
+%   1-4 columns, 2-4 options of weight 0-6, one of weight 0, costs
+%   -5..30), a random window and target.  found(Cost, Counts) must be
+%   the least cost in the window (=< target) with Counts a choice of that
+%   cost; none must mean there is no such choice; unknown is allowed
+%   (the proof does not apply) but must be rare.
+random_groups(Groups) :-
+    random_between(1, 3, NG),
+    numlist(1, NG, Ids),
+    maplist(random_group, Ids, Groups).
+
+random_group(Id, g(Id, N, Opts)) :-
+    random_between(1, 4, N),
+    random_between(2, 4, NO),
+    numlist(1, NO, Es),
+    maplist(random_option, Es, Opts0),
+    Opts0 = [o(E1, _, C1)|Rest],
+    Opts = [o(E1, 0, C1)|Rest].
+
+random_option(E, o(E, W, C)) :-
+    random_between(0, 6, W),
+    random_between(-5, 30, C).
+
+%   All choices: per group, a multiset of N options (counts per option).
+choice_sum(Groups, W, C) :-
+    foldl(group_choice, Groups, 0-0, W-C).
+
+group_choice(g(_, N, Opts), W0-C0, W-C) :-
+    length(Opts, NO),
+    NO1 is NO - 1,
+    multiset_counts(NO1, N, Opts, W0-C0, W-C).
+
+multiset_counts(0, N, [o(_, WE, CE)], W0-C0, W-C) :-
+    !,
+    W is W0 + N * WE,
+    C is C0 + N * CE.
+multiset_counts(K, N, [o(_, WE, CE)|Os], W0-C0, W-C) :-
+    between(0, N, M),
+    W1 is W0 + M * WE,
+    C1 is C0 + M * CE,
+    N1 is N - M,
+    K1 is K - 1,
+    multiset_counts(K1, N1, Os, W1-C1, W-C).
+
+counts_cost(Groups, Counts, W, C) :-
+    foldl(count_cost(Groups), Counts, 0-0, W-C).
+
+count_cost(Groups, Id-E-K, W0-C0, W-C) :-
+    memberchk(g(Id, _, Opts), Groups),
+    memberchk(o(E, WE, CE), Opts),
+    W is W0 + K * WE,
+    C is C0 + K * CE.
+
+window_agrees(Seed, Result) :-
+    set_random(seed(Seed)),
+    random_groups(Groups),
+    random_between(0, 30, Lo),
+    random_between(Lo, 40, Hi),
+    (   random_between(0, 1, 0)
+    ->  Target = none
+    ;   random_between(-10, 80, Target)
+    ),
+    findall(C, ( choice_sum(Groups, W, C), W >= Lo, W =< Hi,
+                 ( Target == none -> true ; C =< Target ) ),
+            Cs),
+    knapsack_window(Groups, Lo, Hi, Target, Res),
+    (   Res = found(Cost, Counts)
+    ->  (   min_list(Cs, Cost),
+            counts_cost(Groups, Counts, CW, Cost),
+            CW >= Lo, CW =< Hi
+        ->  Result = ok(found)
+        ;   Result = bad(Seed, Groups, Lo-Hi-Target, Res, Cs)
+        )
+    ;   Res == none
+    ->  (   Cs == []
+        ->  Result = ok(none)
+        ;   Result = bad(Seed, Groups, Lo-Hi-Target, none, Cs)
+        )
+    ;   Result = ok(unknown)
+    ).
+
 :- begin_tests(optimal_destroy).
+
+test(knapsack_window_against_enumeration, Bad-Rare == []-true) :-
+    seeds(50001, 300, 5000, To),
+    findall(R, ( between(50001, To, Seed), window_agrees(Seed, R) ), Rs),
+    exclude([R]>>( R = ok(_) ), Rs, Bad),
+    include(==(ok(unknown)), Rs, Us),
+    length(Us, NU),
+    length(Rs, NR),
+    (   NU * 10 < NR
+    ->  Rare = true
+    ;   Rare = NU/NR
+    ).
 
 %   70 columns seen large, goal zero: a column comes down to position 1
 %   (zero) at most, and none can take a block there (position 2 is a
