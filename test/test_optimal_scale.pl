@@ -231,7 +231,7 @@ test(closest_one_higher_many_columns, [forall(scale_size([2000-1], [2000-1, 2000
 %   the last one stays large (distance 3).  The planner answers so at
 %   any size, beyond the 64 columns of the per-column proof.
 test(destroying_closest_many_columns,
-     [forall(scale_size([70, 5000], [70, 5000, 50000], N))]) :-
+     [forall(scale_size([70], [70, 5000, 50000], N))]) :-
     paper_scale(Scale),
     length(Observed, N),
     maplist(=(large), Observed),

@@ -591,10 +591,16 @@ replay_key(Types, N, Plan, k(F, D, L)) :-
     TakeT =.. [t|TCs],
     PutT =.. [p|PCs],
     CloseT =.. [c|Cs],
+    length(TCs, NC),
+    numlist(1, NC, AllCodes),
+    maplist(take_run_codes(TakeT), AllCodes, TakeRuns),
+    maplist(put_run_codes(PutT), AllCodes, PutRuns),
+    TakeRunT =.. [t|TakeRuns],
+    PutRunT =.. [p|PutRuns],
     functor(State, s, N),
     foldl(start_codes(State), Types, 1, _),
     length(Plan, L),
-    replay_moves(Plan, State, TakeT, PutT),
+    replay_moves(Plan, State, TakeRunT, PutRunT),
     State =.. [_|Codes],
     foldl(code_closeness(CloseT), Codes, 0-0, F1-D1),
     F1-D1 == F-D.
@@ -630,26 +636,62 @@ start_codes(State, dt(_, _, _, Is, _, _, _, c(Trans, _, _, B0, _)), Off, Off1) :
     Code is Off + K,
     forall(member(I, Is), nb_setarg(I, State, Code)).
 
-%   A run of equal moves is applied with the two columns' codes in hand.
+%   take_run_codes(+TakeT, +Code, -Run): Run = r(Code, C1, ..., Cn), the
+%   codes after 0, 1, ..., n takes in a row from Code, n the takes the
+%   precondition allows in a row.  put_run_codes/3: the codes after 0,
+%   1, ..., m puts, m the puts until the top absorbs (a put there keeps
+%   the code).
+take_run_codes(TakeT, Code, Run) :-
+    code_chain(TakeT, Code, Cs),
+    Run =.. [r, Code|Cs].
+
+code_chain(TakeT, Code, Cs) :-
+    arg(Code, TakeT, C1),
+    (   C1 =:= 0
+    ->  Cs = []
+    ;   Cs = [C1|Cs1],
+        code_chain(TakeT, C1, Cs1)
+    ).
+
+put_run_codes(PutT, Code, Run) :-
+    put_codes(PutT, Code, Cs),
+    Run =.. [r, Code|Cs].
+
+put_codes(PutT, Code, Cs) :-
+    arg(Code, PutT, C1),
+    (   C1 =:= Code
+    ->  Cs = []
+    ;   Cs = [C1|Cs1],
+        put_codes(PutT, C1, Cs1)
+    ).
+
+%   A run of K equal moves move(X, Y) is applied at once: X's code after
+%   K takes in a row (none if the precondition stops it first: the plan
+%   is not valid), Y's after K puts.
 replay_moves([], _, _, _).
-replay_moves([Move|Ms], State, TakeT, PutT) :-
+replay_moves([Move|Ms], State, TakeRunT, PutRunT) :-
     Move = move(X, Y),
     X \== Y,
+    run_length(Ms, Move, 1, K, Rest),
+    K1 is K + 1,
     arg(X, State, CX0),
+    arg(CX0, TakeRunT, TakeRun),
+    arg(K1, TakeRun, CX),
     arg(Y, State, CY0),
-    replay_run([Move|Ms], Move, CX0, CY0, TakeT, PutT, Rest, CX, CY),
+    arg(CY0, PutRunT, PutRun),
+    functor(PutRun, _, M1),
+    KY is min(K1, M1),
+    arg(KY, PutRun, CY),
     nb_setarg(X, State, CX),
     nb_setarg(Y, State, CY),
-    replay_moves(Rest, State, TakeT, PutT).
+    replay_moves(Rest, State, TakeRunT, PutRunT).
 
-replay_run([M|Ms], Move, CX0, CY0, TakeT, PutT, Rest, CX, CY) :-
+run_length([M|Ms], Move, K0, K, Rest) :-
     M == Move,
     !,
-    arg(CX0, TakeT, CX1),
-    CX1 > 0,
-    arg(CY0, PutT, CY1),
-    replay_run(Ms, Move, CX1, CY1, TakeT, PutT, Rest, CX, CY).
-replay_run(Rest, _, CX, CY, _, _, Rest, CX, CY).
+    K1 is K0 + 1,
+    run_length(Ms, Move, K1, K, Rest).
+run_length(Rest, _, K, K, Rest).
 
 code_closeness(CloseT, Code, F0-D0, F-D) :-
     arg(Code, CloseT, F1-D1),

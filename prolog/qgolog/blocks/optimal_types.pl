@@ -154,13 +154,22 @@ column_types(Scale, Observed, Goal, Types) :-
 column_codes(Scale, Observed, Goal, Codes) :-
     scale_quality_names(Scale, Names),
     length(Names, NQ),
-    findall(Q-I, nth1(I, Names, Q), IndexOf),
-    maplist(column_code(IndexOf, NQ), Observed, Goal, Codes).
+    findall(Q-Row,
+            ( nth1(IQ, Names, Q),
+              findall(G-Code,
+                      ( nth1(IG, Names, G),
+                        Code is (IQ - 1) * NQ + IG ),
+                      Row) ),
+            CodeOf),
+    column_codes_(Observed, Goal, CodeOf, Codes).
 
-column_code(IndexOf, NQ, Q, G, Code) :-
-    memberchk(Q-IQ, IndexOf),
-    memberchk(G-IG, IndexOf),
-    Code is (IQ - 1) * NQ + IG.
+%   Two short look-ups per column: the row of the observed quality, then
+%   the goal's code in it.
+column_codes_([], [], _, []).
+column_codes_([Q|Qs], [G|Gs], CodeOf, [Code|Codes]) :-
+    memberchk(Q-Row, CodeOf),
+    memberchk(G-Code, Row),
+    column_codes_(Qs, Gs, CodeOf, Codes).
 
 %!  column_types_of_codes(+Scale, +Codes:list(integer), -Types:list) is det.
 %
