@@ -85,6 +85,7 @@ caller falls back on its exact per-column methods.
 :- use_module(library(qgolog/blocks/optimal_types),
               [column_types/4, words_interleave/2, words_moves/2]).
 :- use_module(library(qgolog/blocks/optimal_knapsack)).
+:- use_module(library(qgolog/blocks/optimal_replay)).
 
 %!  destroy_plan(+Scale, +Observed:list(atom), +Goal:list(atom),
 %!               -Plan:list, -Key) is semidet.
@@ -573,127 +574,15 @@ lends(Shape, Trans, Down, T, P, A, EndB) :-
     nth1(P1, Up, B1),
     B1 == EndB.
 
-%   ---------------------------------------------------------------
-%   Replay against the model
-%   ---------------------------------------------------------------
-
-%   replay_key(+Types, +N, +Plan, +Key): Plan replayed on
-%   the columns' beliefs (every take allowed by the precondition, no
-%   move from a column to itself) ends with closeness and length Key.
-%   Beliefs are coded as integers per type (one table per type, from
-%   the model), the columns' codes kept in one term.
+%   replay_key(+Types, +N, +Plan, +Key): Plan, replayed against the
+%   model on the N columns (qgolog_blocks_optimal_replay), ends with the
+%   closeness and length of Key.
 replay_key(Types, N, Plan, k(F, D, L)) :-
-    foldl(type_codes, Types, Rows, 1, _),
-    append(Rows, AllRows),
-    findall(TC, member(r(TC, _, _, _), AllRows), TCs),
-    findall(PC, member(r(_, PC, _, _), AllRows), PCs),
-    findall(CF-CD, member(r(_, _, CF, CD), AllRows), Cs),
-    TakeT =.. [t|TCs],
-    PutT =.. [p|PCs],
-    CloseT =.. [c|Cs],
-    length(TCs, NC),
-    numlist(1, NC, AllCodes),
-    maplist(take_run_codes(TakeT), AllCodes, TakeRuns),
-    maplist(put_run_codes(PutT), AllCodes, PutRuns),
-    TakeRunT =.. [t|TakeRuns],
-    PutRunT =.. [p|PutRuns],
-    functor(State, s, N),
-    foldl(start_codes(State), Types, 1, _),
+    maplist(type_table, Types, Tables),
     length(Plan, L),
-    replay_moves(Plan, State, TakeRunT, PutRunT),
-    State =.. [_|Codes],
-    foldl(code_closeness(CloseT), Codes, 0-0, F1-D1),
+    plan_replay_closeness(Tables, N, Plan, F1-D1),
     F1-D1 == F-D.
 
-%   The rows of one type: for each of its beliefs (standard order), the
-%   code after a take (0: not possible) and a put, and the closeness.
-type_codes(dt(_, _, _, _, _, _, _, c(Trans, Close, G, _, _)), Rows, Off, Off1) :-
-    assoc_to_keys(Trans, Bs),
-    length(Bs, NB),
-    Off1 is Off + NB,
-    End is Off1 - 1,
-    numlist(Off, End, Codes),
-    pairs_keys_values(BCs, Bs, Codes),
-    list_to_assoc(BCs, CodeOf),
-    maplist(belief_row(Trans, Close, G, CodeOf), Bs, Rows).
+type_table(dt(_, _, _, Is, _, _, _, c(Trans, Close, G, B0, _)),
+           tt(Trans, Close, G, B0, Is)).
 
-belief_row(Trans, Close, G, CodeOf, B, r(TC, PC, F, D)) :-
-    get_assoc(B, Trans, t(BT, BP)),
-    (   BT == none
-    ->  TC = 0
-    ;   get_assoc(BT, CodeOf, TC)
-    ),
-    get_assoc(BP, CodeOf, PC),
-    get_assoc(G-B, Close, c(F, D)).
-
-start_codes(State, dt(_, _, _, Is, _, _, _, c(Trans, _, _, B0, _)), Off, Off1) :-
-    assoc_to_keys(Trans, Bs),
-    length(Bs, NB),
-    Off1 is Off + NB,
-    nth0(K, Bs, B1),
-    B1 == B0,
-    !,
-    Code is Off + K,
-    forall(member(I, Is), nb_setarg(I, State, Code)).
-
-%   take_run_codes(+TakeT, +Code, -Run): Run = r(Code, C1, ..., Cn), the
-%   codes after 0, 1, ..., n takes in a row from Code, n the takes the
-%   precondition allows in a row.  put_run_codes/3: the codes after 0,
-%   1, ..., m puts, m the puts until the top absorbs (a put there keeps
-%   the code).
-take_run_codes(TakeT, Code, Run) :-
-    code_chain(TakeT, Code, Cs),
-    Run =.. [r, Code|Cs].
-
-code_chain(TakeT, Code, Cs) :-
-    arg(Code, TakeT, C1),
-    (   C1 =:= 0
-    ->  Cs = []
-    ;   Cs = [C1|Cs1],
-        code_chain(TakeT, C1, Cs1)
-    ).
-
-put_run_codes(PutT, Code, Run) :-
-    put_codes(PutT, Code, Cs),
-    Run =.. [r, Code|Cs].
-
-put_codes(PutT, Code, Cs) :-
-    arg(Code, PutT, C1),
-    (   C1 =:= Code
-    ->  Cs = []
-    ;   Cs = [C1|Cs1],
-        put_codes(PutT, C1, Cs1)
-    ).
-
-%   A run of K equal moves move(X, Y) is applied at once: X's code after
-%   K takes in a row (none if the precondition stops it first: the plan
-%   is not valid), Y's after K puts.
-replay_moves([], _, _, _).
-replay_moves([Move|Ms], State, TakeRunT, PutRunT) :-
-    Move = move(X, Y),
-    X \== Y,
-    run_length(Ms, Move, 1, K, Rest),
-    K1 is K + 1,
-    arg(X, State, CX0),
-    arg(CX0, TakeRunT, TakeRun),
-    arg(K1, TakeRun, CX),
-    arg(Y, State, CY0),
-    arg(CY0, PutRunT, PutRun),
-    functor(PutRun, _, M1),
-    KY is min(K1, M1),
-    arg(KY, PutRun, CY),
-    nb_setarg(X, State, CX),
-    nb_setarg(Y, State, CY),
-    replay_moves(Rest, State, TakeRunT, PutRunT).
-
-run_length([M|Ms], Move, K0, K, Rest) :-
-    M == Move,
-    !,
-    K1 is K0 + 1,
-    run_length(Ms, Move, K1, K, Rest).
-run_length(Rest, _, K, K, Rest).
-
-code_closeness(CloseT, Code, F0-D0, F-D) :-
-    arg(Code, CloseT, F1-D1),
-    F is F0 + F1,
-    D is D0 + D1.
