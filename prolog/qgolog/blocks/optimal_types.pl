@@ -1,7 +1,13 @@
 :- module(qgolog_blocks_optimal_types,
           [ types_plan/5,               % +Scale, +Observed, +Goal, -Plan, -Key
+            types_plan_of_types/4,      % +Scale, +Types, -Plan, -Key
             types_lower_bound/4,        % +Scale, +Observed, +Goal, -Key
-            runs_moves/4                % +TakeRuns, +PutRuns, -Moves, ?Tail
+            runs_moves/4,               % +TakeRuns, +PutRuns, -Moves, ?Tail
+            column_types/4,             % +Scale, +Observed, +Goal, -Types
+            column_codes/4,             % +Scale, +Observed, +Goal, -Codes
+            column_types_of_codes/3,    % +Scale, +Codes, -Types
+            words_interleave/2,         % +Words, +Moves
+            words_moves/2               % +Words, -Moves
           ]).
 
 /** <module> Closest situations and shortest plans over column types
@@ -57,10 +63,11 @@ for every plan, so it is optimal.
 
 **Not covered.**  types_plan/5 fails when no such plan meets the bound:
 when blocks must be destroyed (the bound allows S < 0 without asking how;
-the plan never destroys), when a column needs a word of two turns or a
-lender's word with more letters than its end needs, or when the words do
-not interleave.  qgolog_blocks_optimal then falls back on its exact
-per-column methods (words up to 64 columns, joint search up to 8); of
+the plan never destroys: qgolog_blocks_optimal_destroy covers those),
+when a column needs a word of two turns or a lender's word with more
+letters than its end needs, or when the words do not interleave.
+qgolog_blocks_optimal then tries its other methods (the destroying
+plans, words up to 64 columns, joint search up to 8); of
 3,600 seeded random cases of 2-5 columns on 1-6 wide scales, about half
 are covered, and every covered one equals brute force.
 
@@ -90,6 +97,13 @@ are covered, and every covered one equals brute force.
 
 types_plan(Scale, Observed, Goal, Plan, Key) :-
     column_types(Scale, Observed, Goal, Types),
+    types_plan_of_types(Scale, Types, Plan, Key).
+
+%!  types_plan_of_types(+Scale, +Types:list, -Plan:list, -Key) is semidet.
+%
+%   As types_plan/5, from the column types of column_types/4.
+
+types_plan_of_types(Scale, Types, Plan, Key) :-
     program_weights(Scale, Types, Weights),
     bound_key(Types, Weights, Bound),
     plan_counts(Types, Weights, Bound, Counts),
@@ -115,27 +129,63 @@ types_lower_bound(Scale, Observed, Goal, Key) :-
 %   Types and their ends
 %   ---------------------------------------------------------------
 
-%   Types: ty(Id, Count, Start, Indices, Ends), Ends a list of
-%   e(Id, F, D, Dl, T, Word), Word = w(Shape, T, P) or none.
+%!  column_types(+Scale, +Observed:list(atom), +Goal:list(atom),
+%!               -Types:list) is det.
+%
+%   Types has one ty(Id, Count, Start, Indices, Ends) per column type
+%   (observed quality and goal) in use, Id from 1: Count columns, at
+%   Indices, start at position Start; Ends are the beliefs a column of
+%   the type reaches, in standard order of belief, as e(EndId, F, D, Dl,
+%   T, Word): closeness c(F, D), change of position Dl, fewest takes T,
+%   and Word = w(Shape, T, P), a word of at most one turn that ends there
+%   with T takes and the fewest puts P, none absorbed, or `none`.
+
 column_types(Scale, Observed, Goal, Types) :-
+    column_codes(Scale, Observed, Goal, Codes),
+    column_types_of_codes(Scale, Codes, Types).
+
+%!  column_codes(+Scale, +Observed:list(atom), +Goal:list(atom),
+%!               -Codes:list(integer)) is det.
+%
+%   Codes has the type code (IQ - 1) * NQ + IG of each column (IQ, IG
+%   the indices from 1 of its observed and goal qualities among the NQ
+%   of Scale), so that grouping the columns sorts integers.
+
+column_codes(Scale, Observed, Goal, Codes) :-
     scale_quality_names(Scale, Names),
     length(Names, NQ),
-    numlist(1, NQ, Is),
-    pairs_keys_values(NameIs, Names, Is),
-    list_to_assoc(NameIs, IndexOf),
+    findall(Q-Row,
+            ( nth1(IQ, Names, Q),
+              findall(G-Code,
+                      ( nth1(IG, Names, G),
+                        Code is (IQ - 1) * NQ + IG ),
+                      Row) ),
+            CodeOf),
+    column_codes_(Observed, Goal, CodeOf, Codes).
+
+%   Two short look-ups per column: the row of the observed quality, then
+%   the goal's code in it.
+column_codes_([], [], _, []).
+column_codes_([Q|Qs], [G|Gs], CodeOf, [Code|Codes]) :-
+    memberchk(Q-Row, CodeOf),
+    memberchk(G-Code, Row),
+    column_codes_(Qs, Gs, CodeOf, Codes).
+
+%!  column_types_of_codes(+Scale, +Codes:list(integer), -Types:list) is det.
+%
+%   As column_types/4, from the columns' codes of column_codes/4.
+
+column_types_of_codes(Scale, Codes, Types) :-
+    scale_quality_names(Scale, Names),
+    length(Names, NQ),
     NameTerm =.. [names|Names],
-    foldl(keyed_column(IndexOf, NQ), Observed, Goal, Keyed, 1, _),
+    foldl(keyed_code, Codes, Keyed, 1, _),
     keysort(Keyed, Sorted),
     group_pairs_by_key(Sorted, Groups0),
     maplist(code_type(NQ, NameTerm), Groups0, Groups),
     foldl(type_data(Scale), Groups, Types, 1, _).
 
-%   A column keyed by its type's code IQ * NQ + IG (quality indices), so
-%   that grouping the columns sorts integers.
-keyed_column(IndexOf, NQ, Q, G, Code-I, I, I1) :-
-    get_assoc(Q, IndexOf, IQ),
-    get_assoc(G, IndexOf, IG),
-    Code is (IQ - 1) * NQ + IG,
+keyed_code(Code, Code-I, I, I1) :-
     I1 is I + 1.
 
 code_type(NQ, NameTerm, Code-Is, (Q-G)-Is) :-
@@ -286,6 +336,15 @@ group_words(C-w(Shape, T, P), Is0-W0-L0, Is-W-L) :-
 
 column_word(Shape, T, P, I, [w(I, Shape, T, P)|W], W).
 
+%!  words_interleave(+Words:list, +Moves:nonneg) is semidet.
+%
+%   The words w(Column, Shape, Takes, Puts) (Shape n, t, p, tp or pt)
+%   interleave into a plan of Moves moves (qgolog_blocks_words: both
+%   Johnson makespans at most Moves).
+
+words_interleave(Words, L) :-
+    interleave_ok(Words, L).
+
 interleave_ok(Words, L) :-
     findall(A-B, member(w(_, tp, A, B), Words), TP),
     johnson_makespan(TP, JT),
@@ -294,9 +353,14 @@ interleave_ok(Words, L) :-
     johnson_makespan(PT, JP),
     JP =< L.
 
-%   The take sequence: tp-takes, t-takes, pt-takes; the put sequence:
-%   pt-puts, p-puts, tp-puts; tp and pt words in Johnson's order.  Both
-%   are lists of runs Column-Count (one per word), zipped into moves.
+%!  words_moves(+Words:list, -Moves:list) is det.
+%
+%   Moves interleaves the words w(Column, Shape, Takes, Puts): the take
+%   sequence is tp-takes, t-takes, pt-takes, the put sequence pt-puts,
+%   p-puts, tp-puts, tp and pt words in Johnson's order; both are lists
+%   of runs Column-Count (one per word), zipped into moves.  A plan iff
+%   words_interleave/2 holds.
+
 words_moves(Words, Plan) :-
     partition(shape_is(tp), Words, TP0, Rest1),
     partition(shape_is(pt), Rest1, PT0, Rest2),
@@ -364,11 +428,16 @@ runs_moves([X-NX|Xs], [Y-NY|Ys], Moves0, Moves) :-
 rest_run(0, _, Rs, Rs) :- !.
 rest_run(N, I, Rs, [I-N|Rs]).
 
+%   N times the same move term (one term for the run: a long plan
+%   takes a list cell per move, not a cell and a term).
 same_moves(N, X, Y, Moves0, Moves) :-
+    repeated(N, move(X, Y), Moves0, Moves).
+
+repeated(N, Move, Moves0, Moves) :-
     (   N =:= 0
     ->  Moves0 = Moves
-    ;   Moves0 = [move(X, Y)|Moves1],
+    ;   Moves0 = [Move|Moves1],
         N1 is N - 1,
-        same_moves(N1, X, Y, Moves1, Moves)
+        repeated(N1, Move, Moves1, Moves)
     ).
 
