@@ -143,15 +143,23 @@ lexical_scale_check(Scale) :-
 %
 %   The figures of every belief and goal quality of Scale that the
 %   lexical search needs (qgolog_blocks_lexical_context:scale_context/3),
-%   computed once for many plans.  Not tabled: a tabled context answered
-%   in the web server's worker threads crashed SWI-Prolog 9.0.4's
-%   garbage collector.  A few milliseconds on the paper's scale.
+%   computed once for many plans: the last scale's context is kept in a
+%   global variable of the calling thread (a cache of this pure
+%   function of Scale, so each thread builds its own).  Not tabled: a
+%   tabled context answered in the web server's worker threads crashed
+%   SWI-Prolog 9.0.4's garbage collector.  About 10-20 ms on the
+%   paper's scale.
 
 lexical_context(Scale, SC) :-
-    lexical_scale_check(Scale),
-    scale_quality_names(Scale, Names),
-    maplist(observed_belief(Scale), Names, Bs0),
-    scale_context(Scale, Bs0, SC).
+    (   nb_current(qgolog_lexical_context, Scale0-SC0),
+        Scale0 =@= Scale
+    ->  SC = SC0
+    ;   lexical_scale_check(Scale),
+        scale_quality_names(Scale, Names),
+        maplist(observed_belief(Scale), Names, Bs0),
+        scale_context(Scale, Bs0, SC),
+        nb_setval(qgolog_lexical_context, Scale-SC)
+    ).
 
 %!  lexical_plan_in(+Context, +Observed, +Goal, -Plan, -Reached, -Stats)
 %!  is det.
@@ -204,8 +212,8 @@ lexical_memory_free(M) :-
     memo_free(M).
 
 class_walk(SC, M, Target, R0, Reached, O-G, Plan-Reached) :-
-    pair_context(SC, G, Target, Ctx),
     context_ids(SC, O, Ids),
+    search_context(SC, G, Target, M, Ids, Ctx, _),
     walk(Ctx, M, Ids, R0, Plan).
 
 %   class_first(+SC, +O, +G, +M, -Plan, -Reached, -Target, -Stats): the
@@ -213,8 +221,7 @@ class_walk(SC, M, Target, R0, Reached, O-G, Plan-Reached) :-
 class_first(SC, Observed, Goal, M, Plan, Reached, F-D, Stats) :-
     SC = sc(Scale, _, _, _, _, _, _),
     context_ids(SC, Observed, Ids0),
-    pair_context(SC, Goal, 0-0, CtxGoal),
-    state_lower(CtxGoal, Ids0, HGoal),
+    search_context(SC, Goal, 0-0, M, Ids0, CtxGoal, HGoal),
     slack(Slack),
     node_budget(Budget),
     memo_nodes(M, Nodes0),
@@ -226,8 +233,7 @@ class_first(SC, Observed, Goal, M, Plan, Reached, F-D, Stats) :-
     ->  Target = 0-0,
         How = bound
     ;   plan_lower_bound(Scale, Observed, Goal, k(F0, D0, L0)),
-        pair_context(SC, Goal, F0-D0, Ctx0),
-        state_lower(Ctx0, Ids0, H0),
+        search_context(SC, Goal, F0-D0, M, Ids0, Ctx0, H0),
         H0 \== inf,
         R0 is max(L0, H0),
         Max is R0 + Slack,
@@ -255,9 +261,10 @@ class_first(SC, Observed, Goal, M, Plan, Reached, F-D, Stats) :-
 optimal_target_plan(SC, Observed, Goal, Ids0, M, Plan, Target, Budgets) :-
     SC = sc(Scale, _, _, _, _, _, _),
     optimal_plan(Scale, Observed, Goal, Best, _, Method),
-    pair_context(SC, Goal, Target, Ctx),
-    replay_ids(Ctx, Best, Ids0, IdsEnd),
-    ids_closeness(Ctx, IdsEnd, Target),
+    pair_context(SC, Goal, Target, Ctx0),
+    replay_ids(Ctx0, Best, Ids0, IdsEnd),
+    ids_closeness(Ctx0, IdsEnd, Target),
+    search_context(SC, Goal, Target, M, Ids0, Ctx, _),
     length(Best, Length),
     first_budget(Method, Ctx, Ids0, Length, R1),
     budgets(R1, Length, Ctx, M, Ids0, inf, Plan, 1, Budgets).
@@ -317,15 +324,53 @@ limited_descent(Ctx, M, Ids0, R, Nodes, Plan) :-
 %   a state's key and a kind of move (column codes) to 1 when that move
 %   leads one move closer, else 0; Nodes counts the situations expanded,
 %   and a descent stops when it passes Limit (limited_descent/6).
-memo_new(memo(Dead, Ok, Good, 0, inf)) :-
+memo_new(memo(Dead, Ok, Good, 0, inf, Strong, Folds, Tables)) :-
     trie_new(Dead),
     trie_new(Ok),
-    trie_new(Good).
+    trie_new(Good),
+    trie_new(Strong),
+    trie_new(Folds),
+    trie_new(Tables).
 
-memo_free(memo(Dead, Ok, Good, _, _)) :-
+memo_free(memo(Dead, Ok, Good, _, _, Strong, Folds, Tables)) :-
     trie_destroy(Dead),
     trie_destroy(Ok),
-    trie_destroy(Good).
+    trie_destroy(Good),
+    trie_destroy(Strong),
+    trie_destroy(Folds),
+    trie_destroy(Tables).
+
+%   strong_within(+Ctx, +M, +Key, +Ids, +R): the knapsack bound
+%   (strong_lower/3, computed once per key) is at most R.
+strong_within(Ctx, M, Key, Ids, R) :-
+    (   arg(10, Ctx, none)
+    ->  true
+    ;   arg(6, M, Strong),
+        (   trie_lookup(Strong, Key, H)
+        ->  true
+        ;   arg(7, M, Folds),
+            strong_lower(Ctx, Ids, Folds, H),
+            trie_insert(Strong, Key, H)
+        ),
+        H \== inf,
+        H =< R
+    ).
+
+%   search_context(+SC, +Goal, +Target, +M, +Ids0, -Ctx, -H0): the pair
+%   context towards Target, with the knapsack bound where it helps
+%   (strong_context/4), and the larger of both bounds at Ids0 (`inf`
+%   when either proves Target out of reach).
+search_context(SC, Goal, Target, M, Ids0, Ctx, H0) :-
+    pair_context(SC, Goal, Target, Ctx0),
+    arg(7, M, Folds),
+    strong_context(Ctx0, Ids0, Folds, Ctx),
+    arg(8, M, Tables),
+    state_lower(Ctx, Tables, Ids0, H1),
+    strong_lower(Ctx0, Ids0, Folds, H2),
+    (   ( H1 == inf ; H2 == inf )
+    ->  H0 = inf
+    ;   H0 is max(H1, H2)
+    ).
 
 memo_nodes(M, N) :-
     arg(4, M, N).
@@ -378,7 +423,9 @@ descent(Ctx, M, Ids, R, Plan) :-
         \+ dead_within(M, Key, R),
         (   ok_within(M, Key, R)
         ->  true
-        ;   within_budget(Ctx, Ids, R)
+        ;   arg(8, M, Tables),
+            within_budget(Ctx, Tables, Ids, R),
+            strong_within(Ctx, M, Key, Ids, R)
         ->  true
         ;   mark_dead(M, Key, R),
             fail

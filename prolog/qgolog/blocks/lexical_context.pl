@@ -11,7 +11,11 @@
             within_budget/3,            % +PairContext, +Ids, +R
             single_way/3,               % +PairContext, +Ids, -Way
             child_excluded/6,           % +PairContext, +Way, +X, +Y, +Ids1, +R
-            state_lower/3               % +PairContext, +Ids, -H
+            state_lower/3,              % +PairContext, +Ids, -H
+            within_budget/4,            % +PairContext, +Memo, +Ids, +R
+            state_lower/4,              % +PairContext, +Memo, +Ids, -H
+            strong_lower/4,             % +PairContext, +Ids, +Memo, -H
+            strong_context/4            % +PairContext0, +Ids, +Memo, -PairContext
           ]).
 
 /** <module> The figures of the lexical planner: beliefs, closeness, a bound
@@ -47,6 +51,7 @@ X.  Positions summing below the Lows cannot rise: no plan.
 :- use_module(library(qgolog/qbelief/scale)).
 :- use_module(library(qgolog/qbelief/paper)).
 :- use_module(library(qgolog/blocks/belief_table)).
+:- use_module(library(qgolog/blocks/lexical_knapsack)).
 
 %!  scale_context(+Scale, +Beliefs0:list, -Context) is det.
 %
@@ -78,10 +83,16 @@ scale_context(Scale, Bs0, sc(Scale, Index, TakeT, PutT, Top, K, Goals)) :-
     walk_table(K, TakeT, PutT, takes, TakeW),
     walk_table(K, TakeT, PutT, puts, PutW),
     W = w(TakeW, PutW, TopId),
+    findall(P, member(pb(P, _), Beliefs), Ps),
+    PosT =.. [p|Ps],
+    knapsack_tables(K, TakeT, PutT, PosT, TakeW, PutW, Kt),
     length(GoalSet, NG),
     NG1 is NG - 1,
     numlist(0, NG1, GoalNumbers),
-    maplist(goal_entry(Scale, Beliefs, W), GoalSet, GoalNumbers, Goals).
+    maplist(goal_entry(Scale, Beliefs, W, Kt), GoalSet, GoalNumbers, Goals0),
+    code_table(Goals0, 4, K, NG, CodeEnds),
+    code_table(Goals0, 3, K, NG, CodeOptions),
+    Goals = goals(Goals0, s(CodeEnds, Kt), CodeOptions).
 
 %!  context_ids(+Context, +Observed:list(atom), -Ids:list(integer)) is det.
 %
@@ -94,7 +105,31 @@ observed_id(Scale, Index, Q, Id) :-
     observed_belief(Scale, Q, B),
     get_assoc(B, Index, Id).
 
-goal_entry(Scale, Beliefs, W, Goal, Number, Goal-g(Number, Close, Options)) :-
+%   code_table(+Goals, +Arg, +K, +NG, -Table): argument Arg of the goal
+%   entries g(Number, Close, Options, Ends), a term of arity K (per
+%   belief), as one term whose argument Code is that of the column code
+%   Code (goal number times K+1 plus belief id).
+code_table(Goals, Arg, K, NG, Table) :-
+    Base is NG * (K + 1),
+    functor(Table, c, Base),
+    forall(( member(_-G, Goals),
+             arg(1, G, Number),
+             arg(Arg, G, PerBelief),
+             between(1, K, Id),
+             arg(Id, PerBelief, Value) ),
+           ( Code is Number * (K + 1) + Id,
+             nb_setarg(Code, Table, Value) )),
+    Table =.. [_|Args],
+    maplist(unset_empty, Args).
+
+unset_empty(A) :-
+    (   var(A)
+    ->  A = []
+    ;   true
+    ).
+
+goal_entry(Scale, Beliefs, W, Kt, Goal, Number,
+           Goal-g(Number, Close, Options, Strong)) :-
     goal_close(Scale, Beliefs, Goal, Close),
     Close =.. [k|Ks],
     sort(Ks, Kinds),
@@ -105,7 +140,9 @@ goal_entry(Scale, Beliefs, W, Goal, Number, Goal-g(Number, Close, Options)) :-
     PosT =.. [p|Ps],
     maplist(belief_options(Kinds, IdKs, PosT, W), Ids, OptionLists),
     maplist(options_entry, OptionLists, Entries),
-    Options =.. [o|Entries].
+    Options =.. [o|Entries],
+    W = w(_, _, TopId),
+    goal_knapsack(Kt, TopId, Close, Strong).
 
 %   A belief's options, those in which the goal test holds, its
 %   position, its only option in which the goal test holds (`none` or
@@ -278,16 +315,17 @@ walk_closure([I|Is], C, TakeT, PutT, Letter, Row, Next0, Next) :-
 %   such codes (for the key); Target = Fail-Dist, the closeness to reach
 %   (may be bound later); ColumnOptions: per column its goal's Options.
 
-pair_context(sc(_, Index, TakeT, PutT, Top, K, Goals), Goal, Target, Ctx) :-
+pair_context(sc(_, Index, TakeT, PutT, Top, K, goals(Goals, Strong, CodeOptions)),
+             Goal, Target, Ctx) :-
     length(Goal, N),
     length(Goals, NG),
     Base is NG * (K + 1),
     maplist(column_entry(Goals, K), Goal, Close, Codes, ColumnOptions),
     Ctx = ctx(N, Index, TakeT, PutT, Close, Codes-Base, Top, Target,
-              ColumnOptions).
+              ColumnOptions, Strong, CodeOptions).
 
 column_entry(Goals, K, G, Close, Code, Options) :-
-    memberchk(G-g(Number, Close, Options), Goals),
+    memberchk(G-g(Number, Close, Options, _), Goals),
     Code is Number * (K + 1).
 
 %!  on_target(+PairContext, +Ids) is semidet.
@@ -376,7 +414,7 @@ key_digits([C|Cs], Base, K0, Key) :-
 %   exceed R; the first way within R ends the test.
 
 within_budget(Ctx, Ids, R) :-
-    Ctx = ctx(N, _, _, _, _, _, Top, F-D, ColumnOptions),
+    Ctx = ctx(N, _, _, _, _, _, Top, F-D, ColumnOptions, _, _),
     column_ways(N, ColumnOptions, Ids, F-D, R, Sums, Cs),
     sums_lower(Top, Sums, Cs, H),
     H =< R,
@@ -395,6 +433,86 @@ column_ways(N, ColumnOptions, Ids, F-D, R, Sums, Cs) :-
 
 zero_failing(f(0, _, _, _, _, _, _, _, _)).
 
+%!  within_budget(+PairContext, +Memo, +Ids, +R) is semidet.
+%!  state_lower(+PairContext, +Memo, +Ids, -H) is det.
+%
+%   As within_budget/3 and state_lower/3, over the columns in the
+%   standard order of their codes, pruned by closeness tables
+%   (column_options/6) kept in the trie Memo under the target and the
+%   codes of the columns they cover: situations that share their last
+%   columns in that order share the tables.
+
+within_budget(Ctx, Memo, Ids, R) :-
+    quick_inferences(Limit),
+    call_with_inference_limit(within_budget(Ctx, Ids, R), Limit, Result),
+    !,
+    (   Result == inference_limit_exceeded
+    ->  Ctx = ctx(_, _, _, _, _, _, Top, _, _, _, _),
+        memo_ways(Ctx, Memo, Ids, R, Sums, Cs),
+        sums_lower(Top, Sums, Cs, H),
+        H =< R,
+        !
+    ;   true
+    ).
+
+%   The inferences the ways of within_budget/3 (their figures are cheap
+%   to build, and a way within the budget is mostly found early) may
+%   take before the closeness tables decide.
+quick_inferences(3000).
+
+state_lower(Ctx, Memo, Ids, H) :-
+    Ctx = ctx(_, _, _, _, _, _, Top, _, _, _, _),
+    (   aggregate_all(min(H1),
+                      ( memo_ways(Ctx, Memo, Ids, inf, Sums, Cs),
+                        sums_lower(Top, Sums, Cs, H1),
+                        H1 \== inf
+                      ),
+                      H2)
+    ->  H = H2
+    ;   H = inf
+    ).
+
+memo_ways(Ctx, Memo, Ids, R, Sums, Cs) :-
+    Ctx = ctx(_, _, _, _, _, Codes-Base, _, F-D, _, _, CodeOptions),
+    add_codes(Codes, Ids, Cs0),
+    msort(Cs0, Sorted),
+    (   F =:= 0
+    ->  Which = 2
+    ;   Which = 1
+    ),
+    code_lists(Sorted, CodeOptions, Which, Lists, 0, S),
+    Key0 is F * 100000 + D + 1,
+    memo_suffixes(Sorted, Lists, F, D, Base, Memo, Key0, First, Sufs, _),
+    memberchk(F-D-_, First),
+    outcome_way(Lists, Sufs, F, D, R, S, 0, 0, 0, 0, Sums, Cs).
+
+code_lists([], _, _, [], S, S).
+code_lists([C|Cs], CodeOptions, Which, [List|Lists], S0, S) :-
+    arg(C, CodeOptions, Entry),
+    arg(Which, Entry, List),
+    List \== [],
+    arg(3, Entry, P),
+    S1 is S0 + P,
+    code_lists(Cs, CodeOptions, Which, Lists, S1, S).
+
+%   memo_suffixes(+Codes, +Lists, +F, +D, +Base, +Memo, +Key0, -Here,
+%                 -Sufs, -Key): suffix_tables/5, each table kept in Memo
+%   under Key0 and the codes of the columns it covers (Key).
+memo_suffixes([], [], _, _, _, _, Key0, [0-0-m(0, 0, 0)], [], Key0).
+memo_suffixes([C|Cs], [List|Lists], F, D, Base, Memo, Key0, Here,
+              [After|Sufs], Key) :-
+    memo_suffixes(Cs, Lists, F, D, Base, Memo, Key0, After, Sufs, Key1),
+    Key is Key1 * Base + C,
+    (   trie_lookup(Memo, Key, Here0)
+    ->  Here = Here0
+    ;   Size is (F + 1) * (D + 1),
+        functor(Cells, cells, Size),
+        combine_options(List, After, F, D, Cells),
+        Cells =.. [_|Cs1],
+        filled_cells(Cs1, 0, D, Here),
+        trie_insert(Memo, Key, Here)
+    ).
+
 %!  single_way(+PairContext, +Ids, -Way) is semidet.
 %
 %   When the target is the goal (closeness 0-0) and each column has
@@ -404,7 +522,7 @@ zero_failing(f(0, _, _, _, _, _, _, _, _)).
 %   (child_excluded/6).
 
 single_way(Ctx, Ids, way(Cs, Sums)) :-
-    Ctx = ctx(_, _, _, _, _, _, _, 0-0, ColumnOptions),
+    Ctx = ctx(_, _, _, _, _, _, _, 0-0, ColumnOptions, _, _),
     single_options(ColumnOptions, Ids, Cs, f(0, 0, 0, 0, 0), Sums).
 
 single_options([], [], [], Sums, Sums).
@@ -470,7 +588,7 @@ child_excluded(Ctx, way(Cs, Sums0), X, Y, Ids1, R) :-
 %   (the target cannot be reached).
 
 state_lower(Ctx, Ids, H) :-
-    Ctx = ctx(N, _, _, _, _, _, Top, F-D, ColumnOptions),
+    Ctx = ctx(N, _, _, _, _, _, Top, F-D, ColumnOptions, _, _),
     (   aggregate_all(min(H1),
                       ( column_ways(N, ColumnOptions, Ids, F-D, inf, Sums, Cs),
                         sums_lower(Top, Sums, Cs, H1),
@@ -656,4 +774,41 @@ absorber_lower(Top, NT, NP, S, SH, E, f(_, _, NTX, NPX, PX, HX, _, Up, Down),
         ->  H = H1
         ;   H is min(H0, H1)
         )
+    ).
+
+%!  strong_lower(+PairContext, +Ids, +Memo, -H) is det.
+%
+%   H bounds the moves from Ids to the target by the knapsack bound of
+%   qgolog_blocks_plan_bound (qgolog_blocks_lexical_knapsack:
+%   knapsack_lower/7, its folds kept in the trie Memo): `inf` when that
+%   bound proves the target out of reach, 0 when it tells nothing.
+
+strong_lower(Ctx, Ids, Memo, H) :-
+    Ctx = ctx(_, _, _, _, _, Codes-_, Top, Target, _, Strong, _),
+    (   Strong == none
+    ->  H = 0
+    ;   add_codes(Codes, Ids, Cs),
+        msort(Cs, Sorted),
+        knapsack_lower(Strong, Top, Target, Sorted, Ids, Memo, H)
+    ).
+
+%!  strong_context(+PairContext0, +Ids, +Memo, -PairContext) is det.
+%
+%   PairContext is PairContext0 without the knapsack bound
+%   (strong_lower/4 then tells nothing) unless the bound of the
+%   situation Ids comes from a choice of ends that destroys blocks:
+%   elsewhere the cheaper bound of within_budget/3 is as strong (the
+%   knapsack was measured to prune nothing more there, at a cost of
+%   milliseconds per situation).
+
+strong_context(Ctx0, Ids, Memo, Ctx) :-
+    Ctx0 = ctx(N, Index, TakeT, PutT, Close, Codes-Base, Top, Target, Options,
+               Strong, CodeOptions),
+    add_codes(Codes, Ids, Cs),
+    msort(Cs, Sorted),
+    knapsack_lower(Strong, Top, Target, Sorted, Ids, Memo, _, Destroying),
+    (   Destroying == true
+    ->  Ctx = Ctx0
+    ;   Ctx = ctx(N, Index, TakeT, PutT, Close, Codes-Base, Top, Target, Options,
+                  none, CodeOptions)
     ).

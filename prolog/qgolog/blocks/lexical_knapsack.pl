@@ -1,0 +1,314 @@
+:- module(qgolog_blocks_lexical_knapsack,
+          [ knapsack_tables/7,          % +K, +TakeT, +PutT, +PosT, +TakeW, +PutW, -Tables
+            goal_knapsack/4,            % +Tables, +TopId, +Close, -Entries
+            knapsack_lower/7,           % +Strong, +Top, +Target, +Sorted, +Ids, +Memo, -H
+            knapsack_lower/8            % +Strong, +Top, +Target, +Sorted, +Ids, +Memo, -H, -Destroying
+          ]).
+
+/** <module> The knapsack bound of every plan, tabulated for the lexical search
+
+qgolog_blocks_plan_bound bounds the closeness and length of every plan
+by a knapsack over the columns' ends (its module header): per sum of
+the columns' changes of position (zero, or negative down to the floor
+of destroyed blocks), the best closeness and, for it, the least sum of
+takes, of puts minus changes, the longest word and, when blocks are
+destroyed, the absorbed puts plus the fewest letters of a word through
+the top.  The lexical search's own bound (qgolog_blocks_lexical_context)
+is cheaper but groups ends, and where blocks must be destroyed at the
+top of a column it is often one move short, which makes the search
+prove whole subtrees one move too deep.  This module gives the same
+knapsack bound as plan_bound for any situation of the search, from
+tables computed once per scale: per goal quality and belief, the ends
+the column can reach, one per change of position (the best closeness
+for it, each measure's least value).  A situation's bound is then one
+fold over its columns, keeping only partial closenesses no worse than
+the target's.
+*/
+
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(pairs)).
+
+%!  knapsack_tables(+K:integer, +TakeT, +PutT, +PosT, +TakeW, +PutW,
+%!                  -Tables) is det.
+%
+%   Tables = kt(K, PosT, TakeW, PutW, LenW, LowT): besides the
+%   transitions' walk tables TakeW and PutW (fewest takes, fewest puts
+%   from belief to belief), LenW the fewest letters, and LowT per
+%   belief its lowest reachable position.
+
+knapsack_tables(K, TakeT, PutT, PosT, TakeW, PutW,
+                kt(K, PosT, TakeW, PutW, LenW, LowT)) :-
+    numlist(1, K, Ids),
+    maplist(length_row(K, TakeT, PutT), Ids, Rows),
+    LenW =.. [w|Rows],
+    maplist(lowest_reachable(TakeW, PosT, K), Ids, Lows),
+    LowT =.. [l|Lows].
+
+length_row(K, TakeT, PutT, From, Row) :-
+    functor(Row, r, K),
+    nb_setarg(From, Row, 0),
+    bfs_levels([From], 1, TakeT, PutT, Row),
+    Row =.. [r|Cs],
+    maplist(unset_inf, Cs).
+
+unset_inf(C) :-
+    (   var(C)
+    ->  C = inf
+    ;   true
+    ).
+
+bfs_levels([], _, _, _, _) :-
+    !.
+bfs_levels(Front, C, TakeT, PutT, Row) :-
+    foldl(bfs_step(C, TakeT, PutT, Row), Front, [], Next),
+    C1 is C + 1,
+    bfs_levels(Next, C1, TakeT, PutT, Row).
+
+bfs_step(C, TakeT, PutT, Row, I, Next0, Next) :-
+    arg(I, TakeT, T),
+    arg(I, PutT, P),
+    (   T > 0
+    ->  visit(T, C, Row, Next0, Next1)
+    ;   Next1 = Next0
+    ),
+    visit(P, C, Row, Next1, Next).
+
+visit(J, C, Row, Next0, Next) :-
+    arg(J, Row, Seen),
+    (   var(Seen)
+    ->  Seen = C,
+        Next = [J|Next0]
+    ;   Next = Next0
+    ).
+
+lowest_reachable(TakeW, PosT, K, B, Low) :-
+    arg(B, TakeW, Row),
+    numlist(1, K, Ends),
+    foldl(lower_end(Row, PosT), Ends, inf, Low).
+
+lower_end(Row, PosT, E, L0, L) :-
+    arg(E, Row, T),
+    (   T == inf
+    ->  L = L0
+    ;   arg(E, PosT, P),
+        (   L0 == inf
+        ->  L = P
+        ;   L is min(L0, P)
+        )
+    ).
+
+%!  goal_knapsack(+Tables, +TopId:integer, +Close, -Entries) is det.
+%
+%   Entries is a term of arity K: per belief, the list of its ends for
+%   the goal of Close (a term of k(Fail, Dist) per belief), one per
+%   change of position Dl, as e(Dl, F, D, Takes, PutsMinusChange,
+%   Letters, ViaTop) with the best closeness F-D of the ends of that
+%   change and, for it, each measure's least value (ViaTop: the fewest
+%   non-absorbed letters of a word that visits the top and ends there,
+%   1000000 when none does).
+
+goal_knapsack(kt(K, PosT, TakeW, PutW, LenW, _), TopId, Close, Entries) :-
+    numlist(1, K, Ids),
+    arg(TopId, PosT, Top),
+    arg(TopId, LenW, TopRow),
+    maplist(belief_ends(K, PosT, TakeW, PutW, LenW, Top, TopRow, Close), Ids,
+            Lists),
+    Entries =.. [e|Lists].
+
+belief_ends(K, PosT, TakeW, PutW, LenW, Top, TopRow, Close, B, Ends) :-
+    arg(B, PosT, P0),
+    arg(B, TakeW, TRow),
+    arg(B, PutW, PRow),
+    arg(B, LenW, LRow),
+    numlist(1, K, All),
+    findall(Dl-m(F, D, T, X, W, A),
+            ( member(E, All),
+              arg(E, TRow, T),
+              T \== inf,
+              arg(E, PRow, P),
+              arg(E, LRow, W),
+              arg(E, PosT, PE),
+              Dl is PE - P0,
+              X is P - Dl,
+              arg(E, TopRow, Down0),
+              (   Down0 == inf
+              ->  A = 1000000
+              ;   A is Top - P0 + Down0
+              ),
+              arg(E, Close, k(F, D))
+            ),
+            Pairs0),
+    keysort(Pairs0, Pairs),
+    group_pairs_by_key(Pairs, Groups),
+    maplist(best_end, Groups, Ends).
+
+best_end(Dl-Ms, e(Dl, F, D, T, X, W, A)) :-
+    maplist(closeness_of, Ms, Cs),
+    min_member(F-D, Cs),
+    foldl(best_measures(F, D), Ms, 1000000-1000000-1000000-1000000, T-X-W-A).
+
+closeness_of(m(F, D, _, _, _, _), F-D).
+
+best_measures(F, D, m(F1, D1, T1, X1, W1, A1), T0-X0-W0-A0, T-X-W-A) :-
+    (   F1 == F, D1 == D
+    ->  T is min(T0, T1), X is min(X0, X1),
+        W is min(W0, W1), A is min(A0, A1)
+    ;   T-X-W-A = T0-X0-W0-A0
+    ).
+
+%!  knapsack_lower(+Strong, +Top:integer, +Target, +Sorted:list, +Ids:list,
+%!                 +Memo, -H) is det.
+%
+%   H bounds the moves from the situation Ids to the closeness Target =
+%   Fail-Dist, where Sorted are the situation's column codes (goal and
+%   belief) in standard order and Strong = s(CodeEnds, Tables) with
+%   CodeEnds a term whose argument Code holds that code's ends
+%   (goal_knapsack/4).  H is the least length of the knapsack over ends
+%   of closeness Target, `inf` when every end of the knapsack is worse
+%   than Target (no plan reaches it), and 0 when some end is better (the
+%   knapsack tells nothing on Target's ends).  The folds over the first
+%   columns of Sorted are kept in the trie Memo, under the target and
+%   the codes folded, for every situation that starts with them.
+%
+%   Each of the bound's measures of a plan is at least the one of its
+%   choice of ends in the knapsack (a cell merges choices by the least
+%   of each measure), so in the last column the length is taken per
+%   choice: the largest measure of each, then the least over them.
+
+knapsack_lower(Strong, Top, Target, Sorted, Ids, Memo, H) :-
+    knapsack_lower(Strong, Top, Target, Sorted, Ids, Memo, H, _).
+
+%!  knapsack_lower(+Strong, +Top, +Target, +Sorted, +Ids, +Memo, -H,
+%!                 -Destroying) is det.
+%
+%   As knapsack_lower/7; Destroying is `true` when H comes from a choice
+%   of ends whose changes sum below zero (blocks destroyed), else
+%   `false`.
+
+knapsack_lower(s(CodeEnds, kt(_, PosT, _, _, _, LowT)), Top, FT-DT, Sorted,
+               Ids, Memo, H, Destroying) :-
+    split_last(Sorted, Prefix, Last),
+    Key0 is FT * 100000 + DT + 1,
+    functor(CodeEnds, _, Base),
+    prefix_cells(Prefix, CodeEnds, Base, FT, DT, Memo, Key0, Cells),
+    floor_least(Top, PosT, LowT, Ids, Least),
+    arg(Last, CodeEnds, Own),
+    foldl(last_cell(Own, FT, DT, Least), Cells, none, Best),
+    (   Best == none
+    ->  H = inf,
+        Destroying = false
+    ;   Best = k(F, D, L)-Destroying,
+        (   F-D == FT-DT
+        ->  H = L
+        ;   H = 0
+        )
+    ).
+
+split_last([C|Cs], Prefix, Last) :-
+    split_last(Cs, C, Prefix, Last).
+
+split_last([], Last, [], Last).
+split_last([C|Cs], C0, [C0|Prefix], Last) :-
+    split_last(Cs, C, Prefix, Last).
+
+%   prefix_cells(+Codes, +CodeEnds, +Base, +FT, +DT, +Memo, +Key, -Cells):
+%   the knapsack's cells after the columns of Codes (a prefix of the
+%   sorted codes whose digits, after the target's, make Key).
+prefix_cells(Codes, CodeEnds, Base, FT, DT, Memo, Key0, Cells) :-
+    prefix_cells(Codes, CodeEnds, Base, FT, DT, Memo, Key0,
+                 [0-v(0, 0, 0, 0, 0, 1000000)], Cells).
+
+prefix_cells([], _, _, _, _, _, _, Cells, Cells).
+prefix_cells([C|Cs], CodeEnds, Base, FT, DT, Memo, Key0, Cells0, Cells) :-
+    Key is Key0 * Base + C,
+    (   trie_lookup(Memo, Key, Cells1)
+    ->  true
+    ;   arg(C, CodeEnds, Own),
+        column_fold(FT, DT, Own, Cells0, Cells1),
+        trie_insert(Memo, Key, Cells1)
+    ),
+    prefix_cells(Cs, CodeEnds, Base, FT, DT, Memo, Key, Cells1, Cells).
+
+column_fold(FT, DT, Own, Sums0, Sums) :-
+    findall(S-v(F, D, T, X, W, A),
+            ( member(S0-v(F0, D0, T0, X0, W0, A0), Sums0),
+              member(e(Dl, F1, D1, T1, X1, W1, A1), Own),
+              F is F0 + F1,
+              D is D0 + D1,
+              no_worse(F, D, FT, DT),
+              S is S0 + Dl,
+              T is T0 + T1, X is X0 + X1,
+              W is max(W0, W1), A is min(A0, A1)
+            ),
+            Pairs),
+    msort(Pairs, Sorted),
+    best_runs(Sorted, Sums).
+
+%   The best k(F, D, L) of the choices that add one of Own to a cell.
+last_cell(Own, FT, DT, Least, S0-v(F0, D0, T0, X0, W0, A0), Best0, Best) :-
+    foldl(last_end(S0, F0, D0, T0, X0, W0, A0, FT, DT, Least), Own, Best0,
+          Best).
+
+last_end(S0, F0, D0, T0, X0, W0, A0, FT, DT, Least,
+         e(Dl, F1, D1, T1, X1, W1, A1), Best0, Best) :-
+    F is F0 + F1,
+    D is D0 + D1,
+    S is S0 + Dl,
+    (   no_worse(F, D, FT, DT),
+        (   S =:= 0
+        ->  L is max(max(T0 + T1, X0 + X1), max(W0, W1)),
+            Destroying = false
+        ;   S < 0,
+            S >= Least,
+            L is max(max(T0 + T1, X0 + X1), max(max(W0, W1), min(A0, A1) - S)),
+            Destroying = true
+        )
+    ->  better(k(F, D, L)-Destroying, Best0, Best)
+    ;   Best = Best0
+    ).
+
+no_worse(F, D, FT, DT) :-
+    (   F < FT
+    ->  true
+    ;   F =:= FT,
+        D =< DT
+    ).
+
+%   Per sum, the best closeness and, for it, each measure's least value.
+best_runs([], []).
+best_runs([S-v(F, D, T, X, W, A)|Ps], [S-v(F, D, T1, X1, W1, A1)|Bs]) :-
+    same_sum(Ps, S, F, D, T, X, W, A, T1, X1, W1, A1, Rest),
+    best_runs(Rest, Bs).
+
+same_sum([S1-V|Ps], S, F, D, T0, X0, W0, A0, T, X, W, A, Rest) :-
+    S1 == S,
+    !,
+    (   V = v(F1, D1, T1, X1, W1, A1), F1 == F, D1 == D
+    ->  T2 is min(T0, T1), X2 is min(X0, X1),
+        W2 is min(W0, W1), A2 is min(A0, A1)
+    ;   T2 = T0, X2 = X0, W2 = W0, A2 = A0
+    ),
+    same_sum(Ps, S, F, D, T2, X2, W2, A2, T, X, W, A, Rest).
+same_sum(Ps, _, _, _, T, X, W, A, T, X, W, A, Ps).
+
+%   The floor of the sum of changes when blocks are destroyed
+%   (qgolog_blocks_plan_bound:absorbing_floor/4).
+floor_least(Top, PosT, LowT, Ids, Least) :-
+    foldl(low_sum(PosT, LowT), Ids, 0-0-0, Sum0-SumLow-MaxLow),
+    Least is Top + SumLow - MaxLow - Sum0.
+
+low_sum(PosT, LowT, Id, S0-L0-M0, S-L-M) :-
+    arg(Id, PosT, P),
+    arg(Id, LowT, Low),
+    S is S0 + P,
+    L is L0 + Low,
+    M is max(M0, Low).
+
+better(K, none, K) :-
+    !.
+better(K-B, K0-B0, K1) :-
+    (   K @< K0
+    ->  K1 = K-B
+    ;   K1 = K0-B0
+    ).
