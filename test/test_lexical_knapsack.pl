@@ -1,0 +1,177 @@
+:- module(test_lexical_knapsack, []).
+
+/*  Tests of the lexical search's bounds (qgolog_blocks_lexical_context,
+    qgolog_blocks_lexical_knapsack): the knapsack bound of a situation
+    against qgolog_blocks_plan_bound on the observed starts and against
+    exact distances from a breadth-first search on situations off the
+    starts; the memoised ways against the plain ones.
+*/
+
+:- use_module(library(plunit)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(random)).
+:- use_module(library(assoc)).
+:- use_module(library(qgolog/qbelief/scale)).
+:- use_module(library(qgolog/qbelief/paper)).
+:- use_module(library(qgolog/blocks/lexical)).
+:- use_module(library(qgolog/blocks/lexical_context)).
+:- use_module(library(qgolog/blocks/plan_bound)).
+:- use_module(tier).
+
+scale_named(paper, S) :-
+    paper_scale(S).
+scale_named(Name, S) :-
+    Name \== paper,
+    atom_concat('scales/', Name, Rel0),
+    atom_concat(Rel0, '.json', Rel),
+    absolute_file_name(qgolog(Rel), File, [access(read)]),
+    scale_from_file(File, S).
+
+strong(Ctx, Ids, H) :-
+    setup_call_cleanup(trie_new(M), strong_lower(Ctx, Ids, M, H),
+                       trie_destroy(M)).
+
+%   exact_distances(+Ctx0, +SC, +Goal, +Ids0, -Best, -Dist): breadth-first
+%   over every situation reachable from Ids0: Best the best closeness
+%   F-D of any of them, Dist the fewest moves to one of that closeness.
+exact_distances(Ctx, Ids0, Best, Dist) :-
+    length(Ids0, N),
+    list_to_assoc([Ids0-0], Seen0),
+    bfs([Ids0], 0, N, Ctx, Seen0, Seen),
+    assoc_to_list(Seen, Pairs),
+    findall(C-D, ( member(Ids-D, Pairs), ids_closeness(Ctx, Ids, C) ), CDs),
+    msort(CDs, [Best-Dist|_]).
+
+bfs([], _, _, _, Seen, Seen) :-
+    !.
+bfs(Front, D, N, Ctx, Seen0, Seen) :-
+    D1 is D + 1,
+    foldl(expand(N, Ctx, D1), Front, []-Seen0, Next-Seen1),
+    bfs(Next, D1, N, Ctx, Seen1, Seen).
+
+expand(N, Ctx, D1, Ids, Next0-Seen0, Next-Seen) :-
+    findall(Ids1, ( between(1, N, X), between(1, N, Y),
+                    moved_ids(Ctx, Ids, X, Y, Ids1) ), Succ),
+    foldl(visit(D1), Succ, Next0-Seen0, Next-Seen).
+
+visit(D, Ids, Next0-Seen0, Next-Seen) :-
+    (   get_assoc(Ids, Seen0, _)
+    ->  Next = Next0, Seen = Seen0
+    ;   put_assoc(Ids, Seen0, D, Seen),
+        Next = [Ids|Next0]
+    ).
+
+%   A seeded random situation: K random possible moves from the observed
+%   start.
+random_walk(_, Ids, 0, Ids) :-
+    !.
+random_walk(Ctx, Ids0, K, Ids) :-
+    length(Ids0, N),
+    findall(I, ( between(1, N, X), between(1, N, Y),
+                 moved_ids(Ctx, Ids0, X, Y, I) ), Succ),
+    (   Succ == []
+    ->  Ids = Ids0
+    ;   random_member(Ids1, Succ),
+        K1 is K - 1,
+        random_walk(Ctx, Ids1, K1, Ids)
+    ).
+
+random_qualities(Names, N, Qs) :-
+    length(Qs, N),
+    maplist(random_quality(Names), Qs).
+
+random_quality(Names, Q) :-
+    random_member(Q, Names).
+
+%   On a random situation of a random case: every bound is at most the
+%   exact distance to the best closeness, the memoised ways agree with
+%   the plain ones, and no bound calls the best closeness out of reach.
+bounds_admissible(Scale, SC, N, Seed) :-
+    set_random(seed(Seed)),
+    scale_quality_names(Scale, Names),
+    random_qualities(Names, N, O),
+    random_qualities(Names, N, G),
+    context_ids(SC, O, Ids0),
+    pair_context(SC, G, 0-0, Ctx0),
+    random_between(0, 6, K),
+    random_walk(Ctx0, Ids0, K, Ids),
+    exact_distances(Ctx0, Ids, Best, Dist),
+    pair_context(SC, G, Best, Ctx),
+    strong(Ctx, Ids, HS),
+    state_lower(Ctx, Ids, HC),
+    setup_call_cleanup(trie_new(M), state_lower(Ctx, M, Ids, HM),
+                       trie_destroy(M)),
+    assertion(HS \== inf),
+    assertion(HS =< Dist),
+    assertion(HC =< Dist),
+    assertion(HM == HC),
+    forall(between(0, 2, E),
+           ( R is max(0, Dist - 2 + E),
+             (   within_budget(Ctx, Ids, R) -> W3 = yes ; W3 = no ),
+             setup_call_cleanup(trie_new(M2),
+                                (   within_budget(Ctx, M2, Ids, R)
+                                ->  W4 = yes
+                                ;   W4 = no
+                                ),
+                                trie_destroy(M2)),
+             assertion(W3 == W4) )).
+
+:- begin_tests(lexical_knapsack).
+
+%   Where the lexical search's own bound is one move short (blocks must
+%   be destroyed at the top of column 1), the knapsack bound is the
+%   exact length of the lexical plan, 42, as plan_bound's.
+test(destroying_bound_exact) :-
+    paper_scale(S),
+    lexical_context(S, SC),
+    O = [large,large,large,large,medium],
+    G = [small,zero,zero,zero,small],
+    context_ids(SC, O, Ids),
+    pair_context(SC, G, 1-1, Ctx),
+    strong(Ctx, Ids, HS),
+    state_lower(Ctx, Ids, HC),
+    plan_lower_bound(S, O, G, Key),
+    lexical_plan(S, O, G, P, false, Stats),
+    length(P, L),
+    assertion(HS == 42),
+    assertion(HC == 41),
+    assertion(Key == k(1, 1, 42)),
+    assertion(L == 42),
+    assertion(Stats.closeness == 1-1).
+
+%   On the observed starts the knapsack bound is at least plan_bound's
+%   length when its best closeness is the target.
+test(at_least_plan_bound) :-
+    paper_scale(S),
+    lexical_context(S, SC),
+    scale_quality_names(S, Names),
+    tier_cases(60, 600, Count),
+    forall(between(1, Count, Seed),
+           ( set_random(seed(Seed)),
+             random_qualities(Names, 5, O),
+             random_qualities(Names, 5, G),
+             plan_lower_bound(S, O, G, k(F, D, L)),
+             context_ids(SC, O, Ids),
+             pair_context(SC, G, F-D, Ctx),
+             strong(Ctx, Ids, H),
+             assertion(H \== inf),
+             assertion(H >= L) )).
+
+test(admissible_paper) :-
+    paper_scale(S),
+    lexical_context(S, SC),
+    tier_cases(40, 400, Count),
+    forall(between(1, Count, Seed),
+           ( N is 2 + Seed mod 2,
+             bounds_admissible(S, SC, N, Seed) )).
+
+test(admissible_other_scales) :-
+    tier_cases(15, 150, Count),
+    forall(member(Name, [width3, fine]),
+           ( scale_named(Name, S),
+             lexical_context(S, SC),
+             forall(between(1, Count, Seed),
+                    bounds_admissible(S, SC, 2, Seed)) )).
+
+:- end_tests(lexical_knapsack).
