@@ -23,7 +23,8 @@
     the lexical choice, so a multiset in sorted order stands for its
     arrangements for timing), or every K-th of them.  Both print the mean
     and maximum CPU time of lexical_plan/6 (target included), how many
-    took more than 50 ms, and the 10 slowest cases.
+    took more than 50 ms, and the 10 slowest cases (`--slow`: every case
+    above 50 ms).
 */
 
 :- initialization(main, main).
@@ -174,8 +175,11 @@ worst_cases(Scale, Opts) :-
            [Unreached, ByOptimal]),
     msort(Rows, Sorted),
     reverse(Sorted, Desc),
-    length(Worst, 10),
-    (   append(Worst, _, Desc) -> true ; Worst = Desc ),
+    (   option(slow(true), Opts)
+    ->  include([T-_]>>(T > 0.05), Desc, Worst)
+    ;   length(Worst, 10),
+        (   append(Worst, _, Desc) -> true ; Worst = Desc )
+    ),
     format("slowest:~n"),
     forall(member(T-c(O, G, L, R, St), Worst),
            format("  ~4f s  ~w -> ~w  ~w moves, reached ~w, ~w~n",

@@ -324,7 +324,7 @@ limited_descent(Ctx, M, Ids0, R, Nodes, Plan) :-
 %   a state's key and a kind of move (column codes) to 1 when that move
 %   leads one move closer, else 0; Nodes counts the situations expanded,
 %   and a descent stops when it passes Limit (limited_descent/6).
-memo_new(memo(Dead, Ok, Good, 0, inf, Strong, Folds, Tables)) :-
+memo_new(memo(Dead, Ok, Good, 0, inf, Strong, Folds, Tables, off)) :-
     trie_new(Dead),
     trie_new(Ok),
     trie_new(Good),
@@ -332,7 +332,7 @@ memo_new(memo(Dead, Ok, Good, 0, inf, Strong, Folds, Tables)) :-
     trie_new(Folds),
     trie_new(Tables).
 
-memo_free(memo(Dead, Ok, Good, _, _, Strong, Folds, Tables)) :-
+memo_free(memo(Dead, Ok, Good, _, _, Strong, Folds, Tables, _)) :-
     trie_destroy(Dead),
     trie_destroy(Ok),
     trie_destroy(Good),
@@ -343,7 +343,9 @@ memo_free(memo(Dead, Ok, Good, _, _, Strong, Folds, Tables)) :-
 %   strong_within(+Ctx, +M, +Key, +Ids, +R): the knapsack bound
 %   (strong_lower/3, computed once per key) is at most R.
 strong_within(Ctx, M, Key, Ids, R) :-
-    (   arg(10, Ctx, none)
+    (   (   arg(10, Ctx, none)
+        ;   arg(9, M, off)
+        )
     ->  true
     ;   arg(6, M, Strong),
         (   trie_lookup(Strong, Key, H)
@@ -369,7 +371,11 @@ search_context(SC, Goal, Target, M, Ids0, Ctx, H0) :-
     strong_lower(Ctx0, Ids0, Folds, H2),
     (   ( H1 == inf ; H2 == inf )
     ->  H0 = inf
-    ;   H0 is max(H1, H2)
+    ;   H0 is max(H1, H2),
+        (   H2 > H1
+        ->  nb_setarg(9, M, on)
+        ;   true
+        )
     ).
 
 memo_nodes(M, N) :-
@@ -416,6 +422,12 @@ mark_ok(M, Key, R) :-
 %   descent(+Ctx, +M, +Ids, +R, -Plan): Plan is the lexically first plan
 %   of at most R moves from Ids to the target.
 descent(Ctx, M, Ids, R, Plan) :-
+    descent(Ctx, M, Ids, none, R, Plan).
+
+%   descent(+Ctx, +M, +Ids, +Moved, +R, -Plan): as descent/5, Moved the
+%   columns X-Y of the move that led to Ids (`none` at the start): the
+%   bound's tables are then shared with the situation's siblings.
+descent(Ctx, M, Ids, Moved, R, Plan) :-
     (   on_target(Ctx, Ids)
     ->  Plan = []
     ;   R > 0,
@@ -424,7 +436,7 @@ descent(Ctx, M, Ids, R, Plan) :-
         (   ok_within(M, Key, R)
         ->  true
         ;   arg(8, M, Tables),
-            within_budget(Ctx, Tables, Ids, R),
+            within_budget(Ctx, Tables, Ids, Moved, R),
             strong_within(Ctx, M, Key, Ids, R)
         ->  true
         ;   mark_dead(M, Key, R),
@@ -443,6 +455,7 @@ descent(Ctx, M, Ids, R, Plan) :-
         ->  mark_ok(M, Key, R),
             Plan = [Move|Plan1]
         ;   mark_dead(M, Key, R),
+            nb_setarg(9, M, on),
             fail
         )
     ).
@@ -478,7 +491,7 @@ try_to([c(Y, _, TY)|Ys], X, TX, CW, M, Ids, R1, Tried0, Result) :-
     ;   moved_ids(Ctx, Ids, X, Y, Ids1),
         \+ ( Way \== none,
              child_excluded(Ctx, Way, X, Y, Ids1, R1) ),
-        descent(Ctx, M, Ids1, R1, Plan1)
+        descent(Ctx, M, Ids1, X-Y, R1, Plan1)
     ->  Result = found(move(X, Y), Plan1)
     ;   try_to(Ys, X, TX, CW, M, Ids, R1, [TX-TY|Tried0], Result)
     ).

@@ -13,6 +13,7 @@
             child_excluded/6,           % +PairContext, +Way, +X, +Y, +Ids1, +R
             state_lower/3,              % +PairContext, +Ids, -H
             within_budget/4,            % +PairContext, +Memo, +Ids, +R
+            within_budget/5,            % +PairContext, +Memo, +Ids, +Moved, +R
             state_lower/4,              % +PairContext, +Memo, +Ids, -H
             strong_lower/4,             % +PairContext, +Ids, +Memo, -H
             strong_context/4            % +PairContext0, +Ids, +Memo, -PairContext
@@ -148,8 +149,11 @@ goal_entry(Scale, Beliefs, W, Kt, Goal, Number,
 %   position, its only option in which the goal test holds (`none` or
 %   `many` when there is not exactly one), and the least and greatest
 %   figures of both lists of options (column_figures/6).
-options_entry(List, e(List, Zeros, P, Zero, OwnAll, OwnZeros)) :-
+options_entry(List, e(List, Zeros, P, Zero, OwnAll, OwnZeros, MergedAll,
+                      MergedZeros)) :-
     include(zero_failing, List, Zeros),
+    merged_options(List, MergedAll),
+    merged_options(Zeros, MergedZeros),
     foldl(option_figures, List, s(inf, -1, inf, -1, inf, inf, inf), OwnAll),
     foldl(option_figures, Zeros, s(inf, -1, inf, -1, inf, inf, inf), OwnZeros),
     (   Zeros == []
@@ -443,27 +447,38 @@ zero_failing(f(0, _, _, _, _, _, _, _, _)).
 %   columns in that order share the tables.
 
 within_budget(Ctx, Memo, Ids, R) :-
-    quick_inferences(Limit),
-    call_with_inference_limit(within_budget(Ctx, Ids, R), Limit, Result),
-    !,
-    (   Result == inference_limit_exceeded
-    ->  Ctx = ctx(_, _, _, _, _, _, Top, _, _, _, _),
-        memo_ways(Ctx, Memo, Ids, R, Sums, Cs),
+    within_budget(Ctx, Memo, Ids, none, R).
+
+%!  within_budget(+PairContext, +Memo, +Ids, +Moved, +R) is semidet.
+%
+%   As within_budget/4 for the situation Ids after the move Moved = X-Y
+%   (`none`: not known): the tables then cover first the columns other
+%   than X and Y, in the standard order of their codes, so that the
+%   situations one move from one situation share them.
+
+within_budget(Ctx, Memo, Ids, Moved, R) :-
+    Ctx = ctx(N, _, _, _, _, _, Top, _, _, _, _),
+    (   N < 8,
+        quick_inferences(Limit),
+        call_with_inference_limit(within_budget(Ctx, Ids, R), Limit, Result),
+        !,
+        Result \== inference_limit_exceeded
+    ->  true
+    ;   memo_ways(Ctx, Memo, Ids, Moved, R, Sums, Cs),
         sums_lower(Top, Sums, Cs, H),
         H =< R,
         !
-    ;   true
     ).
 
-%   The inferences the ways of within_budget/3 (their figures are cheap
+%   Below 8 columns the ways of within_budget/3 (their figures are cheap
 %   to build, and a way within the budget is mostly found early) may
-%   take before the closeness tables decide.
+%   take this many inferences before the closeness tables decide.
 quick_inferences(3000).
 
 state_lower(Ctx, Memo, Ids, H) :-
     Ctx = ctx(_, _, _, _, _, _, Top, _, _, _, _),
     (   aggregate_all(min(H1),
-                      ( memo_ways(Ctx, Memo, Ids, inf, Sums, Cs),
+                      ( memo_ways(Ctx, Memo, Ids, none, inf, Sums, Cs),
                         sums_lower(Top, Sums, Cs, H1),
                         H1 \== inf
                       ),
@@ -472,28 +487,78 @@ state_lower(Ctx, Memo, Ids, H) :-
     ;   H = inf
     ).
 
-memo_ways(Ctx, Memo, Ids, R, Sums, Cs) :-
+memo_ways(Ctx, Memo, Ids, Moved, R, Sums, Cs) :-
     Ctx = ctx(_, _, _, _, _, Codes-Base, _, F-D, _, _, CodeOptions),
     add_codes(Codes, Ids, Cs0),
-    msort(Cs0, Sorted),
+    moved_order(Moved, Cs0, Sorted),
     (   F =:= 0
     ->  Which = 2
     ;   Which = 1
     ),
-    code_lists(Sorted, CodeOptions, Which, Lists, 0, S),
+    code_lists(Sorted, CodeOptions, Which, Lists, Merged, 0, S),
     Key0 is F * 100000 + D + 1,
-    memo_suffixes(Sorted, Lists, F, D, Base, Memo, Key0, First, Sufs, _),
+    memo_suffixes(Sorted, Merged, F, D, Base, Memo, Key0, First, Sufs, _),
     memberchk(F-D-_, First),
     outcome_way(Lists, Sufs, F, D, R, S, 0, 0, 0, 0, Sums, Cs).
 
-code_lists([], _, _, [], S, S).
-code_lists([C|Cs], CodeOptions, Which, [List|Lists], S0, S) :-
+%   code_lists(+Codes, +CodeOptions, +Which, -Lists, -Merged, +S0, -S):
+%   per column its options (Which: 1 all, 2 those where the goal test
+%   holds), and the same merged per closeness (merged_options/2), for
+%   the tables; S0 + the columns' positions is S.
+%   moved_order(+Moved, +Codes, -Ordered): the codes of the columns X and
+%   Y of Moved = X-Y first, then the others in standard order (all in
+%   standard order when Moved is `none`).
+moved_order(none, Cs, Sorted) :-
+    msort(Cs, Sorted).
+moved_order(X-Y, Cs, [CX, CY|Sorted]) :-
+    nth1(X, Cs, CX),
+    nth1(Y, Cs, CY),
+    rest_codes(Cs, 1, X, Y, Rest),
+    msort(Rest, Sorted).
+
+rest_codes([], _, _, _, []).
+rest_codes([C|Cs], I, X, Y, Rest) :-
+    I1 is I + 1,
+    (   ( I =:= X ; I =:= Y )
+    ->  rest_codes(Cs, I1, X, Y, Rest)
+    ;   Rest = [C|Rest1],
+        rest_codes(Cs, I1, X, Y, Rest1)
+    ).
+
+code_lists([], _, _, [], [], S, S).
+code_lists([C|Cs], CodeOptions, Which, [List|Lists], [Merged|Mergeds], S0, S) :-
     arg(C, CodeOptions, Entry),
     arg(Which, Entry, List),
     List \== [],
     arg(3, Entry, P),
+    merged_entry(Which, Entry, Merged),
     S1 is S0 + P,
-    code_lists(Cs, CodeOptions, Which, Lists, S1, S).
+    code_lists(Cs, CodeOptions, Which, Lists, Mergeds, S1, S).
+
+merged_entry(1, Entry, Merged) :-
+    arg(7, Entry, Merged).
+merged_entry(2, Entry, Merged) :-
+    arg(8, Entry, Merged).
+
+%   merged_options(+Options, -Merged): per closeness Fail-Dist of the
+%   options one option with the least takes, puts and low position of
+%   those (the tables keep only these least figures, so they are the
+%   same from Merged, with fewer entries to combine).
+merged_options(Options, Merged) :-
+    findall((F-D)-m(T, P, L),
+            member(f(F, D, T, P, _, _, L, _, _), Options),
+            Pairs0),
+    keysort(Pairs0, Pairs),
+    group_pairs_by_key(Pairs, Groups),
+    maplist(merged_group, Groups, Merged).
+
+merged_group((F-D)-[M0|Ms], f(F, D, T, P, 0, 0, L, 0, 0)) :-
+    foldl(least_figures, Ms, M0, m(T, P, L)).
+
+least_figures(m(T1, P1, L1), m(T0, P0, L0), m(T, P, L)) :-
+    T is min(T0, T1),
+    P is min(P0, P1),
+    L is min(L0, L1).
 
 %   memo_suffixes(+Codes, +Lists, +F, +D, +Base, +Memo, +Key0, -Here,
 %                 -Sufs, -Key): suffix_tables/5, each table kept in Memo
