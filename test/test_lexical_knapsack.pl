@@ -85,8 +85,10 @@ random_quality(Names, Q) :-
     random_member(Q, Names).
 
 %   On a random situation of a random case: every bound is at most the
-%   exact distance to the best closeness, the memoised ways agree with
-%   the plain ones, and no bound calls the best closeness out of reach.
+%   exact distance to the best closeness (within_budget/4 holds for
+%   every budget from it on), the memoised ways (which also count the
+%   last move's put) are at least as strong as the plain ones, and no
+%   bound calls the best closeness out of reach.
 bounds_admissible(Scale, SC, N, Seed) :-
     set_random(seed(Seed)),
     scale_quality_names(Scale, Names),
@@ -105,17 +107,31 @@ bounds_admissible(Scale, SC, N, Seed) :-
     assertion(HS \== inf),
     assertion(HS =< Dist),
     assertion(HC =< Dist),
-    assertion(HM == HC),
-    forall(between(0, 2, E),
-           ( R is max(0, Dist - 2 + E),
-             (   within_budget(Ctx, Ids, R) -> W3 = yes ; W3 = no ),
-             setup_call_cleanup(trie_new(M2),
-                                (   within_budget(Ctx, M2, Ids, R)
-                                ->  W4 = yes
-                                ;   W4 = no
-                                ),
-                                trie_destroy(M2)),
-             assertion(W3 == W4) )).
+    assertion(HM =< Dist),
+    (   Dist > 0
+    ->  assertion(HM >= HC)
+    ;   true
+    ),
+    (   Dist > 0
+    ->  forall(between(0, 2, E),
+               ( R is max(0, Dist - 2 + E),
+                 (   within_budget(Ctx, Ids, R) -> W3 = yes ; W3 = no ),
+                 setup_call_cleanup(trie_new(M2),
+                                    (   within_budget(Ctx, M2, Ids, R)
+                                    ->  W4 = yes
+                                    ;   W4 = no
+                                    ),
+                                    trie_destroy(M2)),
+                 (   W4 == yes
+                 ->  assertion(W3 == yes)
+                 ;   true
+                 ),
+                 (   R >= Dist
+                 ->  assertion(W4 == yes)
+                 ;   true
+                 ) ))
+    ;   true
+    ).
 
 :- begin_tests(lexical_knapsack).
 

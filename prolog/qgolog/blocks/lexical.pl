@@ -365,16 +365,17 @@ strong_within(Ctx, M, Key, Ids, R) :-
 search_context(SC, Goal, Target, M, Ids0, Ctx, H0) :-
     pair_context(SC, Goal, Target, Ctx0),
     arg(7, M, Folds),
-    strong_context(Ctx0, Ids0, Folds, Ctx),
     arg(8, M, Tables),
-    state_lower(Ctx, Tables, Ids0, H1),
+    state_lower(Ctx0, Tables, Ids0, H1),
     strong_lower(Ctx0, Ids0, Folds, H2),
     (   ( H1 == inf ; H2 == inf )
-    ->  H0 = inf
+    ->  H0 = inf,
+        Ctx = Ctx0
     ;   H0 is max(H1, H2),
         (   H2 > H1
-        ->  nb_setarg(9, M, on)
-        ;   true
+        ->  nb_setarg(9, M, on),
+            Ctx = Ctx0
+        ;   strong_context(Ctx0, Ids0, Folds, Ctx)
         )
     ).
 

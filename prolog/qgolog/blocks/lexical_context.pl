@@ -83,7 +83,10 @@ scale_context(Scale, Bs0, sc(Scale, Index, TakeT, PutT, Top, K, Goals)) :-
     get_assoc(pb(Top, TopQuality), Index, TopId),
     walk_table(K, TakeT, PutT, takes, TakeW),
     walk_table(K, TakeT, PutT, puts, PutW),
-    W = w(TakeW, PutW, TopId),
+    numlist(1, K, AllIds),
+    maplist(put_predecessors(K, PutT), AllIds, Preds),
+    PredT =.. [p|Preds],
+    W = w(TakeW, PutW, TopId, PredT),
     findall(P, member(pb(P, _), Beliefs), Ps),
     PosT =.. [p|Ps],
     knapsack_tables(K, TakeT, PutT, PosT, TakeW, PutW, Kt),
@@ -142,8 +145,12 @@ goal_entry(Scale, Beliefs, W, Kt, Goal, Number,
     maplist(belief_options(Kinds, IdKs, PosT, W), Ids, OptionLists),
     maplist(options_entry, OptionLists, Entries),
     Options =.. [o|Entries],
-    W = w(_, _, TopId),
+    W = w(_, _, TopId, _),
     goal_knapsack(Kt, TopId, Close, Strong).
+
+%   The beliefs other than E after which a put gives E.
+put_predecessors(K, PutT, E, Preds) :-
+    findall(B, ( between(1, K, B), B =\= E, arg(B, PutT, E) ), Preds).
 
 %   A belief's options, those in which the goal test holds, its
 %   position, its only option in which the goal test holds (`none` or
@@ -162,7 +169,7 @@ options_entry(List, e(List, Zeros, P, Zero, OwnAll, OwnZeros, MergedAll,
     ->  Zero = Zero0
     ;   Zero = many
     ),
-    (   List = [f(_, _, _, _, P, _, _, _, _)|_]
+    (   List = [f(_, _, _, _, P, _, _, _, _, _, _)|_]
     ->  true
     ;   P = 0                           % no option: the column fails
     ).
@@ -191,7 +198,7 @@ belief_close(Scale, Goal, J, B, k(F, D)) :-
 
 %   belief_options(+Kinds, +IdKs, +PosT, +W, +B, -Options): the ends a
 %   column in belief B can reach, grouped as terms f(Fail, Dist,
-%   NeedTake, NeedPut, Pos, High, Low, Up, Down).  A group is the
+%   NeedTake, NeedPut, Pos, High, Low, Up, Down, LastTake, LastPut).  A group is the
 %   beliefs of one closeness Fail-Dist, within one run of consecutive
 %   positions, that B reaches with the same excess of takes over a
 %   straight walk (a 1/2 tie entered from the wrong side needs an
@@ -201,13 +208,16 @@ belief_close(Scale, Goal, J, B, k(F, D)) :-
 %   difference is the change of position), Low..High the positions of
 %   its beliefs, Pos B's position, Up the fewest puts from B to the top
 %   belief and Down the fewest takes from the top belief into the group
-%   (`inf` when there is no such walk).  Every end B reaches is in one
-%   group, and the bound of a group holds for each of its ends.
-belief_options(Kinds, IdKs, PosT, w(TakeW, PutW, TopId), B, Options) :-
+%   (`inf` when there is no such walk); LastTake and LastPut the fewest
+%   takes and puts of a walk into the group whose last letter is a put
+%   (`inf` when there is none; at the top the last put may be absorbed).
+%   Every end B reaches is in one group, and the bound of a group holds
+%   for each of its ends.
+belief_options(Kinds, IdKs, PosT, w(TakeW, PutW, TopId, PredT), B, Options) :-
     arg(B, PosT, PB),
     walk_into(PutW, B, [TopId], Up),
     arg(B, TakeW, Row),
-    findall(f(F, D, NT, NP, PB, High, Low, Up, Down),
+    findall(f(F, D, NT, NP, PB, High, Low, Up, Down, NTp, NPp),
             ( member(k(F, D), Kinds),
               findall(P, ( member(E-k(F, D), IdKs), arg(E, PosT, P) ), Ps0),
               sort(Ps0, Ps),
@@ -226,8 +236,34 @@ belief_options(Kinds, IdKs, PosT, w(TakeW, PutW, TopId), B, Options) :-
               member(_-Es, Groups),
               end_group(Es, PB, NT, NP, Low, High),
               findall(E, member(e(E, _, _), Es), GroupIds),
-              walk_into(TakeW, TopId, GroupIds, Down) ),
+              walk_into(TakeW, TopId, GroupIds, Down),
+              last_put_figures(GroupIds, Row, PosT, PB, TopId, PredT,
+                               NTp, NPp) ),
             Options).
+
+%   last_put_figures(+Ends, +Row, +PosT, +PB, +TopId, +PredT, -NT, -NP):
+%   the fewest takes and puts (as end_group/6 counts them) of a walk
+%   from the belief of takes row Row into one of Ends whose last letter
+%   is a put.
+last_put_figures(Ends, Row, PosT, PB, TopId, PredT, NT, NP) :-
+    findall(T-Q,
+            ( member(E, Ends),
+              arg(E, PosT, P),
+              (   E =:= TopId
+              ->  arg(E, Row, T)
+              ;   arg(E, PredT, Preds),
+                  member(B1, Preds),
+                  arg(B1, Row, T)
+              ),
+              T \== inf,
+              Q is T + P - PB ),
+            Pairs),
+    (   Pairs == []
+    ->  NT = inf, NP = inf
+    ;   pairs_keys_values(Pairs, Ts, Qs),
+        min_list(Ts, NT),
+        min_list(Qs, NP)
+    ).
 
 end_group(Es, PB, NT, NP, Low, High) :-
     findall(T, member(e(_, _, T), Es), Ts),
@@ -435,7 +471,7 @@ column_ways(N, ColumnOptions, Ids, F-D, R, Sums, Cs) :-
         figure_way(Lists, Sufs, F, D, R, S, 0, 0, 0, 0, Sums, Cs)
     ).
 
-zero_failing(f(0, _, _, _, _, _, _, _, _)).
+zero_failing(f(0, _, _, _, _, _, _, _, _, _, _)).
 
 %!  within_budget(+PairContext, +Memo, +Ids, +R) is semidet.
 %!  state_lower(+PairContext, +Memo, +Ids, -H) is det.
@@ -457,15 +493,16 @@ within_budget(Ctx, Memo, Ids, R) :-
 %   situations one move from one situation share them.
 
 within_budget(Ctx, Memo, Ids, Moved, R) :-
-    Ctx = ctx(N, _, _, _, _, _, Top, _, _, _, _),
+    Ctx = ctx(N, _, _, _, _, _, Top, F-_, _, _, _),
     (   N < 8,
+        F =:= 0,
         quick_inferences(Limit),
         call_with_inference_limit(within_budget(Ctx, Ids, R), Limit, Result),
         !,
         Result \== inference_limit_exceeded
     ->  true
     ;   memo_ways(Ctx, Memo, Ids, Moved, R, Sums, Cs),
-        sums_lower(Top, Sums, Cs, H),
+        put_last_lower(Top, Sums, Cs, H),
         H =< R,
         !
     ).
@@ -477,9 +514,11 @@ quick_inferences(3000).
 
 state_lower(Ctx, Memo, Ids, H) :-
     Ctx = ctx(_, _, _, _, _, _, Top, _, _, _, _),
-    (   aggregate_all(min(H1),
+    (   on_target(Ctx, Ids)
+    ->  H = 0
+    ;   aggregate_all(min(H1),
                       ( memo_ways(Ctx, Memo, Ids, none, inf, Sums, Cs),
-                        sums_lower(Top, Sums, Cs, H1),
+                        put_last_lower(Top, Sums, Cs, H1),
                         H1 \== inf
                       ),
                       H2)
@@ -546,13 +585,13 @@ merged_entry(2, Entry, Merged) :-
 %   same from Merged, with fewer entries to combine).
 merged_options(Options, Merged) :-
     findall((F-D)-m(T, P, L),
-            member(f(F, D, T, P, _, _, L, _, _), Options),
+            member(f(F, D, T, P, _, _, L, _, _, _, _), Options),
             Pairs0),
     keysort(Pairs0, Pairs),
     group_pairs_by_key(Pairs, Groups),
     maplist(merged_group, Groups, Merged).
 
-merged_group((F-D)-[M0|Ms], f(F, D, T, P, 0, 0, L, 0, 0)) :-
+merged_group((F-D)-[M0|Ms], f(F, D, T, P, 0, 0, L, 0, 0, 0, 0)) :-
     foldl(least_figures, Ms, M0, m(T, P, L)).
 
 least_figures(m(T1, P1, L1), m(T0, P0, L0), m(T, P, L)) :-
@@ -594,11 +633,11 @@ single_options([], [], [], Sums, Sums).
 single_options([Os|Oss], [Id|Ids], [C|Cs], Sums0, Sums) :-
     arg(Id, Os, Entry),
     arg(4, Entry, C),
-    C = f(_, _, _, _, _, _, _, _, _),
+    C = f(_, _, _, _, _, _, _, _, _, _, _),
     add_option(C, Sums0, Sums1),
     single_options(Oss, Ids, Cs, Sums1, Sums).
 
-add_option(f(_, _, NT1, NP1, P1, H1, L1, _, _), f(NT0, NP0, S0, SH0, SL0),
+add_option(f(_, _, NT1, NP1, P1, H1, L1, _, _, _, _), f(NT0, NP0, S0, SH0, SL0),
            f(NT, NP, S, SH, SL)) :-
     NT is NT0 + NT1,
     NP is NP0 + NP1,
@@ -606,7 +645,7 @@ add_option(f(_, _, NT1, NP1, P1, H1, L1, _, _), f(NT0, NP0, S0, SH0, SL0),
     SH is SH0 + H1,
     SL is SL0 + L1.
 
-sub_option(f(_, _, NT1, NP1, P1, H1, L1, _, _), f(NT0, NP0, S0, SH0, SL0),
+sub_option(f(_, _, NT1, NP1, P1, H1, L1, _, _, _, _), f(NT0, NP0, S0, SH0, SL0),
            f(NT, NP, S, SH, SL)) :-
     NT is NT0 - NT1,
     NP is NP0 - NP1,
@@ -704,7 +743,7 @@ suffix_tables([List|Lists], F, D, Here, [After|Sufs]) :-
 
 %   Cell f * (D+1) + d + 1 holds the least figures of closeness f-d.
 combine_options([], _, _, _, _).
-combine_options([f(F1, D1, NT, NP, _, _, L, _, _)|Os], After, F, D, Cells) :-
+combine_options([f(F1, D1, NT, NP, _, _, L, _, _, _, _)|Os], After, F, D, Cells) :-
     combine_entries(After, F1, D1, NT, NP, L, F, D, Cells),
     combine_options(Os, After, F, D, Cells).
 
@@ -771,7 +810,7 @@ suffix_figures([Own|Owns], Here, [After|Sufs]) :-
     HT0 is AT0 + T0, HP0 is AP0 + P0, HL0 is AL0 + L0,
     Here = s(HF0, HF1, HD0, HD1, HT0, HP0, HL0).
 
-option_figures(f(F, D, NT, NP, _, _, L, _, _), s(F0, F1, D0, D1, T0, P0, L0),
+option_figures(f(F, D, NT, NP, _, _, L, _, _, _, _), s(F0, F1, D0, D1, T0, P0, L0),
                s(F2, F3, D2, D3, T2, P2, L2)) :-
     F2 is min(F0, F), F3 is max(F1, F),
     D2 is min(D0, D), D3 is max(D1, D),
@@ -781,7 +820,7 @@ figure_way([], [], 0, 0, _, S, NT, NP, SH, SL, f(NT, NP, S, SH, SL), []).
 figure_way([List|Lists], [s(AF0, AF1, AD0, AD1, AT0, AP0, AL0)|Sufs], F0, D0,
            R, S, NT0, NP0, SH0, SL0, Sums, [C|Cs]) :-
     member(C, List),
-    C = f(F1, D1, NT1, NP1, _, H1, L1, _, _),
+    C = f(F1, D1, NT1, NP1, _, H1, L1, _, _, _, _),
     F is F0 - F1,
     F >= AF0, F =< AF1,
     D is D0 - D1,
@@ -804,7 +843,7 @@ outcome_way([], [], 0, 0, _, S, NT, NP, SH, SL, f(NT, NP, S, SH, SL), []).
 outcome_way([List|Lists], [After|Sufs], F0, D0, R, S, NT0, NP0, SH0, SL0, Sums,
             [C|Cs]) :-
     member(C, List),
-    C = f(F1, D1, NT1, NP1, _, H1, L1, _, _),
+    C = f(F1, D1, NT1, NP1, _, H1, L1, _, _, _, _),
     F is F0 - F1,
     F >= 0,
     D is D0 - D1,
@@ -819,6 +858,41 @@ outcome_way([List|Lists], [After|Sufs], F0, D0, R, S, NT0, NP0, SH0, SL0, Sums,
     SH is SH0 + H1,
     outcome_way(Lists, Sufs, F, D, R, S, NT, NP, SH, SL, Sums, Cs).
 
+%   put_last_lower(+Top, +Sums, +Options, -H): sums_lower/4, where the
+%   last move of a plan puts a block on some column: when no option
+%   reaches its group with a last put at no cost more, and no block is
+%   destroyed, the least over the columns of the bound with that
+%   column's figures of a last put.  (Only for a situation off the
+%   target: its plan has a last move.)
+put_last_lower(Top, Sums, Cs, H) :-
+    Sums = f(_, _, S, SH, _),
+    (   S - SH > 0
+    ;   member(C, Cs),
+        arg(3, C, T),
+        arg(10, C, T),
+        arg(4, C, P),
+        arg(11, C, P)
+    ),
+    !,
+    sums_lower(Top, Sums, Cs, H).
+put_last_lower(_, f(NT, NP, S, _, SL), Cs, H) :-
+    S >= SL,
+    foldl(last_put_column(NT, NP), Cs, inf, H).
+
+last_put_column(NT, NP, C, H0, H) :-
+    arg(10, C, NTp),
+    (   NTp == inf
+    ->  H = H0
+    ;   arg(3, C, NT1),
+        arg(4, C, NP1),
+        arg(11, C, NPp),
+        H1 is max(NT - NT1 + NTp, NP - NP1 + NPp),
+        (   H0 == inf
+        ->  H = H1
+        ;   H is min(H0, H1)
+        )
+    ).
+
 sums_lower(Top, f(NT, NP, S, SH, SL), Cs, H) :-
     S >= SL,
     E is S - SH,
@@ -827,7 +901,7 @@ sums_lower(Top, f(NT, NP, S, SH, SL), Cs, H) :-
     ;   foldl(absorber_lower(Top, NT, NP, S, SH, E), Cs, inf, H)
     ).
 
-absorber_lower(Top, NT, NP, S, SH, E, f(_, _, NTX, NPX, PX, HX, _, Up, Down),
+absorber_lower(Top, NT, NP, S, SH, E, f(_, _, NTX, NPX, PX, HX, _, Up, Down, _, _),
                H0, H) :-
     (   ( Up == inf ; Down == inf )
     ->  H = H0
@@ -846,11 +920,14 @@ absorber_lower(Top, NT, NP, S, SH, E, f(_, _, NTX, NPX, PX, HX, _, Up, Down),
 %   H bounds the moves from Ids to the target by the knapsack bound of
 %   qgolog_blocks_plan_bound (qgolog_blocks_lexical_knapsack:
 %   knapsack_lower/7, its folds kept in the trie Memo): `inf` when that
-%   bound proves the target out of reach, 0 when it tells nothing.
+%   bound proves the target out of reach, 0 when it tells nothing or Ids
+%   is on the target.
 
 strong_lower(Ctx, Ids, Memo, H) :-
     Ctx = ctx(_, _, _, _, _, Codes-_, Top, Target, _, Strong, _),
-    (   Strong == none
+    (   (   Strong == none
+        ;   on_target(Ctx, Ids)
+        )
     ->  H = 0
     ;   add_codes(Codes, Ids, Cs),
         msort(Cs, Sorted),

@@ -32,13 +32,13 @@ the target's.
 %!  knapsack_tables(+K:integer, +TakeT, +PutT, +PosT, +TakeW, +PutW,
 %!                  -Tables) is det.
 %
-%   Tables = kt(K, PosT, TakeW, PutW, LenW, LowT): besides the
+%   Tables = kt(K, PosT, TakeW, PutW, LenW, LowT, PutT): besides the
 %   transitions' walk tables TakeW and PutW (fewest takes, fewest puts
-%   from belief to belief), LenW the fewest letters, and LowT per
-%   belief its lowest reachable position.
+%   from belief to belief), LenW the fewest letters, LowT per belief its
+%   lowest reachable position, and PutT the beliefs after a put.
 
 knapsack_tables(K, TakeT, PutT, PosT, TakeW, PutW,
-                kt(K, PosT, TakeW, PutW, LenW, LowT)) :-
+                kt(K, PosT, TakeW, PutW, LenW, LowT, PutT)) :-
     numlist(1, K, Ids),
     maplist(length_row(K, TakeT, PutT), Ids, Rows),
     LenW =.. [w|Rows],
@@ -108,42 +108,90 @@ lower_end(Row, PosT, E, L0, L) :-
 %   non-absorbed letters of a word that visits the top and ends there,
 %   1000000 when none does).
 
-goal_knapsack(kt(K, PosT, TakeW, PutW, LenW, _), TopId, Close, Entries) :-
+goal_knapsack(Kt, TopId, Close, Entries) :-
+    Kt = kt(K, PosT, _, _, LenW, _, PutT),
     numlist(1, K, Ids),
     arg(TopId, PosT, Top),
     arg(TopId, LenW, TopRow),
-    maplist(belief_ends(K, PosT, TakeW, PutW, LenW, Top, TopRow, Close), Ids,
-            Lists),
+    maplist(put_predecessors(K, PutT), Ids, Preds),
+    PredT =.. [p|Preds],
+    maplist(belief_ends(Kt, Top, TopId, TopRow, PredT, Close), Ids, Lists),
     Entries =.. [e|Lists].
 
-belief_ends(K, PosT, TakeW, PutW, LenW, Top, TopRow, Close, B, Ends) :-
+%   The beliefs other than E after which a put gives E.
+put_predecessors(K, PutT, E, Preds) :-
+    findall(B, ( between(1, K, B), B =\= E, arg(B, PutT, E) ), Preds).
+
+%   A belief's ends, per change of position: the best of all its words
+%   (e(..., 0)) and the best of its words whose last letter is a put
+%   (e(..., 1)).  At the top a last put may be absorbed, so there both
+%   are the same.
+belief_ends(Kt, Top, TopId, TopRow, PredT, Close, B, Ends) :-
+    Kt = kt(K, PosT, TakeW, PutW, LenW, _, _),
     arg(B, PosT, P0),
     arg(B, TakeW, TRow),
     arg(B, PutW, PRow),
     arg(B, LenW, LRow),
     numlist(1, K, All),
-    findall(Dl-m(F, D, T, X, W, A),
+    findall((Dl-Flag)-m(F, D, T, X, W, A),
             ( member(E, All),
-              arg(E, TRow, T),
-              T \== inf,
-              arg(E, PRow, P),
-              arg(E, LRow, W),
               arg(E, PosT, PE),
               Dl is PE - P0,
+              arg(E, Close, k(F, D)),
+              (   Flag = 0,
+                  end_measures(E, TRow, PRow, LRow, TopRow, T, P, W, Down0)
+              ;   Flag = 1,
+                  (   E =:= TopId
+                  ->  end_measures(E, TRow, PRow, LRow, TopRow, T, P, W, Down0)
+                  ;   arg(E, PredT, Preds),
+                      last_put_measures(Preds, TRow, PRow, LRow, TopRow,
+                                        T, P, W, Down0)
+                  )
+              ),
               X is P - Dl,
-              arg(E, TopRow, Down0),
               (   Down0 == inf
               ->  A = 1000000
               ;   A is Top - P0 + Down0
-              ),
-              arg(E, Close, k(F, D))
+              )
             ),
             Pairs0),
     keysort(Pairs0, Pairs),
     group_pairs_by_key(Pairs, Groups),
     maplist(best_end, Groups, Ends).
 
-best_end(Dl-Ms, e(Dl, F, D, T, X, W, A)) :-
+end_measures(E, TRow, PRow, LRow, TopRow, T, P, W, Down) :-
+    arg(E, TRow, T),
+    T \== inf,
+    arg(E, PRow, P),
+    arg(E, LRow, W),
+    arg(E, TopRow, Down).
+
+%   The least measures of words that end with a put from one of Preds.
+last_put_measures(Preds, TRow, PRow, LRow, TopRow, T, P, W, Down) :-
+    findall(m(T1, P1, W1, D1),
+            ( member(B, Preds),
+              end_measures(B, TRow, PRow, LRow, TopRow, T1, P0, W0, D0),
+              P1 is P0 + 1,
+              W1 is W0 + 1,
+              (   D0 == inf
+              ->  D1 = inf
+              ;   D1 is D0 + 1
+              ) ),
+            [M0|Ms]),
+    foldl(least_put_measures, Ms, M0, m(T, P, W, Down)).
+
+least_put_measures(m(T1, P1, W1, D1), m(T0, P0, W0, D0), m(T, P, W, D)) :-
+    T is min(T0, T1),
+    P is min(P0, P1),
+    W is min(W0, W1),
+    (   D0 == inf
+    ->  D = D1
+    ;   D1 == inf
+    ->  D = D0
+    ;   D is min(D0, D1)
+    ).
+
+best_end((Dl-Flag)-Ms, e(Dl, F, D, T, X, W, A, Flag)) :-
     maplist(closeness_of, Ms, Cs),
     min_member(F-D, Cs),
     foldl(best_measures(F, D), Ms, 1000000-1000000-1000000-1000000, T-X-W-A).
@@ -186,7 +234,7 @@ knapsack_lower(Strong, Top, Target, Sorted, Ids, Memo, H) :-
 %   of ends whose changes sum below zero (blocks destroyed), else
 %   `false`.
 
-knapsack_lower(s(CodeEnds, kt(_, PosT, _, _, _, LowT)), Top, FT-DT, Sorted,
+knapsack_lower(s(CodeEnds, kt(_, PosT, _, _, _, LowT, _)), Top, FT-DT, Sorted,
                Ids, Memo, H, Destroying) :-
     split_last(Sorted, Prefix, Last),
     Key0 is FT * 100000 + DT + 1,
@@ -194,7 +242,8 @@ knapsack_lower(s(CodeEnds, kt(_, PosT, _, _, _, LowT)), Top, FT-DT, Sorted,
     prefix_cells(Prefix, CodeEnds, Base, FT, DT, Memo, Key0, Cells),
     floor_least(Top, PosT, LowT, Ids, Least),
     arg(Last, CodeEnds, Own),
-    foldl(last_cell(Own, FT, DT, Least), Cells, none, Best),
+    cells_by_sum(Cells, Low, BySum),
+    foldl(last_end(BySum, Low, FT, DT, Least), Own, none, Best),
     (   Best == none
     ->  H = inf,
         Destroying = false
@@ -217,7 +266,7 @@ split_last([C|Cs], C0, [C0|Prefix], Last) :-
 %   sorted codes whose digits, after the target's, make Key).
 prefix_cells(Codes, CodeEnds, Base, FT, DT, Memo, Key0, Cells) :-
     prefix_cells(Codes, CodeEnds, Base, FT, DT, Memo, Key0,
-                 [0-v(0, 0, 0, 0, 0, 1000000)], Cells).
+                 [c(0, 0)-v(0, 0, 0, 0, 0, 1000000)], Cells).
 
 prefix_cells([], _, _, _, _, _, _, Cells, Cells).
 prefix_cells([C|Cs], CodeEnds, Base, FT, DT, Memo, Key0, Cells0, Cells) :-
@@ -230,32 +279,121 @@ prefix_cells([C|Cs], CodeEnds, Base, FT, DT, Memo, Key0, Cells0, Cells) :-
     ),
     prefix_cells(Cs, CodeEnds, Base, FT, DT, Memo, Key, Cells1, Cells).
 
-column_fold(FT, DT, Own, Sums0, Sums) :-
-    findall(S-v(F, D, T, X, W, A),
-            ( member(S0-v(F0, D0, T0, X0, W0, A0), Sums0),
-              member(e(Dl, F1, D1, T1, X1, W1, A1), Own),
-              F is F0 + F1,
-              D is D0 + D1,
-              no_worse(F, D, FT, DT),
-              S is S0 + Dl,
-              T is T0 + T1, X is X0 + X1,
-              W is max(W0, W1), A is min(A0, A1)
-            ),
-            Pairs),
-    msort(Pairs, Sorted),
-    best_runs(Sorted, Sums).
+%   column_fold(+FT, +DT, +Own, +Cells0, -Cells): the cells after one more
+%   column with ends Own, built in a term with a slot per sum and flag
+%   (cells keep the best closeness and, for it, each measure's least
+%   value), then listed in the order of c(S, Flag).
+column_fold(FT, DT, Own, Cells0, Cells) :-
+    Cells0 = [c(Low0, _)-_|_],
+    last(Cells0, c(High0, _)-_),
+    foldl(dl_range, Own, 1000000-(-1000000), DlLow-DlHigh),
+    Low is Low0 + DlLow,
+    Size is 2 * (High0 + DlHigh - Low + 1),
+    functor(Slots, s, Size),
+    forall(( member(c(S0, Flag0)-v(F0, D0, T0, X0, W0, A0), Cells0),
+             member(e(Dl, F1, D1, T1, X1, W1, A1, Flag1), Own),
+             F is F0 + F1,
+             D is D0 + D1,
+             no_worse(F, D, FT, DT) ),
+           ( I is 2 * (S0 + Dl - Low) + (Flag0 \/ Flag1) + 1,
+             T is T0 + T1, X is X0 + X1,
+             W is max(W0, W1), A is min(A0, A1),
+             slot_update(Slots, I, F, D, T, X, W, A) )),
+    Slots =.. [_|Vs],
+    slot_cells(Vs, 0, Low, Cells).
 
-%   The best k(F, D, L) of the choices that add one of Own to a cell.
-last_cell(Own, FT, DT, Least, S0-v(F0, D0, T0, X0, W0, A0), Best0, Best) :-
-    foldl(last_end(S0, F0, D0, T0, X0, W0, A0, FT, DT, Least), Own, Best0,
-          Best).
+dl_range(e(Dl, _, _, _, _, _, _, _), L0-H0, L-H) :-
+    L is min(L0, Dl),
+    H is max(H0, Dl).
 
-last_end(S0, F0, D0, T0, X0, W0, A0, FT, DT, Least,
-         e(Dl, F1, D1, T1, X1, W1, A1), Best0, Best) :-
+slot_update(Slots, I, F, D, T, X, W, A) :-
+    arg(I, Slots, Old),
+    (   var(Old)
+    ->  nb_setarg(I, Slots, v(F, D, T, X, W, A))
+    ;   Old = v(F0, D0, T0, X0, W0, A0),
+        (   F-D @< F0-D0
+        ->  nb_setarg(I, Slots, v(F, D, T, X, W, A))
+        ;   F-D == F0-D0
+        ->  T2 is min(T0, T), X2 is min(X0, X), W2 is min(W0, W),
+            A2 is min(A0, A),
+            nb_setarg(I, Slots, v(F, D, T2, X2, W2, A2))
+        ;   true
+        )
+    ).
+
+slot_cells([], _, _, []).
+slot_cells([V|Vs], J, Low, Cells) :-
+    J1 is J + 1,
+    (   var(V)
+    ->  slot_cells(Vs, J1, Low, Cells)
+    ;   S is Low + J // 2,
+        Flag is J mod 2,
+        Cells = [c(S, Flag)-V|Cells1],
+        slot_cells(Vs, J1, Low, Cells1)
+    ).
+
+%   cells_by_sum(+Cells, -Low, -BySum): the cells (sorted by c(S, Flag))
+%   as a term whose argument S - Low + 1 is the list of the cells of sum
+%   S.
+cells_by_sum(Cells, Low, BySum) :-
+    Cells = [c(Low, _)-_|_],
+    last(Cells, c(High, _)-_),
+    Size is High - Low + 1,
+    functor(BySum, s, Size),
+    fill_sums(Cells, Low, BySum),
+    BySum =.. [_|Args],
+    maplist(unset_empty, Args).
+
+fill_sums([], _, _).
+fill_sums([Cell|Cells], Low, BySum) :-
+    Cell = c(S, _)-_,
+    same_sum_cells(Cells, S, Same, Rest),
+    I is S - Low + 1,
+    nb_setarg(I, BySum, [Cell|Same]),
+    fill_sums(Rest, Low, BySum).
+
+same_sum_cells([C|Cs], S, [C|Same], Rest) :-
+    C = c(S1, _)-_,
+    S1 == S,
+    !,
+    same_sum_cells(Cs, S, Same, Rest).
+same_sum_cells(Cs, _, [], Cs).
+
+unset_empty(A) :-
+    (   var(A)
+    ->  A = []
+    ;   true
+    ).
+
+%   last_end(+BySum, +Low, +FT, +DT, +Least, +End, +Best0, -Best): the
+%   best k(F, D, L) of the choices that add End of the last column to a
+%   cell whose sum S0 makes a valid sum: 0, or from Least to -1.
+last_end(BySum, Low, FT, DT, Least, End, Best0, Best) :-
+    End = e(Dl, _, _, _, _, _, _, _),
+    functor(BySum, _, Size),
+    From is max(1, min(Least, 0) - Dl - Low + 1),
+    To is min(Size, -Dl - Low + 1),
+    last_sums(From, To, BySum, Low, End, FT, DT, Least, Best0, Best).
+
+last_sums(I, To, BySum, Low, End, FT, DT, Least, Best0, Best) :-
+    (   I > To
+    ->  Best = Best0
+    ;   arg(I, BySum, Cells),
+        foldl(last_choice(End, FT, DT, Least), Cells, Best0, Best1),
+        I1 is I + 1,
+        last_sums(I1, To, BySum, Low, End, FT, DT, Least, Best1, Best)
+    ).
+
+%   A choice counts only when some column's word ends with a put: the
+%   last move of a plan puts a block on some column.  (A situation on
+%   the target is never bounded: its plan is empty.)
+last_choice(e(Dl, F1, D1, T1, X1, W1, A1, Flag1), FT, DT, Least,
+            c(S0, Flag0)-v(F0, D0, T0, X0, W0, A0), Best0, Best) :-
     F is F0 + F1,
     D is D0 + D1,
     S is S0 + Dl,
-    (   no_worse(F, D, FT, DT),
+    (   Flag0 \/ Flag1 =:= 1,
+        no_worse(F, D, FT, DT),
         (   S =:= 0
         ->  L is max(max(T0 + T1, X0 + X1), max(W0, W1)),
             Destroying = false
