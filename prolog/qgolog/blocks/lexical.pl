@@ -367,7 +367,7 @@ search_context(SC, Goal, Target, M, Ids0, Ctx, H0) :-
     arg(7, M, Folds),
     arg(8, M, Tables),
     state_lower(Ctx0, Tables, Ids0, H1),
-    strong_lower(Ctx0, Ids0, Folds, H2),
+    strong_lower(Ctx0, last_put, Ids0, Folds, H2),
     (   ( H1 == inf ; H2 == inf )
     ->  H0 = inf,
         Ctx = Ctx0

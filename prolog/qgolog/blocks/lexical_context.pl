@@ -16,6 +16,7 @@
             within_budget/5,            % +PairContext, +Memo, +Ids, +Moved, +R
             state_lower/4,              % +PairContext, +Memo, +Ids, -H
             strong_lower/4,             % +PairContext, +Ids, +Memo, -H
+            strong_lower/5,             % +PairContext, +Which, +Ids, +Memo, -H
             strong_context/4            % +PairContext0, +Ids, +Memo, -PairContext
           ]).
 
@@ -95,8 +96,10 @@ scale_context(Scale, Bs0, sc(Scale, Index, TakeT, PutT, Top, K, Goals)) :-
     numlist(0, NG1, GoalNumbers),
     maplist(goal_entry(Scale, Beliefs, W, Kt), GoalSet, GoalNumbers, Goals0),
     code_table(Goals0, 4, K, NG, CodeEnds),
+    plain_ends(CodeEnds, PlainEnds),
     code_table(Goals0, 3, K, NG, CodeOptions),
-    Goals = goals(Goals0, s(CodeEnds, Kt), CodeOptions).
+    Goals = goals(Goals0, strong(s(CodeEnds, Kt, 1), s(PlainEnds, Kt, 2)),
+                  CodeOptions).
 
 %!  context_ids(+Context, +Observed:list(atom), -Ids:list(integer)) is det.
 %
@@ -108,6 +111,19 @@ context_ids(sc(Scale, Index, _, _, _, _, _), Observed, Ids) :-
 observed_id(Scale, Index, Q, Id) :-
     observed_belief(Scale, Q, B),
     get_assoc(B, Index, Id).
+
+%   plain_ends(+CodeEnds, -PlainEnds): the knapsack's ends without the
+%   constraint of a last put: only each change's best end, counted as
+%   if it ended with a put.
+plain_ends(CodeEnds, PlainEnds) :-
+    CodeEnds =.. [F|Lists],
+    maplist(plain_list, Lists, Plains),
+    PlainEnds =.. [F|Plains].
+
+plain_list(List, Plain) :-
+    findall(e(Dl, Fl, D, T, X, W, A, 1),
+            member(e(Dl, Fl, D, T, X, W, A, 0), List),
+            Plain).
 
 %   code_table(+Goals, +Arg, +K, +NG, -Table): argument Arg of the goal
 %   entries g(Number, Close, Options, Ends), a term of arity K (per
@@ -924,13 +940,26 @@ absorber_lower(Top, NT, NP, S, SH, E, f(_, _, NTX, NPX, PX, HX, _, Up, Down, _, 
 %   is on the target.
 
 strong_lower(Ctx, Ids, Memo, H) :-
-    Ctx = ctx(_, _, _, _, _, Codes-_, Top, Target, _, Strong, _),
-    (   (   Strong == none
+    strong_lower(Ctx, plain, Ids, Memo, H).
+
+%!  strong_lower(+PairContext, +Which, +Ids, +Memo, -H) is det.
+%
+%   As strong_lower/4; Which is `last_put` to count the last move's put
+%   too (a slower knapsack, of twice the cells), `plain` not to.
+
+strong_lower(Ctx, Which, Ids, Memo, H) :-
+    Ctx = ctx(_, _, _, _, _, Codes-_, Top, Target, _, Strongs, _),
+    (   (   Strongs == none
         ;   on_target(Ctx, Ids)
         )
     ->  H = 0
     ;   add_codes(Codes, Ids, Cs),
         msort(Cs, Sorted),
+        Strongs = strong(Last, Plain),
+        (   Which == last_put
+        ->  Strong = Last
+        ;   Strong = Plain
+        ),
         knapsack_lower(Strong, Top, Target, Sorted, Ids, Memo, H)
     ).
 
@@ -945,10 +974,10 @@ strong_lower(Ctx, Ids, Memo, H) :-
 
 strong_context(Ctx0, Ids, Memo, Ctx) :-
     Ctx0 = ctx(N, Index, TakeT, PutT, Close, Codes-Base, Top, Target, Options,
-               Strong, CodeOptions),
+               strong(_, Plain), CodeOptions),
     add_codes(Codes, Ids, Cs),
     msort(Cs, Sorted),
-    knapsack_lower(Strong, Top, Target, Sorted, Ids, Memo, _, Destroying),
+    knapsack_lower(Plain, Top, Target, Sorted, Ids, Memo, _, Destroying),
     (   Destroying == true
     ->  Ctx = Ctx0
     ;   Ctx = ctx(N, Index, TakeT, PutT, Close, Codes-Base, Top, Target, Options,

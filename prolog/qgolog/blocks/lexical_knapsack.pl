@@ -210,9 +210,11 @@ best_measures(F, D, m(F1, D1, T1, X1, W1, A1), T0-X0-W0-A0, T-X-W-A) :-
 %
 %   H bounds the moves from the situation Ids to the closeness Target =
 %   Fail-Dist, where Sorted are the situation's column codes (goal and
-%   belief) in standard order and Strong = s(CodeEnds, Tables) with
+%   belief) in standard order and Strong = s(CodeEnds, Tables, Tag) with
 %   CodeEnds a term whose argument Code holds that code's ends
-%   (goal_knapsack/4).  H is the least length of the knapsack over ends
+%   (goal_knapsack/4; only choices with an end of flag 1, a last put,
+%   count) and Tag a number that tells its folds from those of other
+%   CodeEnds in Memo.  H is the least length of the knapsack over ends
 %   of closeness Target, `inf` when every end of the knapsack is worse
 %   than Target (no plan reaches it), and 0 when some end is better (the
 %   knapsack tells nothing on Target's ends).  The folds over the first
@@ -234,10 +236,10 @@ knapsack_lower(Strong, Top, Target, Sorted, Ids, Memo, H) :-
 %   of ends whose changes sum below zero (blocks destroyed), else
 %   `false`.
 
-knapsack_lower(s(CodeEnds, kt(_, PosT, _, _, _, LowT, _)), Top, FT-DT, Sorted,
-               Ids, Memo, H, Destroying) :-
+knapsack_lower(s(CodeEnds, kt(_, PosT, _, _, _, LowT, _), Tag), Top, FT-DT,
+               Sorted, Ids, Memo, H, Destroying) :-
     split_last(Sorted, Prefix, Last),
-    Key0 is FT * 100000 + DT + 1,
+    Key0 is (Tag * 1000 + FT) * 100000 + DT + 1,
     functor(CodeEnds, _, Base),
     prefix_cells(Prefix, CodeEnds, Base, FT, DT, Memo, Key0, Cells),
     floor_least(Top, PosT, LowT, Ids, Least),
