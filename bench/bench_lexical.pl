@@ -16,6 +16,10 @@
         swipl -p library=prolog bench/bench_lexical.pl --sample=2000 --seed=1
         swipl -p library=prolog bench/bench_lexical.pl --multisets [--every=K]
 
+    `--ratio [--columns=12] [--sample=40]` times the lexical and the
+    optimal planner on seeded random cases (seed K: K's random pair)
+    and prints each ratio and the worst.
+
     `--sample=N` times N seeded random (observed, goal) pairs of
     `--columns=C` (default 5) columns; `--multisets` every multiset of
     (observed, goal) column types of 5 columns on the paper's scale
@@ -144,6 +148,21 @@ cpu(Goal, T) :-
 %   ---------------------------------------------------------------
 
 worst_cases(Scale, Opts) :-
+    option(ratio(true), Opts),
+    !,
+    scale_quality_names(Scale, Names),
+    option(sample(Count), Opts, 40),
+    option(columns(N), Opts, 12),
+    lexical_context(Scale, _),
+    format("lexical / optimal CPU per case, ~w columns, seeds 1-~w:~n", [N, Count]),
+    findall(R-Seed, ( between(1, Count, Seed),
+                      ratio_case(Scale, Names, N, Seed, R) ), Rs),
+    msort(Rs, Sorted),
+    reverse(Sorted, [Worst-WSeed|_]),
+    aggregate_all(count, ( member(R, Rs), R = X-_, X > 10 ), Over),
+    format("worst ~1fx (seed ~w); ~w of ~w cases above 10x~n",
+           [Worst, WSeed, Over, Count]).
+worst_cases(Scale, Opts) :-
     scale_quality_names(Scale, Names),
     (   option(multisets(true), Opts)
     ->  option(every(Every), Opts, 1),
@@ -184,6 +203,22 @@ worst_cases(Scale, Opts) :-
     forall(member(T-c(O, G, L, R, St), Worst),
            format("  ~4f s  ~w -> ~w  ~w moves, reached ~w, ~w~n",
                   [T, O, G, L, R, St])).
+
+%   ratio_case(+Scale, +Names, +N, +Seed, -Ratio): one seeded case of N
+%   uniform qualities, the lexical planner's CPU time over the optimal
+%   planner's (at least 0.5 ms).
+ratio_case(Scale, Names, N, Seed, Ratio) :-
+    set_random(seed(Seed)),
+    random_case(Names, N, O-G),
+    garbage_collect,
+    cpu(lexical_plan(Scale, O, G, P, R, St), TL),
+    garbage_collect,
+    cpu(optimal_plan(Scale, O, G, P2, _, M), TO),
+    length(P, L),
+    length(P2, L2),
+    Ratio is TL / max(TO, 0.0005),
+    format("  seed ~w: lexical ~4f s (~w nodes), optimal ~4f s (~w), ~1fx; ~w/~w moves, reached ~w~n",
+           [Seed, TL, St.nodes, TO, M, Ratio, L, L2, R]).
 
 time_lexical(Scale, O-G, T-c(O, G, L, R, St)) :-
     garbage_collect,
