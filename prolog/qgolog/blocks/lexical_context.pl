@@ -11,7 +11,13 @@
             within_budget/3,            % +PairContext, +Ids, +R
             single_way/3,               % +PairContext, +Ids, -Way
             child_excluded/6,           % +PairContext, +Way, +X, +Y, +Ids1, +R
-            state_lower/3               % +PairContext, +Ids, -H
+            state_lower/3,              % +PairContext, +Ids, -H
+            within_budget/4,            % +PairContext, +Memo, +Ids, +R
+            within_budget/5,            % +PairContext, +Memo, +Ids, +Moved, +R
+            state_lower/4,              % +PairContext, +Memo, +Ids, -H
+            strong_lower/4,             % +PairContext, +Ids, +Memo, -H
+            strong_lower/5,             % +PairContext, +Which, +Ids, +Memo, -H
+            strong_context/4            % +PairContext0, +Ids, +Memo, -PairContext
           ]).
 
 /** <module> The figures of the lexical planner: beliefs, closeness, a bound
@@ -47,6 +53,7 @@ X.  Positions summing below the Lows cannot rise: no plan.
 :- use_module(library(qgolog/qbelief/scale)).
 :- use_module(library(qgolog/qbelief/paper)).
 :- use_module(library(qgolog/blocks/belief_table)).
+:- use_module(library(qgolog/blocks/lexical_knapsack)).
 
 %!  scale_context(+Scale, +Beliefs0:list, -Context) is det.
 %
@@ -77,11 +84,22 @@ scale_context(Scale, Bs0, sc(Scale, Index, TakeT, PutT, Top, K, Goals)) :-
     get_assoc(pb(Top, TopQuality), Index, TopId),
     walk_table(K, TakeT, PutT, takes, TakeW),
     walk_table(K, TakeT, PutT, puts, PutW),
-    W = w(TakeW, PutW, TopId),
+    numlist(1, K, AllIds),
+    maplist(put_predecessors(K, PutT), AllIds, Preds),
+    PredT =.. [p|Preds],
+    W = w(TakeW, PutW, TopId, PredT),
+    findall(P, member(pb(P, _), Beliefs), Ps),
+    PosT =.. [p|Ps],
+    knapsack_tables(K, TakeT, PutT, PosT, TakeW, PutW, Kt),
     length(GoalSet, NG),
     NG1 is NG - 1,
     numlist(0, NG1, GoalNumbers),
-    maplist(goal_entry(Scale, Beliefs, W), GoalSet, GoalNumbers, Goals).
+    maplist(goal_entry(Scale, Beliefs, W, Kt), GoalSet, GoalNumbers, Goals0),
+    code_table(Goals0, 4, K, NG, CodeEnds),
+    plain_ends(CodeEnds, PlainEnds),
+    code_table(Goals0, 3, K, NG, CodeOptions),
+    Goals = goals(Goals0, strong(s(CodeEnds, Kt, 1), s(PlainEnds, Kt, 2)),
+                  CodeOptions).
 
 %!  context_ids(+Context, +Observed:list(atom), -Ids:list(integer)) is det.
 %
@@ -94,7 +112,44 @@ observed_id(Scale, Index, Q, Id) :-
     observed_belief(Scale, Q, B),
     get_assoc(B, Index, Id).
 
-goal_entry(Scale, Beliefs, W, Goal, Number, Goal-g(Number, Close, Options)) :-
+%   plain_ends(+CodeEnds, -PlainEnds): the knapsack's ends without the
+%   constraint of a last put: only each change's best end, counted as
+%   if it ended with a put.
+plain_ends(CodeEnds, PlainEnds) :-
+    CodeEnds =.. [F|Lists],
+    maplist(plain_list, Lists, Plains),
+    PlainEnds =.. [F|Plains].
+
+plain_list(List, Plain) :-
+    findall(e(Dl, Fl, D, T, X, W, A, 1),
+            member(e(Dl, Fl, D, T, X, W, A, 0), List),
+            Plain).
+
+%   code_table(+Goals, +Arg, +K, +NG, -Table): argument Arg of the goal
+%   entries g(Number, Close, Options, Ends), a term of arity K (per
+%   belief), as one term whose argument Code is that of the column code
+%   Code (goal number times K+1 plus belief id).
+code_table(Goals, Arg, K, NG, Table) :-
+    Base is NG * (K + 1),
+    functor(Table, c, Base),
+    forall(( member(_-G, Goals),
+             arg(1, G, Number),
+             arg(Arg, G, PerBelief),
+             between(1, K, Id),
+             arg(Id, PerBelief, Value) ),
+           ( Code is Number * (K + 1) + Id,
+             nb_setarg(Code, Table, Value) )),
+    Table =.. [_|Args],
+    maplist(unset_empty, Args).
+
+unset_empty(A) :-
+    (   var(A)
+    ->  A = []
+    ;   true
+    ).
+
+goal_entry(Scale, Beliefs, W, Kt, Goal, Number,
+           Goal-g(Number, Close, Options, Strong)) :-
     goal_close(Scale, Beliefs, Goal, Close),
     Close =.. [k|Ks],
     sort(Ks, Kinds),
@@ -105,14 +160,23 @@ goal_entry(Scale, Beliefs, W, Goal, Number, Goal-g(Number, Close, Options)) :-
     PosT =.. [p|Ps],
     maplist(belief_options(Kinds, IdKs, PosT, W), Ids, OptionLists),
     maplist(options_entry, OptionLists, Entries),
-    Options =.. [o|Entries].
+    Options =.. [o|Entries],
+    W = w(_, _, TopId, _),
+    goal_knapsack(Kt, TopId, Close, Strong).
+
+%   The beliefs other than E after which a put gives E.
+put_predecessors(K, PutT, E, Preds) :-
+    findall(B, ( between(1, K, B), B =\= E, arg(B, PutT, E) ), Preds).
 
 %   A belief's options, those in which the goal test holds, its
 %   position, its only option in which the goal test holds (`none` or
 %   `many` when there is not exactly one), and the least and greatest
 %   figures of both lists of options (column_figures/6).
-options_entry(List, e(List, Zeros, P, Zero, OwnAll, OwnZeros)) :-
+options_entry(List, e(List, Zeros, P, Zero, OwnAll, OwnZeros, MergedAll,
+                      MergedZeros)) :-
     include(zero_failing, List, Zeros),
+    merged_options(List, MergedAll),
+    merged_options(Zeros, MergedZeros),
     foldl(option_figures, List, s(inf, -1, inf, -1, inf, inf, inf), OwnAll),
     foldl(option_figures, Zeros, s(inf, -1, inf, -1, inf, inf, inf), OwnZeros),
     (   Zeros == []
@@ -121,7 +185,7 @@ options_entry(List, e(List, Zeros, P, Zero, OwnAll, OwnZeros)) :-
     ->  Zero = Zero0
     ;   Zero = many
     ),
-    (   List = [f(_, _, _, _, P, _, _, _, _)|_]
+    (   List = [f(_, _, _, _, P, _, _, _, _, _, _)|_]
     ->  true
     ;   P = 0                           % no option: the column fails
     ).
@@ -150,7 +214,7 @@ belief_close(Scale, Goal, J, B, k(F, D)) :-
 
 %   belief_options(+Kinds, +IdKs, +PosT, +W, +B, -Options): the ends a
 %   column in belief B can reach, grouped as terms f(Fail, Dist,
-%   NeedTake, NeedPut, Pos, High, Low, Up, Down).  A group is the
+%   NeedTake, NeedPut, Pos, High, Low, Up, Down, LastTake, LastPut).  A group is the
 %   beliefs of one closeness Fail-Dist, within one run of consecutive
 %   positions, that B reaches with the same excess of takes over a
 %   straight walk (a 1/2 tie entered from the wrong side needs an
@@ -160,13 +224,16 @@ belief_close(Scale, Goal, J, B, k(F, D)) :-
 %   difference is the change of position), Low..High the positions of
 %   its beliefs, Pos B's position, Up the fewest puts from B to the top
 %   belief and Down the fewest takes from the top belief into the group
-%   (`inf` when there is no such walk).  Every end B reaches is in one
-%   group, and the bound of a group holds for each of its ends.
-belief_options(Kinds, IdKs, PosT, w(TakeW, PutW, TopId), B, Options) :-
+%   (`inf` when there is no such walk); LastTake and LastPut the fewest
+%   takes and puts of a walk into the group whose last letter is a put
+%   (`inf` when there is none; at the top the last put may be absorbed).
+%   Every end B reaches is in one group, and the bound of a group holds
+%   for each of its ends.
+belief_options(Kinds, IdKs, PosT, w(TakeW, PutW, TopId, PredT), B, Options) :-
     arg(B, PosT, PB),
     walk_into(PutW, B, [TopId], Up),
     arg(B, TakeW, Row),
-    findall(f(F, D, NT, NP, PB, High, Low, Up, Down),
+    findall(f(F, D, NT, NP, PB, High, Low, Up, Down, NTp, NPp),
             ( member(k(F, D), Kinds),
               findall(P, ( member(E-k(F, D), IdKs), arg(E, PosT, P) ), Ps0),
               sort(Ps0, Ps),
@@ -185,8 +252,34 @@ belief_options(Kinds, IdKs, PosT, w(TakeW, PutW, TopId), B, Options) :-
               member(_-Es, Groups),
               end_group(Es, PB, NT, NP, Low, High),
               findall(E, member(e(E, _, _), Es), GroupIds),
-              walk_into(TakeW, TopId, GroupIds, Down) ),
+              walk_into(TakeW, TopId, GroupIds, Down),
+              last_put_figures(GroupIds, Row, PosT, PB, TopId, PredT,
+                               NTp, NPp) ),
             Options).
+
+%   last_put_figures(+Ends, +Row, +PosT, +PB, +TopId, +PredT, -NT, -NP):
+%   the fewest takes and puts (as end_group/6 counts them) of a walk
+%   from the belief of takes row Row into one of Ends whose last letter
+%   is a put.
+last_put_figures(Ends, Row, PosT, PB, TopId, PredT, NT, NP) :-
+    findall(T-Q,
+            ( member(E, Ends),
+              arg(E, PosT, P),
+              (   E =:= TopId
+              ->  arg(E, Row, T)
+              ;   arg(E, PredT, Preds),
+                  member(B1, Preds),
+                  arg(B1, Row, T)
+              ),
+              T \== inf,
+              Q is T + P - PB ),
+            Pairs),
+    (   Pairs == []
+    ->  NT = inf, NP = inf
+    ;   pairs_keys_values(Pairs, Ts, Qs),
+        min_list(Ts, NT),
+        min_list(Qs, NP)
+    ).
 
 end_group(Es, PB, NT, NP, Low, High) :-
     findall(T, member(e(_, _, T), Es), Ts),
@@ -278,16 +371,17 @@ walk_closure([I|Is], C, TakeT, PutT, Letter, Row, Next0, Next) :-
 %   such codes (for the key); Target = Fail-Dist, the closeness to reach
 %   (may be bound later); ColumnOptions: per column its goal's Options.
 
-pair_context(sc(_, Index, TakeT, PutT, Top, K, Goals), Goal, Target, Ctx) :-
+pair_context(sc(_, Index, TakeT, PutT, Top, K, goals(Goals, Strong, CodeOptions)),
+             Goal, Target, Ctx) :-
     length(Goal, N),
     length(Goals, NG),
     Base is NG * (K + 1),
     maplist(column_entry(Goals, K), Goal, Close, Codes, ColumnOptions),
     Ctx = ctx(N, Index, TakeT, PutT, Close, Codes-Base, Top, Target,
-              ColumnOptions).
+              ColumnOptions, Strong, CodeOptions).
 
 column_entry(Goals, K, G, Close, Code, Options) :-
-    memberchk(G-g(Number, Close, Options), Goals),
+    memberchk(G-g(Number, Close, Options, _), Goals),
     Code is Number * (K + 1).
 
 %!  on_target(+PairContext, +Ids) is semidet.
@@ -376,7 +470,7 @@ key_digits([C|Cs], Base, K0, Key) :-
 %   exceed R; the first way within R ends the test.
 
 within_budget(Ctx, Ids, R) :-
-    Ctx = ctx(N, _, _, _, _, _, Top, F-D, ColumnOptions),
+    Ctx = ctx(N, _, _, _, _, _, Top, F-D, ColumnOptions, _, _),
     column_ways(N, ColumnOptions, Ids, F-D, R, Sums, Cs),
     sums_lower(Top, Sums, Cs, H),
     H =< R,
@@ -393,7 +487,151 @@ column_ways(N, ColumnOptions, Ids, F-D, R, Sums, Cs) :-
         figure_way(Lists, Sufs, F, D, R, S, 0, 0, 0, 0, Sums, Cs)
     ).
 
-zero_failing(f(0, _, _, _, _, _, _, _, _)).
+zero_failing(f(0, _, _, _, _, _, _, _, _, _, _)).
+
+%!  within_budget(+PairContext, +Memo, +Ids, +R) is semidet.
+%!  state_lower(+PairContext, +Memo, +Ids, -H) is det.
+%
+%   As within_budget/3 and state_lower/3, over the columns in the
+%   standard order of their codes, pruned by closeness tables
+%   (column_options/6) kept in the trie Memo under the target and the
+%   codes of the columns they cover: situations that share their last
+%   columns in that order share the tables.
+
+within_budget(Ctx, Memo, Ids, R) :-
+    within_budget(Ctx, Memo, Ids, none, R).
+
+%!  within_budget(+PairContext, +Memo, +Ids, +Moved, +R) is semidet.
+%
+%   As within_budget/4 for the situation Ids after the move Moved = X-Y
+%   (`none`: not known): the tables then cover first the columns other
+%   than X and Y, in the standard order of their codes, so that the
+%   situations one move from one situation share them.
+
+within_budget(Ctx, Memo, Ids, Moved, R) :-
+    Ctx = ctx(N, _, _, _, _, _, Top, F-_, _, _, _),
+    (   N < 8,
+        F =:= 0,
+        quick_inferences(Limit),
+        call_with_inference_limit(within_budget(Ctx, Ids, R), Limit, Result),
+        !,
+        Result \== inference_limit_exceeded
+    ->  true
+    ;   memo_ways(Ctx, Memo, Ids, Moved, R, Sums, Cs),
+        put_last_lower(Top, Sums, Cs, H),
+        H =< R,
+        !
+    ).
+
+%   Below 8 columns the ways of within_budget/3 (their figures are cheap
+%   to build, and a way within the budget is mostly found early) may
+%   take this many inferences before the closeness tables decide.
+quick_inferences(3000).
+
+state_lower(Ctx, Memo, Ids, H) :-
+    Ctx = ctx(_, _, _, _, _, _, Top, _, _, _, _),
+    (   on_target(Ctx, Ids)
+    ->  H = 0
+    ;   aggregate_all(min(H1),
+                      ( memo_ways(Ctx, Memo, Ids, none, inf, Sums, Cs),
+                        put_last_lower(Top, Sums, Cs, H1),
+                        H1 \== inf
+                      ),
+                      H2)
+    ->  H = H2
+    ;   H = inf
+    ).
+
+memo_ways(Ctx, Memo, Ids, Moved, R, Sums, Cs) :-
+    Ctx = ctx(_, _, _, _, _, Codes-Base, _, F-D, _, _, CodeOptions),
+    add_codes(Codes, Ids, Cs0),
+    moved_order(Moved, Cs0, Sorted),
+    (   F =:= 0
+    ->  Which = 2
+    ;   Which = 1
+    ),
+    code_lists(Sorted, CodeOptions, Which, Lists, Merged, 0, S),
+    Key0 is F * 100000 + D + 1,
+    memo_suffixes(Sorted, Merged, F, D, Base, Memo, Key0, First, Sufs, _),
+    memberchk(F-D-_, First),
+    outcome_way(Lists, Sufs, F, D, R, S, 0, 0, 0, 0, Sums, Cs).
+
+%   code_lists(+Codes, +CodeOptions, +Which, -Lists, -Merged, +S0, -S):
+%   per column its options (Which: 1 all, 2 those where the goal test
+%   holds), and the same merged per closeness (merged_options/2), for
+%   the tables; S0 + the columns' positions is S.
+%   moved_order(+Moved, +Codes, -Ordered): the codes of the columns X and
+%   Y of Moved = X-Y first, then the others in standard order (all in
+%   standard order when Moved is `none`).
+moved_order(none, Cs, Sorted) :-
+    msort(Cs, Sorted).
+moved_order(X-Y, Cs, [CX, CY|Sorted]) :-
+    nth1(X, Cs, CX),
+    nth1(Y, Cs, CY),
+    rest_codes(Cs, 1, X, Y, Rest),
+    msort(Rest, Sorted).
+
+rest_codes([], _, _, _, []).
+rest_codes([C|Cs], I, X, Y, Rest) :-
+    I1 is I + 1,
+    (   ( I =:= X ; I =:= Y )
+    ->  rest_codes(Cs, I1, X, Y, Rest)
+    ;   Rest = [C|Rest1],
+        rest_codes(Cs, I1, X, Y, Rest1)
+    ).
+
+code_lists([], _, _, [], [], S, S).
+code_lists([C|Cs], CodeOptions, Which, [List|Lists], [Merged|Mergeds], S0, S) :-
+    arg(C, CodeOptions, Entry),
+    arg(Which, Entry, List),
+    List \== [],
+    arg(3, Entry, P),
+    merged_entry(Which, Entry, Merged),
+    S1 is S0 + P,
+    code_lists(Cs, CodeOptions, Which, Lists, Mergeds, S1, S).
+
+merged_entry(1, Entry, Merged) :-
+    arg(7, Entry, Merged).
+merged_entry(2, Entry, Merged) :-
+    arg(8, Entry, Merged).
+
+%   merged_options(+Options, -Merged): per closeness Fail-Dist of the
+%   options one option with the least takes, puts and low position of
+%   those (the tables keep only these least figures, so they are the
+%   same from Merged, with fewer entries to combine).
+merged_options(Options, Merged) :-
+    findall((F-D)-m(T, P, L),
+            member(f(F, D, T, P, _, _, L, _, _, _, _), Options),
+            Pairs0),
+    keysort(Pairs0, Pairs),
+    group_pairs_by_key(Pairs, Groups),
+    maplist(merged_group, Groups, Merged).
+
+merged_group((F-D)-[M0|Ms], f(F, D, T, P, 0, 0, L, 0, 0, 0, 0)) :-
+    foldl(least_figures, Ms, M0, m(T, P, L)).
+
+least_figures(m(T1, P1, L1), m(T0, P0, L0), m(T, P, L)) :-
+    T is min(T0, T1),
+    P is min(P0, P1),
+    L is min(L0, L1).
+
+%   memo_suffixes(+Codes, +Lists, +F, +D, +Base, +Memo, +Key0, -Here,
+%                 -Sufs, -Key): suffix_tables/5, each table kept in Memo
+%   under Key0 and the codes of the columns it covers (Key).
+memo_suffixes([], [], _, _, _, _, Key0, [0-0-m(0, 0, 0)], [], Key0).
+memo_suffixes([C|Cs], [List|Lists], F, D, Base, Memo, Key0, Here,
+              [After|Sufs], Key) :-
+    memo_suffixes(Cs, Lists, F, D, Base, Memo, Key0, After, Sufs, Key1),
+    Key is Key1 * Base + C,
+    (   trie_lookup(Memo, Key, Here0)
+    ->  Here = Here0
+    ;   Size is (F + 1) * (D + 1),
+        functor(Cells, cells, Size),
+        combine_options(List, After, F, D, Cells),
+        Cells =.. [_|Cs1],
+        filled_cells(Cs1, 0, D, Here),
+        trie_insert(Memo, Key, Here)
+    ).
 
 %!  single_way(+PairContext, +Ids, -Way) is semidet.
 %
@@ -404,18 +642,18 @@ zero_failing(f(0, _, _, _, _, _, _, _, _)).
 %   (child_excluded/6).
 
 single_way(Ctx, Ids, way(Cs, Sums)) :-
-    Ctx = ctx(_, _, _, _, _, _, _, 0-0, ColumnOptions),
+    Ctx = ctx(_, _, _, _, _, _, _, 0-0, ColumnOptions, _, _),
     single_options(ColumnOptions, Ids, Cs, f(0, 0, 0, 0, 0), Sums).
 
 single_options([], [], [], Sums, Sums).
 single_options([Os|Oss], [Id|Ids], [C|Cs], Sums0, Sums) :-
     arg(Id, Os, Entry),
     arg(4, Entry, C),
-    C = f(_, _, _, _, _, _, _, _, _),
+    C = f(_, _, _, _, _, _, _, _, _, _, _),
     add_option(C, Sums0, Sums1),
     single_options(Oss, Ids, Cs, Sums1, Sums).
 
-add_option(f(_, _, NT1, NP1, P1, H1, L1, _, _), f(NT0, NP0, S0, SH0, SL0),
+add_option(f(_, _, NT1, NP1, P1, H1, L1, _, _, _, _), f(NT0, NP0, S0, SH0, SL0),
            f(NT, NP, S, SH, SL)) :-
     NT is NT0 + NT1,
     NP is NP0 + NP1,
@@ -423,7 +661,7 @@ add_option(f(_, _, NT1, NP1, P1, H1, L1, _, _), f(NT0, NP0, S0, SH0, SL0),
     SH is SH0 + H1,
     SL is SL0 + L1.
 
-sub_option(f(_, _, NT1, NP1, P1, H1, L1, _, _), f(NT0, NP0, S0, SH0, SL0),
+sub_option(f(_, _, NT1, NP1, P1, H1, L1, _, _, _, _), f(NT0, NP0, S0, SH0, SL0),
            f(NT, NP, S, SH, SL)) :-
     NT is NT0 - NT1,
     NP is NP0 - NP1,
@@ -470,7 +708,7 @@ child_excluded(Ctx, way(Cs, Sums0), X, Y, Ids1, R) :-
 %   (the target cannot be reached).
 
 state_lower(Ctx, Ids, H) :-
-    Ctx = ctx(N, _, _, _, _, _, Top, F-D, ColumnOptions),
+    Ctx = ctx(N, _, _, _, _, _, Top, F-D, ColumnOptions, _, _),
     (   aggregate_all(min(H1),
                       ( column_ways(N, ColumnOptions, Ids, F-D, inf, Sums, Cs),
                         sums_lower(Top, Sums, Cs, H1),
@@ -521,7 +759,7 @@ suffix_tables([List|Lists], F, D, Here, [After|Sufs]) :-
 
 %   Cell f * (D+1) + d + 1 holds the least figures of closeness f-d.
 combine_options([], _, _, _, _).
-combine_options([f(F1, D1, NT, NP, _, _, L, _, _)|Os], After, F, D, Cells) :-
+combine_options([f(F1, D1, NT, NP, _, _, L, _, _, _, _)|Os], After, F, D, Cells) :-
     combine_entries(After, F1, D1, NT, NP, L, F, D, Cells),
     combine_options(Os, After, F, D, Cells).
 
@@ -588,7 +826,7 @@ suffix_figures([Own|Owns], Here, [After|Sufs]) :-
     HT0 is AT0 + T0, HP0 is AP0 + P0, HL0 is AL0 + L0,
     Here = s(HF0, HF1, HD0, HD1, HT0, HP0, HL0).
 
-option_figures(f(F, D, NT, NP, _, _, L, _, _), s(F0, F1, D0, D1, T0, P0, L0),
+option_figures(f(F, D, NT, NP, _, _, L, _, _, _, _), s(F0, F1, D0, D1, T0, P0, L0),
                s(F2, F3, D2, D3, T2, P2, L2)) :-
     F2 is min(F0, F), F3 is max(F1, F),
     D2 is min(D0, D), D3 is max(D1, D),
@@ -598,7 +836,7 @@ figure_way([], [], 0, 0, _, S, NT, NP, SH, SL, f(NT, NP, S, SH, SL), []).
 figure_way([List|Lists], [s(AF0, AF1, AD0, AD1, AT0, AP0, AL0)|Sufs], F0, D0,
            R, S, NT0, NP0, SH0, SL0, Sums, [C|Cs]) :-
     member(C, List),
-    C = f(F1, D1, NT1, NP1, _, H1, L1, _, _),
+    C = f(F1, D1, NT1, NP1, _, H1, L1, _, _, _, _),
     F is F0 - F1,
     F >= AF0, F =< AF1,
     D is D0 - D1,
@@ -621,7 +859,7 @@ outcome_way([], [], 0, 0, _, S, NT, NP, SH, SL, f(NT, NP, S, SH, SL), []).
 outcome_way([List|Lists], [After|Sufs], F0, D0, R, S, NT0, NP0, SH0, SL0, Sums,
             [C|Cs]) :-
     member(C, List),
-    C = f(F1, D1, NT1, NP1, _, H1, L1, _, _),
+    C = f(F1, D1, NT1, NP1, _, H1, L1, _, _, _, _),
     F is F0 - F1,
     F >= 0,
     D is D0 - D1,
@@ -636,6 +874,41 @@ outcome_way([List|Lists], [After|Sufs], F0, D0, R, S, NT0, NP0, SH0, SL0, Sums,
     SH is SH0 + H1,
     outcome_way(Lists, Sufs, F, D, R, S, NT, NP, SH, SL, Sums, Cs).
 
+%   put_last_lower(+Top, +Sums, +Options, -H): sums_lower/4, where the
+%   last move of a plan puts a block on some column: when no option
+%   reaches its group with a last put at no cost more, and no block is
+%   destroyed, the least over the columns of the bound with that
+%   column's figures of a last put.  (Only for a situation off the
+%   target: its plan has a last move.)
+put_last_lower(Top, Sums, Cs, H) :-
+    Sums = f(_, _, S, SH, _),
+    (   S - SH > 0
+    ;   member(C, Cs),
+        arg(3, C, T),
+        arg(10, C, T),
+        arg(4, C, P),
+        arg(11, C, P)
+    ),
+    !,
+    sums_lower(Top, Sums, Cs, H).
+put_last_lower(_, f(NT, NP, S, _, SL), Cs, H) :-
+    S >= SL,
+    foldl(last_put_column(NT, NP), Cs, inf, H).
+
+last_put_column(NT, NP, C, H0, H) :-
+    arg(10, C, NTp),
+    (   NTp == inf
+    ->  H = H0
+    ;   arg(3, C, NT1),
+        arg(4, C, NP1),
+        arg(11, C, NPp),
+        H1 is max(NT - NT1 + NTp, NP - NP1 + NPp),
+        (   H0 == inf
+        ->  H = H1
+        ;   H is min(H0, H1)
+        )
+    ).
+
 sums_lower(Top, f(NT, NP, S, SH, SL), Cs, H) :-
     S >= SL,
     E is S - SH,
@@ -644,7 +917,7 @@ sums_lower(Top, f(NT, NP, S, SH, SL), Cs, H) :-
     ;   foldl(absorber_lower(Top, NT, NP, S, SH, E), Cs, inf, H)
     ).
 
-absorber_lower(Top, NT, NP, S, SH, E, f(_, _, NTX, NPX, PX, HX, _, Up, Down),
+absorber_lower(Top, NT, NP, S, SH, E, f(_, _, NTX, NPX, PX, HX, _, Up, Down, _, _),
                H0, H) :-
     (   ( Up == inf ; Down == inf )
     ->  H = H0
@@ -656,4 +929,57 @@ absorber_lower(Top, NT, NP, S, SH, E, f(_, _, NTX, NPX, PX, HX, _, Up, Down),
         ->  H = H1
         ;   H is min(H0, H1)
         )
+    ).
+
+%!  strong_lower(+PairContext, +Ids, +Memo, -H) is det.
+%
+%   H bounds the moves from Ids to the target by the knapsack bound of
+%   qgolog_blocks_plan_bound (qgolog_blocks_lexical_knapsack:
+%   knapsack_lower/7, its folds kept in the trie Memo): `inf` when that
+%   bound proves the target out of reach, 0 when it tells nothing or Ids
+%   is on the target.
+
+strong_lower(Ctx, Ids, Memo, H) :-
+    strong_lower(Ctx, plain, Ids, Memo, H).
+
+%!  strong_lower(+PairContext, +Which, +Ids, +Memo, -H) is det.
+%
+%   As strong_lower/4; Which is `last_put` to count the last move's put
+%   too (a slower knapsack, of twice the cells), `plain` not to.
+
+strong_lower(Ctx, Which, Ids, Memo, H) :-
+    Ctx = ctx(_, _, _, _, _, Codes-_, Top, Target, _, Strongs, _),
+    (   (   Strongs == none
+        ;   on_target(Ctx, Ids)
+        )
+    ->  H = 0
+    ;   add_codes(Codes, Ids, Cs),
+        msort(Cs, Sorted),
+        Strongs = strong(Last, Plain),
+        (   Which == last_put
+        ->  Strong = Last
+        ;   Strong = Plain
+        ),
+        knapsack_lower(Strong, Top, Target, Sorted, Ids, Memo, H)
+    ).
+
+%!  strong_context(+PairContext0, +Ids, +Memo, -PairContext) is det.
+%
+%   PairContext is PairContext0 without the knapsack bound
+%   (strong_lower/4 then tells nothing) unless the bound of the
+%   situation Ids comes from a choice of ends that destroys blocks:
+%   elsewhere the cheaper bound of within_budget/3 is as strong (the
+%   knapsack was measured to prune nothing more there, at a cost of
+%   milliseconds per situation).
+
+strong_context(Ctx0, Ids, Memo, Ctx) :-
+    Ctx0 = ctx(N, Index, TakeT, PutT, Close, Codes-Base, Top, Target, Options,
+               strong(_, Plain), CodeOptions),
+    add_codes(Codes, Ids, Cs),
+    msort(Cs, Sorted),
+    knapsack_lower(Plain, Top, Target, Sorted, Ids, Memo, _, Destroying),
+    (   Destroying == true
+    ->  Ctx = Ctx0
+    ;   Ctx = ctx(N, Index, TakeT, PutT, Close, Codes-Base, Top, Target, Options,
+                  none, CodeOptions)
     ).
