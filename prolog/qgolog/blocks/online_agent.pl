@@ -42,7 +42,9 @@ qgolog_blocks_online_probe's.
               agent_after/4, agent_beliefs/2, online_domain/3
             ]).
 :- use_module(library(qgolog/blocks/online_belief),
-            [ goal_mass/4, observation_outcomes/3, replace_nth1/4 ]).
+            [ goal_mass/4, observation_outcomes/3, replace_nth1/4,
+              supposed_after/4, observation_supports/3, belief_support/3
+            ]).
 :- use_module(library(qgolog/blocks/online_probe),
             [ noisy_probe/2, noisy_probe/3, top_overflow_mass/3 ]).
 
@@ -440,24 +442,44 @@ best_probe(Agent, Kind, Actions) :-
         robust_plan_distributions(Scale, Dists, Goal, R),
         Threshold is R.p_success * (1 + Cost)
     ),
-    between(1, K, Length),
-    findall(V-Probe,
+    findall(probe(F, T, Cs, walk(Agent, 1, Accs)),
             ( between(1, N, F),
               between(1, N, T),
               F =\= T,
               nth1(F, Beliefs, BF),
               model_take_possible(Model, Scale, BF),
+              findall(C, probe_column(Kind, Model, BF, F, T, C), Cs),
+              Cs \== [],
+              same_length(Cs, Accs),
+              maplist(=(0), Accs)
+            ),
+            Walks),
+    probe_search(1, K, Kind, Threshold, Walks, Actions).
+
+%   probe_search(+Length, +K, +Kind, +Threshold, +Walks, -Actions): the
+%   probes of Length moves (then of Length + 1, up to K) whose value
+%   exceeds Threshold; the best of the shortest.  Walks holds, per
+%   (F, T) in order, the probe walked one move shorter (probe_step/4),
+%   so each length costs one move per (F, T), not Length.
+probe_search(Length, K, Kind, Threshold, Walks0, Actions) :-
+    Length =< K,
+    maplist(probe_step(Kind), Walks0, Walks, Valuess),
+    findall(V-Probe,
+            ( nth1(I, Walks, probe(F, T, Cs, _)),
+              nth1(I, Valuess, Values),
+              nth1(J, Cs, C),
+              nth1(J, Values, V),
+              V > Threshold,
               length(Ms, Length),
               maplist(=(move(F, T)), Ms),
-              probe_column(Kind, Model, BF, F, T, C),
-              probe_value(Kind, Agent, Ms, C, V),
-              V > Threshold,
               append(Ms, [observe(C)], Probe)
             ),
             Pairs),
-    Pairs = [V0-P0|Rest],
-    !,
-    foldl(better_probe, Rest, V0-P0, _-Actions).
+    (   Pairs = [V0-P0|Rest]
+    ->  foldl(better_probe, Rest, V0-P0, _-Actions)
+    ;   Length1 is Length + 1,
+        probe_search(Length1, K, Kind, Threshold, Walks, Actions)
+    ).
 
 %   probe_column(+Kind, +Model, +BF, +F, +T, -C): the column a probe
 %   looks at: F or T to settle the question; to gain, F itself when its
@@ -473,22 +495,25 @@ better_probe(V-M, V0-M0, B) :-
     ;   B = V0-M0
     ).
 
-%   probe_value(+Kind, +Agent, +Moves, +Column, -Value): for Kind
-%   `settle` the probability that Moves (each move's outcome seen; a
-%   failed move ends the probe) and then observing Column settle the
-%   question; for Kind `gain` the expected success probability of the
-%   best plan afterwards.
-probe_value(settle, Agent, [], Column, Value) :-
-    resolution(Agent, Column, Value).
-probe_value(gain, Agent, [], Column, Value) :-
-    Agent = agent(Scale, Model, _, _, _, Goal, Beliefs, _, _),
-    maplist(model_dist(Model), Beliefs, Dists),
-    robust_plan_distributions(Scale, Dists, Goal, R),
-    gain_(Agent, R.p_success, Column, Gain),
-    Value is R.p_success + Gain.
-probe_value(Kind, Agent, [Move|Moves], Column, Value) :-
-    Agent = agent(_, Model, _, _, _, _, Beliefs, _, _),
-    Move = move(F, _),
+%   probe_step(+Kind, +Probe0, -Probe, -Values): one more move of a
+%   probe from F to T looking at each of the columns Cs.  A probe of k
+%   moves (each move's outcome seen; a failed move ends the probe) and
+%   then an observation of C is worth, for Kind `settle`, the
+%   probability that it settles the question, and for Kind `gain` the
+%   expected success probability of the best plan afterwards: the sum
+%   over its ends, the first failure after i < k successful moves or k
+%   successes, of the end's probability times its value (end_value/4).
+%   walk(A, Ps, Accs): A the agent after the moves so far all succeeded
+%   (`none` once a move is sure to fail), Ps their probability, Accs per
+%   column of Cs the part of the value from the failures so far.  Values
+%   are exact rationals, so the sum is the one of the nested
+%   definition.
+probe_step(_, Probe, Probe, Accs) :-
+    Probe = probe(_, _, _, walk(none, _, Accs)),
+    !.
+probe_step(Kind, probe(F, T, Cs, walk(A, Ps, Accs0)),
+           probe(F, T, Cs, walk(A1, Ps1, Accs)), Values) :-
+    A = agent(_, Model, _, _, _, _, Beliefs, _, _),
     nth1(F, Beliefs, BF),
     model_dist(Model, BF, DF),
     (   DF = [0-P0|_]
@@ -497,16 +522,34 @@ probe_value(Kind, Agent, [Move|Moves], Column, Value) :-
     ),
     P1 is 1 - P0,
     (   P0 > 0
-    ->  agent_after(Move, ok(false), Agent, AgentF),
-        probe_value(Kind, AgentF, [], Column, VF)
-    ;   VF = 0
+    ->  supposed_after(move(F, T), ok(false), A, AF),
+        maplist(end_value(Kind, AF), Cs, VFs),
+        maplist(add_weighted(Ps * P0), Accs0, VFs, Accs)
+    ;   Accs = Accs0
     ),
     (   P1 > 0
-    ->  agent_after(Move, ok(true), Agent, AgentT),
-        probe_value(Kind, AgentT, Moves, Column, VT)
-    ;   VT = 0
-    ),
-    Value is P0 * VF + P1 * VT.
+    ->  supposed_after(move(F, T), ok(true), A, A1),
+        Ps1 is Ps * P1,
+        maplist(end_value(Kind, A1), Cs, VTs),
+        maplist(add_weighted(Ps1), Accs, VTs, Values)
+    ;   A1 = none,
+        Ps1 = 0,
+        Values = Accs
+    ).
+
+add_weighted(W, S0, V, S) :-
+    S is S0 + W * V.
+
+%   end_value(+Kind, +Agent, +Column, -Value): the value of observing
+%   Column at the end of a probe (probe_step/4).
+end_value(settle, Agent, Column, Value) :-
+    resolution(Agent, Column, Value).
+end_value(gain, Agent, Column, Value) :-
+    Agent = agent(Scale, Model, _, _, _, Goal, Beliefs, _, _),
+    maplist(model_dist(Model), Beliefs, Dists),
+    robust_plan_distributions(Scale, Dists, Goal, R),
+    gain_(Agent, R.p_success, Column, Gain),
+    Value is R.p_success + Gain.
 
 %   settling_observation(+Agent, -Column): the column whose observation
 %   settles the question most likely (module documentation, rule 7),
@@ -527,54 +570,52 @@ settling_observation(Agent, Column) :-
 %   or the goal is proven unreachable.
 resolution(Agent, Column, P) :-
     Agent = agent(Scale, Model, _, _, _, Goal, Beliefs, _, _),
-    observation_outcomes(Agent, Column, Outcomes),
-    foldl(settled_mass(Scale, Model, Goal, Beliefs, Column), Outcomes, 0, P).
+    maplist(belief_support(Model), Beliefs, Supports),
+    observation_supports(Agent, Column, Outcomes),
+    foldl(settled_mass(Scale, Goal, Supports, Column), Outcomes, 0, P).
 
-settled_mass(Scale, Model, Goal, Beliefs, Column, PQ-B, P0, P) :-
-    replace_nth1(Column, Beliefs, B, Beliefs1),
-    maplist(model_dist(Model), Beliefs1, Dists),
-    (   settled_question(Scale, Goal, Dists)
+settled_mass(Scale, Goal, Supports, Column, PQ-Support, P0, P) :-
+    replace_nth1(Column, Supports, Support, Supports1),
+    (   settled_question(Scale, Goal, Supports1)
     ->  P is P0 + PQ
     ;   P = P0
     ).
 
-%   settled_question(+Scale, +Goal, +Dists): the best plan is guaranteed
-%   or the goal is unachievable, i.e. the robust planner's success
-%   probability is 1 or 0, decided without its search.  It is 0 iff no
-%   total the distributions allow is in the goal's range of totals
-%   (achievable_mass/4).  It is 1 iff there are net changes d_i summing
-%   to 0 that put every column's whole support [L_i, H_i] in its goal
-%   [GL_i, GH_i]: d_i in [GL_i - L_i, GH_i - H_i], so iff every such
-%   range is non-empty and the sums of their ends enclose 0.
-settled_question(Scale, Goal, Dists) :-
-    (   foldl(fitting_changes(Scale), Goal, Dists, 0-0, Low-High),
+%   settled_question(+Scale, +Goal, +Supports): the best plan is
+%   guaranteed or the goal is unachievable, i.e. the robust planner's
+%   success probability is 1 or 0, decided from the columns' supports
+%   (`Low-High`, the counts their distributions allow) without its
+%   search.  It is 0 iff no total the supports allow is in the goal's
+%   range of totals (achievable_mass/4).  It is 1 iff there are net
+%   changes d_i summing to 0 that put every column's whole support
+%   [L_i, H_i] in its goal [GL_i, GH_i]: d_i in [GL_i - L_i, GH_i - H_i],
+%   so iff every such range is non-empty and the sums of their ends
+%   enclose 0.
+settled_question(Scale, Goal, Supports) :-
+    (   foldl(fitting_changes(Scale), Goal, Supports, 0-0, Low-High),
         Low =< 0,
         High >= 0
     ->  true
-    ;   unachievable_support(Scale, Goal, Dists)
+    ;   unachievable_support(Scale, Goal, Supports)
     ).
 
-%   unachievable_support(+Scale, +Goal, +Dists): no total of the
+%   unachievable_support(+Scale, +Goal, +Supports): no total of the
 %   supports is in the goal's range of totals (the supports are
 %   intervals of counts, so their sums are too).
-unachievable_support(Scale, Goal, Dists) :-
+unachievable_support(Scale, Goal, Supports) :-
     foldl(goal_range(Scale), Goal, 0-0, GL-GH),
-    foldl(support_range, Dists, 0-0, L-H),
+    foldl(support_range, Supports, 0-0, L-H),
     (   H < GL
     ;   L > GH
     ),
     !.
 
-support_range(Dist, L0-H0, L-H) :-
-    Dist = [Lo-_|_],
-    last(Dist, Hi-_),
+support_range(Lo-Hi, L0-H0, L-H) :-
     L is L0 + Lo,
     H is H0 + Hi.
 
-fitting_changes(Scale, G, Dist, L0-H0, L-H) :-
+fitting_changes(Scale, G, Lo-Hi, L0-H0, L-H) :-
     quality_bounds(Scale, G, GL, GH),
-    Dist = [Lo-_|_],
-    last(Dist, Hi-_),
     DLow is GL - Lo,
     DHigh is GH - Hi,
     DLow =< DHigh,
