@@ -45,6 +45,7 @@ qgolog_blocks_online_probe's.
             [ goal_mass/4, observation_outcomes/3, replace_nth1/4,
               supposed_after/4, observation_supports/3, belief_support/3
             ]).
+:- use_module(library(qgolog/blocks/online_chance)).
 :- use_module(library(qgolog/blocks/online_probe),
             [ noisy_probe/2, noisy_probe/3, top_overflow_mass/3 ]).
 
@@ -393,26 +394,34 @@ better_gain(G-C, G0-C0, B) :-
 observation_gain(Agent, Column, Gain, PNow) :-
     Agent = agent(Scale, Model, _, _, _, Goal, Beliefs, _, _),
     maplist(model_dist(Model), Beliefs, Dists),
-    robust_plan_distributions(Scale, Dists, Goal, R),
-    PNow = R.p_success,
+    robust_success_probability(Scale, Dists, Goal, PNow),
     gain_(Agent, PNow, Column, Gain).
 
 gain_(Agent, PNow, Column, Gain) :-
-    Agent = agent(Scale, Model, _, _, _, Goal, Beliefs, _, _),
     observation_outcomes(Agent, Column, Outcomes),
-    foldl(outcome_value(Scale, Model, PNow, Goal, Beliefs, Column), Outcomes, 0, Expected),
+    outcomes_gain(Agent, PNow, Column, Outcomes, _, Gain).
+
+%   outcomes_gain(+Agent, +PNow, +Column, +Outcomes, ?Table, -Gain): as
+%   gain_/4, with Table the success table of the columns but Column
+%   (others_table/3), made here if unbound and needed: an outcome that
+%   changes Column's distribution is valued with it.
+outcomes_gain(Agent, PNow, Column, Outcomes, Table, Gain) :-
+    foldl(outcome_value(Agent, PNow, Column, Table), Outcomes, 0, Expected),
     Gain is Expected - PNow.
 
-outcome_value(Scale, Model, PNow, Goal, Beliefs, Column, PQ-B, V0, V) :-
+outcome_value(Agent, PNow, Column, Table, PQ-B, V0, V) :-
+    Agent = agent(_, Model, _, _, _, _, Beliefs, _, _),
     nth1(Column, Beliefs, B0),
     model_dist(Model, B0, D0),
     model_dist(Model, B, D1),
     (   D0 == D1
     ->  V is V0 + PQ * PNow
-    ;   replace_nth1(Column, Beliefs, B, Beliefs1),
-        maplist(model_dist(Model), Beliefs1, Dists),
-        robust_plan_distributions(Scale, Dists, Goal, R),
-        V is V0 + PQ * R.p_success
+    ;   (   var(Table)
+        ->  others_table(Agent, Column, Table)
+        ;   true
+        ),
+        column_success(Agent, Column, D1, Table, P),
+        V is V0 + PQ * P
     ).
 
 %   best_probe(+Agent, -Actions): the shortest probe, k equal moves from
@@ -439,8 +448,8 @@ best_probe(Agent, Kind, Actions) :-
     (   Kind == settle
     ->  Threshold is 1 - Conf
     ;   maplist(model_dist(Model), Beliefs, Dists),
-        robust_plan_distributions(Scale, Dists, Goal, R),
-        Threshold is R.p_success * (1 + Cost)
+        robust_success_probability(Scale, Dists, Goal, PNow),
+        Threshold is PNow * (1 + Cost)
     ),
     findall(probe(F, T, Cs, walk(Agent, 1, Accs)),
             ( between(1, N, F),
@@ -545,11 +554,14 @@ add_weighted(W, S0, V, S) :-
 end_value(settle, Agent, Column, Value) :-
     resolution(Agent, Column, Value).
 end_value(gain, Agent, Column, Value) :-
-    Agent = agent(Scale, Model, _, _, _, Goal, Beliefs, _, _),
-    maplist(model_dist(Model), Beliefs, Dists),
-    robust_plan_distributions(Scale, Dists, Goal, R),
-    gain_(Agent, R.p_success, Column, Gain),
-    Value is R.p_success + Gain.
+    Agent = agent(_, Model, _, _, _, _, Beliefs, _, _),
+    others_table(Agent, Column, Table),
+    nth1(Column, Beliefs, B),
+    model_dist(Model, B, Dist),
+    column_success(Agent, Column, Dist, Table, P),
+    observation_outcomes(Agent, Column, Outcomes),
+    outcomes_gain(Agent, P, Column, Outcomes, Table, Gain),
+    Value is P + Gain.
 
 %   settling_observation(+Agent, -Column): the column whose observation
 %   settles the question most likely (module documentation, rule 7),

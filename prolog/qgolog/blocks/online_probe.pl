@@ -36,6 +36,7 @@ docs/ONLINE.md (rules 8 and 12) says when the policy probes.
 :- use_module(library(qgolog/qbelief/noise)).
 :- use_module(library(qgolog/blocks/robust)).
 :- use_module(library(qgolog/blocks/online_belief)).
+:- use_module(library(qgolog/blocks/online_chance)).
 
 %!  noisy_probe(+Agent, -Actions:list) is semidet.
 %
@@ -65,8 +66,7 @@ noisy_probe(Agent, Columns, Actions) :-
     include(probe_candidate(Agent), Columns, Fs),
     Fs \== [],
     maplist(model_dist(Model), Beliefs, Dists),
-    robust_plan_distributions(Scale, Dists, Goal, R),
-    PNow = R.p_success,
+    robust_success_probability(Scale, Dists, Goal, PNow),
     Threshold is max(PNow * (1 + Cost), PNow + 1 - Conf),
     length(Beliefs, N),
     findall(W, ( member(q(_, L, H), Scale.qualities), W is H - L + 1 ), Ws),
@@ -147,10 +147,11 @@ alike_counts(Scale, E, Dist) :-
 %   F's quality.  Fails if, the moves done, F's quality is already
 %   certain.
 probe_success(Agent, [], F, V) :-
-    Agent = agent(Scale, Model, _, _, _, Goal, Beliefs, _, _),
+    Agent = agent(_, Model, _, _, _, _, _, _, _),
     quality_outcomes(Agent, F, Outcomes),
     Outcomes = [_, _|_],
-    foldl(outcome_success(Scale, Model, Goal, Beliefs, F), Outcomes, 0, V).
+    others_table(Agent, F, Table),
+    foldl(outcome_success(Agent, Model, F, Table), Outcomes, 0, V).
 probe_success(Agent, [Move|Moves], F, V) :-
     Agent = agent(_, Model, _, _, _, _, Beliefs, _, _),
     nth1(F, Beliefs, BF),
@@ -173,24 +174,12 @@ probe_success(Agent, [Move|Moves], F, V) :-
 %   empty_success(+Agent, -V): the success probability of the best plan
 %   after a failed move of the probe (its column proven empty).
 empty_success(Agent, V) :-
-    Agent = agent(Scale, Model, _, _, _, Goal, Beliefs, _, _),
-    maplist(model_dist(Model), Beliefs, Dists),
-    robust_plan_distributions(Scale, Dists, Goal, R),
-    V = R.p_success.
+    beliefs_success(Agent, V).
 
-%   empty_success(+Agent, -V): the success probability of the best plan
-%   after a failed move of the probe (its column proven empty).
-empty_success(Agent, V) :-
-    Agent = agent(Scale, Model, _, _, _, Goal, Beliefs, _, _),
-    maplist(model_dist(Model), Beliefs, Dists),
-    robust_plan_distributions(Scale, Dists, Goal, R),
-    V = R.p_success.
-
-outcome_success(Scale, Model, Goal, Beliefs, F, PQ-B, V0, V) :-
-    replace_nth1(F, Beliefs, B, Beliefs1),
-    maplist(model_dist(Model), Beliefs1, Dists),
-    robust_plan_distributions(Scale, Dists, Goal, R),
-    V is V0 + PQ * R.p_success.
+outcome_success(Agent, Model, F, Table, PQ-B, V0, V) :-
+    model_dist(Model, B, Dist),
+    column_success(Agent, F, Dist, Table, P),
+    V is V0 + PQ * P.
 
 %!  quality_outcomes(+Agent, +Column, -Outcomes:list) is det.
 %

@@ -6,7 +6,10 @@
             column_priors/4,                % +Scale, +Observed, +Options, -Dists
             plan_changes/3,                 % +Columns, +Plan, -Changes
             robust_plan_distributions/4,    % +Scale, +Dists, +Goal, -Result
-            robust_plan_distributions/5     % +Scale, +Dists, +Goal, +Options, -Result
+            robust_plan_distributions/5,    % +Scale, +Dists, +Goal, +Options, -Result
+            robust_success_probability/4,   % +Scale, +Dists, +Goal, -P
+            success_table/4,                % +Scale, +Dists, +Goal, -Table
+            tables_success_probability/3    % +Table1, +Table2, -P
           ]).
 
 /** <module> Robust plans: the exact chance that an open-loop plan succeeds
@@ -149,6 +152,88 @@ robust_plan_distributions(Scale, Dists, Goal, Options, Result) :-
     ),
     maplist(goal_bounds(Scale), Goal, GoalBounds),
     robust_plan_(Scale, W, Dists, GoalBounds, Result).
+
+%!  robust_success_probability(+Scale, +Dists:list, +Goal:list(atom), -P) is det.
+%
+%   P is the `p_success` of robust_plan_distributions/4 (no penalty),
+%   computed without the plan: the largest product of the columns'
+%   probabilities over net changes summing to 0 (success_table/4), or
+%   0 when no changes summing to 0 all have positive probability (the
+%   full planner's second pass then leaves some column at 0).  For
+%   callers that need only the chance, e.g. an online robot valuing an
+%   observation or a probe.
+%
+%   @error as robust_plan_distributions/4.
+
+robust_success_probability(Scale, Dists, Goal, P) :-
+    success_table(Scale, Dists, Goal, Table),
+    (   memberchk(0-P0, Table)
+    ->  P = P0
+    ;   P = 0
+    ).
+
+%!  success_table(+Scale, +Dists:list, +Goal:list(atom), -Table:list) is det.
+%
+%   Table maps each net change S of a group of columns (`S-P` pairs, S
+%   ascending) to the largest product P of their probabilities of ending
+%   in their goals (column_change_probability/5) over net changes d_i > 0
+%   probability summing to S.  The success probability of all the
+%   columns is the entry of S = 0; of two groups of columns,
+%   tables_success_probability/3 of their tables.  An online robot that
+%   changes one column's belief (an observation) keeps the table of the
+%   others.  Dists and Goal as for robust_plan_distributions/4 ([] and []
+%   give the table [0-1]).
+%
+%   @error as robust_plan_distributions/4.
+
+success_table(Scale, Dists, Goal, Table) :-
+    must_be(list(list), Dists),
+    must_be(list, Goal),
+    maplist(check_distribution, Dists),
+    length(Dists, N),
+    length(Goal, M),
+    (   N =:= M
+    ->  true
+    ;   throw(error(qgolog(length_mismatch(Dists, Goal)), _))
+    ),
+    maplist(goal_bounds(Scale), Goal, GoalBounds),
+    scale_top_count(Scale, Top),
+    maplist(positive_choices(0, Top), Dists, GoalBounds, Choices),
+    foldl(product_table, Choices, [0-1], Table).
+
+%!  tables_success_probability(+Table1:list, +Table2:list, -P) is det.
+%
+%   P is the success probability of two disjoint groups of columns with
+%   success_table/4 tables Table1 and Table2: the largest T1(S) * T2(-S),
+%   or 0 when no S is in both.  Equal to robust_success_probability/4 of
+%   all the columns (a product of positive numbers is largest when each
+%   group's part is).
+
+tables_success_probability(Table1, Table2, P) :-
+    findall(P12,
+            ( member(S-P1, Table1),
+              S2 is -S,
+              memberchk(S2-P2, Table2),
+              P12 is P1 * P2
+            ),
+            Ps),
+    (   Ps == []
+    ->  P = 0
+    ;   max_list(Ps, P)
+    ).
+
+%   product_table(+Choices, +Table0, -Table): the table of one more column.
+product_table(Choices, Table0, Table) :-
+    findall(S-P,
+            ( member(S0-P0, Table0),
+              member(c(D, F), Choices),
+              S is S0 + D,
+              P is P0 * F
+            ),
+            Pairs0),
+    keysort(Pairs0, Pairs1),
+    group_pairs_by_key(Pairs1, Groups),
+    maplist([S-Ps, S-P]>>max_list(Ps, P), Groups, Table).
 
 check_distribution(Dist) :-
     (   Dist = [_|_],
