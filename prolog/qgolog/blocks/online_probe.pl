@@ -71,21 +71,36 @@ noisy_probe(Agent, Columns, Actions) :-
     length(Beliefs, N),
     findall(W, ( member(q(_, L, H), Scale.qualities), W is H - L + 1 ), Ws),
     max_list(Ws, K),
-    between(1, K, Length),
-    findall(V-Probe,
+    findall(probe(F, T, walk(Agent, 1, 0)),
             ( member(F, Fs),
               between(1, N, T),
-              T =\= F,
+              T =\= F
+            ),
+            Walks),
+    probe_search(1, K, Threshold, Walks, Actions).
+
+%   probe_search(+Length, +K, +Threshold, +Walks, -Actions): the probes of
+%   Length moves (then of Length + 1, up to K) whose expected success
+%   exceeds Threshold; the best of the shortest.  Walks holds, per
+%   (F, T) in order, the probe walked one move shorter (probe_step/3).
+probe_search(Length, K, Threshold, Walks0, Actions) :-
+    Length =< K,
+    maplist(probe_step, Walks0, Walks, Values),
+    findall(V-Probe,
+            ( nth1(I, Walks, probe(F, T, _)),
+              nth1(I, Values, value(V)),
+              V > Threshold,
               length(Ms, Length),
               maplist(=(move(F, T)), Ms),
-              probe_success(Agent, Ms, F, V),
-              V > Threshold,
               settle_looks(Looks),
               append(Ms, [settle(F, Looks)], Probe)
             ),
-            [V0-P0|Pairs]),
-    !,
-    foldl(better_value, Pairs, V0-P0, _-Actions).
+            Pairs),
+    (   Pairs = [V0-P0|Rest]
+    ->  foldl(better_value, Rest, V0-P0, _-Actions)
+    ;   Length1 is Length + 1,
+        probe_search(Length1, K, Threshold, Walks, Actions)
+    ).
 
 %   The most looks of a settle intent.
 settle_looks(8).
@@ -141,19 +156,23 @@ alike_counts(Scale, E, Dist) :-
     S1 == S2,
     !.
 
-%   probe_success(+Agent, +Moves, +F, -V): the expected success
-%   probability of the best plan after Moves (each move's outcome seen;
-%   a failed move proves F empty and ends the probe) and then learning
-%   F's quality.  Fails if, the moves done, F's quality is already
-%   certain.
-probe_success(Agent, [], F, V) :-
-    Agent = agent(_, Model, _, _, _, _, _, _, _),
-    quality_outcomes(Agent, F, Outcomes),
-    Outcomes = [_, _|_],
-    others_table(Agent, F, Table),
-    foldl(outcome_success(Agent, Model, F, Table), Outcomes, 0, V).
-probe_success(Agent, [Move|Moves], F, V) :-
-    Agent = agent(_, Model, _, _, _, _, Beliefs, _, _),
+%   probe_step(+Probe0, -Probe, -Value): one more move of the probe from
+%   F to T.  A probe of k moves (each move's outcome seen; a failed move
+%   proves F empty and ends it) and then learning F's quality is worth
+%   the expected success probability of the best plan afterwards: the
+%   sum over its ends, the first failure after i < k successful moves or
+%   k successes, of the end's probability times the success probability
+%   then (empty_success/2, learnt_success/3).  It has no value (`none`)
+%   when a move before the last cannot succeed, or when after k
+%   successes F's quality is already certain.  walk(A, Ps, Acc): A the
+%   agent after the moves so far all succeeded (`none` once a move
+%   cannot), Ps their probability, Acc the part of the value from the
+%   failures so far; values are exact rationals.
+probe_step(Probe, Probe, none) :-
+    Probe = probe(_, _, walk(none, _, _)),
+    !.
+probe_step(probe(F, T, walk(A, Ps, Acc0)), probe(F, T, walk(A1, Ps1, Acc)), Value) :-
+    A = agent(_, Model, _, _, _, _, Beliefs, _, _),
     nth1(F, Beliefs, BF),
     model_dist(Model, BF, DF),
     (   DF = [0-P0|_]
@@ -161,15 +180,35 @@ probe_success(Agent, [Move|Moves], F, V) :-
     ;   P0 = 0
     ),
     P1 is 1 - P0,
-    P1 > 0,
-    agent_after(Move, ok(true), Agent, AgentT),
-    probe_success(AgentT, Moves, F, VT),
-    (   P0 > 0
-    ->  agent_after(Move, ok(false), Agent, AgentF),
-        empty_success(AgentF, VF)
-    ;   VF = 0
-    ),
-    V is P0 * VF + P1 * VT.
+    (   P1 > 0
+    ->  (   P0 > 0
+        ->  supposed_after(move(F, T), ok(false), A, AF),
+            empty_success(AF, VF),
+            Acc is Acc0 + Ps * P0 * VF
+        ;   Acc = Acc0
+        ),
+        supposed_after(move(F, T), ok(true), A, A1),
+        Ps1 is Ps * P1,
+        (   learnt_success(A1, F, VT)
+        ->  V is Acc + Ps1 * VT,
+            Value = value(V)
+        ;   Value = none
+        )
+    ;   A1 = none,
+        Ps1 = 0,
+        Acc = Acc0,
+        Value = none
+    ).
+
+%   learnt_success(+Agent, +F, -V): the expected success probability of
+%   the best plan after learning F's quality.  Fails if F's quality is
+%   already certain.
+learnt_success(Agent, F, V) :-
+    Agent = agent(_, Model, _, _, _, _, _, _, _),
+    quality_outcomes(Agent, F, Outcomes),
+    Outcomes = [_, _|_],
+    others_table(Agent, F, Table),
+    foldl(outcome_success(Agent, Model, F, Table), Outcomes, 0, V).
 
 %   empty_success(+Agent, -V): the success probability of the best plan
 %   after a failed move of the probe (its column proven empty).
