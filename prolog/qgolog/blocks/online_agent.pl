@@ -103,47 +103,54 @@ known_decision_(Agent, Dists, Masses, Decision) :-
             achievability_observation(Agent, Dists, A, Column)
         ->  Decision = do(observe(Column))
         ;   acting_plan(Agent, Dists, R, Plan),
-            Plan = [move(F, T)|_],
-            (   risky_look(Agent, T)
-            ->  Column = T
-            ;   E > 0,
-                member(Column, [T, F]),
-                unsettled_column(Agent, Column)
-            ->  true
-            )
-        ->  Decision = do(observe(Column))
-        ;   best_observation(Agent, R.p_success, Gain, Column),
-            Gain > Cost
-        ->  Decision = do(observe(Column))
-        ;   acting_plan(Agent, Dists, R, [Move|_])
-        ->  (   E =:= 0,
-                Move = move(_, T),
-                may_pass_top(Agent, T),
-                learning_decision(Agent, Learn)
-            ->  Decision = Learn
-            ;   E > 0,
-                Move = move(_, T),
-                top_overflow_mass(Agent, T, Over),
-                Over > 1 - Conf,
-                noisy_probe(Agent, [T], Probe)
-            ->  probe_decision(Agent, Probe, Decision)
-            ;   Decision = do(Move)
-            )
-        ;   confidence_observation(Agent, Masses, Column)
-        ->  Decision = do(observe(Column))
-        ;   E =:= 0,
+            acting_decision(Agent, Masses, R, Plan, Decision)
+        )
+    ).
+
+%   acting_decision(+Agent, +Masses, +R, +Plan, -Decision): rules 6-12
+%   of the policy, Plan the plan the robot acts on (acting_plan/4).
+acting_decision(Agent, Masses, R, Plan, Decision) :-
+    Agent = agent(_, _, E, Cost, Conf, Goal, _, _, _),
+    (   Plan = [move(F, T)|_],
+        (   risky_look(Agent, T)
+        ->  Column = T
+        ;   E > 0,
+            member(Column, [T, F]),
+            unsettled_column(Agent, Column)
+        ->  true
+        )
+    ->  Decision = do(observe(Column))
+    ;   best_observation(Agent, R.p_success, Gain, Column),
+        Gain > Cost
+    ->  Decision = do(observe(Column))
+    ;   Plan = [Move|_]
+    ->  (   E =:= 0,
+            Move = move(_, T),
+            may_pass_top(Agent, T),
             learning_decision(Agent, Learn)
         ->  Decision = Learn
-        ;   informative_column(Agent, Column)
-        ->  Decision = do(observe(Column))
         ;   E > 0,
-            noisy_probe(Agent, Probe)
+            Move = move(_, T),
+            top_overflow_mass(Agent, T, Over),
+            Over > 1 - Conf,
+            noisy_probe(Agent, [T], Probe)
         ->  probe_decision(Agent, Probe, Decision)
-        ;   R.plan = [Move|_]
-        ->  Agent = agent(S, M, E, Cost, Conf, Goal, Bs, St, _),
-            Decision = do(Move, agent(S, M, E, Cost, Conf, Goal, Bs, St, [gambled]))
-        ;   Decision = stop(uncertain)
+        ;   Decision = do(Move)
         )
+    ;   confidence_observation(Agent, Masses, Column)
+    ->  Decision = do(observe(Column))
+    ;   E =:= 0,
+        learning_decision(Agent, Learn)
+    ->  Decision = Learn
+    ;   informative_column(Agent, Column)
+    ->  Decision = do(observe(Column))
+    ;   E > 0,
+        noisy_probe(Agent, Probe)
+    ->  probe_decision(Agent, Probe, Decision)
+    ;   R.plan = [Move|_]
+    ->  Agent = agent(S, M, E, Cost, Conf, Goal, Bs, St, _),
+        Decision = do(Move, agent(S, M, E, Cost, Conf, Goal, Bs, St, [gambled]))
+    ;   Decision = stop(uncertain)
     ).
 
 %   learning_decision(+Agent, -Decision): without noise, settle the
