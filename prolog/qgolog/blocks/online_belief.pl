@@ -213,6 +213,28 @@ observation_supports(Agent, Column, Outcomes) :-
     Agent = agent(Scale, Model, E, _, _, _, Beliefs, _, _),
     nth1(Column, Beliefs, B),
     model_dist(Model, B, Dist),
+    (   E =:= 0
+    ->  exact_supports(Scale, Dist, Outcomes)
+    ;   noisy_supports(Scale, E, Dist, Outcomes)
+    ).
+
+%   Without noise a count is seen as its quality (above the top as the
+%   top quality): the outcomes are the qualities whose interval holds
+%   some count of Dist.
+exact_supports(Scale, Dist, Outcomes) :-
+    scale_top_count(Scale, Top),
+    findall(PQ-(Low-High),
+            ( member(q(_, QL, QH0), Scale.qualities),
+              (   QH0 =:= Top
+              ->  QH = inf
+              ;   QH = QH0
+              ),
+              include(count_between(QL, QH), Dist, [Low-P0|In]),
+              foldl([N-P, _-S0, N-S]>>(S is S0 + P), In, Low-P0, High-PQ)
+            ),
+            Outcomes).
+
+noisy_supports(Scale, E, Dist, Outcomes) :-
     findall(Q-(N-PN),
             ( member(N-P, Dist),
               seen_distribution(Scale, E, N, Seen),

@@ -19,7 +19,8 @@ exactly robust_plan_distributions/4's `p_success`.
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(qgolog/blocks/robust)).
-:- use_module(library(qgolog/blocks/online_belief), [ model_dist/3 ]).
+:- use_module(library(qgolog/qbelief/interval), [ quality_bounds/4 ]).
+:- use_module(library(qgolog/blocks/online_belief), [ model_dist/3, belief_support/3 ]).
 
 %!  beliefs_success(+Agent, -P) is det.
 %
@@ -33,15 +34,21 @@ beliefs_success(Agent, P) :-
 
 %!  others_table(+Agent, +Column, -Table) is det.
 %
-%   Table is the success table (success_table/4) of every column of the
-%   agent but Column.
+%   Table is the success table (success_table/5) of every column of the
+%   agent but Column, for Column's belief or any belief allowing fewer
+%   counts (an observation's outcome): only the sums that Column's net
+%   changes with positive probability can bring back to 0 are kept.
 
 others_table(Agent, Column, Table) :-
     Agent = agent(Scale, Model, _, _, _, Goal, Beliefs, _, _),
-    nth1(Column, Beliefs, _, Others),
-    nth1(Column, Goal, _, OtherGoals),
+    nth1(Column, Beliefs, B, Others),
+    nth1(Column, Goal, G, OtherGoals),
+    belief_support(Model, B, Low-High),
+    quality_bounds(Scale, G, GL, GH),
+    RLow is GL - High,
+    RHigh is GH - Low,
     maplist(model_dist(Model), Others, Dists),
-    success_table(Scale, Dists, OtherGoals, Table).
+    success_table(Scale, Dists, OtherGoals, RLow-RHigh, Table).
 
 %!  column_success(+Agent, +Column, +Dist, +Table, -P) is det.
 %

@@ -9,6 +9,7 @@
             robust_plan_distributions/5,    % +Scale, +Dists, +Goal, +Options, -Result
             robust_success_probability/4,   % +Scale, +Dists, +Goal, -P
             success_table/4,                % +Scale, +Dists, +Goal, -Table
+            success_table/5,                % +Scale, +Dists, +Goal, +Range, -Table
             tables_success_probability/3    % +Table1, +Table2, -P
           ]).
 
@@ -187,6 +188,16 @@ robust_success_probability(Scale, Dists, Goal, P) :-
 %   @error as robust_plan_distributions/4.
 
 success_table(Scale, Dists, Goal, Table) :-
+    success_table(Scale, Dists, Goal, all, Table).
+
+%!  success_table(+Scale, +Dists:list, +Goal:list(atom), +Range, -Table:list) is det.
+%
+%   As success_table/4, keeping only the sums S that a net change R in
+%   Range (`Low-High`, integers) of the other columns can bring back to 0
+%   (S + R = 0): a smaller table when the rest is known to change by
+%   Low..High.  Range `all` keeps every sum (success_table/4).
+
+success_table(Scale, Dists, Goal, Range, Table) :-
     must_be(list(list), Dists),
     must_be(list, Goal),
     maplist(check_distribution, Dists),
@@ -199,7 +210,23 @@ success_table(Scale, Dists, Goal, Table) :-
     maplist(goal_bounds(Scale), Goal, GoalBounds),
     scale_top_count(Scale, Top),
     maplist(positive_choices(0, Top), Dists, GoalBounds, Choices),
-    foldl(product_table, Choices, [0-1], Table).
+    (   memberchk([], Choices)
+    ->  Table = []
+    ;   maplist(choice_bounds, Choices, Mins, Maxs),
+        suffix_sums(Mins, MinRest),
+        suffix_sums(Maxs, MaxRest),
+        foldl(product_table(Range), Choices, MinRest, MaxRest, [0-1], Table)
+    ).
+
+%   suffix_sums([X1,...,Xn], [X2+...+Xn, ..., Xn, 0]): the sum of the
+%   columns after each column.
+suffix_sums([], []).
+suffix_sums([_|Xs], [Rest|Sums]) :-
+    suffix_sums(Xs, Sums),
+    (   Xs = [X|_], Sums = [Rest1|_]
+    ->  Rest is X + Rest1
+    ;   Rest = 0
+    ).
 
 %!  tables_success_probability(+Table1:list, +Table2:list, -P) is det.
 %
@@ -222,18 +249,27 @@ tables_success_probability(Table1, Table2, P) :-
     ;   max_list(Ps, P)
     ).
 
-%   product_table(+Choices, +Table0, -Table): the table of one more column.
-product_table(Choices, Table0, Table) :-
+%   product_table(+Range, +Choices, +MinRest, +MaxRest, +Table0, -Table):
+%   the table of one more column, keeping the sums S that the columns
+%   after it (changes MinRest..MaxRest) and the rest (Range) can bring
+%   back to 0.
+product_table(Range, Choices, MinRest, MaxRest, Table0, Table) :-
     findall(S-P,
             ( member(S0-P0, Table0),
               member(c(D, F), Choices),
               S is S0 + D,
+              kept_sum(Range, S, MinRest, MaxRest),
               P is P0 * F
             ),
             Pairs0),
     keysort(Pairs0, Pairs1),
     group_pairs_by_key(Pairs1, Groups),
     maplist([S-Ps, S-P]>>max_list(Ps, P), Groups, Table).
+
+kept_sum(all, _, _, _).
+kept_sum(Low-High, S, MinRest, MaxRest) :-
+    S + MinRest + Low =< 0,
+    S + MaxRest + High >= 0.
 
 check_distribution(Dist) :-
     (   Dist = [_|_],
