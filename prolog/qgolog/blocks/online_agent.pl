@@ -42,10 +42,8 @@ qgolog_blocks_online_probe's.
               agent_after/4, agent_beliefs/2, online_domain/3
             ]).
 :- use_module(library(qgolog/blocks/online_belief),
-            [ goal_mass/4, observation_outcomes/3, replace_nth1/4,
-              supposed_after/4, observation_supports/3, belief_support/3
-            ]).
-:- use_module(library(qgolog/blocks/online_chance)).
+            [ goal_mass/4, observation_outcomes/3, replace_nth1/4 ]).
+:- use_module(library(qgolog/blocks/online_view)).
 :- use_module(library(qgolog/blocks/online_probe),
             [ noisy_probe/2, noisy_probe/3, top_overflow_mass/3 ]).
 
@@ -80,7 +78,7 @@ revised_decision(do(Action, Agent), _, do(Action, Agent)).
 revised_decision(stop(Reason), _, stop(Reason)).
 
 known_decision_(Agent, Dists, Masses, Decision) :-
-    Agent = agent(Scale, _, E, Cost, Conf, Goal, _, _, Intent),
+    Agent = agent(Scale, _, _, _, Conf, Goal, _, _, Intent),
     (   forall(member(M, Masses), M >= Conf)
     ->  Decision = stop(goal)
     ;   achievable_mass(Scale, Goal, Dists, A),
@@ -373,11 +371,12 @@ seen_signature(Scale, E, N-_, Sig) :-
     seen_distribution(Scale, E, N, Sig).
 
 best_observation(Agent, PNow, Gain, Column) :-
-    Agent = agent(_, _, _, _, _, _, Beliefs, _, _),
-    length(Beliefs, N),
+    agent_view(Agent, View),
+    View = view(_, _, _, _, Dists),
+    length(Dists, N),
     findall(G-C,
             ( between(1, N, C),
-              gain_(Agent, PNow, C, G)
+              gain_(View, PNow, C, G)
             ),
             Pairs),
     best_gain(Pairs, Gain, Column).
@@ -399,35 +398,34 @@ better_gain(G-C, G0-C0, B) :-
 %   minus PNow.
 
 observation_gain(Agent, Column, Gain, PNow) :-
-    Agent = agent(Scale, Model, _, _, _, Goal, Beliefs, _, _),
-    maplist(model_dist(Model), Beliefs, Dists),
-    robust_success_probability(Scale, Dists, Goal, PNow),
-    gain_(Agent, PNow, Column, Gain).
+    agent_view(Agent, View),
+    view_success(View, PNow),
+    gain_(View, PNow, Column, Gain).
 
-gain_(Agent, PNow, Column, Gain) :-
-    observation_outcomes(Agent, Column, Outcomes),
-    outcomes_gain(Agent, PNow, Column, Outcomes, _, Gain).
+%   gain_(+View, +PNow, +Column, -Gain): as observation_gain/4 on a view
+%   (qgolog_blocks_online_view) whose success probability is PNow.
+gain_(View, PNow, Column, Gain) :-
+    view_outcomes(View, Column, Outcomes),
+    outcomes_gain(View, PNow, Column, Outcomes, _, Gain).
 
-%   outcomes_gain(+Agent, +PNow, +Column, +Outcomes, ?Table, -Gain): as
+%   outcomes_gain(+View, +PNow, +Column, +Outcomes, ?Table, -Gain): as
 %   gain_/4, with Table the success table of the columns but Column
 %   (others_table/3), made here if unbound and needed: an outcome that
 %   changes Column's distribution is valued with it.
-outcomes_gain(Agent, PNow, Column, Outcomes, Table, Gain) :-
-    foldl(outcome_value(Agent, PNow, Column, Table), Outcomes, 0, Expected),
+outcomes_gain(View, PNow, Column, Outcomes, Table, Gain) :-
+    foldl(outcome_value(View, PNow, Column, Table), Outcomes, 0, Expected),
     Gain is Expected - PNow.
 
-outcome_value(Agent, PNow, Column, Table, PQ-B, V0, V) :-
-    Agent = agent(_, Model, _, _, _, _, Beliefs, _, _),
-    nth1(Column, Beliefs, B0),
-    model_dist(Model, B0, D0),
-    model_dist(Model, B, D1),
+outcome_value(View, PNow, Column, Table, PQ-D1, V0, V) :-
+    View = view(_, _, _, _, Dists),
+    nth1(Column, Dists, D0),
     (   D0 == D1
     ->  V is V0 + PQ * PNow
     ;   (   var(Table)
-        ->  others_table(Agent, Column, Table)
+        ->  others_table(View, Column, Table)
         ;   true
         ),
-        column_success(Agent, Column, D1, Table, P),
+        column_success(View, Column, D1, Table, P),
         V is V0 + PQ * P
     ).
 
@@ -448,17 +446,17 @@ best_probe(Agent, Actions) :-
 %   small however much is known, but learning one column's count still
 %   multiplies it.
 best_probe(Agent, Kind, Actions) :-
-    Agent = agent(Scale, Model, _, Cost, Conf, Goal, Beliefs, _, _),
+    Agent = agent(Scale, Model, _, Cost, Conf, _, Beliefs, _, _),
+    agent_view(Agent, View),
     length(Beliefs, N),
     findall(W, ( member(q(_, L, H), Scale.qualities), W is H - L + 1 ), Ws),
     max_list(Ws, K),
     (   Kind == settle
     ->  Threshold is 1 - Conf
-    ;   maplist(model_dist(Model), Beliefs, Dists),
-        robust_success_probability(Scale, Dists, Goal, PNow),
+    ;   view_success(View, PNow),
         Threshold is PNow * (1 + Cost)
     ),
-    findall(probe(F, T, Cs, walk(Agent, 1, Accs)),
+    findall(probe(F, T, Cs, walk(View, 1, Accs)),
             ( between(1, N, F),
               between(1, N, T),
               F =\= T,
@@ -519,8 +517,9 @@ better_probe(V-M, V0-M0, B) :-
 %   expected success probability of the best plan afterwards: the sum
 %   over its ends, the first failure after i < k successful moves or k
 %   successes, of the end's probability times its value (end_value/4).
-%   walk(A, Ps, Accs): A the agent after the moves so far all succeeded
-%   (`none` once a move is sure to fail), Ps their probability, Accs per
+%   walk(A, Ps, Accs): A the view (qgolog_blocks_online_view) after the
+%   moves so far all succeeded (`none` once a move is sure to fail), Ps
+%   their probability, Accs per
 %   column of Cs the part of the value from the failures so far.  Values
 %   are exact rationals, so the sum is the one of the nested
 %   definition.
@@ -529,22 +528,21 @@ probe_step(_, Probe, Probe, Accs) :-
     !.
 probe_step(Kind, probe(F, T, Cs, walk(A, Ps, Accs0)),
            probe(F, T, Cs, walk(A1, Ps1, Accs)), Values) :-
-    A = agent(_, Model, _, _, _, _, Beliefs, _, _),
-    nth1(F, Beliefs, BF),
-    model_dist(Model, BF, DF),
+    A = view(_, _, _, _, Dists),
+    nth1(F, Dists, DF),
     (   DF = [0-P0|_]
     ->  true
     ;   P0 = 0
     ),
     P1 is 1 - P0,
     (   P0 > 0
-    ->  supposed_after(move(F, T), ok(false), A, AF),
+    ->  view_after(move(F, T), ok(false), A, AF),
         maplist(end_value(Kind, AF), Cs, VFs),
         maplist(add_weighted(Ps * P0), Accs0, VFs, Accs)
     ;   Accs = Accs0
     ),
     (   P1 > 0
-    ->  supposed_after(move(F, T), ok(true), A, A1),
+    ->  view_after(move(F, T), ok(true), A, A1),
         Ps1 is Ps * P1,
         maplist(end_value(Kind, A1), Cs, VTs),
         maplist(add_weighted(Ps1), Accs, VTs, Values)
@@ -556,18 +554,17 @@ probe_step(Kind, probe(F, T, Cs, walk(A, Ps, Accs0)),
 add_weighted(W, S0, V, S) :-
     S is S0 + W * V.
 
-%   end_value(+Kind, +Agent, +Column, -Value): the value of observing
+%   end_value(+Kind, +View, +Column, -Value): the value of observing
 %   Column at the end of a probe (probe_step/4).
-end_value(settle, Agent, Column, Value) :-
-    resolution(Agent, Column, Value).
-end_value(gain, Agent, Column, Value) :-
-    Agent = agent(_, Model, _, _, _, _, Beliefs, _, _),
-    others_table(Agent, Column, Table),
-    nth1(Column, Beliefs, B),
-    model_dist(Model, B, Dist),
-    column_success(Agent, Column, Dist, Table, P),
-    observation_outcomes(Agent, Column, Outcomes),
-    outcomes_gain(Agent, P, Column, Outcomes, Table, Gain),
+end_value(settle, View, Column, Value) :-
+    resolution(View, Column, Value).
+end_value(gain, View, Column, Value) :-
+    View = view(_, _, _, _, Dists),
+    others_table(View, Column, Table),
+    nth1(Column, Dists, Dist),
+    column_success(View, Column, Dist, Table, P),
+    view_outcomes(View, Column, Outcomes),
+    outcomes_gain(View, P, Column, Outcomes, Table, Gain),
     Value is P + Gain.
 
 %   settling_observation(+Agent, -Column): the column whose observation
@@ -575,23 +572,28 @@ end_value(gain, Agent, Column, Value) :-
 %   if any does with positive probability.
 settling_observation(Agent, Column) :-
     Agent = agent(_, _, _, _, Conf, _, Beliefs, _, _),
+    agent_view(Agent, View),
     length(Beliefs, N),
     findall(P-C,
             ( between(1, N, C),
-              resolution(Agent, C, P),
+              resolution(View, C, P),
               P > 1 - Conf
             ),
             [P0-C0|Pairs]),
     foldl(better_gain, Pairs, P0-C0, _-Column).
 
-%   resolution(+Agent, +Column, -P): the probability that observing
+%   resolution(+View, +Column, -P): the probability that observing
 %   Column settles the question: afterwards the best plan is guaranteed
 %   or the goal is proven unreachable.
-resolution(Agent, Column, P) :-
-    Agent = agent(Scale, Model, _, _, _, Goal, Beliefs, _, _),
-    maplist(belief_support(Model), Beliefs, Supports),
-    observation_supports(Agent, Column, Outcomes),
+resolution(View, Column, P) :-
+    View = view(Scale, _, _, Goal, Dists),
+    maplist(dist_support, Dists, Supports),
+    view_supports(View, Column, Outcomes),
     foldl(settled_mass(Scale, Goal, Supports, Column), Outcomes, 0, P).
+
+dist_support(Dist, Low-High) :-
+    Dist = [Low-_|_],
+    last(Dist, High-_).
 
 settled_mass(Scale, Goal, Supports, Column, PQ-Support, P0, P) :-
     replace_nth1(Column, Supports, Support, Supports1),

@@ -7,10 +7,7 @@
             model_dist/3,               % +Model, +Belief, -Dist
             goal_mass/4,                % +Scale, +Goal, +Dist, -Mass
             observation_outcomes/3,     % +Agent, +Column, -Outcomes
-            observation_supports/3,     % +Agent, +Column, -Outcomes
-            belief_support/3,           % +Model, +Belief, -Support
             agent_after/4,              % +Action, +Outcome, +Agent0, -Agent
-            supposed_after/4,           % +Action, +Outcome, +Agent0, -Agent
             agent_beliefs/2,            % +Agent, -Beliefs
             online_domain/3,            % +Columns, +Scale, -Domain
             replace_nth1/4              % +I, +List0, +X, -List
@@ -202,63 +199,6 @@ observation_outcomes(Agent, Column, Outcomes) :-
             ),
             Outcomes).
 
-%!  observation_supports(+Agent, +Column, -Outcomes:list) is det.
-%
-%   As observation_outcomes/3, but each outcome is `P-(Low-High)`, Low..High
-%   the counts the posterior still allows (its support), without
-%   computing the posterior belief: the counts of Column's distribution
-%   that are seen as the quality with positive probability.  The cheap
-%   form for looking ahead, where only the supports count.
-observation_supports(Agent, Column, Outcomes) :-
-    Agent = agent(Scale, Model, E, _, _, _, Beliefs, _, _),
-    nth1(Column, Beliefs, B),
-    model_dist(Model, B, Dist),
-    (   E =:= 0
-    ->  exact_supports(Scale, Dist, Outcomes)
-    ;   noisy_supports(Scale, E, Dist, Outcomes)
-    ).
-
-%   Without noise a count is seen as its quality (above the top as the
-%   top quality): the outcomes are the qualities whose interval holds
-%   some count of Dist.
-exact_supports(Scale, Dist, Outcomes) :-
-    scale_top_count(Scale, Top),
-    findall(PQ-(Low-High),
-            ( member(q(_, QL, QH0), Scale.qualities),
-              (   QH0 =:= Top
-              ->  QH = inf
-              ;   QH = QH0
-              ),
-              include(count_between(QL, QH), Dist, [Low-P0|In]),
-              foldl([N-P, _-S0, N-S]>>(S is S0 + P), In, Low-P0, High-PQ)
-            ),
-            Outcomes).
-
-noisy_supports(Scale, E, Dist, Outcomes) :-
-    findall(Q-(N-PN),
-            ( member(N-P, Dist),
-              seen_distribution(Scale, E, N, Seen),
-              member(Q-L, Seen),
-              PN is P * L
-            ),
-            Terms),
-    scale_quality_names(Scale, Names),
-    findall(PQ-(Low-High),
-            ( member(Q, Names),
-              findall(N-PN, member(Q-(N-PN), Terms), [Low-P0|Rest]),
-              foldl([N-PN, _-S0, N-S]>>(S is S0 + PN), Rest, Low-P0, High-PQ),
-              PQ > 0
-            ),
-            Outcomes).
-
-%!  belief_support(+Model, +Belief, -Support) is det.
-%
-%   Support is `Low-High`, the least and greatest count Belief allows.
-belief_support(interval, iv(L, H, _), L-H).
-belief_support(probability, pd(D, _), L-H) :-
-    D = [L-_|_],
-    last(D, H-_).
-
 %   seen_masses(+Scale, +E, +Dist, -Masses): `Quality-P` for every
 %   quality seen with positive probability from a column whose count
 %   has distribution Dist.
@@ -294,19 +234,6 @@ agent_after(Action, Outcome, Agent0, Agent) :-
     State0 = state(Domain, _),
     domain_update(Domain, Action, Outcome, State0, State),
     intent_after(Action, Outcome, Intent0, Intent),
-    Agent = agent(Scale, Model, E, Cost, Conf, Goal, Beliefs, State, Intent).
-
-%!  supposed_after(+Action, +Outcome, +Agent0, -Agent) is det.
-%
-%   Agent is Agent0 with its beliefs as after Action gave Outcome
-%   (agent_after/4), its golog state and intent left as they were: the
-%   robot looking ahead, e.g. valuing a probe, where only the beliefs
-%   count.  Cheaper than agent_after/4, which also updates the golog
-%   state.
-
-supposed_after(Action, Outcome, Agent0, Agent) :-
-    Agent0 = agent(Scale, Model, E, Cost, Conf, Goal, Beliefs0, State, Intent),
-    beliefs_after(Action, Outcome, Scale, Model, E, Beliefs0, Beliefs),
     Agent = agent(Scale, Model, E, Cost, Conf, Goal, Beliefs, State, Intent).
 
 beliefs_after(observe(N), ok(Q), Scale, Model, E, Beliefs0, Beliefs) :-

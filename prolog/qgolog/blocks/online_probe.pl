@@ -36,7 +36,7 @@ docs/ONLINE.md (rules 8 and 12) says when the policy probes.
 :- use_module(library(qgolog/qbelief/noise)).
 :- use_module(library(qgolog/blocks/robust)).
 :- use_module(library(qgolog/blocks/online_belief)).
-:- use_module(library(qgolog/blocks/online_chance)).
+:- use_module(library(qgolog/blocks/online_view)).
 
 %!  noisy_probe(+Agent, -Actions:list) is semidet.
 %
@@ -62,16 +62,17 @@ noisy_probe(Agent, Actions) :-
     noisy_probe(Agent, Columns, Actions).
 
 noisy_probe(Agent, Columns, Actions) :-
-    Agent = agent(Scale, Model, _, Cost, Conf, Goal, Beliefs, _, _),
+    Agent = agent(Scale, _, _, Cost, Conf, _, Beliefs, _, _),
     include(probe_candidate(Agent), Columns, Fs),
     Fs \== [],
-    maplist(model_dist(Model), Beliefs, Dists),
-    robust_success_probability(Scale, Dists, Goal, PNow),
+    agent_view(Agent, View0),
+    view_success(View0, PNow),
     Threshold is max(PNow * (1 + Cost), PNow + 1 - Conf),
     length(Beliefs, N),
     findall(W, ( member(q(_, L, H), Scale.qualities), W is H - L + 1 ), Ws),
     max_list(Ws, K),
-    findall(probe(F, T, walk(Agent, 1, 0)),
+    agent_view(Agent, View),
+    findall(probe(F, T, walk(View, 1, 0)),
             ( member(F, Fs),
               between(1, N, T),
               T =\= F
@@ -165,16 +166,16 @@ alike_counts(Scale, E, Dist) :-
 %   then (empty_success/2, learnt_success/3).  It has no value (`none`)
 %   when a move before the last cannot succeed, or when after k
 %   successes F's quality is already certain.  walk(A, Ps, Acc): A the
-%   agent after the moves so far all succeeded (`none` once a move
-%   cannot), Ps their probability, Acc the part of the value from the
-%   failures so far; values are exact rationals.
+%   view (qgolog_blocks_online_view) after the moves so far all
+%   succeeded (`none` once a move cannot), Ps their probability, Acc the
+%   part of the value from the failures so far; values are exact
+%   rationals.
 probe_step(Probe, Probe, none) :-
     Probe = probe(_, _, walk(none, _, _)),
     !.
 probe_step(probe(F, T, walk(A, Ps, Acc0)), probe(F, T, walk(A1, Ps1, Acc)), Value) :-
-    A = agent(_, Model, _, _, _, _, Beliefs, _, _),
-    nth1(F, Beliefs, BF),
-    model_dist(Model, BF, DF),
+    A = view(_, _, _, _, Dists),
+    nth1(F, Dists, DF),
     (   DF = [0-P0|_]
     ->  true
     ;   P0 = 0
@@ -182,12 +183,12 @@ probe_step(probe(F, T, walk(A, Ps, Acc0)), probe(F, T, walk(A1, Ps1, Acc)), Valu
     P1 is 1 - P0,
     (   P1 > 0
     ->  (   P0 > 0
-        ->  supposed_after(move(F, T), ok(false), A, AF),
+        ->  view_after(move(F, T), ok(false), A, AF),
             empty_success(AF, VF),
             Acc is Acc0 + Ps * P0 * VF
         ;   Acc = Acc0
         ),
-        supposed_after(move(F, T), ok(true), A, A1),
+        view_after(move(F, T), ok(true), A, A1),
         Ps1 is Ps * P1,
         (   learnt_success(A1, F, VT)
         ->  V is Acc + Ps1 * VT,
@@ -200,24 +201,22 @@ probe_step(probe(F, T, walk(A, Ps, Acc0)), probe(F, T, walk(A1, Ps1, Acc)), Valu
         Value = none
     ).
 
-%   learnt_success(+Agent, +F, -V): the expected success probability of
-%   the best plan after learning F's quality.  Fails if F's quality is
-%   already certain.
-learnt_success(Agent, F, V) :-
-    Agent = agent(_, Model, _, _, _, _, _, _, _),
-    quality_outcomes(Agent, F, Outcomes),
+%   learnt_success(+View, +F, -V): the expected success probability of
+%   the best plan after learning F's quality (quality_outcomes/3 on a
+%   view).  Fails if F's quality is already certain.
+learnt_success(View, F, V) :-
+    view_quality_outcomes(View, F, Outcomes),
     Outcomes = [_, _|_],
-    others_table(Agent, F, Table),
-    foldl(outcome_success(Agent, Model, F, Table), Outcomes, 0, V).
+    others_table(View, F, Table),
+    foldl(outcome_success(View, F, Table), Outcomes, 0, V).
 
-%   empty_success(+Agent, -V): the success probability of the best plan
+%   empty_success(+View, -V): the success probability of the best plan
 %   after a failed move of the probe (its column proven empty).
-empty_success(Agent, V) :-
-    beliefs_success(Agent, V).
+empty_success(View, V) :-
+    view_success(View, V).
 
-outcome_success(Agent, Model, F, Table, PQ-B, V0, V) :-
-    model_dist(Model, B, Dist),
-    column_success(Agent, F, Dist, Table, P),
+outcome_success(View, F, Table, PQ-Dist, V0, V) :-
+    column_success(View, F, Dist, Table, P),
     V is V0 + PQ * P.
 
 %!  quality_outcomes(+Agent, +Column, -Outcomes:list) is det.

@@ -1,0 +1,206 @@
+:- module(qgolog_blocks_online_view,
+          [ agent_view/2,               % +Agent, -View
+            view_after/4,               % +Move, +Outcome, +View0, -View
+            view_outcomes/3,            % +View, +Column, -Outcomes
+            view_quality_outcomes/3,    % +View, +Column, -Outcomes
+            view_supports/3,            % +View, +Column, -Outcomes
+            view_success/2,             % +View, -P
+            others_table/3,             % +View, +Column, -Table
+            column_success/5            % +View, +Column, +Dist, +Table, -P
+          ]).
+
+/** <module> The online robot looking ahead: beliefs as count distributions
+
+To value an observation or a probe, the policy (qgolog_blocks_online_agent)
+and the probes under noise (qgolog_blocks_online_probe) follow the
+beliefs a few actions ahead and ask the robust planner
+(qgolog_blocks_robust) for the success probability there.  All they need
+of a belief is its count distribution (qgolog_blocks_online_belief:
+model_dist/3), so they follow a *view*,
+
+    view(Scale, Model, E, Goal, Dists)
+
+one distribution per column, instead of the agent: the updates below
+are those of agent_after/4 and observation_outcomes/3 on the
+distributions, without the main beliefs and degrees, which looking
+ahead does not use.  `test/test_online_speed.pl` checks them against
+the agent's updates.
+
+  - a move from F to T that worked: F conditioned on holding a block,
+    one taken from it; one put on T.  A failed move: F is empty.
+  - an observation seen as q with noise E: under the probability model
+    Bayes' rule; under the interval model the uniform distribution over
+    the counts that can be seen as q (the interval model's update).
+
+The chance of success of a view is robust_plan_distributions/4's
+`p_success`.  Most views differ from a known one in one column only (an
+observation's outcome), so the success table of the other columns
+(qgolog_blocks_robust:success_table/5) is made once (others_table/3) and
+combined with the column that changes (column_success/5).
+*/
+
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(yall)).
+:- use_module(library(qgolog/qbelief/scale)).
+:- use_module(library(qgolog/qbelief/noise)).
+:- use_module(library(qgolog/qbelief/interval), [ quality_bounds/4 ]).
+:- use_module(library(qgolog/qbelief/probability)).
+:- use_module(library(qgolog/blocks/robust)).
+:- use_module(library(qgolog/blocks/online_belief), [ model_dist/3, replace_nth1/4 ]).
+
+%!  agent_view(+Agent, -View) is det.
+%
+%   The view of an agent that has seen every column.
+
+agent_view(Agent, view(Scale, Model, E, Goal, Dists)) :-
+    Agent = agent(Scale, Model, E, _, _, Goal, Beliefs, _, _),
+    maplist(model_dist(Model), Beliefs, Dists).
+
+%!  view_after(+Move, +Outcome, +View0, -View) is det.
+%
+%   The view after `move(F, T)` gave Outcome, `ok(true)` (it worked) or
+%   `ok(false)` (F was empty), as agent_after/4 changes the beliefs.  A
+%   worked move needs a positive count of F possible, a failed one 0.
+
+view_after(move(F, T), ok(Moved), view(S, M, E, G, Dists0), view(S, M, E, G, Dists)) :-
+    nth1(F, Dists0, DF0),
+    (   Moved == true
+    ->  distribution_take_success(DF0, DF1),
+        normalised_distribution(DF1, DF),
+        replace_nth1(F, Dists0, DF, Dists1),
+        nth1(T, Dists1, DT0),
+        distribution_put(DT0, DT),
+        replace_nth1(T, Dists1, DT, Dists)
+    ;   DF0 = [0-_|_],
+        replace_nth1(F, Dists0, [0-1], Dists)
+    ).
+
+normalised_distribution(D0, D) :-
+    foldl([_-P, S0, S]>>(S is S0 + P), D0, 0, Z),
+    Z > 0,
+    maplist({Z}/[N-P, N-Q]>>(Q is P rdiv Z), D0, D).
+
+%!  view_outcomes(+View, +Column, -Outcomes:list) is det.
+%
+%   The outcomes of observing Column with the view's noise:
+%   `P-Dist` for every quality seen with positive probability P (in
+%   scale order), Dist the column's distribution afterwards, as in
+%   observation_outcomes/3.
+
+view_outcomes(view(Scale, Model, E, _, Dists), Column, Outcomes) :-
+    nth1(Column, Dists, Dist),
+    seen_outcomes(Scale, Model, E, Dist, Outcomes).
+
+%!  view_quality_outcomes(+View, +Column, -Outcomes:list) is det.
+%
+%   As view_outcomes/3 for a noiseless look: learning Column's quality
+%   (counts above the top count as the top quality).
+
+view_quality_outcomes(view(Scale, Model, _, _, Dists), Column, Outcomes) :-
+    nth1(Column, Dists, Dist),
+    seen_outcomes(Scale, Model, 0, Dist, Outcomes).
+
+seen_outcomes(Scale, Model, E, Dist, Outcomes) :-
+    seen_terms(Scale, E, Dist, Groups),
+    findall(PQ-Dist1,
+            ( member(_-Terms, Groups),
+              posterior(Model, Terms, PQ, Dist1)
+            ),
+            Outcomes).
+
+%   posterior(+Model, +Terms, -PQ, -Dist): Terms the `N-P*L` of one
+%   quality seen; PQ their sum, Dist the distribution afterwards.
+posterior(probability, Terms, PQ, Dist) :-
+    foldl([_-J, S0, S]>>(S is S0 + J), Terms, 0, PQ),
+    maplist({PQ}/[N-J, N-Q]>>(Q is J rdiv PQ), Terms, Dist).
+posterior(interval, Terms, PQ, Dist) :-
+    Terms = [Low-_|_],
+    last(Terms, High-_),
+    foldl([_-J, S0, S]>>(S is S0 + J), Terms, 0, PQ),
+    uniform_distribution(Low, High, Dist).
+
+%   seen_terms(+Scale, +E, +Dist, -Groups): per quality seen with
+%   positive probability (in scale order), `Q-Terms` with Terms the
+%   counts N of Dist seen as Q and their joint probability P(N) * P(Q | N)
+%   (`N-J`, N ascending).  Without noise a count is seen as its quality
+%   (above the top as the top quality), so the groups are Dist cut at
+%   the qualities' borders.
+seen_terms(Scale, E, Dist, Groups) :-
+    (   E =:= 0
+    ->  scale_top_count(Scale, Top),
+        findall(Q-Terms,
+                ( member(q(Q, QL, QH0), Scale.qualities),
+                  (   QH0 =:= Top
+                  ->  QH = inf
+                  ;   QH = QH0
+                  ),
+                  include({QL, QH}/[N-_]>>( N >= QL, N =< QH ), Dist, Terms),
+                  Terms \== []
+                ),
+                Groups)
+    ;   findall(Q-(N-J),
+                ( member(N-P, Dist),
+                  seen_distribution(Scale, E, N, Seen),
+                  member(Q-L, Seen),
+                  J is P * L
+                ),
+                All),
+        scale_quality_names(Scale, Names),
+        findall(Q-Terms,
+                ( member(Q, Names),
+                  findall(N-J, member(Q-(N-J), All), Terms),
+                  Terms \== []
+                ),
+                Groups)
+    ).
+
+%!  view_supports(+View, +Column, -Outcomes:list) is det.
+%
+%   As view_outcomes/3, each outcome `P-(Low-High)`: the least and
+%   greatest count of the distribution afterwards, without computing it.
+
+view_supports(view(Scale, _, E, _, Dists), Column, Outcomes) :-
+    nth1(Column, Dists, Dist),
+    seen_terms(Scale, E, Dist, Groups),
+    findall(PQ-(Low-High),
+            ( member(_-Terms, Groups),
+              Terms = [Low-_|_],
+              foldl([N-J, _-S0, N-S]>>(S is S0 + J), Terms, Low-0, High-PQ)
+            ),
+            Outcomes).
+
+%!  view_success(+View, -P) is det.
+%
+%   P is the success probability of the best robust plan in View.
+
+view_success(view(Scale, _, _, Goal, Dists), P) :-
+    robust_success_probability(Scale, Dists, Goal, P).
+
+%!  others_table(+View, +Column, -Table) is det.
+%
+%   Table is the success table (success_table/5) of every column of the
+%   view but Column, for Column's distribution or any with fewer counts
+%   (an observation's outcome): only the sums that Column's net changes
+%   with positive probability can bring back to 0 are kept.
+
+others_table(view(Scale, _, _, Goal, Dists), Column, Table) :-
+    nth1(Column, Dists, Dist, Others),
+    nth1(Column, Goal, G, OtherGoals),
+    Dist = [Low-_|_],
+    last(Dist, High-_),
+    quality_bounds(Scale, G, GL, GH),
+    RLow is GL - High,
+    RHigh is GH - Low,
+    success_table(Scale, Others, OtherGoals, RLow-RHigh, Table).
+
+%!  column_success(+View, +Column, +Dist, +Table, -P) is det.
+%
+%   P is the success probability of the best robust plan when Column's
+%   count has distribution Dist and the other columns have the success
+%   table Table (others_table/3).
+
+column_success(view(Scale, _, _, Goal, _), Column, Dist, Table, P) :-
+    nth1(Column, Goal, G),
+    success_table(Scale, [Dist], [G], ColumnTable),
+    tables_success_probability(ColumnTable, Table, P).
