@@ -23,7 +23,7 @@ model_dist/3), so they follow a *view*,
 one distribution per column, instead of the agent: the updates below
 are those of agent_after/4 and observation_outcomes/3 on the
 distributions, without the main beliefs and degrees, which looking
-ahead does not use.  `test/test_online_speed.pl` checks them against
+ahead does not use.  `test/test_online_view.pl` checks them against
 the agent's updates.
 
   - a move from F to T that worked: F conditioned on holding a block,
