@@ -433,7 +433,7 @@ view_matches_agent(Model, Noise) :-
              forall(( between(1, 5, F), between(1, 5, T), F =\= T ),
                     moves_match(A, V, F, T)),
              view_success(V, P),
-             V = view(S, _, _, G, Dists),
+             V = view(S, _, _, G, _, Dists),
              robust_plan_distributions(S, Dists, G, R),
              assertion(P == R.p_success)
            )).
@@ -452,7 +452,7 @@ column_views_match(A, V, C) :-
     view_supports(V, C, S1),
     assertion(S1 == Supports),
     others_table(V, C, Table),
-    V = view(Scale, _, _, Goal, Dists),
+    V = view(Scale, _, _, Goal, _, Dists),
     forall(member(_-D1, Expected),
            ( column_success(V, C, D1, Table, P1),
              replace_nth1(C, Dists, D1, Dists1),
@@ -461,7 +461,7 @@ column_views_match(A, V, C) :-
            )).
 
 moves_match(A, V, F, T) :-
-    V = view(_, _, _, _, Dists),
+    view_dists(V, Dists),
     nth1(F, Dists, DF),
     (   last(DF, High-_), High > 0
     ->  agent_after(move(F, T), ok(true), A, A1),

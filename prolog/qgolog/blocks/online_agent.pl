@@ -372,7 +372,7 @@ seen_signature(Scale, E, N-_, Sig) :-
 
 best_observation(Agent, PNow, Gain, Column) :-
     agent_view(Agent, View),
-    View = view(_, _, _, _, Dists),
+    view_dists(View, Dists),
     length(Dists, N),
     findall(G-C,
             ( between(1, N, C),
@@ -417,7 +417,7 @@ outcomes_gain(View, PNow, Column, Outcomes, Table, Gain) :-
     Gain is Expected - PNow.
 
 outcome_value(View, PNow, Column, Table, PQ-D1, V0, V) :-
-    View = view(_, _, _, _, Dists),
+    view_dists(View, Dists),
     nth1(Column, Dists, D0),
     (   D0 == D1
     ->  V is V0 + PQ * PNow
@@ -456,7 +456,7 @@ best_probe(Agent, Kind, Actions) :-
     ;   view_success(View, PNow),
         Threshold is PNow * (1 + Cost)
     ),
-    findall(probe(F, T, Cs, walk(View, 1, Accs)),
+    findall(probe(F, T, Cs, Ends, walk(View, 1, Accs)),
             ( between(1, N, F),
               between(1, N, T),
               F =\= T,
@@ -465,21 +465,22 @@ best_probe(Agent, Kind, Actions) :-
               findall(C, probe_column(Kind, Model, BF, F, T, C), Cs),
               Cs \== [],
               same_length(Cs, Accs),
-              maplist(=(0), Accs)
+              maplist(=(0), Accs),
+              probe_ends(Kind, View, F, T, Ends)
             ),
             Walks),
-    probe_search(1, K, Kind, Threshold, Walks, Actions).
+    probe_search(1, K, Threshold, Walks, Actions).
 
-%   probe_search(+Length, +K, +Kind, +Threshold, +Walks, -Actions): the
-%   probes of Length moves (then of Length + 1, up to K) whose value
-%   exceeds Threshold; the best of the shortest.  Walks holds, per
-%   (F, T) in order, the probe walked one move shorter (probe_step/4),
+%   probe_search(+Length, +K, +Threshold, +Walks, -Actions): the probes
+%   of Length moves (then of Length + 1, up to K) whose value exceeds
+%   Threshold; the best of the shortest.  Walks holds, per (F, T) in
+%   order, the probe walked one move shorter (probe_step/3),
 %   so each length costs one move per (F, T), not Length.
-probe_search(Length, K, Kind, Threshold, Walks0, Actions) :-
+probe_search(Length, K, Threshold, Walks0, Actions) :-
     Length =< K,
-    maplist(probe_step(Kind), Walks0, Walks, Valuess),
+    maplist(probe_step, Walks0, Walks, Valuess),
     findall(V-Probe,
-            ( nth1(I, Walks, probe(F, T, Cs, _)),
+            ( nth1(I, Walks, probe(F, T, Cs, _, _)),
               nth1(I, Valuess, Values),
               nth1(J, Cs, C),
               nth1(J, Values, V),
@@ -492,7 +493,7 @@ probe_search(Length, K, Kind, Threshold, Walks0, Actions) :-
     (   Pairs = [V0-P0|Rest]
     ->  foldl(better_probe, Rest, V0-P0, _-Actions)
     ;   Length1 is Length + 1,
-        probe_search(Length1, K, Kind, Threshold, Walks, Actions)
+        probe_search(Length1, K, Threshold, Walks, Actions)
     ).
 
 %   probe_column(+Kind, +Model, +BF, +F, +T, -C): the column a probe
@@ -509,26 +510,26 @@ better_probe(V-M, V0-M0, B) :-
     ;   B = V0-M0
     ).
 
-%   probe_step(+Kind, +Probe0, -Probe, -Values): one more move of a
-%   probe from F to T looking at each of the columns Cs.  A probe of k
-%   moves (each move's outcome seen; a failed move ends the probe) and
-%   then an observation of C is worth, for Kind `settle`, the
-%   probability that it settles the question, and for Kind `gain` the
-%   expected success probability of the best plan afterwards: the sum
-%   over its ends, the first failure after i < k successful moves or k
-%   successes, of the end's probability times its value (end_value/4).
-%   walk(A, Ps, Accs): A the view (qgolog_blocks_online_view) after the
-%   moves so far all succeeded (`none` once a move is sure to fail), Ps
-%   their probability, Accs per
-%   column of Cs the part of the value from the failures so far.  Values
-%   are exact rationals, so the sum is the one of the nested
-%   definition.
-probe_step(_, Probe, Probe, Accs) :-
-    Probe = probe(_, _, _, walk(none, _, Accs)),
+%   probe_step(+Probe0, -Probe, -Values): one more move of a probe
+%   probe(F, T, Cs, Ends, Walk) from F to T, looking at each column of Cs
+%   at its end.  A probe of k moves (each move's outcome seen; a failed
+%   move ends the probe) and then an observation of C is worth, for
+%   Ends `settle`, the probability that it settles the question, and
+%   for `gain(T, Rest)` the expected success probability of the best
+%   plan afterwards (probe_ends/5): the sum over its ends, the first
+%   failure after i < k successful moves or k successes, of the end's
+%   probability times its value (end_value/4).  Walk is walk(A, Ps,
+%   Accs): A the view (qgolog_blocks_online_view) after the moves so far
+%   all succeeded (`none` once a move is sure to fail), Ps their
+%   probability, Accs per column of Cs the part of the value from the
+%   failures so far.  Values are exact rationals, so the sum is the one
+%   of the nested definition.
+probe_step(Probe, Probe, Accs) :-
+    Probe = probe(_, _, _, _, walk(none, _, Accs)),
     !.
-probe_step(Kind, probe(F, T, Cs, walk(A, Ps, Accs0)),
-           probe(F, T, Cs, walk(A1, Ps1, Accs)), Values) :-
-    A = view(_, _, _, _, Dists),
+probe_step(probe(F, T, Cs, Ends, walk(A, Ps, Accs0)),
+           probe(F, T, Cs, Ends, walk(A1, Ps1, Accs)), Values) :-
+    view_dists(A, Dists),
     nth1(F, Dists, DF),
     (   DF = [0-P0|_]
     ->  true
@@ -537,14 +538,14 @@ probe_step(Kind, probe(F, T, Cs, walk(A, Ps, Accs0)),
     P1 is 1 - P0,
     (   P0 > 0
     ->  view_after(move(F, T), ok(false), A, AF),
-        maplist(end_value(Kind, AF), Cs, VFs),
+        maplist(end_value(Ends, AF), Cs, VFs),
         maplist(add_weighted(Ps * P0), Accs0, VFs, Accs)
     ;   Accs = Accs0
     ),
     (   P1 > 0
     ->  view_after(move(F, T), ok(true), A, A1),
         Ps1 is Ps * P1,
-        maplist(end_value(Kind, A1), Cs, VTs),
+        maplist(end_value(Ends, A1), Cs, VTs),
         maplist(add_weighted(Ps1), Accs, VTs, Values)
     ;   A1 = none,
         Ps1 = 0,
@@ -554,13 +555,22 @@ probe_step(Kind, probe(F, T, Cs, walk(A, Ps, Accs0)),
 add_weighted(W, S0, V, S) :-
     S is S0 + W * V.
 
-%   end_value(+Kind, +View, +Column, -Value): the value of observing
-%   Column at the end of a probe (probe_step/4).
+%   probe_ends(+Kind, +View, +F, +T, -Ends): how the ends of a probe
+%   from F to T are valued (end_value/4): `settle`, or `gain(T, Rest)`
+%   with Rest the success table of the columns the probe leaves alone
+%   (rest_table/4).
+probe_ends(settle, _, _, _, settle).
+probe_ends(gain, View, F, T, gain(T, Rest)) :-
+    rest_table(View, F, T, Rest).
+
+%   end_value(+Ends, +View, +Column, -Value): the value of observing
+%   Column at the end of a probe (probe_step/3), Column the probe's F
+%   for `gain`.
 end_value(settle, View, Column, Value) :-
     resolution(View, Column, Value).
-end_value(gain, View, Column, Value) :-
-    View = view(_, _, _, _, Dists),
-    others_table(View, Column, Table),
+end_value(gain(T, Rest), View, Column, Value) :-
+    view_dists(View, Dists),
+    others_table(View, Column, T, Rest, Table),
     nth1(Column, Dists, Dist),
     column_success(View, Column, Dist, Table, P),
     view_outcomes(View, Column, Outcomes),
@@ -586,62 +596,69 @@ settling_observation(Agent, Column) :-
 %   Column settles the question: afterwards the best plan is guaranteed
 %   or the goal is proven unreachable.
 resolution(View, Column, P) :-
-    View = view(Scale, _, _, Goal, Dists),
-    maplist(dist_support, Dists, Supports),
+    view_dists(View, Dists),
+    view_goal_bounds(View, Bounds),
+    nth1(Column, Dists, _, Others),
+    nth1(Column, Bounds, Bound, OtherBounds),
+    maplist(dist_support, Others, Supports),
+    foldl(support_sums, Supports, OtherBounds, sums(true, 0, 0, 0, 0, 0, 0), Sums),
     view_supports(View, Column, Outcomes),
-    foldl(settled_mass(Scale, Goal, Supports, Column), Outcomes, 0, P).
+    foldl(settled_mass(Sums, Bound), Outcomes, 0, P).
 
 dist_support(Dist, Low-High) :-
     Dist = [Low-_|_],
     last(Dist, High-_).
 
-settled_mass(Scale, Goal, Supports, Column, PQ-Support, P0, P) :-
-    replace_nth1(Column, Supports, Support, Supports1),
-    (   settled_question(Scale, Goal, Supports1)
+%   settled_mass(+Sums, +Bound, +Outcome, +P0, -P): add the outcome's
+%   probability if it settles the question (settled_question/2), Sums
+%   those of the other columns and Bound the observed column's goal.
+settled_mass(Sums0, Bound, PQ-Support, P0, P) :-
+    support_sums(Support, Bound, Sums0, Sums),
+    (   settled_question(Sums)
     ->  P is P0 + PQ
     ;   P = P0
     ).
 
-%   settled_question(+Scale, +Goal, +Supports): the best plan is
-%   guaranteed or the goal is unachievable, i.e. the robust planner's
-%   success probability is 1 or 0, decided from the columns' supports
-%   (`Low-High`, the counts their distributions allow) without its
-%   search.  It is 0 iff no total the supports allow is in the goal's
-%   range of totals (achievable_mass/4).  It is 1 iff there are net
-%   changes d_i summing to 0 that put every column's whole support
-%   [L_i, H_i] in its goal [GL_i, GH_i]: d_i in [GL_i - L_i, GH_i - H_i],
-%   so iff every such range is non-empty and the sums of their ends
-%   enclose 0.
-settled_question(Scale, Goal, Supports) :-
-    (   foldl(fitting_changes(Scale), Goal, Supports, 0-0, Low-High),
-        Low =< 0,
-        High >= 0
-    ->  true
-    ;   unachievable_support(Scale, Goal, Supports)
-    ).
-
-%   unachievable_support(+Scale, +Goal, +Supports): no total of the
-%   supports is in the goal's range of totals (the supports are
-%   intervals of counts, so their sums are too).
-unachievable_support(Scale, Goal, Supports) :-
-    foldl(goal_range(Scale), Goal, 0-0, GL-GH),
-    foldl(support_range, Supports, 0-0, L-H),
-    (   H < GL
-    ;   L > GH
+%   support_sums(+Support, +Bound, +Sums0, -Sums): add a column with
+%   support L..H (the counts its distribution allows) and goal GL..GH to
+%   sums(Fit, DLow, DHigh, L, H, GL, GH): Fit whether every column's
+%   range of fitting changes GL - L .. GH - H is non-empty, DLow and
+%   DHigh the sums of those ranges' ends, L and H of the supports' ends,
+%   GL and GH of the goals' ends.
+support_sums(L-H, GL-GH, sums(Fit0, DL0, DH0, L0, H0, GL0, GH0),
+             sums(Fit, DL, DH, L1, H1, GL1, GH1)) :-
+    DLow is GL - L,
+    DHigh is GH - H,
+    (   Fit0 == true,
+        DLow =< DHigh
+    ->  Fit = true
+    ;   Fit = false
     ),
-    !.
+    DL is DL0 + DLow,
+    DH is DH0 + DHigh,
+    L1 is L0 + L,
+    H1 is H0 + H,
+    GL1 is GL0 + GL,
+    GH1 is GH0 + GH.
 
-support_range(Lo-Hi, L0-H0, L-H) :-
-    L is L0 + Lo,
-    H is H0 + Hi.
-
-fitting_changes(Scale, G, Lo-Hi, L0-H0, L-H) :-
-    quality_bounds(Scale, G, GL, GH),
-    DLow is GL - Lo,
-    DHigh is GH - Hi,
-    DLow =< DHigh,
-    L is L0 + DLow,
-    H is H0 + DHigh.
+%   settled_question(+Sums): the best plan is guaranteed or the goal is
+%   unachievable, i.e. the robust planner's success probability is 1 or
+%   0, decided from the columns' supports (support_sums/4) without its
+%   search.  It is 0 iff no total the supports allow (an interval of
+%   totals, L..H) is in the goal's range of totals GL..GH
+%   (achievable_mass/4).  It is 1 iff there are net changes d_i summing
+%   to 0 that put every column's whole support [L_i, H_i] in its goal
+%   [GL_i, GH_i]: d_i in [GL_i - L_i, GH_i - H_i], so iff every such
+%   range is non-empty and the sums of their ends enclose 0.
+settled_question(sums(Fit, DLow, DHigh, L, H, GL, GH)) :-
+    (   Fit == true,
+        DLow =< 0,
+        DHigh >= 0
+    ->  true
+    ;   H < GL
+    ->  true
+    ;   L > GH
+    ).
 
 informative_column(Agent, Column) :-
     Agent = agent(_, Model, _, _, _, _, Beliefs, State, _),

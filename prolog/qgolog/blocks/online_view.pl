@@ -1,11 +1,15 @@
 :- module(qgolog_blocks_online_view,
           [ agent_view/2,               % +Agent, -View
+            view_dists/2,               % +View, -Dists
+            view_goal_bounds/2,         % +View, -Bounds
             view_after/4,               % +Move, +Outcome, +View0, -View
             view_outcomes/3,            % +View, +Column, -Outcomes
             view_quality_outcomes/3,    % +View, +Column, -Outcomes
             view_supports/3,            % +View, +Column, -Outcomes
             view_success/2,             % +View, -P
             others_table/3,             % +View, +Column, -Table
+            rest_table/4,               % +View, +Column, +Other, -Rest
+            others_table/5,             % +View, +Column, +Other, +Rest, -Table
             column_success/5            % +View, +Column, +Dist, +Table, -P
           ]).
 
@@ -18,9 +22,10 @@ beliefs a few actions ahead and ask the robust planner
 of a belief is its count distribution (qgolog_blocks_online_belief:
 model_dist/3), so they follow a *view*,
 
-    view(Scale, Model, E, Goal, Dists)
+    view(Scale, Model, E, Goal, Bounds, Dists)
 
-one distribution per column, instead of the agent: the updates below
+one distribution per column (Bounds the goal intervals, `Low-High`),
+instead of the agent: the updates below
 are those of agent_after/4 and observation_outcomes/3 on the
 distributions, without the main beliefs and degrees, which looking
 ahead does not use.  `test/test_online_view.pl` checks them against
@@ -42,6 +47,7 @@ combined with the column that changes (column_success/5).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(yall)).
+:- use_module(library(pairs)).
 :- use_module(library(qgolog/qbelief/scale)).
 :- use_module(library(qgolog/qbelief/noise)).
 :- use_module(library(qgolog/qbelief/interval), [ quality_bounds/4 ]).
@@ -53,9 +59,25 @@ combined with the column that changes (column_success/5).
 %
 %   The view of an agent that has seen every column.
 
-agent_view(Agent, view(Scale, Model, E, Goal, Dists)) :-
+agent_view(Agent, view(Scale, Model, E, Goal, Bounds, Dists)) :-
     Agent = agent(Scale, Model, E, _, _, Goal, Beliefs, _, _),
-    maplist(model_dist(Model), Beliefs, Dists).
+    maplist(model_dist(Model), Beliefs, Dists),
+    maplist(goal_bounds(Scale), Goal, Bounds).
+
+goal_bounds(Scale, G, GL-GH) :-
+    quality_bounds(Scale, G, GL, GH).
+
+%!  view_dists(+View, -Dists:list) is det.
+%
+%   The count distribution of each column.
+
+view_dists(view(_, _, _, _, _, Dists), Dists).
+
+%!  view_goal_bounds(+View, -Bounds:list) is det.
+%
+%   The interval `Low-High` of each column's goal quality.
+
+view_goal_bounds(view(_, _, _, _, Bounds, _), Bounds).
 
 %!  view_after(+Move, +Outcome, +View0, -View) is det.
 %
@@ -63,7 +85,7 @@ agent_view(Agent, view(Scale, Model, E, Goal, Dists)) :-
 %   `ok(false)` (F was empty), as agent_after/4 changes the beliefs.  A
 %   worked move needs a positive count of F possible, a failed one 0.
 
-view_after(move(F, T), ok(Moved), view(S, M, E, G, Dists0), view(S, M, E, G, Dists)) :-
+view_after(move(F, T), ok(Moved), view(S, M, E, G, B, Dists0), view(S, M, E, G, B, Dists)) :-
     nth1(F, Dists0, DF0),
     (   Moved == true
     ->  distribution_take_success(DF0, DF1),
@@ -88,7 +110,7 @@ normalised_distribution(D0, D) :-
 %   scale order), Dist the column's distribution afterwards, as in
 %   observation_outcomes/3.
 
-view_outcomes(view(Scale, Model, E, _, Dists), Column, Outcomes) :-
+view_outcomes(view(Scale, Model, E, _, _, Dists), Column, Outcomes) :-
     nth1(Column, Dists, Dist),
     seen_outcomes(Scale, Model, E, Dist, Outcomes).
 
@@ -97,7 +119,7 @@ view_outcomes(view(Scale, Model, E, _, Dists), Column, Outcomes) :-
 %   As view_outcomes/3 for a noiseless look: learning Column's quality
 %   (counts above the top count as the top quality).
 
-view_quality_outcomes(view(Scale, Model, _, _, Dists), Column, Outcomes) :-
+view_quality_outcomes(view(Scale, Model, _, _, _, Dists), Column, Outcomes) :-
     nth1(Column, Dists, Dist),
     seen_outcomes(Scale, Model, 0, Dist, Outcomes).
 
@@ -160,7 +182,7 @@ seen_terms(Scale, E, Dist, Groups) :-
 %   As view_outcomes/3, each outcome `P-(Low-High)`: the least and
 %   greatest count of the distribution afterwards, without computing it.
 
-view_supports(view(Scale, _, E, _, Dists), Column, Outcomes) :-
+view_supports(view(Scale, _, E, _, _, Dists), Column, Outcomes) :-
     nth1(Column, Dists, Dist),
     seen_terms(Scale, E, Dist, Groups),
     findall(PQ-(Low-High),
@@ -174,7 +196,7 @@ view_supports(view(Scale, _, E, _, Dists), Column, Outcomes) :-
 %
 %   P is the success probability of the best robust plan in View.
 
-view_success(view(Scale, _, _, Goal, Dists), P) :-
+view_success(view(Scale, _, _, Goal, _, Dists), P) :-
     robust_success_probability(Scale, Dists, Goal, P).
 
 %!  others_table(+View, +Column, -Table) is det.
@@ -184,15 +206,49 @@ view_success(view(Scale, _, _, Goal, Dists), P) :-
 %   (an observation's outcome): only the sums that Column's net changes
 %   with positive probability can bring back to 0 are kept.
 
-others_table(view(Scale, _, _, Goal, Dists), Column, Table) :-
+others_table(view(Scale, _, _, Goal, Bounds, Dists), Column, Table) :-
     nth1(Column, Dists, Dist, Others),
-    nth1(Column, Goal, G, OtherGoals),
+    nth1(Column, Goal, _, OtherGoals),
+    nth1(Column, Bounds, GL-GH),
     Dist = [Low-_|_],
     last(Dist, High-_),
-    quality_bounds(Scale, G, GL, GH),
     RLow is GL - High,
     RHigh is GH - Low,
     success_table(Scale, Others, OtherGoals, RLow-RHigh, Table).
+
+%!  rest_table(+View, +Column, +Other, -Rest) is det.
+%
+%   Rest is the success table (success_table/4, every sum) of every
+%   column of the view but Column and Other: what stays the same while a
+%   probe moves blocks from Column to Other.
+
+rest_table(view(Scale, _, _, Goal, _, Dists), Column, Other, Rest) :-
+    findall(D-G,
+            ( nth1(I, Dists, D),
+              I =\= Column,
+              I =\= Other,
+              nth1(I, Goal, G)
+            ),
+            Pairs),
+    pairs_keys_values(Pairs, Ds, Gs),
+    success_table(Scale, Ds, Gs, Rest).
+
+%!  others_table(+View, +Column, +Other, +Rest, -Table) is det.
+%
+%   As others_table/3, Rest the rest_table/4 of Column and Other (made
+%   in a view whose columns but those two were as in View).
+
+others_table(view(Scale, _, _, Goal, Bounds, Dists), Column, Other, Rest, Table) :-
+    nth1(Column, Dists, Dist),
+    nth1(Column, Bounds, GL-GH),
+    Dist = [Low-_|_],
+    last(Dist, High-_),
+    RLow is GL - High,
+    RHigh is GH - Low,
+    nth1(Other, Dists, DO),
+    nth1(Other, Goal, GO),
+    success_table(Scale, [DO], [GO], TO),
+    tables_product(TO, Rest, RLow-RHigh, Table).
 
 %!  column_success(+View, +Column, +Dist, +Table, -P) is det.
 %
@@ -200,7 +256,7 @@ others_table(view(Scale, _, _, Goal, Dists), Column, Table) :-
 %   count has distribution Dist and the other columns have the success
 %   table Table (others_table/3).
 
-column_success(view(Scale, _, _, Goal, _), Column, Dist, Table, P) :-
+column_success(view(Scale, _, _, Goal, _, _), Column, Dist, Table, P) :-
     nth1(Column, Goal, G),
     success_table(Scale, [Dist], [G], ColumnTable),
     tables_success_probability(ColumnTable, Table, P).
