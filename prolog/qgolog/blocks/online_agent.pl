@@ -456,7 +456,7 @@ best_probe(Agent, Kind, Actions) :-
     ;   view_success(View, PNow),
         Threshold is PNow * (1 + Cost)
     ),
-    findall(probe(F, T, Cs, Ends, walk(View, 1, Accs)),
+    findall(probe(F, T, Cs, Kind, walk(View, 1, Accs)),
             ( between(1, N, F),
               between(1, N, T),
               F =\= T,
@@ -465,8 +465,7 @@ best_probe(Agent, Kind, Actions) :-
               findall(C, probe_column(Kind, Model, BF, F, T, C), Cs),
               Cs \== [],
               same_length(Cs, Accs),
-              maplist(=(0), Accs),
-              probe_ends(Kind, View, F, T, Ends)
+              maplist(=(0), Accs)
             ),
             Walks),
     probe_search(1, K, Threshold, Walks, Actions).
@@ -511,12 +510,12 @@ better_probe(V-M, V0-M0, B) :-
     ).
 
 %   probe_step(+Probe0, -Probe, -Values): one more move of a probe
-%   probe(F, T, Cs, Ends, Walk) from F to T, looking at each column of Cs
+%   probe(F, T, Cs, Kind, Walk) from F to T, looking at each column of Cs
 %   at its end.  A probe of k moves (each move's outcome seen; a failed
 %   move ends the probe) and then an observation of C is worth, for
-%   Ends `settle`, the probability that it settles the question, and
-%   for `gain(T, Rest)` the expected success probability of the best
-%   plan afterwards (probe_ends/5): the sum over its ends, the first
+%   Kind `settle`, the probability that it settles the question, and
+%   for Kind `gain` the expected success probability of the best plan
+%   afterwards: the sum over its ends, the first
 %   failure after i < k successful moves or k successes, of the end's
 %   probability times its value (end_value/4).  Walk is walk(A, Ps,
 %   Accs): A the view (qgolog_blocks_online_view) after the moves so far
@@ -527,8 +526,8 @@ better_probe(V-M, V0-M0, B) :-
 probe_step(Probe, Probe, Accs) :-
     Probe = probe(_, _, _, _, walk(none, _, Accs)),
     !.
-probe_step(probe(F, T, Cs, Ends, walk(A, Ps, Accs0)),
-           probe(F, T, Cs, Ends, walk(A1, Ps1, Accs)), Values) :-
+probe_step(probe(F, T, Cs, Kind, walk(A, Ps, Accs0)),
+           probe(F, T, Cs, Kind, walk(A1, Ps1, Accs)), Values) :-
     view_dists(A, Dists),
     nth1(F, Dists, DF),
     (   DF = [0-P0|_]
@@ -538,14 +537,14 @@ probe_step(probe(F, T, Cs, Ends, walk(A, Ps, Accs0)),
     P1 is 1 - P0,
     (   P0 > 0
     ->  view_after(move(F, T), ok(false), A, AF),
-        maplist(end_value(Ends, AF), Cs, VFs),
+        maplist(end_value(Kind, AF), Cs, VFs),
         maplist(add_weighted(Ps * P0), Accs0, VFs, Accs)
     ;   Accs = Accs0
     ),
     (   P1 > 0
     ->  view_after(move(F, T), ok(true), A, A1),
         Ps1 is Ps * P1,
-        maplist(end_value(Ends, A1), Cs, VTs),
+        maplist(end_value(Kind, A1), Cs, VTs),
         maplist(add_weighted(Ps1), Accs, VTs, Values)
     ;   A1 = none,
         Ps1 = 0,
@@ -555,22 +554,13 @@ probe_step(probe(F, T, Cs, Ends, walk(A, Ps, Accs0)),
 add_weighted(W, S0, V, S) :-
     S is S0 + W * V.
 
-%   probe_ends(+Kind, +View, +F, +T, -Ends): how the ends of a probe
-%   from F to T are valued (end_value/4): `settle`, or `gain(T, Rest)`
-%   with Rest the success table of the columns the probe leaves alone
-%   (rest_table/4).
-probe_ends(settle, _, _, _, settle).
-probe_ends(gain, View, F, T, gain(T, Rest)) :-
-    rest_table(View, F, T, Rest).
-
-%   end_value(+Ends, +View, +Column, -Value): the value of observing
-%   Column at the end of a probe (probe_step/3), Column the probe's F
-%   for `gain`.
+%   end_value(+Kind, +View, +Column, -Value): the value of observing
+%   Column at the end of a probe (probe_step/3).
 end_value(settle, View, Column, Value) :-
     resolution(View, Column, Value).
-end_value(gain(T, Rest), View, Column, Value) :-
+end_value(gain, View, Column, Value) :-
     view_dists(View, Dists),
-    others_table(View, Column, T, Rest, Table),
+    others_table(View, Column, Table),
     nth1(Column, Dists, Dist),
     column_success(View, Column, Dist, Table, P),
     view_outcomes(View, Column, Outcomes),
