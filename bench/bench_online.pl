@@ -9,7 +9,8 @@
        (probability model), timing every decision of the policy
        (qgolog_blocks_online:agent_decision/2) in CPU time, and prints
        decisions per second, the mean, 95th percentile and largest
-       decision time.
+       decision time, and which decision was the largest (the pair's
+       number in the sample, its true counts and goal, the step).
     2. Experiment: `experiment success --planner online --sample SAMPLE`
        (default 200; 0 skips it) on the full setting, without noise and with noise
        0.1, on 2 jobs: the figures with their 95% intervals, wall and
@@ -23,6 +24,7 @@
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(pairs)).
+:- use_module(library(yall)).
 :- use_module(library(qgolog/qbelief/scale)).
 :- use_module(library(qgolog/blocks/online)).
 :- use_module(library(qgolog/blocks/sim_env)).
@@ -39,8 +41,8 @@ main(Argv) :-
     ;   Sample = 200
     ),
     format("## Online robot: decision times (~D pairs of the full setting, seed 1)~n~n", [Pairs]),
-    format("~w~t~14|~w~t~28|~w~t~40|~w~t~52|~w~t~64|~w~t~76|~w~n",
-           [noise, model, decisions, 'per s', 'mean ms', 'p95 ms', 'max ms']),
+    format("~w~t~14|~w~t~28|~w~t~40|~w~t~52|~w~t~64|~w~t~76|~w~t~88|~w~n",
+           [noise, model, decisions, 'per s', 'mean ms', 'p95 ms', 'max ms', 'largest at']),
     forall(member(Noise, [0, 0.1]), decision_times(Pairs, Noise)),
     (   Sample > 0
     ->  format("~n## experiment success --planner online --sample ~D (seed 1, 2 jobs)~n~n", [Sample]),
@@ -51,30 +53,38 @@ main(Argv) :-
 decision_times(NPairs, Noise) :-
     experiment_setting([planner(online), seed(1)], S),
     online_pairs(S, [sample(NPairs)], Pairs),
-    foldl(pair_times(S.scale, Noise), Pairs, Times0, []),
-    append(Times0, Times),
+    foldl(pair_times(S.scale, Noise), Pairs, Timed0, []),
+    append(Timed0, Timed),
+    pairs_keys(Timed, Times),
     length(Times, N),
     sum_list(Times, Total),
     msort(Times, Sorted),
     K is max(0, ceiling(0.95 * N) - 1),
     nth0(K, Sorted, P95),
-    last(Sorted, Max),
+    max_member(Max-at(I, Step), Timed),
+    memberchk(pair(I, Counts, Goal), Pairs),
     Mean is Total / N,
     PerS is N / max(Total, 1.0e-9),
     (   Noise =:= 0 -> Model = interval ; Model = probability ),
-    format("~w~t~14|~w~t~28|~D~t~40|~0f~t~52|~2f~t~64|~2f~t~76|~2f~n",
-           [Noise, Model, N, PerS, Mean * 1000, P95 * 1000, Max * 1000]).
+    atomic_list_concat(Counts, ',', CountsText),
+    maplist([Q, C]>>sub_atom(Q, 0, 1, _, C), Goal, Initials),
+    atomic_list_concat(Initials, ',', GoalText),
+    format("~w~t~14|~w~t~28|~D~t~40|~0f~t~52|~2f~t~64|~2f~t~76|~2f~t~88|pair ~w (~w -> ~w), step ~w~n",
+           [Noise, Model, N, PerS, Mean * 1000, P95 * 1000, Max * 1000,
+            I, CountsText, GoalText, Step]).
 
-pair_times(Scale, Noise, pair(I, Counts, Goal), [Times|T], T) :-
+%   pair_times(+Scale, +Noise, +Pair, -Timed, ?Tail): the CPU time of
+%   each decision of the robot's run on Pair, `T-at(I, Step)`.
+pair_times(Scale, Noise, pair(I, Counts, Goal), [Timed|T], T) :-
     (   Noise =:= 0 -> Model = interval ; Model = probability ),
     online_agent(Scale, Model, Noise, 0.05, 0.99, Goal, Agent0),
     sim_env_initial(Scale, Counts, Noise, I, Env0),
-    run_timed(100, Agent0, Env0, Times).
+    run_timed(I, 1, Agent0, Env0, Timed).
 
-%   The online loop, timing each decision.
-run_timed(0, _, _, []) :-
+%   The online loop (at most 100 actions), timing each decision.
+run_timed(_, 101, _, _, []) :-
     !.
-run_timed(Steps, Agent0, Env0, [T|Ts]) :-
+run_timed(I, Step, Agent0, Env0, [T-at(I, Step)|Ts]) :-
     statistics(cputime, T0),
     agent_decision(Agent0, Decision),
     statistics(cputime, T1),
@@ -88,8 +98,8 @@ run_timed(Steps, Agent0, Env0, [T|Ts]) :-
         ),
         sim_env_step(Action, Env0, Outcome, Env1),
         agent_after(Action, Outcome, Agent1, Agent2),
-        Steps1 is Steps - 1,
-        run_timed(Steps1, Agent2, Env1, Ts)
+        Step1 is Step + 1,
+        run_timed(I, Step1, Agent2, Env1, Ts)
     ).
 
 sample_run(N, Noise) :-

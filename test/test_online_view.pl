@@ -18,7 +18,9 @@
       the agent's own (agent_after/4, observation_outcomes/3,
       quality_outcomes/3 and model_dist/3), and its chances of success
       (view_success/2, others_table/3 with column_success/5) equal the
-      robust planner's p_success.
+      robust planner's p_success; along a probe's moves the table of
+      the other columns made from a rest table (rest_table/4,
+      others_table/5) is the one made afresh.
     - Success tables (qgolog_blocks_robust:success_table/5): on random
       distributions, the success probability of two groups of columns
       equals robust_plan_distributions/4's p_success.
@@ -421,7 +423,7 @@ act(Action, A0-E0-As, A-E-[A|As]) :-
     agent_after(Action, Outcome, A0, A).
 
 view_case(Model, Noise, Agent) :-
-    tier_cases(2, 40, N),
+    tier_cases(1, 40, N),
     between(1, N, Seed),
     random_agent_states(Model, Noise, Seed, Agents),
     member(Agent, Agents).
@@ -431,7 +433,9 @@ view_matches_agent(Model, Noise) :-
            ( agent_view(A, V),
              forall(between(1, 5, C), column_views_match(A, V, C)),
              forall(( between(1, 5, F), between(1, 5, T), F =\= T ),
-                    moves_match(A, V, F, T)),
+                    ( moves_match(A, V, F, T),
+                      rest_tables_match(V, F, T)
+                    )),
              view_success(V, P),
              V = view(S, _, _, G, _, Dists),
              robust_plan_distributions(S, Dists, G, R),
@@ -475,6 +479,28 @@ moves_match(A, V, F, T) :-
         agent_view(A2, V2),
         view_after(move(F, T), ok(false), V, W2),
         assertion(W2 == V2)
+    ;   true
+    ).
+
+%   Along a probe's moves from F to T (up to 3, while they can work),
+%   the table of the columns but F made from the rest table of F and T
+%   (rest_table/4, made before the moves) is the one made afresh.
+rest_tables_match(V, F, T) :-
+    rest_table(V, F, T, Rest),
+    rest_walk(3, V, F, T, Rest).
+
+rest_walk(K, V, F, T, Rest) :-
+    others_table(V, F, Fresh),
+    others_table(V, F, T, Rest, Table),
+    assertion(Table == Fresh),
+    view_dists(V, Dists),
+    nth1(F, Dists, DF),
+    (   K > 0,
+        last(DF, High-_),
+        High > 0
+    ->  view_after(move(F, T), ok(true), V, V1),
+        K1 is K - 1,
+        rest_walk(K1, V1, F, T, Rest)
     ;   true
     ).
 

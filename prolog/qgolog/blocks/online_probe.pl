@@ -72,10 +72,11 @@ noisy_probe(Agent, Columns, Actions) :-
     findall(W, ( member(q(_, L, H), Scale.qualities), W is H - L + 1 ), Ws),
     max_list(Ws, K),
     agent_view(Agent, View),
-    findall(probe(F, T, walk(View, 1, 0)),
+    findall(probe(F, T, Rest, walk(View, 1, 0)),
             ( member(F, Fs),
               between(1, N, T),
-              T =\= F
+              T =\= F,
+              rest_table(View, F, T, Rest)
             ),
             Walks),
     probe_search(1, K, Threshold, Walks, Actions).
@@ -88,7 +89,7 @@ probe_search(Length, K, Threshold, Walks0, Actions) :-
     Length =< K,
     maplist(probe_step, Walks0, Walks, Values),
     findall(V-Probe,
-            ( nth1(I, Walks, probe(F, T, _)),
+            ( nth1(I, Walks, probe(F, T, _, _)),
               nth1(I, Values, value(V)),
               V > Threshold,
               length(Ms, Length),
@@ -158,12 +159,13 @@ alike_counts(Scale, E, Dist) :-
     !.
 
 %   probe_step(+Probe0, -Probe, -Value): one more move of the probe
-%   probe(F, T, Walk) from F to T.  A probe of k moves (each move's outcome seen; a failed move
+%   probe(F, T, Rest, Walk) from F to T, Rest the success table of the
+%   columns it leaves alone (rest_table/4).  A probe of k moves (each move's outcome seen; a failed move
 %   proves F empty and ends it) and then learning F's quality is worth
 %   the expected success probability of the best plan afterwards: the
 %   sum over its ends, the first failure after i < k successful moves or
 %   k successes, of the end's probability times the success probability
-%   then (empty_success/2, learnt_success/3).  It has no value (`none`)
+%   then (empty_success/2, learnt_success/5).  It has no value (`none`)
 %   when a move before the last cannot succeed, or when after k
 %   successes F's quality is already certain.  Walk is walk(A, Ps, Acc): A the
 %   view (qgolog_blocks_online_view) after the moves so far all
@@ -171,9 +173,9 @@ alike_counts(Scale, E, Dist) :-
 %   part of the value from the failures so far; values are exact
 %   rationals.
 probe_step(Probe, Probe, none) :-
-    Probe = probe(_, _, walk(none, _, _)),
+    Probe = probe(_, _, _, walk(none, _, _)),
     !.
-probe_step(probe(F, T, walk(A, Ps, Acc0)), probe(F, T, walk(A1, Ps1, Acc)), Value) :-
+probe_step(probe(F, T, Rest, walk(A, Ps, Acc0)), probe(F, T, Rest, walk(A1, Ps1, Acc)), Value) :-
     view_dists(A, Dists),
     nth1(F, Dists, DF),
     (   DF = [0-P0|_]
@@ -190,7 +192,7 @@ probe_step(probe(F, T, walk(A, Ps, Acc0)), probe(F, T, walk(A1, Ps1, Acc)), Valu
         ),
         view_after(move(F, T), ok(true), A, A1),
         Ps1 is Ps * P1,
-        (   learnt_success(A1, F, VT)
+        (   learnt_success(A1, F, T, Rest, VT)
         ->  V is Acc + Ps1 * VT,
             Value = value(V)
         ;   Value = none
@@ -201,13 +203,15 @@ probe_step(probe(F, T, walk(A, Ps, Acc0)), probe(F, T, walk(A1, Ps1, Acc)), Valu
         Value = none
     ).
 
-%   learnt_success(+View, +F, -V): the expected success probability of
-%   the best plan after learning F's quality (quality_outcomes/3 on a
-%   view).  Fails if F's quality is already certain.
-learnt_success(View, F, V) :-
+%   learnt_success(+View, +F, +T, +Rest, -V): the expected success
+%   probability of the best plan after learning F's quality
+%   (quality_outcomes/3 on a view), Rest the success table of the
+%   columns but F and T (rest_table/4).  Fails if F's quality is
+%   already certain.
+learnt_success(View, F, T, Rest, V) :-
     view_quality_outcomes(View, F, Outcomes),
     Outcomes = [_, _|_],
-    others_table(View, F, Table),
+    others_table(View, F, T, Rest, Table),
     foldl(outcome_success(View, F, Table), Outcomes, 0, V).
 
 %   empty_success(+View, -V): the success probability of the best plan

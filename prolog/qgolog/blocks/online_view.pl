@@ -8,6 +8,8 @@
             view_supports/3,            % +View, +Column, -Outcomes
             view_success/2,             % +View, -P
             others_table/3,             % +View, +Column, -Table
+            rest_table/4,               % +View, +Column, +Other, -Rest
+            others_table/5,             % +View, +Column, +Other, +Rest, -Table
             column_success/5            % +View, +Column, +Dist, +Table, -P
           ]).
 
@@ -45,6 +47,7 @@ combined with the column that changes (column_success/5).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(yall)).
+:- use_module(library(pairs)).
 :- use_module(library(qgolog/qbelief/scale)).
 :- use_module(library(qgolog/qbelief/noise)).
 :- use_module(library(qgolog/qbelief/interval), [ quality_bounds/4 ]).
@@ -212,6 +215,59 @@ others_table(view(Scale, _, _, Goal, Bounds, Dists), Column, Table) :-
     RLow is GL - High,
     RHigh is GH - Low,
     success_table(Scale, Others, OtherGoals, RLow-RHigh, Table).
+
+%!  rest_table(+View, +Column, +Other, -Rest) is det.
+%
+%   Rest is the success table (success_table/5) of every column of the
+%   view but Column and Other: what stays the same while a probe moves
+%   blocks from Column to Other (others_table/5).  It keeps the sums
+%   that Column and Other together can bring back to 0 with positive
+%   probability, from GL_c + GL_o - H_c - H_o to GH_c + GH_o - L_c - L_o
+%   (L..H their supports, GL..GH their goals); a probe only narrows that
+%   range: k blocks moved take Other's support up by k and Column's down
+%   by at most k.
+
+rest_table(view(Scale, _, _, Goal, Bounds, Dists), Column, Other, Rest) :-
+    findall(D-G,
+            ( nth1(I, Dists, D),
+              I =\= Column,
+              I =\= Other,
+              nth1(I, Goal, G)
+            ),
+            Pairs),
+    pairs_keys_values(Pairs, Ds, Gs),
+    pair_range(Dists, Bounds, Column, Other, Range),
+    success_table(Scale, Ds, Gs, Range, Rest).
+
+pair_range(Dists, Bounds, Column, Other, Low-High) :-
+    foldl({Dists, Bounds}/[I, L0-H0, L-H]>>(
+              nth1(I, Dists, [DL-_|Rest]),
+              (   Rest == []
+              ->  DH = DL
+              ;   last(Rest, DH-_)
+              ),
+              nth1(I, Bounds, GL-GH),
+              L is L0 + GL - DH,
+              H is H0 + GH - DL
+          ),
+          [Column, Other], 0-0, Low-High).
+
+%!  others_table(+View, +Column, +Other, +Rest, -Table) is det.
+%
+%   As others_table/3, Rest the rest_table/4 of Column and Other (made
+%   in a view whose columns but those two were as in View).
+
+others_table(view(Scale, _, _, Goal, Bounds, Dists), Column, Other, Rest, Table) :-
+    nth1(Column, Dists, Dist),
+    nth1(Column, Bounds, GL-GH),
+    Dist = [Low-_|_],
+    last(Dist, High-_),
+    RLow is GL - High,
+    RHigh is GH - Low,
+    nth1(Other, Dists, DO),
+    nth1(Other, Goal, GO),
+    success_table(Scale, [DO], [GO], TO),
+    tables_product(TO, Rest, RLow-RHigh, Table).
 
 %!  column_success(+View, +Column, +Dist, +Table, -P) is det.
 %

@@ -10,7 +10,8 @@
             robust_success_probability/4,   % +Scale, +Dists, +Goal, -P
             success_table/4,                % +Scale, +Dists, +Goal, -Table
             success_table/5,                % +Scale, +Dists, +Goal, +Range, -Table
-            tables_success_probability/3    % +Table1, +Table2, -P
+            tables_success_probability/3,   % +Table1, +Table2, -P
+            tables_product/4                % +Table1, +Table2, +Range, -Table
           ]).
 
 /** <module> Robust plans: the exact chance that an open-loop plan succeeds
@@ -248,6 +249,25 @@ tables_success_probability(Table1, Table2, P) :-
     ->  P = 0
     ;   max_list(Ps, P)
     ).
+
+%!  tables_product(+Table1:list, +Table2:list, +Range, -Table:list) is det.
+%
+%   Table is the success table (success_table/5) of two disjoint groups
+%   of columns together, from their tables (Range as for
+%   success_table/5: the sums kept).
+
+tables_product(Table1, Table2, Range, Table) :-
+    findall(S-P,
+            ( member(S1-P1, Table1),
+              member(S2-P2, Table2),
+              S is S1 + S2,
+              kept_sum(Range, S, 0, 0),
+              P is P1 * P2
+            ),
+            Pairs0),
+    keysort(Pairs0, Pairs1),
+    group_pairs_by_key(Pairs1, Groups),
+    maplist([S-Ps, S-P]>>max_list(Ps, P), Groups, Table).
 
 %   product_table(+Range, +Choices, +MinRest, +MaxRest, +Table0, -Table):
 %   the table of one more column, keeping the sums S that the columns
