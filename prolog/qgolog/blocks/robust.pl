@@ -62,6 +62,15 @@ top-support-low and maximises first the number of columns that may
 succeed, then the product of their probabilities, then fewer moves; the
 result then has p_success 0.
 
+**Only the chance.**  An online robot valuing an observation or a probe
+needs only p_success, for many beliefs that differ in one or two
+columns.  success_table/5 runs the same dynamic program keeping, per sum
+of a group of columns' changes, only the best product (no tie-breaking,
+no plan); robust_success_probability/4 is its entry at 0 for all the
+columns, and tables_success_probability/3 combines the tables of two
+groups: the best product of all the columns is the best over S of the
+first group's best at S times the second's at -S.
+
 The plan pairs givers with takers in column order: the k-th block given
 (givers in column order, each giving all its blocks in a row) goes to the
 k-th block received.
@@ -159,7 +168,7 @@ robust_plan_distributions(Scale, Dists, Goal, Options, Result) :-
 %
 %   P is the `p_success` of robust_plan_distributions/4 (no penalty),
 %   computed without the plan: the largest product of the columns'
-%   probabilities over net changes summing to 0 (success_table/4), or
+%   probabilities over net changes summing to 0 (success_table/5), or
 %   0 when no changes summing to 0 all have positive probability (the
 %   full planner's second pass then leaves some column at 0).  For
 %   callers that need only the chance, e.g. an online robot valuing an
@@ -168,7 +177,7 @@ robust_plan_distributions(Scale, Dists, Goal, Options, Result) :-
 %   @error as robust_plan_distributions/4.
 
 robust_success_probability(Scale, Dists, Goal, P) :-
-    success_table(Scale, Dists, Goal, Table),
+    success_table(Scale, Dists, Goal, 0-0, Table),
     (   memberchk(0-P0, Table)
     ->  P = P0
     ;   P = 0
@@ -178,8 +187,8 @@ robust_success_probability(Scale, Dists, Goal, P) :-
 %
 %   Table maps each net change S of a group of columns (`S-P` pairs, S
 %   ascending) to the largest product P of their probabilities of ending
-%   in their goals (column_change_probability/5) over net changes d_i > 0
-%   probability summing to S.  The success probability of all the
+%   in their goals (column_change_probability/5) over net changes d_i,
+%   each of positive probability, summing to S.  The success probability of all the
 %   columns is the entry of S = 0; of two groups of columns,
 %   tables_success_probability/3 of their tables.  An online robot that
 %   changes one column's belief (an observation) keeps the table of the
