@@ -10,7 +10,9 @@
             others_table/3,             % +View, +Column, -Table
             rest_table/4,               % +View, +Column, +Other, -Rest
             others_table/5,             % +View, +Column, +Other, +Rest, -Table
-            column_success/5            % +View, +Column, +Dist, +Table, -P
+            column_success/5,           % +View, +Column, +Dist, +Table, -P
+            view_gain/4,                % +View, +PNow, +Column, -Gain
+            outcomes_gain/6             % +View, +PNow, +Column, +Outcomes, ?Table, -Gain
           ]).
 
 /** <module> The online robot looking ahead: beliefs as count distributions
@@ -279,3 +281,37 @@ column_success(view(Scale, _, _, Goal, _, _), Column, Dist, Table, P) :-
     nth1(Column, Goal, G),
     success_table(Scale, [Dist], [G], ColumnTable),
     tables_success_probability(ColumnTable, Table, P).
+
+%!  view_gain(+View, +PNow, +Column, -Gain) is det.
+%
+%   Gain is the expected success probability of the best plan after
+%   observing Column (view_outcomes/3), minus PNow, the success
+%   probability in View (view_success/2).
+
+view_gain(View, PNow, Column, Gain) :-
+    view_outcomes(View, Column, Outcomes),
+    outcomes_gain(View, PNow, Column, Outcomes, _, Gain).
+
+%!  outcomes_gain(+View, +PNow, +Column, +Outcomes, ?Table, -Gain) is det.
+%
+%   As view_gain/4 with the outcomes of observing Column given, and
+%   Table the success table of the columns but Column (others_table/3),
+%   made here if unbound and needed: an outcome that changes Column's
+%   distribution is valued with it.
+
+outcomes_gain(View, PNow, Column, Outcomes, Table, Gain) :-
+    foldl(outcome_value(View, PNow, Column, Table), Outcomes, 0, Expected),
+    Gain is Expected - PNow.
+
+outcome_value(View, PNow, Column, Table, PQ-D1, V0, V) :-
+    view_dists(View, Dists),
+    nth1(Column, Dists, D0),
+    (   D0 == D1
+    ->  V is V0 + PQ * PNow
+    ;   (   var(Table)
+        ->  others_table(View, Column, Table)
+        ;   true
+        ),
+        column_success(View, Column, D1, Table, P),
+        V is V0 + PQ * P
+    ).
