@@ -18,8 +18,10 @@
 The policy of qgolog_blocks_online (agent_decision/2), documented rule
 by rule in docs/ONLINE.md and in qgolog_blocks_online's module comment.
 The agent's state and its updates are qgolog_blocks_online_belief's
-(re-exported here); the probes under noise are
-qgolog_blocks_online_probe's.
+(re-exported here); the probes without noise (rule 9) are
+qgolog_blocks_online_learn's, those under noise
+qgolog_blocks_online_probe's; both look ahead on the views of
+qgolog_blocks_online_view.
 */
 
 :- use_module(library(error)).
@@ -30,7 +32,6 @@ qgolog_blocks_online_probe's.
 :- use_module(library(yall)).
 :- use_module(library(ordsets)).
 :- use_module(library(qgolog/qbelief/scale)).
-:- use_module(library(qgolog/qbelief/model)).
 :- use_module(library(qgolog/qbelief/noise)).
 :- use_module(library(qgolog/qbelief/interval)).
 :- use_module(library(qgolog/qbelief/probability)).
@@ -43,6 +44,8 @@ qgolog_blocks_online_probe's.
             ]).
 :- use_module(library(qgolog/blocks/online_belief),
             [ goal_mass/4, observation_outcomes/3, replace_nth1/4 ]).
+:- use_module(library(qgolog/blocks/online_view)).
+:- use_module(library(qgolog/blocks/online_learn), [ learning_decision/2 ]).
 :- use_module(library(qgolog/blocks/online_probe),
             [ noisy_probe/2, noisy_probe/3, top_overflow_mass/3 ]).
 
@@ -77,7 +80,7 @@ revised_decision(do(Action, Agent), _, do(Action, Agent)).
 revised_decision(stop(Reason), _, stop(Reason)).
 
 known_decision_(Agent, Dists, Masses, Decision) :-
-    Agent = agent(Scale, _, E, Cost, Conf, Goal, _, _, Intent),
+    Agent = agent(Scale, _, _, _, Conf, Goal, _, _, Intent),
     (   forall(member(M, Masses), M >= Conf)
     ->  Decision = stop(goal)
     ;   achievable_mass(Scale, Goal, Dists, A),
@@ -100,60 +103,54 @@ known_decision_(Agent, Dists, Masses, Decision) :-
             achievability_observation(Agent, Dists, A, Column)
         ->  Decision = do(observe(Column))
         ;   acting_plan(Agent, Dists, R, Plan),
-            Plan = [move(F, T)|_],
-            (   risky_look(Agent, T)
-            ->  Column = T
-            ;   E > 0,
-                member(Column, [T, F]),
-                unsettled_column(Agent, Column)
-            ->  true
-            )
-        ->  Decision = do(observe(Column))
-        ;   best_observation(Agent, R.p_success, Gain, Column),
-            Gain > Cost
-        ->  Decision = do(observe(Column))
-        ;   acting_plan(Agent, Dists, R, [Move|_])
-        ->  (   E =:= 0,
-                Move = move(_, T),
-                may_pass_top(Agent, T),
-                learning_decision(Agent, Learn)
-            ->  Decision = Learn
-            ;   E > 0,
-                Move = move(_, T),
-                top_overflow_mass(Agent, T, Over),
-                Over > 1 - Conf,
-                noisy_probe(Agent, [T], Probe)
-            ->  probe_decision(Agent, Probe, Decision)
-            ;   Decision = do(Move)
-            )
-        ;   confidence_observation(Agent, Masses, Column)
-        ->  Decision = do(observe(Column))
-        ;   E =:= 0,
-            learning_decision(Agent, Learn)
-        ->  Decision = Learn
-        ;   informative_column(Agent, Column)
-        ->  Decision = do(observe(Column))
-        ;   E > 0,
-            noisy_probe(Agent, Probe)
-        ->  probe_decision(Agent, Probe, Decision)
-        ;   R.plan = [Move|_]
-        ->  Agent = agent(S, M, E, Cost, Conf, Goal, Bs, St, _),
-            Decision = do(Move, agent(S, M, E, Cost, Conf, Goal, Bs, St, [gambled]))
-        ;   Decision = stop(uncertain)
+            acting_decision(Agent, Masses, R, Plan, Decision)
         )
     ).
 
-%   learning_decision(+Agent, -Decision): without noise, settle the
-%   question by an observation or a probe (rule 9 of the policy).
-learning_decision(Agent, Decision) :-
-    Agent = agent(Scale, Model, E, Cost, Conf, Goal, Beliefs, State, _),
-    (   settling_observation(Agent, Column)
-    ->  Decision = do(observe(Column))
-    ;   (   best_probe(Agent, settle, [Probe|Probes])
+%   acting_decision(+Agent, +Masses, +R, +Plan, -Decision): rules 6-12
+%   of the policy, Plan the plan the robot acts on (acting_plan/4).
+acting_decision(Agent, Masses, R, Plan, Decision) :-
+    Agent = agent(_, _, E, Cost, Conf, Goal, _, _, _),
+    (   Plan = [move(F, T)|_],
+        (   risky_look(Agent, T)
+        ->  Column = T
+        ;   E > 0,
+            member(Column, [T, F]),
+            unsettled_column(Agent, Column)
         ->  true
-        ;   best_probe(Agent, gain, [Probe|Probes])
         )
-    ->  Decision = do(Probe, agent(Scale, Model, E, Cost, Conf, Goal, Beliefs, State, [Probe|Probes]))
+    ->  Decision = do(observe(Column))
+    ;   best_observation(Agent, R.p_success, Gain, Column),
+        Gain > Cost
+    ->  Decision = do(observe(Column))
+    ;   Plan = [Move|_]
+    ->  (   E =:= 0,
+            Move = move(_, T),
+            may_pass_top(Agent, T),
+            learning_decision(Agent, Learn)
+        ->  Decision = Learn
+        ;   E > 0,
+            Move = move(_, T),
+            top_overflow_mass(Agent, T, Over),
+            Over > 1 - Conf,
+            noisy_probe(Agent, [T], Probe)
+        ->  probe_decision(Agent, Probe, Decision)
+        ;   Decision = do(Move)
+        )
+    ;   confidence_observation(Agent, Masses, Column)
+    ->  Decision = do(observe(Column))
+    ;   E =:= 0,
+        learning_decision(Agent, Learn)
+    ->  Decision = Learn
+    ;   informative_column(Agent, Column)
+    ->  Decision = do(observe(Column))
+    ;   E > 0,
+        noisy_probe(Agent, Probe)
+    ->  probe_decision(Agent, Probe, Decision)
+    ;   R.plan = [Move|_]
+    ->  Agent = agent(S, M, E, Cost, Conf, Goal, Bs, St, _),
+        Decision = do(Move, agent(S, M, E, Cost, Conf, Goal, Bs, St, [gambled]))
+    ;   Decision = stop(uncertain)
     ).
 
 %   probe_decision(+Agent, +Actions, -Decision): commit to the actions of
@@ -363,11 +360,12 @@ seen_signature(Scale, E, N-_, Sig) :-
     seen_distribution(Scale, E, N, Sig).
 
 best_observation(Agent, PNow, Gain, Column) :-
-    Agent = agent(_, _, _, _, _, _, Beliefs, _, _),
-    length(Beliefs, N),
+    agent_view(Agent, View),
+    view_dists(View, Dists),
+    length(Dists, N),
     findall(G-C,
             ( between(1, N, C),
-              gain_(Agent, PNow, C, G)
+              view_gain(View, PNow, C, G)
             ),
             Pairs),
     best_gain(Pairs, Gain, Column).
@@ -389,197 +387,9 @@ better_gain(G-C, G0-C0, B) :-
 %   minus PNow.
 
 observation_gain(Agent, Column, Gain, PNow) :-
-    Agent = agent(Scale, Model, _, _, _, Goal, Beliefs, _, _),
-    maplist(model_dist(Model), Beliefs, Dists),
-    robust_plan_distributions(Scale, Dists, Goal, R),
-    PNow = R.p_success,
-    gain_(Agent, PNow, Column, Gain).
-
-gain_(Agent, PNow, Column, Gain) :-
-    Agent = agent(Scale, Model, _, _, _, Goal, Beliefs, _, _),
-    observation_outcomes(Agent, Column, Outcomes),
-    foldl(outcome_value(Scale, Model, PNow, Goal, Beliefs, Column), Outcomes, 0, Expected),
-    Gain is Expected - PNow.
-
-outcome_value(Scale, Model, PNow, Goal, Beliefs, Column, PQ-B, V0, V) :-
-    nth1(Column, Beliefs, B0),
-    model_dist(Model, B0, D0),
-    model_dist(Model, B, D1),
-    (   D0 == D1
-    ->  V is V0 + PQ * PNow
-    ;   replace_nth1(Column, Beliefs, B, Beliefs1),
-        maplist(model_dist(Model), Beliefs1, Dists),
-        robust_plan_distributions(Scale, Dists, Goal, R),
-        V is V0 + PQ * R.p_success
-    ).
-
-%   best_probe(+Agent, -Actions): the shortest probe, k equal moves from
-%   F to T (k up to the widest quality interval) followed by an
-%   observation of F or T, that settles the question (guaranteed plan or
-%   proven unreachable) with positive probability; among probes of one
-%   length the most likely to settle it, then the first.  Actions are the
-%   moves and the observation.
-best_probe(Agent, Actions) :-
-    best_probe(Agent, settle, Actions).
-
-%   best_probe(+Agent, +Kind, -Actions): Kind `settle` as best_probe/2;
-%   Kind `gain` the shortest probe whose expected success probability of
-%   the best plan afterwards exceeds the one now by more than the cost
-%   of an observation, relatively (P * (1 + Cost)): in a tight setting,
-%   where every column must end at the top of its goal, the chance is
-%   small however much is known, but learning one column's count still
-%   multiplies it.
-best_probe(Agent, Kind, Actions) :-
-    Agent = agent(Scale, Model, _, Cost, Conf, Goal, Beliefs, _, _),
-    length(Beliefs, N),
-    findall(W, ( member(q(_, L, H), Scale.qualities), W is H - L + 1 ), Ws),
-    max_list(Ws, K),
-    (   Kind == settle
-    ->  Threshold is 1 - Conf
-    ;   maplist(model_dist(Model), Beliefs, Dists),
-        robust_plan_distributions(Scale, Dists, Goal, R),
-        Threshold is R.p_success * (1 + Cost)
-    ),
-    between(1, K, Length),
-    findall(V-Probe,
-            ( between(1, N, F),
-              between(1, N, T),
-              F =\= T,
-              nth1(F, Beliefs, BF),
-              model_take_possible(Model, Scale, BF),
-              length(Ms, Length),
-              maplist(=(move(F, T)), Ms),
-              probe_column(Kind, Model, BF, F, T, C),
-              probe_value(Kind, Agent, Ms, C, V),
-              V > Threshold,
-              append(Ms, [observe(C)], Probe)
-            ),
-            Pairs),
-    Pairs = [V0-P0|Rest],
-    !,
-    foldl(better_probe, Rest, V0-P0, _-Actions).
-
-%   probe_column(+Kind, +Model, +BF, +F, +T, -C): the column a probe
-%   looks at: F or T to settle the question; to gain, F itself when its
-%   count is uncertain (the probe learns it).
-probe_column(settle, _, _, F, T, C) :-
-    member(C, [F, T]).
-probe_column(gain, Model, BF, F, _, F) :-
-    model_dist(Model, BF, [_, _|_]).
-
-better_probe(V-M, V0-M0, B) :-
-    (   V > V0
-    ->  B = V-M
-    ;   B = V0-M0
-    ).
-
-%   probe_value(+Kind, +Agent, +Moves, +Column, -Value): for Kind
-%   `settle` the probability that Moves (each move's outcome seen; a
-%   failed move ends the probe) and then observing Column settle the
-%   question; for Kind `gain` the expected success probability of the
-%   best plan afterwards.
-probe_value(settle, Agent, [], Column, Value) :-
-    resolution(Agent, Column, Value).
-probe_value(gain, Agent, [], Column, Value) :-
-    Agent = agent(Scale, Model, _, _, _, Goal, Beliefs, _, _),
-    maplist(model_dist(Model), Beliefs, Dists),
-    robust_plan_distributions(Scale, Dists, Goal, R),
-    gain_(Agent, R.p_success, Column, Gain),
-    Value is R.p_success + Gain.
-probe_value(Kind, Agent, [Move|Moves], Column, Value) :-
-    Agent = agent(_, Model, _, _, _, _, Beliefs, _, _),
-    Move = move(F, _),
-    nth1(F, Beliefs, BF),
-    model_dist(Model, BF, DF),
-    (   DF = [0-P0|_]
-    ->  true
-    ;   P0 = 0
-    ),
-    P1 is 1 - P0,
-    (   P0 > 0
-    ->  agent_after(Move, ok(false), Agent, AgentF),
-        probe_value(Kind, AgentF, [], Column, VF)
-    ;   VF = 0
-    ),
-    (   P1 > 0
-    ->  agent_after(Move, ok(true), Agent, AgentT),
-        probe_value(Kind, AgentT, Moves, Column, VT)
-    ;   VT = 0
-    ),
-    Value is P0 * VF + P1 * VT.
-
-%   settling_observation(+Agent, -Column): the column whose observation
-%   settles the question most likely (module documentation, rule 7),
-%   if any does with positive probability.
-settling_observation(Agent, Column) :-
-    Agent = agent(_, _, _, _, Conf, _, Beliefs, _, _),
-    length(Beliefs, N),
-    findall(P-C,
-            ( between(1, N, C),
-              resolution(Agent, C, P),
-              P > 1 - Conf
-            ),
-            [P0-C0|Pairs]),
-    foldl(better_gain, Pairs, P0-C0, _-Column).
-
-%   resolution(+Agent, +Column, -P): the probability that observing
-%   Column settles the question: afterwards the best plan is guaranteed
-%   or the goal is proven unreachable.
-resolution(Agent, Column, P) :-
-    Agent = agent(Scale, Model, _, _, _, Goal, Beliefs, _, _),
-    observation_outcomes(Agent, Column, Outcomes),
-    foldl(settled_mass(Scale, Model, Goal, Beliefs, Column), Outcomes, 0, P).
-
-settled_mass(Scale, Model, Goal, Beliefs, Column, PQ-B, P0, P) :-
-    replace_nth1(Column, Beliefs, B, Beliefs1),
-    maplist(model_dist(Model), Beliefs1, Dists),
-    (   settled_question(Scale, Goal, Dists)
-    ->  P is P0 + PQ
-    ;   P = P0
-    ).
-
-%   settled_question(+Scale, +Goal, +Dists): the best plan is guaranteed
-%   or the goal is unachievable, i.e. the robust planner's success
-%   probability is 1 or 0, decided without its search.  It is 0 iff no
-%   total the distributions allow is in the goal's range of totals
-%   (achievable_mass/4).  It is 1 iff there are net changes d_i summing
-%   to 0 that put every column's whole support [L_i, H_i] in its goal
-%   [GL_i, GH_i]: d_i in [GL_i - L_i, GH_i - H_i], so iff every such
-%   range is non-empty and the sums of their ends enclose 0.
-settled_question(Scale, Goal, Dists) :-
-    (   foldl(fitting_changes(Scale), Goal, Dists, 0-0, Low-High),
-        Low =< 0,
-        High >= 0
-    ->  true
-    ;   unachievable_support(Scale, Goal, Dists)
-    ).
-
-%   unachievable_support(+Scale, +Goal, +Dists): no total of the
-%   supports is in the goal's range of totals (the supports are
-%   intervals of counts, so their sums are too).
-unachievable_support(Scale, Goal, Dists) :-
-    foldl(goal_range(Scale), Goal, 0-0, GL-GH),
-    foldl(support_range, Dists, 0-0, L-H),
-    (   H < GL
-    ;   L > GH
-    ),
-    !.
-
-support_range(Dist, L0-H0, L-H) :-
-    Dist = [Lo-_|_],
-    last(Dist, Hi-_),
-    L is L0 + Lo,
-    H is H0 + Hi.
-
-fitting_changes(Scale, G, Dist, L0-H0, L-H) :-
-    quality_bounds(Scale, G, GL, GH),
-    Dist = [Lo-_|_],
-    last(Dist, Hi-_),
-    DLow is GL - Lo,
-    DHigh is GH - Hi,
-    DLow =< DHigh,
-    L is L0 + DLow,
-    H is H0 + DHigh.
+    agent_view(Agent, View),
+    view_success(View, PNow),
+    view_gain(View, PNow, Column, Gain).
 
 informative_column(Agent, Column) :-
     Agent = agent(_, Model, _, _, _, _, Beliefs, State, _),

@@ -36,6 +36,7 @@ docs/ONLINE.md (rules 8 and 12) says when the policy probes.
 :- use_module(library(qgolog/qbelief/noise)).
 :- use_module(library(qgolog/blocks/robust)).
 :- use_module(library(qgolog/blocks/online_belief)).
+:- use_module(library(qgolog/blocks/online_view)).
 
 %!  noisy_probe(+Agent, -Actions:list) is semidet.
 %
@@ -61,31 +62,47 @@ noisy_probe(Agent, Actions) :-
     noisy_probe(Agent, Columns, Actions).
 
 noisy_probe(Agent, Columns, Actions) :-
-    Agent = agent(Scale, Model, _, Cost, Conf, Goal, Beliefs, _, _),
+    Agent = agent(Scale, _, _, Cost, Conf, _, Beliefs, _, _),
     include(probe_candidate(Agent), Columns, Fs),
     Fs \== [],
-    maplist(model_dist(Model), Beliefs, Dists),
-    robust_plan_distributions(Scale, Dists, Goal, R),
-    PNow = R.p_success,
+    agent_view(Agent, View0),
+    view_success(View0, PNow),
     Threshold is max(PNow * (1 + Cost), PNow + 1 - Conf),
     length(Beliefs, N),
     findall(W, ( member(q(_, L, H), Scale.qualities), W is H - L + 1 ), Ws),
     max_list(Ws, K),
-    between(1, K, Length),
-    findall(V-Probe,
+    agent_view(Agent, View),
+    findall(probe(F, T, Rest, walk(View, 1, 0)),
             ( member(F, Fs),
               between(1, N, T),
               T =\= F,
+              rest_table(View, F, T, Rest)
+            ),
+            Walks),
+    probe_search(1, K, Threshold, Walks, Actions).
+
+%   probe_search(+Length, +K, +Threshold, +Walks, -Actions): the probes of
+%   Length moves (then of Length + 1, up to K) whose expected success
+%   exceeds Threshold; the best of the shortest.  Walks holds, per
+%   (F, T) in order, the probe walked one move shorter (probe_step/3).
+probe_search(Length, K, Threshold, Walks0, Actions) :-
+    Length =< K,
+    maplist(probe_step, Walks0, Walks, Values),
+    findall(V-Probe,
+            ( nth1(I, Walks, probe(F, T, _, _)),
+              nth1(I, Values, value(V)),
+              V > Threshold,
               length(Ms, Length),
               maplist(=(move(F, T)), Ms),
-              probe_success(Agent, Ms, F, V),
-              V > Threshold,
               settle_looks(Looks),
               append(Ms, [settle(F, Looks)], Probe)
             ),
-            [V0-P0|Pairs]),
-    !,
-    foldl(better_value, Pairs, V0-P0, _-Actions).
+            Pairs),
+    (   Pairs = [V0-P0|Rest]
+    ->  foldl(better_value, Rest, V0-P0, _-Actions)
+    ;   Length1 is Length + 1,
+        probe_search(Length1, K, Threshold, Walks, Actions)
+    ).
 
 %   The most looks of a settle intent.
 settle_looks(8).
@@ -141,56 +158,70 @@ alike_counts(Scale, E, Dist) :-
     S1 == S2,
     !.
 
-%   probe_success(+Agent, +Moves, +F, -V): the expected success
-%   probability of the best plan after Moves (each move's outcome seen;
-%   a failed move proves F empty and ends the probe) and then learning
-%   F's quality.  Fails if, the moves done, F's quality is already
-%   certain.
-probe_success(Agent, [], F, V) :-
-    Agent = agent(Scale, Model, _, _, _, Goal, Beliefs, _, _),
-    quality_outcomes(Agent, F, Outcomes),
-    Outcomes = [_, _|_],
-    foldl(outcome_success(Scale, Model, Goal, Beliefs, F), Outcomes, 0, V).
-probe_success(Agent, [Move|Moves], F, V) :-
-    Agent = agent(_, Model, _, _, _, _, Beliefs, _, _),
-    nth1(F, Beliefs, BF),
-    model_dist(Model, BF, DF),
+%   probe_step(+Probe0, -Probe, -Value): one more move of the probe
+%   probe(F, T, Rest, Walk) from F to T, Rest the success table of the
+%   columns it leaves alone (rest_table/4).  A probe of k moves (each move's outcome seen; a failed move
+%   proves F empty and ends it) and then learning F's quality is worth
+%   the expected success probability of the best plan afterwards: the
+%   sum over its ends, the first failure after i < k successful moves or
+%   k successes, of the end's probability times the success probability
+%   then (empty_success/2, learnt_success/5).  It has no value (`none`)
+%   when a move before the last cannot succeed, or when after k
+%   successes F's quality is already certain.  Walk is walk(A, Ps, Acc): A the
+%   view (qgolog_blocks_online_view) after the moves so far all
+%   succeeded (`none` once a move cannot), Ps their probability, Acc the
+%   part of the value from the failures so far; values are exact
+%   rationals.
+probe_step(Probe, Probe, none) :-
+    Probe = probe(_, _, _, walk(none, _, _)),
+    !.
+probe_step(probe(F, T, Rest, walk(A, Ps, Acc0)), probe(F, T, Rest, walk(A1, Ps1, Acc)), Value) :-
+    view_dists(A, Dists),
+    nth1(F, Dists, DF),
     (   DF = [0-P0|_]
     ->  true
     ;   P0 = 0
     ),
     P1 is 1 - P0,
-    P1 > 0,
-    agent_after(Move, ok(true), Agent, AgentT),
-    probe_success(AgentT, Moves, F, VT),
-    (   P0 > 0
-    ->  agent_after(Move, ok(false), Agent, AgentF),
-        empty_success(AgentF, VF)
-    ;   VF = 0
-    ),
-    V is P0 * VF + P1 * VT.
+    (   P1 > 0
+    ->  (   P0 > 0
+        ->  view_after(move(F, T), ok(false), A, AF),
+            empty_success(AF, VF),
+            Acc is Acc0 + Ps * P0 * VF
+        ;   Acc = Acc0
+        ),
+        view_after(move(F, T), ok(true), A, A1),
+        Ps1 is Ps * P1,
+        (   learnt_success(A1, F, T, Rest, VT)
+        ->  V is Acc + Ps1 * VT,
+            Value = value(V)
+        ;   Value = none
+        )
+    ;   A1 = none,
+        Ps1 = 0,
+        Acc = Acc0,
+        Value = none
+    ).
 
-%   empty_success(+Agent, -V): the success probability of the best plan
+%   learnt_success(+View, +F, +T, +Rest, -V): the expected success
+%   probability of the best plan after learning F's quality
+%   (quality_outcomes/3 on a view), Rest the success table of the
+%   columns but F and T (rest_table/4).  Fails if F's quality is
+%   already certain.
+learnt_success(View, F, T, Rest, V) :-
+    view_quality_outcomes(View, F, Outcomes),
+    Outcomes = [_, _|_],
+    others_table(View, F, T, Rest, Table),
+    foldl(outcome_success(View, F, Table), Outcomes, 0, V).
+
+%   empty_success(+View, -V): the success probability of the best plan
 %   after a failed move of the probe (its column proven empty).
-empty_success(Agent, V) :-
-    Agent = agent(Scale, Model, _, _, _, Goal, Beliefs, _, _),
-    maplist(model_dist(Model), Beliefs, Dists),
-    robust_plan_distributions(Scale, Dists, Goal, R),
-    V = R.p_success.
+empty_success(View, V) :-
+    view_success(View, V).
 
-%   empty_success(+Agent, -V): the success probability of the best plan
-%   after a failed move of the probe (its column proven empty).
-empty_success(Agent, V) :-
-    Agent = agent(Scale, Model, _, _, _, Goal, Beliefs, _, _),
-    maplist(model_dist(Model), Beliefs, Dists),
-    robust_plan_distributions(Scale, Dists, Goal, R),
-    V = R.p_success.
-
-outcome_success(Scale, Model, Goal, Beliefs, F, PQ-B, V0, V) :-
-    replace_nth1(F, Beliefs, B, Beliefs1),
-    maplist(model_dist(Model), Beliefs1, Dists),
-    robust_plan_distributions(Scale, Dists, Goal, R),
-    V is V0 + PQ * R.p_success.
+outcome_success(View, F, Table, PQ-Dist, V0, V) :-
+    column_success(View, F, Dist, Table, P),
+    V is V0 + PQ * P.
 
 %!  quality_outcomes(+Agent, +Column, -Outcomes:list) is det.
 %

@@ -6,7 +6,12 @@
             column_priors/4,                % +Scale, +Observed, +Options, -Dists
             plan_changes/3,                 % +Columns, +Plan, -Changes
             robust_plan_distributions/4,    % +Scale, +Dists, +Goal, -Result
-            robust_plan_distributions/5     % +Scale, +Dists, +Goal, +Options, -Result
+            robust_plan_distributions/5,    % +Scale, +Dists, +Goal, +Options, -Result
+            robust_success_probability/4,   % +Scale, +Dists, +Goal, -P
+            success_table/4,                % +Scale, +Dists, +Goal, -Table
+            success_table/5,                % +Scale, +Dists, +Goal, +Range, -Table
+            tables_success_probability/3,   % +Table1, +Table2, -P
+            tables_product/4                % +Table1, +Table2, +Range, -Table
           ]).
 
 /** <module> Robust plans: the exact chance that an open-loop plan succeeds
@@ -56,6 +61,15 @@ from), a second pass allows every change from -support-high to
 top-support-low and maximises first the number of columns that may
 succeed, then the product of their probabilities, then fewer moves; the
 result then has p_success 0.
+
+**Only the chance.**  An online robot valuing an observation or a probe
+needs only p_success, for many beliefs that differ in one or two
+columns.  success_table/5 runs the same dynamic program keeping, per sum
+of a group of columns' changes, only the best product (no tie-breaking,
+no plan); robust_success_probability/4 is its entry at 0 for all the
+columns, and tables_success_probability/3 combines the tables of two
+groups: the best product of all the columns is the best over S of the
+first group's best at S times the second's at -S.
 
 The plan pairs givers with takers in column order: the k-th block given
 (givers in column order, each giving all its blocks in a row) goes to the
@@ -149,6 +163,142 @@ robust_plan_distributions(Scale, Dists, Goal, Options, Result) :-
     ),
     maplist(goal_bounds(Scale), Goal, GoalBounds),
     robust_plan_(Scale, W, Dists, GoalBounds, Result).
+
+%!  robust_success_probability(+Scale, +Dists:list, +Goal:list(atom), -P) is det.
+%
+%   P is the `p_success` of robust_plan_distributions/4 (no penalty),
+%   computed without the plan: the largest product of the columns'
+%   probabilities over net changes summing to 0 (success_table/5), or
+%   0 when no changes summing to 0 all have positive probability (the
+%   full planner's second pass then leaves some column at 0).  For
+%   callers that need only the chance, e.g. an online robot valuing an
+%   observation or a probe.
+%
+%   @error as robust_plan_distributions/4.
+
+robust_success_probability(Scale, Dists, Goal, P) :-
+    success_table(Scale, Dists, Goal, 0-0, Table),
+    (   memberchk(0-P0, Table)
+    ->  P = P0
+    ;   P = 0
+    ).
+
+%!  success_table(+Scale, +Dists:list, +Goal:list(atom), -Table:list) is det.
+%
+%   Table maps each net change S of a group of columns (`S-P` pairs, S
+%   ascending) to the largest product P of their probabilities of ending
+%   in their goals (column_change_probability/5) over net changes d_i,
+%   each of positive probability, summing to S.  The success probability of all the
+%   columns is the entry of S = 0; of two groups of columns,
+%   tables_success_probability/3 of their tables.  An online robot that
+%   changes one column's belief (an observation) keeps the table of the
+%   others.  Dists and Goal as for robust_plan_distributions/4 ([] and []
+%   give the table [0-1]).
+%
+%   @error as robust_plan_distributions/4.
+
+success_table(Scale, Dists, Goal, Table) :-
+    success_table(Scale, Dists, Goal, all, Table).
+
+%!  success_table(+Scale, +Dists:list, +Goal:list(atom), +Range, -Table:list) is det.
+%
+%   As success_table/4, keeping only the sums S that a net change R in
+%   Range (`Low-High`, integers) of the other columns can bring back to 0
+%   (S + R = 0): a smaller table when the rest is known to change by
+%   Low..High.  Range `all` keeps every sum (success_table/4).
+
+success_table(Scale, Dists, Goal, Range, Table) :-
+    must_be(list(list), Dists),
+    must_be(list, Goal),
+    maplist(check_distribution, Dists),
+    length(Dists, N),
+    length(Goal, M),
+    (   N =:= M
+    ->  true
+    ;   throw(error(qgolog(length_mismatch(Dists, Goal)), _))
+    ),
+    maplist(goal_bounds(Scale), Goal, GoalBounds),
+    scale_top_count(Scale, Top),
+    maplist(positive_choices(0, Top), Dists, GoalBounds, Choices),
+    (   memberchk([], Choices)
+    ->  Table = []
+    ;   maplist(choice_bounds, Choices, Mins, Maxs),
+        suffix_sums(Mins, MinRest),
+        suffix_sums(Maxs, MaxRest),
+        foldl(product_table(Range), Choices, MinRest, MaxRest, [0-1], Table)
+    ).
+
+%   suffix_sums([X1,...,Xn], [X2+...+Xn, ..., Xn, 0]): the sum of the
+%   columns after each column.
+suffix_sums([], []).
+suffix_sums([_|Xs], [Rest|Sums]) :-
+    suffix_sums(Xs, Sums),
+    (   Xs = [X|_], Sums = [Rest1|_]
+    ->  Rest is X + Rest1
+    ;   Rest = 0
+    ).
+
+%!  tables_success_probability(+Table1:list, +Table2:list, -P) is det.
+%
+%   P is the success probability of two disjoint groups of columns with
+%   success_table/4 tables Table1 and Table2: the largest T1(S) * T2(-S),
+%   or 0 when no S is in both.  Equal to robust_success_probability/4 of
+%   all the columns (a product of positive numbers is largest when each
+%   group's part is).
+
+tables_success_probability(Table1, Table2, P) :-
+    findall(P12,
+            ( member(S-P1, Table1),
+              S2 is -S,
+              memberchk(S2-P2, Table2),
+              P12 is P1 * P2
+            ),
+            Ps),
+    (   Ps == []
+    ->  P = 0
+    ;   max_list(Ps, P)
+    ).
+
+%!  tables_product(+Table1:list, +Table2:list, +Range, -Table:list) is det.
+%
+%   Table is the success table (success_table/5) of two disjoint groups
+%   of columns together, from their tables (Range as for
+%   success_table/5: the sums kept).
+
+tables_product(Table1, Table2, Range, Table) :-
+    findall(S-P,
+            ( member(S1-P1, Table1),
+              member(S2-P2, Table2),
+              S is S1 + S2,
+              kept_sum(Range, S, 0, 0),
+              P is P1 * P2
+            ),
+            Pairs0),
+    keysort(Pairs0, Pairs1),
+    group_pairs_by_key(Pairs1, Groups),
+    maplist([S-Ps, S-P]>>max_list(Ps, P), Groups, Table).
+
+%   product_table(+Range, +Choices, +MinRest, +MaxRest, +Table0, -Table):
+%   the table of one more column, keeping the sums S that the columns
+%   after it (changes MinRest..MaxRest) and the rest (Range) can bring
+%   back to 0.
+product_table(Range, Choices, MinRest, MaxRest, Table0, Table) :-
+    findall(S-P,
+            ( member(S0-P0, Table0),
+              member(c(D, F), Choices),
+              S is S0 + D,
+              kept_sum(Range, S, MinRest, MaxRest),
+              P is P0 * F
+            ),
+            Pairs0),
+    keysort(Pairs0, Pairs1),
+    group_pairs_by_key(Pairs1, Groups),
+    maplist([S-Ps, S-P]>>max_list(Ps, P), Groups, Table).
+
+kept_sum(all, _, _, _).
+kept_sum(Low-High, S, MinRest, MaxRest) :-
+    S + MinRest + Low =< 0,
+    S + MaxRest + High >= 0.
 
 check_distribution(Dist) :-
     (   Dist = [_|_],
