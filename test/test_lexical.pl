@@ -256,7 +256,7 @@ test(optimal_target_fallback_same_plans) :-
              call_cleanup(
                  ( qgolog_blocks_lexical_context:context_ids(C, O, Ids0),
                    qgolog_blocks_lexical:optimal_target_plan(C, O, G, Ids0, M,
-                                                             P2, _, _) ),
+                                                             P2, _, _, _) ),
                  qgolog_blocks_lexical:memo_free(M)),
              assertion(P == P2) )).
 

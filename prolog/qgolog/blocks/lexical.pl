@@ -170,7 +170,7 @@ lexical_context(Scale, SC) :-
 lexical_plan_in(SC, Observed, Goal, Plan, Reached, Stats) :-
     setup_call_cleanup(
         memo_new(M),
-        class_first(SC, Observed, Goal, M, Plan, Reached, _, Stats),
+        class_first(SC, Observed, Goal, M, Plan, Reached, _, _, Stats),
         memo_free(M)).
 
 %!  lexical_class_plans(+Context, +Arrangements:list, -Plans:list) is det.
@@ -196,9 +196,9 @@ lexical_class_plans(SC, Arrs, Plans) :-
 lexical_class_plans(_, _, [], []) :-
     !.
 lexical_class_plans(SC, M, [O-G|Arrs], [Plan-Reached|Plans]) :-
-    class_first(SC, O, G, M, Plan, Reached, Target, _),
+    class_first(SC, O, G, M, Plan, Reached, Target, Knapsack, _),
     length(Plan, R0),
-    maplist(class_walk(SC, M, Target, R0, Reached), Arrs, Plans).
+    maplist(class_walk(SC, M, Target, Knapsack, R0, Reached), Arrs, Plans).
 
 %!  lexical_memory_new(-Memory) is det.
 %!  lexical_memory_free(+Memory) is det.
@@ -211,14 +211,22 @@ lexical_memory_new(M) :-
 lexical_memory_free(M) :-
     memo_free(M).
 
-class_walk(SC, M, Target, R0, Reached, O-G, Plan-Reached) :-
+%   The walks of the other arrangements use the knapsack bound when the
+%   first plan's search did (Knapsack `on`), and no bound at their start.
+class_walk(SC, M, Target, Knapsack, R0, Reached, O-G, Plan-Reached) :-
     context_ids(SC, O, Ids),
-    search_context(SC, G, Target, M, Ids, Ctx, _),
+    pair_context(SC, G, Target, Ctx0),
+    (   Knapsack == on
+    ->  Ctx = Ctx0
+    ;   without_knapsack(Ctx0, Ctx)
+    ),
     walk(Ctx, M, Ids, R0, Plan).
 
-%   class_first(+SC, +O, +G, +M, -Plan, -Reached, -Target, -Stats): the
-%   plan of one pair, with the target closeness it reaches.
-class_first(SC, Observed, Goal, M, Plan, Reached, F-D, Stats) :-
+%   class_first(+SC, +O, +G, +M, -Plan, -Reached, -Target, -Knapsack,
+%               -Stats): the plan of one pair, with the target closeness
+%   it reaches and whether its search used the knapsack bound (`on` or
+%   `none`).
+class_first(SC, Observed, Goal, M, Plan, Reached, F-D, Knapsack, Stats) :-
     SC = sc(Scale, _, _, _, _, _, _),
     context_ids(SC, Observed, Ids0),
     search_context(SC, Goal, 0-0, M, Ids0, CtxGoal, HGoal),
@@ -231,6 +239,7 @@ class_first(SC, Observed, Goal, M, Plan, Reached, F-D, Stats) :-
         QuickNodes is Nodes0 + Quick,
         budgets(HGoal, HGoal, CtxGoal, M, Ids0, QuickNodes, Plan0, 1, Budgets)
     ->  Target = 0-0,
+        Used = CtxGoal,
         How = bound
     ;   plan_lower_bound(Scale, Observed, Goal, k(F0, D0, L0)),
         search_context(SC, Goal, F0-D0, M, Ids0, Ctx0, H0),
@@ -239,10 +248,15 @@ class_first(SC, Observed, Goal, M, Plan, Reached, F-D, Stats) :-
         Max is R0 + Slack,
         budgets(R0, Max, Ctx0, M, Ids0, Nodes, Plan0, 1, Budgets)
     ->  Target = F0-D0,
+        Used = Ctx0,
         How = bound
     ;   optimal_target_plan(SC, Observed, Goal, Ids0, M, Plan0, Target,
-                            Budgets),
+                            Used, Budgets),
         How = optimal
+    ),
+    (   arg(10, Used, none)
+    ->  Knapsack = none
+    ;   Knapsack = on
     ),
     Plan = Plan0,
     Target = F-D,
@@ -255,10 +269,10 @@ class_first(SC, Observed, Goal, M, Plan, Reached, F-D, Stats) :-
     Stats = _{nodes:N, budgets:Budgets, closeness:F-D, target:How}.
 
 %   optimal_target_plan(+SC, +Observed, +Goal, +Ids0, +M, -Plan, -Target,
-%                       -Budgets): the lexical-first shortest plan to the
-%   closeness of the optimal planner's plan (the closest situation),
-%   within its length.
-optimal_target_plan(SC, Observed, Goal, Ids0, M, Plan, Target, Budgets) :-
+%                       -Ctx, -Budgets): the lexical-first shortest plan
+%   to the closeness of the optimal planner's plan (the closest
+%   situation), within its length, searched in Ctx.
+optimal_target_plan(SC, Observed, Goal, Ids0, M, Plan, Target, Ctx, Budgets) :-
     SC = sc(Scale, _, _, _, _, _, _),
     optimal_plan(Scale, Observed, Goal, Best, _, Method),
     pair_context(SC, Goal, Target, Ctx0),

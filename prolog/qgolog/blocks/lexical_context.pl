@@ -17,7 +17,8 @@
             state_lower/4,              % +PairContext, +Memo, +Ids, -H
             strong_lower/4,             % +PairContext, +Ids, +Memo, -H
             strong_lower/5,             % +PairContext, +Which, +Ids, +Memo, -H
-            strong_context/4            % +PairContext0, +Ids, +Memo, -PairContext
+            strong_context/4,           % +PairContext0, +Ids, +Memo, -PairContext
+            without_knapsack/2          % +PairContext0, -PairContext
           ]).
 
 /** <module> The figures of the lexical planner: beliefs, closeness, a bound
@@ -973,13 +974,22 @@ strong_lower(Ctx, Which, Ids, Memo, H) :-
 %   milliseconds per situation).
 
 strong_context(Ctx0, Ids, Memo, Ctx) :-
-    Ctx0 = ctx(N, Index, TakeT, PutT, Close, Codes-Base, Top, Target, Options,
-               strong(_, Plain), CodeOptions),
+    Ctx0 = ctx(_, _, _, _, _, Codes-_, Top, Target, _, strong(_, Plain), _),
     add_codes(Codes, Ids, Cs),
     msort(Cs, Sorted),
     knapsack_lower(Plain, Top, Target, Sorted, Ids, Memo, _, Destroying),
     (   Destroying == true
     ->  Ctx = Ctx0
-    ;   Ctx = ctx(N, Index, TakeT, PutT, Close, Codes-Base, Top, Target, Options,
-                  none, CodeOptions)
+    ;   without_knapsack(Ctx0, Ctx)
     ).
+
+%!  without_knapsack(+PairContext0, -PairContext) is det.
+%
+%   PairContext0 without the knapsack bound (strong_lower/4 tells
+%   nothing in PairContext).
+
+without_knapsack(Ctx0, Ctx) :-
+    Ctx0 = ctx(N, Index, TakeT, PutT, Close, CodesBase, Top, Target, Options,
+               _, CodeOptions),
+    Ctx = ctx(N, Index, TakeT, PutT, Close, CodesBase, Top, Target, Options,
+              none, CodeOptions).
