@@ -20,15 +20,7 @@
 :- use_module(library(qgolog/experiments/setting)).
 :- use_module(library(qgolog/experiments/success)).
 :- use_module(tier).
-
-scale_named(paper, S) :-
-    paper_scale(S).
-scale_named(Name, S) :-
-    Name \== paper,
-    atom_concat('scales/', Name, Rel0),
-    atom_concat(Rel0, '.json', Rel),
-    absolute_file_name(qgolog(Rel), File, [access(read)]),
-    scale_from_file(File, S).
+:- use_module(scale_support).
 
 %   Seeded random (observed, goal) pairs of N columns on Scale.
 random_cases(Scale, Seed, N, Count, Cases) :-

@@ -18,15 +18,7 @@
 :- use_module(library(qgolog/blocks/lexical_context)).
 :- use_module(library(qgolog/blocks/plan_bound)).
 :- use_module(tier).
-
-scale_named(paper, S) :-
-    paper_scale(S).
-scale_named(Name, S) :-
-    Name \== paper,
-    atom_concat('scales/', Name, Rel0),
-    atom_concat(Rel0, '.json', Rel),
-    absolute_file_name(qgolog(Rel), File, [access(read)]),
-    scale_from_file(File, S).
+:- use_module(scale_support).
 
 strong(Ctx, Ids, H) :-
     setup_call_cleanup(trie_new(M), strong_lower(Ctx, Ids, M, H),

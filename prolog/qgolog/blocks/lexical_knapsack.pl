@@ -415,23 +415,6 @@ no_worse(F, D, FT, DT) :-
         D =< DT
     ).
 
-%   Per sum, the best closeness and, for it, each measure's least value.
-best_runs([], []).
-best_runs([S-v(F, D, T, X, W, A)|Ps], [S-v(F, D, T1, X1, W1, A1)|Bs]) :-
-    same_sum(Ps, S, F, D, T, X, W, A, T1, X1, W1, A1, Rest),
-    best_runs(Rest, Bs).
-
-same_sum([S1-V|Ps], S, F, D, T0, X0, W0, A0, T, X, W, A, Rest) :-
-    S1 == S,
-    !,
-    (   V = v(F1, D1, T1, X1, W1, A1), F1 == F, D1 == D
-    ->  T2 is min(T0, T1), X2 is min(X0, X1),
-        W2 is min(W0, W1), A2 is min(A0, A1)
-    ;   T2 = T0, X2 = X0, W2 = W0, A2 = A0
-    ),
-    same_sum(Ps, S, F, D, T2, X2, W2, A2, T, X, W, A, Rest).
-same_sum(Ps, _, _, _, T, X, W, A, T, X, W, A, Ps).
-
 %   The floor of the sum of changes when blocks are destroyed
 %   (qgolog_blocks_plan_bound:absorbing_floor/4).
 floor_least(Top, PosT, LowT, Ids, Least) :-

@@ -143,13 +143,7 @@ probe_step(Probe, Probe, Accs) :-
     !.
 probe_step(probe(F, T, Cs, Kind, walk(A, Ps, Accs0)),
            probe(F, T, Cs, Kind, walk(A1, Ps1, Accs)), Values) :-
-    view_dists(A, Dists),
-    nth1(F, Dists, DF),
-    (   DF = [0-P0|_]
-    ->  true
-    ;   P0 = 0
-    ),
-    P1 is 1 - P0,
+    view_empty(A, F, P0, P1),
     (   P0 > 0
     ->  view_after(move(F, T), ok(false), A, AF),
         maplist(end_value(Kind, AF), Cs, VFs),

@@ -176,13 +176,7 @@ probe_step(Probe, Probe, none) :-
     Probe = probe(_, _, _, walk(none, _, _)),
     !.
 probe_step(probe(F, T, Rest, walk(A, Ps, Acc0)), probe(F, T, Rest, walk(A1, Ps1, Acc)), Value) :-
-    view_dists(A, Dists),
-    nth1(F, Dists, DF),
-    (   DF = [0-P0|_]
-    ->  true
-    ;   P0 = 0
-    ),
-    P1 is 1 - P0,
+    view_empty(A, F, P0, P1),
     (   P1 > 0
     ->  (   P0 > 0
         ->  view_after(move(F, T), ok(false), A, AF),

@@ -3,6 +3,7 @@
             view_dists/2,               % +View, -Dists
             view_goal_bounds/2,         % +View, -Bounds
             view_after/4,               % +Move, +Outcome, +View0, -View
+            view_empty/4,               % +View, +Column, -PEmpty, -PNot
             view_outcomes/3,            % +View, +Column, -Outcomes
             view_quality_outcomes/3,    % +View, +Column, -Outcomes
             view_supports/3,            % +View, +Column, -Outcomes
@@ -80,6 +81,20 @@ view_dists(view(_, _, _, _, _, Dists), Dists).
 %   The interval `Low-High` of each column's goal quality.
 
 view_goal_bounds(view(_, _, _, _, Bounds, _), Bounds).
+
+%!  view_empty(+View, +Column:integer, -PEmpty, -PNot) is det.
+%
+%   PEmpty is the probability that Column holds no block (a take from it
+%   fails), PNot = 1 - PEmpty.
+
+view_empty(View, Column, P0, P1) :-
+    view_dists(View, Dists),
+    nth1(Column, Dists, Dist),
+    (   Dist = [0-P0|_]
+    ->  true
+    ;   P0 = 0
+    ),
+    P1 is 1 - P0.
 
 %!  view_after(+Move, +Outcome, +View0, -View) is det.
 %

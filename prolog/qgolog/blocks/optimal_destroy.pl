@@ -83,7 +83,8 @@ caller falls back on its exact per-column methods.
 :- use_module(library(qgolog/blocks/plan_bound), [belief_distances/5]).
 :- use_module(library(qgolog/blocks/words), [take_chain/3, put_chain/3]).
 :- use_module(library(qgolog/blocks/optimal_types),
-              [column_types/4, words_interleave/2, words_moves/2]).
+              [column_types/4, words_interleave/2, words_moves/2, cost_key/3,
+               key_cost/3]).
 :- use_module(library(qgolog/blocks/optimal_knapsack)).
 :- use_module(library(qgolog/blocks/optimal_replay)).
 
@@ -327,15 +328,6 @@ no_destroy_not_below(Data, Target) :-
     ;   Result = found(Cost, _)
     ->  Cost >= Target
     ).
-
-cost_key(w(W1, W2), Cost, k(F, D, L)) :-
-    F is Cost // W1,
-    R is Cost mod W1,
-    D is R // W2,
-    L is R mod W2.
-
-key_cost(w(W1, W2), k(F, D, L), Cost) :-
-    Cost is W1 * F + W2 * D + L.
 
 %   class_groups(+Measure, +Which, +X, +Types, +Weights, -Groups, -Base):
 %   the knapsack groups g(Id, Count, Options) of the class of X (X =

@@ -7,7 +7,9 @@
             column_codes/4,             % +Scale, +Observed, +Goal, -Codes
             column_types_of_codes/3,    % +Scale, +Codes, -Types
             words_interleave/2,         % +Words, +Moves
-            words_moves/2               % +Words, -Moves
+            words_moves/2,              % +Words, -Moves
+            cost_key/3,                 % +Weights, +Cost, -Key
+            key_cost/3                  % +Weights, +Key, -Cost
           ]).
 
 /** <module> Closest situations and shortest plans over column types
@@ -283,6 +285,12 @@ bound_key(Types, Weights, Key) :-
     groups(bound, Types, Weights, Groups, Budget),
     knapsack(le, Groups, Budget, none, Cost, _),
     cost_key(Weights, Cost, Key).
+
+%!  cost_key(+Weights, +Cost:integer, -Key) is det.
+%!  key_cost(+Weights, +Key, -Cost:integer) is det.
+%
+%   A knapsack cost and the closeness-and-length key k(F, D, L) it
+%   encodes, Cost = W1 * F + W2 * D + L for Weights = w(W1, W2).
 
 cost_key(w(W1, W2), Cost, k(F, D, L)) :-
     F is Cost // W1,

@@ -152,6 +152,13 @@ robust_plan_distributions(Scale, Dists, Goal, Options, Result) :-
     must_be(list, Options),
     option(saturation_penalty(W), Options, 0),
     must_be(number, W),
+    checked_goal_bounds(Scale, Dists, Goal, GoalBounds),
+    robust_plan_(Scale, W, Dists, GoalBounds, Result).
+
+%   checked_goal_bounds(+Scale, +Dists, +Goal, -GoalBounds): the input
+%   checked (distributions, one goal quality per column) and each goal
+%   quality's interval of counts.
+checked_goal_bounds(Scale, Dists, Goal, GoalBounds) :-
     must_be(list(list), Dists),
     must_be(list, Goal),
     maplist(check_distribution, Dists),
@@ -161,8 +168,7 @@ robust_plan_distributions(Scale, Dists, Goal, Options, Result) :-
     ->  true
     ;   throw(error(qgolog(length_mismatch(Dists, Goal)), _))
     ),
-    maplist(goal_bounds(Scale), Goal, GoalBounds),
-    robust_plan_(Scale, W, Dists, GoalBounds, Result).
+    maplist(goal_bounds(Scale), Goal, GoalBounds).
 
 %!  robust_success_probability(+Scale, +Dists:list, +Goal:list(atom), -P) is det.
 %
@@ -208,16 +214,7 @@ success_table(Scale, Dists, Goal, Table) :-
 %   Low..High.  Range `all` keeps every sum (success_table/4).
 
 success_table(Scale, Dists, Goal, Range, Table) :-
-    must_be(list(list), Dists),
-    must_be(list, Goal),
-    maplist(check_distribution, Dists),
-    length(Dists, N),
-    length(Goal, M),
-    (   N =:= M
-    ->  true
-    ;   throw(error(qgolog(length_mismatch(Dists, Goal)), _))
-    ),
-    maplist(goal_bounds(Scale), Goal, GoalBounds),
+    checked_goal_bounds(Scale, Dists, Goal, GoalBounds),
     scale_top_count(Scale, Top),
     maplist(positive_choices(0, Top), Dists, GoalBounds, Choices),
     (   memberchk([], Choices)
