@@ -22,9 +22,11 @@ in lexical order.  This module returns exactly that plan, fast.
 
 **Target.**  The target is first the goal itself (closeness 0-0), when
 the bound below does not rule it out, tried with the bound's budget
-only; then the lower bound Fail-Dist
-that qgolog_blocks_plan_bound gives on the closeness of every reachable
-situation (with a lower bound on the moves).  If some plan reaches the
+only; then the lower bound Fail-Dist on the closeness of every
+reachable situation (with a lower bound on the moves) of
+qgolog_blocks_plan_bound's knapsack over the columns' ends, as
+qgolog_blocks_lexical_knapsack tabulates it, counting the last move's
+put (the start itself when it is no worse).  If some plan reaches the
 target, nothing is closer, and the iterative deepening below finds the
 shortest such plan.  Only when no plan reaches either within a few
 moves more than the lower bounds (or within a node budget) does the
@@ -73,7 +75,6 @@ first move between two kinds of columns known to lead one move closer
 :- use_module(library(qgolog/qbelief/scale)).
 :- use_module(library(qgolog/qbelief/paper)).
 :- use_module(library(qgolog/blocks/lexical_context)).
-:- use_module(library(qgolog/blocks/plan_bound)).
 :- use_module(library(qgolog/blocks/optimal)).
 
 :- multifile prolog:message//1.
@@ -227,7 +228,6 @@ class_walk(SC, M, Target, Knapsack, R0, Reached, O-G, Plan-Reached) :-
 %   it reaches and whether its search used the knapsack bound (`on` or
 %   `none`).
 class_first(SC, Observed, Goal, M, Plan, Reached, F-D, Knapsack, Stats) :-
-    SC = sc(Scale, _, _, _, _, _, _),
     context_ids(SC, Observed, Ids0),
     search_context(SC, Goal, 0-0, M, Ids0, CtxGoal, HGoal),
     slack(Slack),
@@ -241,7 +241,7 @@ class_first(SC, Observed, Goal, M, Plan, Reached, F-D, Knapsack, Stats) :-
     ->  Target = 0-0,
         Used = CtxGoal,
         How = bound
-    ;   plan_lower_bound(Scale, Observed, Goal, k(F0, D0, L0)),
+    ;   closeness_bound(SC, Goal, M, Ids0, k(F0, D0, L0)),
         search_context(SC, Goal, F0-D0, M, Ids0, Ctx0, H0),
         H0 \== inf,
         R0 is max(L0, H0),
@@ -381,7 +381,20 @@ search_context(SC, Goal, Target, M, Ids0, Ctx, H0) :-
     arg(7, M, Folds),
     arg(8, M, Tables),
     state_lower(Ctx0, Tables, Ids0, H1),
-    strong_lower(Ctx0, last_put, Ids0, Folds, H2),
+    (   on_target(Ctx0, Ids0)
+    ->  H2 = 0,
+        Destroying = false
+    ;   strong_best(Ctx0, last_put, Ids0, Folds, Best),
+        (   Best == none
+        ->  H2 = inf,
+            Destroying = false
+        ;   Best = k(F, D, L)-Destroying,
+            (   F-D == Target
+            ->  H2 = L
+            ;   H2 = 0
+            )
+        )
+    ),
     (   ( H1 == inf ; H2 == inf )
     ->  H0 = inf,
         Ctx = Ctx0
@@ -389,8 +402,27 @@ search_context(SC, Goal, Target, M, Ids0, Ctx, H0) :-
         (   H2 > H1
         ->  nb_setarg(9, M, on),
             Ctx = Ctx0
-        ;   strong_context(Ctx0, Ids0, Folds, Ctx)
+        ;   Destroying == true
+        ->  Ctx = Ctx0
+        ;   without_knapsack(Ctx0, Ctx)
         )
+    ).
+
+%   closeness_bound(+SC, +Goal, +M, +Ids0, -Key): k(F, D, L), a bound on
+%   the closeness and length of every plan from Ids0, from the knapsack
+%   that counts the last move's put (so it holds for the plans of one
+%   move or more), or the closeness of Ids0 itself with 0 moves when that
+%   is no worse.
+closeness_bound(SC, Goal, M, Ids0, Key) :-
+    length(Goal, N),
+    pair_context(SC, Goal, N-inf, Ctx),
+    ids_closeness(Ctx, Ids0, F0-D0),
+    arg(7, M, Folds),
+    strong_best(Ctx, last_put, Ids0, Folds, Best),
+    (   Best = k(F, D, L)-_,
+        k(F, D) @< k(F0, D0)
+    ->  Key = k(F, D, L)
+    ;   Key = k(F0, D0, 0)
     ).
 
 memo_nodes(M, N) :-

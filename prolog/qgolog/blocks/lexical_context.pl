@@ -17,6 +17,7 @@
             state_lower/4,              % +PairContext, +Memo, +Ids, -H
             strong_lower/4,             % +PairContext, +Ids, +Memo, -H
             strong_lower/5,             % +PairContext, +Which, +Ids, +Memo, -H
+            strong_best/5,              % +PairContext, +Which, +Ids, +Memo, -Best
             strong_context/4,           % +PairContext0, +Ids, +Memo, -PairContext
             without_knapsack/2          % +PairContext0, -PairContext
           ]).
@@ -947,6 +948,22 @@ strong_lower(Ctx, Ids, Memo, H) :-
 %
 %   As strong_lower/4; Which is `last_put` to count the last move's put
 %   too (a slower knapsack, of twice the cells), `plain` not to.
+
+%!  strong_best(+PairContext, +Which, +Ids, +Memo, -Best) is det.
+%
+%   Best is the knapsack's least k(F, D, L)-Destroying for the target of
+%   PairContext (knapsack_best/7; `none` when none is no worse), Which
+%   as for strong_lower/5.
+
+strong_best(Ctx, Which, Ids, Memo, Best) :-
+    Ctx = ctx(_, _, _, _, _, Codes-_, Top, Target, _, strong(Last, Plain), _),
+    add_codes(Codes, Ids, Cs),
+    msort(Cs, Sorted),
+    (   Which == last_put
+    ->  Strong = Last
+    ;   Strong = Plain
+    ),
+    knapsack_best(Strong, Top, Target, Sorted, Ids, Memo, Best).
 
 strong_lower(Ctx, Which, Ids, Memo, H) :-
     Ctx = ctx(_, _, _, _, _, Codes-_, Top, Target, _, Strongs, _),

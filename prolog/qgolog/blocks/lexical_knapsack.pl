@@ -2,7 +2,8 @@
           [ knapsack_tables/7,          % +K, +TakeT, +PutT, +PosT, +TakeW, +PutW, -Tables
             goal_knapsack/4,            % +Tables, +TopId, +Close, -Entries
             knapsack_lower/7,           % +Strong, +Top, +Target, +Sorted, +Ids, +Memo, -H
-            knapsack_lower/8            % +Strong, +Top, +Target, +Sorted, +Ids, +Memo, -H, -Destroying
+            knapsack_lower/8,           % +Strong, +Top, +Target, +Sorted, +Ids, +Memo, -H, -Destroying
+            knapsack_best/7             % +Strong, +Top, +Target, +Sorted, +Ids, +Memo, -Best
           ]).
 
 /** <module> The knapsack bound of every plan, tabulated for the lexical search
@@ -236,16 +237,8 @@ knapsack_lower(Strong, Top, Target, Sorted, Ids, Memo, H) :-
 %   of ends whose changes sum below zero (blocks destroyed), else
 %   `false`.
 
-knapsack_lower(s(CodeEnds, kt(_, PosT, _, _, _, LowT, _), Tag), Top, FT-DT,
-               Sorted, Ids, Memo, H, Destroying) :-
-    split_last(Sorted, Prefix, Last),
-    Key0 is (Tag * 1000 + FT) * 100000 + DT + 1,
-    functor(CodeEnds, _, Base),
-    prefix_cells(Prefix, CodeEnds, Base, FT, DT, Memo, Key0, Cells),
-    floor_least(Top, PosT, LowT, Ids, Least),
-    arg(Last, CodeEnds, Own),
-    cells_by_sum(Cells, Low, BySum),
-    foldl(last_end(BySum, Low, FT, DT, Least), Own, none, Best),
+knapsack_lower(Strong, Top, FT-DT, Sorted, Ids, Memo, H, Destroying) :-
+    knapsack_best(Strong, Top, FT-DT, Sorted, Ids, Memo, Best),
     (   Best == none
     ->  H = inf,
         Destroying = false
@@ -255,6 +248,30 @@ knapsack_lower(s(CodeEnds, kt(_, PosT, _, _, _, LowT, _), Tag), Top, FT-DT,
         ;   H = 0
         )
     ).
+
+%!  knapsack_best(+Strong, +Top:integer, +Target, +Sorted:list, +Ids:list,
+%!                +Memo, -Best) is det.
+%
+%   Best is the least k(F, D, L)-Destroying of the knapsack's choices of
+%   ends no worse than Target (as knapsack_lower/8), `none` when there
+%   is none.  With Target = N-inf for N columns every choice counts, and
+%   k(F, D, L) bounds the closeness and length of every plan from Ids,
+%   as qgolog_blocks_plan_bound's plan_lower_bound/4 (at least as high).
+
+knapsack_best(s(CodeEnds, kt(_, PosT, _, _, _, LowT, _), Tag), Top, FT-DT0,
+              Sorted, Ids, Memo, Best) :-
+    (   DT0 == inf
+    ->  DT = 99999
+    ;   DT = DT0
+    ),
+    split_last(Sorted, Prefix, Last),
+    Key0 is (Tag * 1000 + FT) * 100000 + DT + 1,
+    functor(CodeEnds, _, Base),
+    prefix_cells(Prefix, CodeEnds, Base, FT, DT, Memo, Key0, Cells),
+    floor_least(Top, PosT, LowT, Ids, Least),
+    arg(Last, CodeEnds, Own),
+    cells_by_sum(Cells, Low, BySum),
+    foldl(last_end(BySum, Low, FT, DT, Least), Own, none, Best).
 
 split_last([C|Cs], Prefix, Last) :-
     split_last(Cs, C, Prefix, Last).
