@@ -76,6 +76,7 @@ first move between two kinds of columns known to lead one move closer
 :- use_module(library(qgolog/qbelief/paper)).
 :- use_module(library(qgolog/blocks/lexical_context)).
 :- use_module(library(qgolog/blocks/optimal)).
+:- use_module(library(qgolog/blocks/plan_bound), [plan_lower_bound/4]).
 
 :- multifile prolog:message//1.
 
@@ -241,7 +242,7 @@ class_first(SC, Observed, Goal, M, Plan, Reached, F-D, Knapsack, Stats) :-
     ->  Target = 0-0,
         Used = CtxGoal,
         How = bound
-    ;   closeness_bound(SC, Goal, M, Ids0, k(F0, D0, L0)),
+    ;   closeness_bound(SC, Observed, Goal, M, Ids0, k(F0, D0, L0)),
         search_context(SC, Goal, F0-D0, M, Ids0, Ctx0, H0),
         H0 \== inf,
         R0 is max(L0, H0),
@@ -408,12 +409,20 @@ search_context(SC, Goal, Target, M, Ids0, Ctx, H0) :-
         )
     ).
 
-%   closeness_bound(+SC, +Goal, +M, +Ids0, -Key): k(F, D, L), a bound on
-%   the closeness and length of every plan from Ids0, from the knapsack
-%   that counts the last move's put (so it holds for the plans of one
-%   move or more), or the closeness of Ids0 itself with 0 moves when that
-%   is no worse.
-closeness_bound(SC, Goal, M, Ids0, Key) :-
+%   closeness_bound(+SC, +Observed, +Goal, +M, +Ids0, -Key): k(F, D, L), a
+%   bound on the closeness and length of every plan from Ids0, from the
+%   knapsack that counts the last move's put (so it holds for the plans
+%   of one move or more), or the closeness of Ids0 itself with 0 moves
+%   when that is no worse.  From 8 columns on, where that knapsack over
+%   every closeness is slow (its cells grow with the columns), the
+%   bound of qgolog_blocks_plan_bound.
+closeness_bound(SC, Observed, Goal, _, _, Key) :-
+    length(Goal, N),
+    N >= 8,
+    !,
+    SC = sc(Scale, _, _, _, _, _, _),
+    plan_lower_bound(Scale, Observed, Goal, Key).
+closeness_bound(SC, _, Goal, M, Ids0, Key) :-
     length(Goal, N),
     pair_context(SC, Goal, N-inf, Ctx),
     ids_closeness(Ctx, Ids0, F0-D0),
