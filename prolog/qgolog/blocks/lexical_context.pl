@@ -115,8 +115,9 @@ observed_id(Scale, Index, Q, Id) :-
     get_assoc(B, Index, Id).
 
 %   plain_ends(+CodeEnds, -PlainEnds): the knapsack's ends without the
-%   constraint of a last put: only each change's best end, counted as
-%   if it ended with a put.
+%   constraint of a last put: only each change's best end (of flag 0,
+%   or of flag 1 where that one dominates it), counted as if it ended
+%   with a put.
 plain_ends(CodeEnds, PlainEnds) :-
     CodeEnds =.. [F|Lists],
     maplist(plain_list, Lists, Plains),
@@ -124,8 +125,12 @@ plain_ends(CodeEnds, PlainEnds) :-
 
 plain_list(List, Plain) :-
     findall(e(Dl, Fl, D, T, X, W, A, 1),
-            member(e(Dl, Fl, D, T, X, W, A, 0), List),
-            Plain).
+            (   member(e(Dl, Fl, D, T, X, W, A, 0), List)
+            ;   member(e(Dl, Fl, D, T, X, W, A, 1), List),
+                \+ memberchk(e(Dl, _, _, _, _, _, _, 0), List)
+            ),
+            Plain0),
+    msort(Plain0, Plain).
 
 %   code_table(+Goals, +Arg, +K, +NG, -Table): argument Arg of the goal
 %   entries g(Number, Close, Options, Ends), a term of arity K (per

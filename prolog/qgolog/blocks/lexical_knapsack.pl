@@ -158,7 +158,33 @@ belief_ends(Kt, Top, TopId, TopRow, PredT, Close, B, Ends) :-
             Pairs0),
     keysort(Pairs0, Pairs),
     group_pairs_by_key(Pairs, Groups),
-    maplist(best_end, Groups, Ends).
+    maplist(best_end, Groups, Ends0),
+    undominated_ends(Ends0, Ends).
+
+%   undominated_ends(+Ends0, -Ends): without an end of flag 0 when the
+%   end of flag 1 of the same change is no worse in closeness and in
+%   every measure (it then does all the other does, and ends with a
+%   put); Ends0 is sorted by change, flag 0 first.
+undominated_ends([], []).
+undominated_ends([E0|Es0], Es) :-
+    (   Es0 = [E1|_],
+        E0 = e(Dl, F0, D0, T0, X0, W0, A0, 0),
+        E1 = e(Dl, F1, D1, T1, X1, W1, A1, 1),
+        dominates(v(F1, D1, T1, X1, W1, A1), v(F0, D0, T0, X0, W0, A0))
+    ->  undominated_ends(Es0, Es)
+    ;   Es = [E0|Es1],
+        undominated_ends(Es0, Es1)
+    ).
+
+%   dominates(+V1, +V0): V1 is no worse than V0 in closeness (standard
+%   order, which adding the same closeness keeps) and in each measure
+%   (less is better for all of them).
+dominates(v(F1, D1, T1, X1, W1, A1), v(F0, D0, T0, X0, W0, A0)) :-
+    F1-D1 @=< F0-D0,
+    T1 =< T0,
+    X1 =< X0,
+    W1 =< W0,
+    A1 =< A0.
 
 end_measures(E, TRow, PRow, LRow, TopRow, T, P, W, Down) :-
     arg(E, TRow, T),
@@ -340,16 +366,24 @@ slot_update(Slots, I, F, D, T, X, W, A) :-
         )
     ).
 
+%   The slots of one sum come in pairs, flag 0 then flag 1; a cell of
+%   flag 0 that the cell of flag 1 dominates is left out.
 slot_cells([], _, _, []).
-slot_cells([V|Vs], J, Low, Cells) :-
-    J1 is J + 1,
-    (   var(V)
-    ->  slot_cells(Vs, J1, Low, Cells)
-    ;   S is Low + J // 2,
-        Flag is J mod 2,
-        Cells = [c(S, Flag)-V|Cells1],
-        slot_cells(Vs, J1, Low, Cells1)
-    ).
+slot_cells([V0, V1|Vs], J, Low, Cells) :-
+    S is Low + J // 2,
+    J2 is J + 2,
+    (   var(V1)
+    ->  Cells1 = Cells2
+    ;   Cells1 = [c(S, 1)-V1|Cells2]
+    ),
+    (   var(V0)
+    ->  Cells = Cells1
+    ;   nonvar(V1),
+        dominates(V1, V0)
+    ->  Cells = Cells1
+    ;   Cells = [c(S, 0)-V0|Cells1]
+    ),
+    slot_cells(Vs, J2, Low, Cells2).
 
 %   cells_by_sum(+Cells, -Low, -BySum): the cells (sorted by c(S, Flag))
 %   as a term whose argument S - Low + 1 is the list of the cells of sum
