@@ -16,6 +16,7 @@
 :- use_module(library(qgolog/qbelief/paper)).
 :- use_module(library(qgolog/blocks/lexical)).
 :- use_module(library(qgolog/blocks/lexical_context)).
+:- use_module(library(qgolog/blocks/lexical_bound)).
 :- use_module(library(qgolog/blocks/plan_bound)).
 :- use_module(tier).
 :- use_module(scale_support).

@@ -41,7 +41,8 @@ first plan of at most R moves; the budget starts at a lower bound and
 grows by one until a plan is found, so a failed budget proves that no
 shorter plan exists and the plan is the lexical-first *shortest* one.
 A situation is dropped when the admissible lower bound of
-qgolog_blocks_lexical_context exceeds the budget left, or when it
+qgolog_blocks_lexical_bound (or, where it helps, the knapsack bound of
+qgolog_blocks_lexical_knapsack) exceeds the budget left, or when it
 already failed with at least that budget.
 
 **Symmetry.**  Columns with the same goal and belief are
@@ -75,6 +76,7 @@ first move between two kinds of columns known to lead one move closer
 :- use_module(library(qgolog/qbelief/scale)).
 :- use_module(library(qgolog/qbelief/paper)).
 :- use_module(library(qgolog/blocks/lexical_context)).
+:- use_module(library(qgolog/blocks/lexical_bound)).
 :- use_module(library(qgolog/blocks/optimal)).
 :- use_module(library(qgolog/blocks/plan_bound), [plan_lower_bound/4]).
 
@@ -374,9 +376,14 @@ strong_within(Ctx, M, Key, Ids, R) :-
     ).
 
 %   search_context(+SC, +Goal, +Target, +M, +Ids0, -Ctx, -H0): the pair
-%   context towards Target, with the knapsack bound where it helps
-%   (strong_context/4), and the larger of both bounds at Ids0 (`inf`
-%   when either proves Target out of reach).
+%   context towards Target and the larger of both bounds at Ids0 (`inf`
+%   when either proves Target out of reach): the ways' bound of
+%   qgolog_blocks_lexical_bound and the knapsack that counts the last
+%   put.  The search keeps the knapsack bound (plain, computed per
+%   situation) where the start's knapsack choice destroys blocks or where
+%   it is above the ways' bound at the start (it then prunes more);
+%   elsewhere the ways' bound is as strong and the knapsack would cost
+%   milliseconds per situation, so Ctx is without it.
 search_context(SC, Goal, Target, M, Ids0, Ctx, H0) :-
     pair_context(SC, Goal, Target, Ctx0),
     arg(7, M, Folds),

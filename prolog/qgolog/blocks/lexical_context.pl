@@ -8,32 +8,26 @@
             column_types/3,             % +PairContext, +Ids, -Types
             state_key/3,                % +PairContext, +Ids, -Key
             moved_ids/5,                % +PairContext, +Ids, +X, +Y, -Ids1
-            within_budget/3,            % +PairContext, +Ids, +R
-            single_way/3,               % +PairContext, +Ids, -Way
-            child_excluded/6,           % +PairContext, +Way, +X, +Y, +Ids1, +R
-            state_lower/3,              % +PairContext, +Ids, -H
-            within_budget/4,            % +PairContext, +Memo, +Ids, +R
-            within_budget/5,            % +PairContext, +Memo, +Ids, +Moved, +R
-            state_lower/4,              % +PairContext, +Memo, +Ids, -H
             strong_lower/4,             % +PairContext, +Ids, +Memo, -H
             strong_lower/5,             % +PairContext, +Which, +Ids, +Memo, -H
             strong_best/5,              % +PairContext, +Which, +Ids, +Memo, -Best
-            strong_context/4,           % +PairContext0, +Ids, +Memo, -PairContext
             without_knapsack/2          % +PairContext0, -PairContext
           ]).
 
-/** <module> The figures of the lexical planner: beliefs, closeness, a bound
+/** <module> The figures of the lexical planner: beliefs, closeness, codes
 
 qgolog_blocks_lexical searches joint beliefs of the columns, each column
 belief numbered 1..K.  This module computes, once per scale, each
 belief's successor after a take and after a put, its closeness to each
 goal quality and, per goal and closeness, the figures of an admissible
-lower bound on the moves still needed (within_budget/3, state_lower/3);
+lower bound on the moves still needed (its options: the bound itself is
+qgolog_blocks_lexical_bound's, and the knapsack bound of
+qgolog_blocks_lexical_knapsack is reached through strong_lower/4,5);
 and, per (observation, goal) pair, the columns' codes: two columns with
 the same goal and belief are interchangeable for the distance to the
 target, so a state's key is the multiset of its columns' codes.
 
-The bound takes the least, over the ways to make the target's closeness
+The bound (qgolog_blocks_lexical_bound) takes the least, over the ways to make the target's closeness
 from per-column outcomes (each an interval Low..High of end positions),
 of a bound for reaching those intervals.  Every column must end inside
 its interval, so the plan has at least the needed takes and the needed
@@ -51,7 +45,6 @@ X.  Positions summing below the Lows cannot rise: no plan.
 :- use_module(library(apply)).
 :- use_module(library(assoc)).
 :- use_module(library(pairs)).
-:- use_module(library(aggregate)).
 :- use_module(library(qgolog/qbelief/scale)).
 :- use_module(library(qgolog/qbelief/paper)).
 :- use_module(library(qgolog/blocks/belief_table)).
@@ -196,6 +189,13 @@ options_entry(List, e(List, Zeros, P, Zero, OwnAll, OwnZeros, MergedAll,
     ->  true
     ;   P = 0                           % no option: the column fails
     ).
+
+%   The least and greatest figures of a list of options (options_entry/2).
+option_figures(f(F, D, NT, NP, _, _, L, _, _, _, _), s(F0, F1, D0, D1, T0, P0, L0),
+               s(F2, F3, D2, D3, T2, P2, L2)) :-
+    F2 is min(F0, F), F3 is max(F1, F),
+    D2 is min(D0, D), D3 is max(D1, D),
+    T2 is min(T0, NT), P2 is min(P0, NP), L2 is min(L0, L).
 
 transition_ids(Trans, Index, B, Take, Put) :-
     get_assoc(B, Trans, t(BT, BP)),
@@ -469,138 +469,7 @@ key_digits([C|Cs], Base, K0, Key) :-
     K1 is K0 * Base + C,
     key_digits(Cs, Base, K1, Key).
 
-%!  within_budget(+PairContext, +Ids, +R) is semidet.
-%
-%   Some way to make the target's closeness from per-column outcomes
-%   has a bound of at most R.  The ways are tried depth first over the
-%   columns, dropping a partial one as soon as its needed takes or puts
-%   exceed R; the first way within R ends the test.
-
-within_budget(Ctx, Ids, R) :-
-    Ctx = ctx(N, _, _, _, _, _, Top, F-D, ColumnOptions, _, _),
-    column_ways(N, ColumnOptions, Ids, F-D, R, Sums, Cs),
-    sums_lower(Top, Sums, Cs, H),
-    H =< R,
-    !.
-
-%   The ways of at most R takes and R puts, pruned by closeness tables
-%   (column_options/6) from 8 columns on, by the columns' least and
-%   greatest figures (column_figures/6, cheaper to build) below.
-column_ways(N, ColumnOptions, Ids, F-D, R, Sums, Cs) :-
-    (   N >= 8
-    ->  column_options(ColumnOptions, Ids, F-D, Lists, Sufs, S),
-        outcome_way(Lists, Sufs, F, D, R, S, 0, 0, 0, 0, Sums, Cs)
-    ;   column_figures(ColumnOptions, Ids, F-D, Lists, Sufs, S),
-        figure_way(Lists, Sufs, F, D, R, S, 0, 0, 0, 0, Sums, Cs)
-    ).
-
 zero_failing(f(0, _, _, _, _, _, _, _, _, _, _)).
-
-%!  within_budget(+PairContext, +Memo, +Ids, +R) is semidet.
-%!  state_lower(+PairContext, +Memo, +Ids, -H) is det.
-%
-%   As within_budget/3 and state_lower/3, over the columns in the
-%   standard order of their codes, pruned by closeness tables
-%   (column_options/6) kept in the trie Memo under the target and the
-%   codes of the columns they cover: situations that share their last
-%   columns in that order share the tables.
-
-within_budget(Ctx, Memo, Ids, R) :-
-    within_budget(Ctx, Memo, Ids, none, R).
-
-%!  within_budget(+PairContext, +Memo, +Ids, +Moved, +R) is semidet.
-%
-%   As within_budget/4 for the situation Ids after the move Moved = X-Y
-%   (`none`: not known): the tables then cover first the columns other
-%   than X and Y, in the standard order of their codes, so that the
-%   situations one move from one situation share them.
-
-within_budget(Ctx, Memo, Ids, Moved, R) :-
-    Ctx = ctx(N, _, _, _, _, _, Top, F-_, _, _, _),
-    (   N < 8,
-        F =:= 0,
-        quick_inferences(Limit),
-        call_with_inference_limit(within_budget(Ctx, Ids, R), Limit, Result),
-        !,
-        Result \== inference_limit_exceeded
-    ->  true
-    ;   memo_ways(Ctx, Memo, Ids, Moved, R, Sums, Cs),
-        put_last_lower(Top, Sums, Cs, H),
-        H =< R,
-        !
-    ).
-
-%   Below 8 columns the ways of within_budget/3 (their figures are cheap
-%   to build, and a way within the budget is mostly found early) may
-%   take this many inferences before the closeness tables decide.
-quick_inferences(3000).
-
-state_lower(Ctx, Memo, Ids, H) :-
-    Ctx = ctx(_, _, _, _, _, _, Top, _, _, _, _),
-    (   on_target(Ctx, Ids)
-    ->  H = 0
-    ;   aggregate_all(min(H1),
-                      ( memo_ways(Ctx, Memo, Ids, none, inf, Sums, Cs),
-                        put_last_lower(Top, Sums, Cs, H1),
-                        H1 \== inf
-                      ),
-                      H2)
-    ->  H = H2
-    ;   H = inf
-    ).
-
-memo_ways(Ctx, Memo, Ids, Moved, R, Sums, Cs) :-
-    Ctx = ctx(_, _, _, _, _, Codes-Base, _, F-D, _, _, CodeOptions),
-    add_codes(Codes, Ids, Cs0),
-    moved_order(Moved, Cs0, Sorted),
-    (   F =:= 0
-    ->  Which = 2
-    ;   Which = 1
-    ),
-    code_lists(Sorted, CodeOptions, Which, Lists, Merged, 0, S),
-    Key0 is F * 100000 + D + 1,
-    memo_suffixes(Sorted, Merged, F, D, Base, Memo, Key0, First, Sufs, _),
-    memberchk(F-D-_, First),
-    outcome_way(Lists, Sufs, F, D, R, S, 0, 0, 0, 0, Sums, Cs).
-
-%   code_lists(+Codes, +CodeOptions, +Which, -Lists, -Merged, +S0, -S):
-%   per column its options (Which: 1 all, 2 those where the goal test
-%   holds), and the same merged per closeness (merged_options/2), for
-%   the tables; S0 + the columns' positions is S.
-%   moved_order(+Moved, +Codes, -Ordered): the codes of the columns X and
-%   Y of Moved = X-Y first, then the others in standard order (all in
-%   standard order when Moved is `none`).
-moved_order(none, Cs, Sorted) :-
-    msort(Cs, Sorted).
-moved_order(X-Y, Cs, [CX, CY|Sorted]) :-
-    nth1(X, Cs, CX),
-    nth1(Y, Cs, CY),
-    rest_codes(Cs, 1, X, Y, Rest),
-    msort(Rest, Sorted).
-
-rest_codes([], _, _, _, []).
-rest_codes([C|Cs], I, X, Y, Rest) :-
-    I1 is I + 1,
-    (   ( I =:= X ; I =:= Y )
-    ->  rest_codes(Cs, I1, X, Y, Rest)
-    ;   Rest = [C|Rest1],
-        rest_codes(Cs, I1, X, Y, Rest1)
-    ).
-
-code_lists([], _, _, [], [], S, S).
-code_lists([C|Cs], CodeOptions, Which, [List|Lists], [Merged|Mergeds], S0, S) :-
-    arg(C, CodeOptions, Entry),
-    arg(Which, Entry, List),
-    List \== [],
-    arg(3, Entry, P),
-    merged_entry(Which, Entry, Merged),
-    S1 is S0 + P,
-    code_lists(Cs, CodeOptions, Which, Lists, Mergeds, S1, S).
-
-merged_entry(1, Entry, Merged) :-
-    arg(7, Entry, Merged).
-merged_entry(2, Entry, Merged) :-
-    arg(8, Entry, Merged).
 
 %   merged_options(+Options, -Merged): per closeness Fail-Dist of the
 %   options one option with the least takes, puts and low position of
@@ -621,322 +490,6 @@ least_figures(m(T1, P1, L1), m(T0, P0, L0), m(T, P, L)) :-
     T is min(T0, T1),
     P is min(P0, P1),
     L is min(L0, L1).
-
-%   memo_suffixes(+Codes, +Lists, +F, +D, +Base, +Memo, +Key0, -Here,
-%                 -Sufs, -Key): suffix_tables/5, each table kept in Memo
-%   under Key0 and the codes of the columns it covers (Key).
-memo_suffixes([], [], _, _, _, _, Key0, [0-0-m(0, 0, 0)], [], Key0).
-memo_suffixes([C|Cs], [List|Lists], F, D, Base, Memo, Key0, Here,
-              [After|Sufs], Key) :-
-    memo_suffixes(Cs, Lists, F, D, Base, Memo, Key0, After, Sufs, Key1),
-    Key is Key1 * Base + C,
-    (   trie_lookup(Memo, Key, Here0)
-    ->  Here = Here0
-    ;   Size is (F + 1) * (D + 1),
-        functor(Cells, cells, Size),
-        combine_options(List, After, F, D, Cells),
-        Cells =.. [_|Cs1],
-        filled_cells(Cs1, 0, D, Here),
-        trie_insert(Memo, Key, Here)
-    ).
-
-%!  single_way(+PairContext, +Ids, -Way) is semidet.
-%
-%   When the target is the goal (closeness 0-0) and each column has
-%   only one option in which its goal test holds, there is only one way
-%   to split the target, Way = way(Options, Sums); then the bound of a
-%   situation one move away is computed from Way in constant time
-%   (child_excluded/6).
-
-single_way(Ctx, Ids, way(Cs, Sums)) :-
-    Ctx = ctx(_, _, _, _, _, _, _, 0-0, ColumnOptions, _, _),
-    single_options(ColumnOptions, Ids, Cs, f(0, 0, 0, 0, 0), Sums).
-
-single_options([], [], [], Sums, Sums).
-single_options([Os|Oss], [Id|Ids], [C|Cs], Sums0, Sums) :-
-    arg(Id, Os, Entry),
-    arg(4, Entry, C),
-    C = f(_, _, _, _, _, _, _, _, _, _, _),
-    add_option(C, Sums0, Sums1),
-    single_options(Oss, Ids, Cs, Sums1, Sums).
-
-add_option(f(_, _, NT1, NP1, P1, H1, L1, _, _, _, _), f(NT0, NP0, S0, SH0, SL0),
-           f(NT, NP, S, SH, SL)) :-
-    NT is NT0 + NT1,
-    NP is NP0 + NP1,
-    S is S0 + P1,
-    SH is SH0 + H1,
-    SL is SL0 + L1.
-
-sub_option(f(_, _, NT1, NP1, P1, H1, L1, _, _, _, _), f(NT0, NP0, S0, SH0, SL0),
-           f(NT, NP, S, SH, SL)) :-
-    NT is NT0 - NT1,
-    NP is NP0 - NP1,
-    S is S0 - P1,
-    SH is SH0 - H1,
-    SL is SL0 - L1.
-
-%!  child_excluded(+PairContext, +Way, +X, +Y, +Ids1, +R) is semidet.
-%
-%   The situation Ids1, after move(X, Y) from a situation of single way
-%   Way (single_way/3), is proven more than R moves from the target: a
-%   moved column has no option where its goal holds, or the bound of the
-%   one way is above R.  Fails when not proven (a moved column has
-%   several options: the full bound decides).
-
-child_excluded(Ctx, way(Cs, Sums0), X, Y, Ids1, R) :-
-    arg(9, Ctx, ColumnOptions),
-    arg(7, Ctx, Top),
-    nth1(X, ColumnOptions, OsX),
-    nth1(X, Ids1, IdX),
-    arg(IdX, OsX, EX),
-    arg(4, EX, CX),
-    nth1(Y, ColumnOptions, OsY),
-    nth1(Y, Ids1, IdY),
-    arg(IdY, OsY, EY),
-    arg(4, EY, CY),
-    (   ( CX == none ; CY == none )
-    ->  true
-    ;   CX \== many,
-        CY \== many,
-        nth1(X, Cs, OldX),
-        nth1(Y, Cs, OldY),
-        sub_option(OldX, Sums0, Sums1),
-        sub_option(OldY, Sums1, Sums2),
-        add_option(CX, Sums2, Sums3),
-        add_option(CY, Sums3, Sums),
-        list_two_replaced(Cs, X, CX, Y, CY, Cs1),
-        \+ ( sums_lower(Top, Sums, Cs1, H), H =< R )
-    ).
-
-%!  state_lower(+PairContext, +Ids, -H) is det.
-%
-%   H is the least bound over all the ways, `inf` when there is none
-%   (the target cannot be reached).
-
-state_lower(Ctx, Ids, H) :-
-    Ctx = ctx(N, _, _, _, _, _, Top, F-D, ColumnOptions, _, _),
-    (   aggregate_all(min(H1),
-                      ( column_ways(N, ColumnOptions, Ids, F-D, inf, Sums, Cs),
-                        sums_lower(Top, Sums, Cs, H1),
-                        H1 \== inf
-                      ),
-                      H2)
-    ->  H0 = H2
-    ;   H0 = none
-    ),
-    (   number(H0)
-    ->  H = H0
-    ;   H = inf
-    ).
-
-%   column_options(+ColumnOptions, +Ids, +F-D, -Lists, -Sufs, -S): each
-%   column's options in its belief, the sum S of the columns' positions,
-%   and per column a table of what the columns after it can make: for
-%   each closeness Fail-Dist (up to the target's) that some choice of
-%   their options has exactly, the least takes, puts and low end
-%   positions of such a choice, as Fail-Dist-m(Takes, Puts, Low).  Fails
-%   when no choice makes the target's closeness.
-column_options(ColumnOptions, Ids, F-D, Lists, Sufs, S) :-
-    (   F =:= 0
-    ->  Which = 2                       % the goal is the target: its options
-    ;   Which = 1
-    ),
-    column_entries(ColumnOptions, Ids, Which, Lists, 0, S),
-    suffix_tables(Lists, F, D, First, Sufs),
-    memberchk(F-D-_, First).
-
-column_entries([], [], _, [], S, S).
-column_entries([Os|Oss], [Id|Ids], Which, [List|Lists], S0, S) :-
-    arg(Id, Os, Entry),
-    arg(Which, Entry, List),
-    List \== [],
-    arg(3, Entry, P),
-    S1 is S0 + P,
-    column_entries(Oss, Ids, Which, Lists, S1, S).
-
-suffix_tables([], _, _, [0-0-m(0, 0, 0)], []).
-suffix_tables([List|Lists], F, D, Here, [After|Sufs]) :-
-    suffix_tables(Lists, F, D, After, Sufs),
-    Size is (F + 1) * (D + 1),
-    functor(Cells, cells, Size),
-    combine_options(List, After, F, D, Cells),
-    Cells =.. [_|Cs],
-    filled_cells(Cs, 0, D, Here).
-
-%   Cell f * (D+1) + d + 1 holds the least figures of closeness f-d.
-combine_options([], _, _, _, _).
-combine_options([f(F1, D1, NT, NP, _, _, L, _, _, _, _)|Os], After, F, D, Cells) :-
-    combine_entries(After, F1, D1, NT, NP, L, F, D, Cells),
-    combine_options(Os, After, F, D, Cells).
-
-combine_entries([], _, _, _, _, _, _, _, _).
-combine_entries([FA-DA-m(TA, PA, LA)|As], F1, D1, NT, NP, L, F, D, Cells) :-
-    F2 is F1 + FA,
-    D2 is D1 + DA,
-    (   F2 =< F,
-        D2 =< D
-    ->  I is F2 * (D + 1) + D2 + 1,
-        T2 is NT + TA, P2 is NP + PA, L2 is L + LA,
-        arg(I, Cells, Cell),
-        (   var(Cell)
-        ->  setarg(I, Cells, m(T2, P2, L2))
-        ;   Cell = m(T0, P0, L0),
-            T is min(T0, T2), P is min(P0, P2), L3 is min(L0, L2),
-            setarg(I, Cells, m(T, P, L3))
-        )
-    ;   true
-    ),
-    combine_entries(As, F1, D1, NT, NP, L, F, D, Cells).
-
-filled_cells([], _, _, []).
-filled_cells([C|Cs], I, D, Here) :-
-    I1 is I + 1,
-    (   var(C)
-    ->  filled_cells(Cs, I1, D, Here)
-    ;   F is I // (D + 1),
-        DD is I mod (D + 1),
-        Here = [F-DD-C|Here1],
-        filled_cells(Cs, I1, D, Here1)
-    ).
-
-%   column_figures(+ColumnOptions, +Ids, +F-D, -Lists, -Sufs, -S): as
-%   column_options/6, with per column the least (and greatest) figures
-%   of the columns after it, s(MinF, MaxF, MinD, MaxD, MinTakes, MinPuts,
-%   MinLow), instead of a table.
-column_figures(ColumnOptions, Ids, F-_, Lists, Sufs, S) :-
-    (   F =:= 0
-    ->  Which = 2, Own = 6
-    ;   Which = 1, Own = 5
-    ),
-    figure_entries(ColumnOptions, Ids, Which, Own, Lists, Owns, 0, S),
-    suffix_figures(Owns, _, Sufs).
-
-figure_entries([], [], _, _, [], [], S, S).
-figure_entries([Os|Oss], [Id|Ids], Which, OwnArg, [List|Lists], [Own|Owns],
-               S0, S) :-
-    arg(Id, Os, Entry),
-    arg(Which, Entry, List),
-    List \== [],
-    arg(OwnArg, Entry, Own),
-    arg(3, Entry, P),
-    S1 is S0 + P,
-    figure_entries(Oss, Ids, Which, OwnArg, Lists, Owns, S1, S).
-
-suffix_figures([], s(0, 0, 0, 0, 0, 0, 0), []).
-suffix_figures([Own|Owns], Here, [After|Sufs]) :-
-    suffix_figures(Owns, After, Sufs),
-    Own = s(F0, F1, D0, D1, T0, P0, L0),
-    After = s(AF0, AF1, AD0, AD1, AT0, AP0, AL0),
-    HF0 is AF0 + F0, HF1 is AF1 + F1,
-    HD0 is AD0 + D0, HD1 is AD1 + D1,
-    HT0 is AT0 + T0, HP0 is AP0 + P0, HL0 is AL0 + L0,
-    Here = s(HF0, HF1, HD0, HD1, HT0, HP0, HL0).
-
-option_figures(f(F, D, NT, NP, _, _, L, _, _, _, _), s(F0, F1, D0, D1, T0, P0, L0),
-               s(F2, F3, D2, D3, T2, P2, L2)) :-
-    F2 is min(F0, F), F3 is max(F1, F),
-    D2 is min(D0, D), D3 is max(D1, D),
-    T2 is min(T0, NT), P2 is min(P0, NP), L2 is min(L0, L).
-
-figure_way([], [], 0, 0, _, S, NT, NP, SH, SL, f(NT, NP, S, SH, SL), []).
-figure_way([List|Lists], [s(AF0, AF1, AD0, AD1, AT0, AP0, AL0)|Sufs], F0, D0,
-           R, S, NT0, NP0, SH0, SL0, Sums, [C|Cs]) :-
-    member(C, List),
-    C = f(F1, D1, NT1, NP1, _, H1, L1, _, _, _, _),
-    F is F0 - F1,
-    F >= AF0, F =< AF1,
-    D is D0 - D1,
-    D >= AD0, D =< AD1,
-    NT is NT0 + NT1,
-    NT + AT0 =< R,
-    NP is NP0 + NP1,
-    NP + AP0 =< R,
-    SL is SL0 + L1,
-    SL + AL0 =< S,
-    SH is SH0 + H1,
-    figure_way(Lists, Sufs, F, D, R, S, NT, NP, SH, SL, Sums, Cs).
-
-%   The ways, depth first over the columns: a partial way is dropped as
-%   soon as the columns after it cannot make exactly the closeness left,
-%   or its takes or puts with the least of those after it (for that
-%   closeness) exceed R, or its lowest end positions with the least
-%   after it exceed S.
-outcome_way([], [], 0, 0, _, S, NT, NP, SH, SL, f(NT, NP, S, SH, SL), []).
-outcome_way([List|Lists], [After|Sufs], F0, D0, R, S, NT0, NP0, SH0, SL0, Sums,
-            [C|Cs]) :-
-    member(C, List),
-    C = f(F1, D1, NT1, NP1, _, H1, L1, _, _, _, _),
-    F is F0 - F1,
-    F >= 0,
-    D is D0 - D1,
-    D >= 0,
-    memberchk(F-D-m(AT0, AP0, AL0), After),
-    NT is NT0 + NT1,
-    NT + AT0 =< R,
-    NP is NP0 + NP1,
-    NP + AP0 =< R,
-    SL is SL0 + L1,
-    SL + AL0 =< S,
-    SH is SH0 + H1,
-    outcome_way(Lists, Sufs, F, D, R, S, NT, NP, SH, SL, Sums, Cs).
-
-%   put_last_lower(+Top, +Sums, +Options, -H): sums_lower/4, where the
-%   last move of a plan puts a block on some column: when no option
-%   reaches its group with a last put at no cost more, and no block is
-%   destroyed, the least over the columns of the bound with that
-%   column's figures of a last put.  (Only for a situation off the
-%   target: its plan has a last move.)
-put_last_lower(Top, Sums, Cs, H) :-
-    Sums = f(_, _, S, SH, _),
-    (   S - SH > 0
-    ;   member(C, Cs),
-        arg(3, C, T),
-        arg(10, C, T),
-        arg(4, C, P),
-        arg(11, C, P)
-    ),
-    !,
-    sums_lower(Top, Sums, Cs, H).
-put_last_lower(_, f(NT, NP, S, _, SL), Cs, H) :-
-    S >= SL,
-    foldl(last_put_column(NT, NP), Cs, inf, H).
-
-last_put_column(NT, NP, C, H0, H) :-
-    arg(10, C, NTp),
-    (   NTp == inf
-    ->  H = H0
-    ;   arg(3, C, NT1),
-        arg(4, C, NP1),
-        arg(11, C, NPp),
-        H1 is max(NT - NT1 + NTp, NP - NP1 + NPp),
-        (   H0 == inf
-        ->  H = H1
-        ;   H is min(H0, H1)
-        )
-    ).
-
-sums_lower(Top, f(NT, NP, S, SH, SL), Cs, H) :-
-    S >= SL,
-    E is S - SH,
-    (   E =< 0
-    ->  H is max(NT, NP)
-    ;   foldl(absorber_lower(Top, NT, NP, S, SH, E), Cs, inf, H)
-    ).
-
-absorber_lower(Top, NT, NP, S, SH, E, f(_, _, NTX, NPX, PX, HX, _, Up, Down, _, _),
-               H0, H) :-
-    (   ( Up == inf ; Down == inf )
-    ->  H = H0
-    ;   Others is max(NT - NTX, S - PX - (SH - HX) + Top - HX),
-        Takes is Others + max(NTX, Down),
-        Puts is NP - NPX + Up + E,
-        H1 is max(Takes, Puts),
-        (   H0 == inf
-        ->  H = H1
-        ;   H is min(H0, H1)
-        )
-    ).
 
 %!  strong_lower(+PairContext, +Ids, +Memo, -H) is det.
 %
@@ -984,25 +537,6 @@ strong_lower(Ctx, Which, Ids, Memo, H) :-
         ;   Strong = Plain
         ),
         knapsack_lower(Strong, Top, Target, Sorted, Ids, Memo, H)
-    ).
-
-%!  strong_context(+PairContext0, +Ids, +Memo, -PairContext) is det.
-%
-%   PairContext is PairContext0 without the knapsack bound
-%   (strong_lower/4 then tells nothing) unless the bound of the
-%   situation Ids comes from a choice of ends that destroys blocks:
-%   elsewhere the cheaper bound of within_budget/3 is as strong (the
-%   knapsack was measured to prune nothing more there, at a cost of
-%   milliseconds per situation).
-
-strong_context(Ctx0, Ids, Memo, Ctx) :-
-    Ctx0 = ctx(_, _, _, _, _, Codes-_, Top, Target, _, strong(_, Plain), _),
-    add_codes(Codes, Ids, Cs),
-    msort(Cs, Sorted),
-    knapsack_lower(Plain, Top, Target, Sorted, Ids, Memo, _, Destroying),
-    (   Destroying == true
-    ->  Ctx = Ctx0
-    ;   without_knapsack(Ctx0, Ctx)
     ).
 
 %!  without_knapsack(+PairContext0, -PairContext) is det.
