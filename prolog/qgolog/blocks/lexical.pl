@@ -407,11 +407,12 @@ search_context(SC, Goal, Target, M, Ids0, Ctx, H0) :-
     ->  H0 = inf,
         Ctx = Ctx0
     ;   H0 is max(H1, H2),
-        (   H2 > H1
-        ->  nb_setarg(9, M, on),
+        (   Destroying == true
+        ->  (   H2 > H1
+            ->  nb_setarg(9, M, on)
+            ;   true
+            ),
             Ctx = Ctx0
-        ;   Destroying == true
-        ->  Ctx = Ctx0
         ;   without_knapsack(Ctx0, Ctx)
         )
     ).
