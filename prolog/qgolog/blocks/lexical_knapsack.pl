@@ -14,7 +14,7 @@ the columns' changes of position (zero, or negative down to the floor
 of destroyed blocks), the best closeness and, for it, the least sum of
 takes, of puts minus changes, the longest word and, when blocks are
 destroyed, the absorbed puts plus the fewest letters of a word through
-the top.  The lexical search's own bound (qgolog_blocks_lexical_context)
+the top.  The lexical search's own bound (qgolog_blocks_lexical_bound)
 is cheaper but groups ends, and where blocks must be destroyed at the
 top of a column it is often one move short, which makes the search
 prove whole subtrees one move too deep.  This module gives the same
@@ -23,7 +23,16 @@ tables computed once per scale: per goal quality and belief, the ends
 the column can reach, one per change of position (the best closeness
 for it, each measure's least value).  A situation's bound is then one
 fold over its columns, keeping only partial closenesses no worse than
-the target's.
+the target's; in the last column the length is taken per choice.
+
+Every plan's last move puts a block on some column, so each end comes
+twice: the best of all the column's words (flag 0) and the best of its
+words whose last letter is a put (flag 1), and a choice counts only
+with some end of flag 1 (the tables of lexical_context keep a second,
+plain copy where every end counts as flag 1).  An end or cell of flag
+0 that the one of flag 1 of the same change dominates is left out.
+The bound so holds for every plan of one move or more; the caller
+handles a situation already on its target.
 */
 
 :- use_module(library(lists)).
