@@ -4,6 +4,7 @@
 */
 
 :- use_module(library(plunit)).
+:- use_module(bin_support).
 :- use_module(library(lists)).
 :- use_module(library(process)).
 :- use_module(library(readutil)).
@@ -16,17 +17,6 @@ counter_file(File) :-
 %   main_output(+Argv, -Out, -Status): run in this process, stdout captured.
 main_output(Argv, Out, Status) :-
     with_output_to(string(Out), qgolog_main(Argv, Status)).
-
-%   bin_run(+Args, -Out, -Err, -Status): run bin/qgolog as a process.
-bin_run(Args, Out, Err, Status) :-
-    absolute_file_name(qgolog('bin/qgolog'), Exe, [access(execute)]),
-    process_create(Exe, Args,
-                   [ stdout(pipe(O)), stderr(pipe(E)), process(Pid) ]),
-    read_string(O, _, Out),
-    read_string(E, _, Err),
-    close(O),
-    close(E),
-    process_wait(Pid, exit(Status)).
 
 :- begin_tests(golog_cli).
 

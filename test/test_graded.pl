@@ -8,6 +8,7 @@
     domain; the bad inputs through bin/qgolog run.  */
 
 :- use_module(library(plunit)).
+:- use_module(bin_support).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(random)).
@@ -37,16 +38,6 @@ with_text_domain(Text, D, Goal) :-
     close(S),
     setup_call_cleanup(domain_load(File, D), Goal,
                        ( domain_unload(D), delete_file(File) )).
-
-bin_run(Args, Out, Err, Status) :-
-    absolute_file_name(qgolog('bin/qgolog'), Exe, [access(execute)]),
-    process_create(Exe, Args,
-                   [ stdout(pipe(O)), stderr(pipe(E)), process(Pid) ]),
-    read_string(O, _, Out),
-    read_string(E, _, Err),
-    close(O),
-    close(E),
-    process_wait(Pid, exit(Status)).
 
 %   Every belief fluent of the hand-written state H equals the generated
 %   one of G, for the five columns.

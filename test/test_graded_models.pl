@@ -13,6 +13,7 @@
     against the degrees of the paper's Table 3 plan; bad input.  */
 
 :- use_module(library(plunit)).
+:- use_module(bin_support).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(random)).
@@ -55,16 +56,6 @@ blocks_text(Model, Text) :-
 %   qgolog_main/2 in process, its output captured (for runs that end well).
 cli_run(Args, Out, Status) :-
     with_output_to(string(Out), qgolog_main(Args, Status)).
-
-bin_run(Args, Out, Err, Status) :-
-    absolute_file_name(qgolog('bin/qgolog'), Exe, [access(execute)]),
-    process_create(Exe, Args,
-                   [ stdout(pipe(O)), stderr(pipe(E)), process(Pid) ]),
-    read_string(O, _, Out),
-    read_string(E, _, Err),
-    close(O),
-    close(E),
-    process_wait(Pid, exit(Status)).
 
                  /*******************************
                  *   LAWS AGAINST qbelief/model *

@@ -396,12 +396,8 @@ test(solve_time_limit_not_hit) :-
     assertion(sub_string(Out, _, _, _, "\"reached\":true")).
 
 test(solve_closest_beyond_64_columns) :-
-    length(Cs, 70),
-    maplist(=(1), Cs),
-    atomic_list_concat(Cs, ',', Initial),
-    length(Gs, 70),
-    maplist(=('L'), Gs),
-    atomic_list_concat(Gs, ',', Goal),
+    repeated_flag([70-1], Initial),
+    repeated_flag([70-'L'], Goal),
     cli_run([solve, '--initial', Initial, '--goal', Goal, '--planner', optimal,
              '--format', json],
             Status, Out, _),
@@ -409,12 +405,8 @@ test(solve_closest_beyond_64_columns) :-
     assertion(sub_string(Out, _, _, _, "\"reached\":false")).
 
 test(solve_destroying_beyond_64_columns) :-
-    length(Cs, 70),
-    maplist(=(12), Cs),
-    atomic_list_concat(Cs, ',', Initial),
-    length(Gs, 70),
-    maplist(=('Z'), Gs),
-    atomic_list_concat(Gs, ',', Goal),
+    repeated_flag([70-12], Initial),
+    repeated_flag([70-'Z'], Goal),
     cli_run([solve, '--initial', Initial, '--goal', Goal, '--planner', optimal,
              '--format', json],
             Status, Out, _),
@@ -422,19 +414,21 @@ test(solve_destroying_beyond_64_columns) :-
     assertion(sub_string(Out, _, _, _, "\"reached\":false")).
 
 test(solve_destroying_uncovered_refused_beyond_limit) :-
-    maplist([N-C, Cs]>>( length(Cs, N), maplist(=(C), Cs) ),
-            [24-12, 20-8, 20-4, 6-0], Groups),
-    append(Groups, Counts),
-    atomic_list_concat(Counts, ',', Initial),
-    length(Gs, 70),
-    maplist(=('Z'), Gs),
-    atomic_list_concat(Gs, ',', Goal),
+    repeated_flag([24-12, 20-8, 20-4, 6-0], Initial),
+    repeated_flag([70-'Z'], Goal),
     cli_run([solve, '--initial', Initial, '--goal', Goal, '--planner', optimal],
             Status, _, Err),
     assertion(Status =:= 2),
     assertion(sub_string(Err, _, _, _, "at most 64 columns")).
 
 :- end_tests(cli_limits).
+
+%   repeated_flag(+Runs, -Flag): the comma-separated value of a flag made
+%   of Runs N-X (N times X).
+repeated_flag(Runs, Flag) :-
+    maplist([N-X, Xs]>>( length(Xs, N), maplist(=(X), Xs) ), Runs, Groups),
+    append(Groups, Values),
+    atomic_list_concat(Values, ',', Flag).
 
 threads_back_to(Before, Tries, After) :-
     findall(T, thread_property(T, status(_)), Now),

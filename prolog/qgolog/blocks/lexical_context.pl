@@ -9,7 +9,6 @@
             state_key/3,                % +PairContext, +Ids, -Key
             moved_ids/5,                % +PairContext, +Ids, +X, +Y, -Ids1
             strong_lower/4,             % +PairContext, +Ids, +Memo, -H
-            strong_lower/5,             % +PairContext, +Which, +Ids, +Memo, -H
             strong_best/5,              % +PairContext, +Which, +Ids, +Memo, -Best
             without_knapsack/2          % +PairContext0, -PairContext
           ]).
@@ -500,18 +499,23 @@ least_figures(m(T1, P1, L1), m(T0, P0, L0), m(T, P, L)) :-
 %   is on the target.
 
 strong_lower(Ctx, Ids, Memo, H) :-
-    strong_lower(Ctx, plain, Ids, Memo, H).
-
-%!  strong_lower(+PairContext, +Which, +Ids, +Memo, -H) is det.
-%
-%   As strong_lower/4; Which is `last_put` to count the last move's put
-%   too (a slower knapsack, of twice the cells), `plain` not to.
+    Ctx = ctx(_, _, _, _, _, Codes-_, Top, Target, _, Strongs, _),
+    (   (   Strongs == none
+        ;   on_target(Ctx, Ids)
+        )
+    ->  H = 0
+    ;   add_codes(Codes, Ids, Cs),
+        msort(Cs, Sorted),
+        Strongs = strong(_, Plain),
+        knapsack_lower(Plain, Top, Target, Sorted, Ids, Memo, H)
+    ).
 
 %!  strong_best(+PairContext, +Which, +Ids, +Memo, -Best) is det.
 %
 %   Best is the knapsack's least k(F, D, L)-Destroying for the target of
-%   PairContext (knapsack_best/7; `none` when none is no worse), Which
-%   as for strong_lower/5.
+%   PairContext (knapsack_best/7; `none` when none is no worse); Which
+%   is `last_put` to count the last move's put too (a slower knapsack,
+%   of twice the cells), `plain` not to.
 
 strong_best(Ctx, Which, Ids, Memo, Best) :-
     Ctx = ctx(_, _, _, _, _, Codes-_, Top, Target, _, strong(Last, Plain), _),
@@ -522,22 +526,6 @@ strong_best(Ctx, Which, Ids, Memo, Best) :-
     ;   Strong = Plain
     ),
     knapsack_best(Strong, Top, Target, Sorted, Ids, Memo, Best).
-
-strong_lower(Ctx, Which, Ids, Memo, H) :-
-    Ctx = ctx(_, _, _, _, _, Codes-_, Top, Target, _, Strongs, _),
-    (   (   Strongs == none
-        ;   on_target(Ctx, Ids)
-        )
-    ->  H = 0
-    ;   add_codes(Codes, Ids, Cs),
-        msort(Cs, Sorted),
-        Strongs = strong(Last, Plain),
-        (   Which == last_put
-        ->  Strong = Last
-        ;   Strong = Plain
-        ),
-        knapsack_lower(Strong, Top, Target, Sorted, Ids, Memo, H)
-    ).
 
 %!  without_knapsack(+PairContext0, -PairContext) is det.
 %

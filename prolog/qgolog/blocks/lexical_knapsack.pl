@@ -2,7 +2,6 @@
           [ knapsack_tables/7,          % +K, +TakeT, +PutT, +PosT, +TakeW, +PutW, -Tables
             goal_knapsack/4,            % +Tables, +TopId, +Close, -Entries
             knapsack_lower/7,           % +Strong, +Top, +Target, +Sorted, +Ids, +Memo, -H
-            knapsack_lower/8,           % +Strong, +Top, +Target, +Sorted, +Ids, +Memo, -H, -Destroying
             knapsack_best/7             % +Strong, +Top, +Target, +Sorted, +Ids, +Memo, -Best
           ]).
 
@@ -262,22 +261,11 @@ best_measures(F, D, m(F1, D1, T1, X1, W1, A1), T0-X0-W0-A0, T-X-W-A) :-
 %   of each measure), so in the last column the length is taken per
 %   choice: the largest measure of each, then the least over them.
 
-knapsack_lower(Strong, Top, Target, Sorted, Ids, Memo, H) :-
-    knapsack_lower(Strong, Top, Target, Sorted, Ids, Memo, H, _).
-
-%!  knapsack_lower(+Strong, +Top, +Target, +Sorted, +Ids, +Memo, -H,
-%!                 -Destroying) is det.
-%
-%   As knapsack_lower/7; Destroying is `true` when H comes from a choice
-%   of ends whose changes sum below zero (blocks destroyed), else
-%   `false`.
-
-knapsack_lower(Strong, Top, FT-DT, Sorted, Ids, Memo, H, Destroying) :-
+knapsack_lower(Strong, Top, FT-DT, Sorted, Ids, Memo, H) :-
     knapsack_best(Strong, Top, FT-DT, Sorted, Ids, Memo, Best),
     (   Best == none
-    ->  H = inf,
-        Destroying = false
-    ;   Best = k(F, D, L)-Destroying,
+    ->  H = inf
+    ;   Best = k(F, D, L)-_,
         (   F-D == FT-DT
         ->  H = L
         ;   H = 0
@@ -288,7 +276,9 @@ knapsack_lower(Strong, Top, FT-DT, Sorted, Ids, Memo, H, Destroying) :-
 %!                +Memo, -Best) is det.
 %
 %   Best is the least k(F, D, L)-Destroying of the knapsack's choices of
-%   ends no worse than Target (as knapsack_lower/8), `none` when there
+%   ends (Destroying `true` when that choice's changes sum below zero:
+%   blocks destroyed)
+%   ends no worse than Target (as knapsack_lower/7), `none` when there
 %   is none.  With Target = N-inf for N columns every choice counts, and
 %   k(F, D, L) bounds the closeness and length of every plan from Ids,
 %   as qgolog_blocks_plan_bound's plan_lower_bound/4 (at least as high).

@@ -400,18 +400,25 @@ add_piece(Id, O, GMax, Window, t(E, Delta, DC, Gamma), K, S0, S) :-
           S0, S).
 
 extend_piece(Delta, DC, Gamma, New, GMax, Window, K-v(V, G, Devs), S0, S) :-
-    K1 is K + Delta,
-    G1 is G + Gamma,
-    V1 is V + DC,
-    (   abs(K1) =< Window,
-        G1 =< GMax,
-        (   get_assoc(K1, S0, v(VOld, _, _))
-        ->  V1 < VOld
-        ;   true
-        )
+    (   improved_state(S0, K-V-G, Delta-DC-Gamma, GMax, Window, K1-V1-G1)
     ->  append(New, Devs, Devs1),
         put_assoc(K1, S0, v(V1, G1, Devs1), S)
     ;   S = S0
+    ).
+
+%   improved_state(+States, +K-V-G, +Delta-DC-Gamma, +GMax, +Window,
+%                  -K1-V1-G1): the state K-V-G moved by a deviation of
+%   weight Delta, cost DC and slack use Gamma stays within the window
+%   and the slack and beats what States holds at K1 (or K1 is new).
+improved_state(S0, K-V-G, Delta-DC-Gamma, GMax, Window, K1-V1-G1) :-
+    K1 is K + Delta,
+    G1 is G + Gamma,
+    V1 is V + DC,
+    abs(K1) =< Window,
+    G1 =< GMax,
+    (   get_assoc(K1, S0, v(VOld, _, _))
+    ->  V1 < VOld
+    ;   true
     ).
 
 %   Rounds of one more deviation each.  A state that did not change in
@@ -437,15 +444,7 @@ extend_state(Id, O, Ts, GMax, Window, K-v(V, G, Devs), Acc0, Acc) :-
 
 extend_one(Id, O, K, V, G, Devs, GMax, Window, t(E, Delta, DC, Gamma),
            S0-C0, S-C) :-
-    K1 is K + Delta,
-    G1 is G + Gamma,
-    V1 is V + DC,
-    (   abs(K1) =< Window,
-        G1 =< GMax,
-        (   get_assoc(K1, S0, v(VOld, _, _))
-        ->  V1 < VOld
-        ;   true
-        )
+    (   improved_state(S0, K-V-G, Delta-DC-Gamma, GMax, Window, K1-V1-G1)
     ->  put_assoc(K1, S0, v(V1, G1, [Id-O-E|Devs]), S),
         C = [K1|C0]
     ;   S = S0, C = C0
