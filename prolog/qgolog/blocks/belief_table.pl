@@ -6,6 +6,8 @@
             list_two_replaced/6         % +List0, +X, +EX, +Y, +EY, -List
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> The beliefs a column can reach, tabulated
 
 The planners that search joint belief vectors (qgolog_blocks_brute,

@@ -2,6 +2,8 @@
           [ brute_plan/5                % +Scale, +Observed, +Goal, -Plan, -Reached
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> Brute-force reference planner for the paper's belief model
 
 Breadth-first search over joint belief vectors (one pb(P, Main) per

@@ -9,6 +9,8 @@
             lexical_memory_free/1       % +Memory
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> The paper's planner, exact: the lexical-first shortest plan
 
 The paper's robot runs the plan that breadth-first search finds when it

@@ -8,6 +8,8 @@
             child_excluded/6            % +PairContext, +Way, +X, +Y, +Ids1, +R
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> The lexical search's bound over the ways to split the target
 
 A lower bound on the moves from a situation of the lexical search

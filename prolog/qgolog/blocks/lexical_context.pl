@@ -13,6 +13,8 @@
             without_knapsack/2          % +PairContext0, -PairContext
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> The figures of the lexical planner: beliefs, closeness, codes
 
 qgolog_blocks_lexical searches joint beliefs of the columns, each column

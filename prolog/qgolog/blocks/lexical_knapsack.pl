@@ -5,6 +5,8 @@
             knapsack_best/7             % +Strong, +Top, +Target, +Sorted, +Ids, +Memo, -Best
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> The knapsack bound of every plan, tabulated for the lexical search
 
 qgolog_blocks_plan_bound bounds the closeness and length of every plan

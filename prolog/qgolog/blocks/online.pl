@@ -5,6 +5,8 @@
             device_step/5               % +Scale, +Action, +Device0, -Outcome, -Device
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> The moving-blocks robot online: act, sense, update, replan
 
 The robot does not know the true counts.  It keeps, per column, an exact

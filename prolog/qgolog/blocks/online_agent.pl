@@ -13,6 +13,8 @@
             online_domain/3             % +Columns, +Scale, -Domain
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> The online robot's policy: what to do next
 
 The policy of qgolog_blocks_online (agent_decision/2), documented rule

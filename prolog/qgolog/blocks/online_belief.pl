@@ -13,6 +13,8 @@
             replace_nth1/4              % +I, +List0, +X, -List
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> The online robot's state: exact beliefs and their updates
 
 The agent term of qgolog_blocks_online_agent (the policy) and

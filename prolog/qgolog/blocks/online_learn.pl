@@ -2,6 +2,8 @@
           [ learning_decision/2         % +Agent, -Decision
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> The online robot without noise: learning by a look or a probe
 
 Rule 9 of the policy of qgolog_blocks_online_agent (docs/ONLINE.md):

@@ -6,6 +6,8 @@
             quality_outcomes/3          % +Agent, +Column, -Outcomes
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> The online robot's probes under noise
 
 Under noise the sensor cannot tell apart two counts that it sees the

@@ -16,6 +16,8 @@
             outcomes_gain/6             % +View, +PNow, +Column, +Outcomes, ?Table, -Gain
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> The online robot looking ahead: beliefs as count distributions
 
 To value an observation or a probe, the policy (qgolog_blocks_online_agent)

@@ -5,6 +5,8 @@
             belief_distances/5          % +Trans, +Belief0, +TakeCost, +PutCost, -Dist
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> A lower bound on every plan's closeness and length (paper model)
 
 The closest situation of a moving-blocks scenario (most columns whose

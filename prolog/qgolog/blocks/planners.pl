@@ -3,6 +3,8 @@
             planner_name/1              % ?Name
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> The moving-blocks planners behind one predicate
 
 plan_scenario/3 runs the planner a request names and returns a dict with at

@@ -14,6 +14,8 @@
             tables_product/4                % +Table1, +Table2, +Range, -Table
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> Robust plans: the exact chance that an open-loop plan succeeds
 
 The robot saw each column as a quality; under the probability model

@@ -6,6 +6,8 @@
             json_file_dict/3            % +File, +Kind, -Dict
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> Moving-blocks scenarios: reading and checking them
 
 A scenario file is JSON:

@@ -5,6 +5,8 @@
             remaining_moves/5           % +Scale, +Columns, +Goal, +State, -Lower
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> The paper-faithful planner: the engine's search over the domain
 
 The moving-blocks action theory is generated for the scale

@@ -5,6 +5,8 @@
             uniform_next/3              % +Seed0, -U, -Seed
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> The simulated moving-blocks world as an online environment
 
 The environment holds the true counts (qgolog_blocks_world) and answers the two

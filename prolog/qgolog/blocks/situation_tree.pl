@@ -5,6 +5,8 @@
             plan_moves/2                % +Plan, -Moves
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> The tree of situations near the root (the paper's Fig. 2)
 
 From the beliefs of the observed columns, every possible `move(X,Y)` (the

@@ -4,6 +4,8 @@
             belief_row/4                % +Model, +Scale, +Beliefs, -DegreeDicts
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> One moving-blocks scenario, end to end
 
 solve/2 is the pipeline behind `qgolog solve` and the web explorer's

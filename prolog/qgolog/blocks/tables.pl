@@ -6,6 +6,8 @@
             result_table/3              % +Caption, +Result, -Table
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> The paper's tables, recomputed
 
 Each table is a term

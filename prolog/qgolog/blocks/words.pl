@@ -5,6 +5,8 @@
             put_chain/3                 % +Transitions, +Belief, -Beliefs
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> Closest situations from per-column words (paper model)
 
 A plan in the moving-blocks domain is, per column, a word over {t, p}

@@ -6,6 +6,8 @@
             columns_achieved/4          % +Scale, +Counts, +Goal, -Booleans
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> The simulated world of the moving-blocks problem
 
 The world holds the true counts of the columns, which the robot never sees

@@ -8,6 +8,8 @@
             box_size/2                  % +Boxes, -Size
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> Exact counts of an open-loop plan over all true configurations
 
 An open-loop plan depends only on what the robot saw (a quality per

@@ -2,6 +2,8 @@
           [ granularity_experiment/4    % +Options, +Widths, +RunOptions, -Results
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> Success rates against the width of the qualities
 
 The same figures as qgolog_experiment_success:success_experiment/3, once per

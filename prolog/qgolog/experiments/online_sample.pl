@@ -9,6 +9,8 @@
             chunks_of/3                 % +List, +Size, -Chunks
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> The online robot over a setting's (configuration, goal) pairs
 
 `qgolog experiment success --planner online` runs the sensing robot of

@@ -7,6 +7,8 @@
             exact_text/2                % +Rational, -Text
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> Printing experiment results: text, JSON, CSV and SVG
 
 Results are the dicts of qgolog_experiment_success:success_experiment/3 (exact

@@ -6,6 +6,8 @@
             parse_widths/2              % +Text, -Widths
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> The setting of an experiment, checked at the door
 
 A setting is a dict

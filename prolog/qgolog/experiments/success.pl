@@ -8,6 +8,8 @@
             result_fraction/3           % +Result, +Key, -Fraction
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> Exact success rates over all scenarios
 
 success_experiment/3 counts, over every initial configuration of true

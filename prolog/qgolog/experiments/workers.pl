@@ -3,6 +3,8 @@
             workers_maplist/3           % :Goal, ?List1, ?List2
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> Goals on worker threads that never outlive their caller
 
 The experiments spread their work over `Jobs` threads.  library(thread)'s

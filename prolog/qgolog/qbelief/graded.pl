@@ -3,6 +3,8 @@
             with_graded_model/2         % +Model, :Goal
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> Graded quantities declared in a domain file
 
 A domain file may declare hidden integer quantities that the agent sees

@@ -3,6 +3,8 @@
             graded_belief/3             % +State, +Quantity, -Belief
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> The beliefs of a graded domain, read from its generated fluents
 
 A domain with graded declarations (qgolog_qbelief_graded) has, for every

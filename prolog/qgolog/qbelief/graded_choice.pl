@@ -3,6 +3,8 @@
             graded_model_choice/3       % +ModelItems, +ConfidenceItems, -Model
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> Which belief model a graded domain uses
 
 A domain file chooses the model of its graded quantities with

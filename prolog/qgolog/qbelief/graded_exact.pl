@@ -3,6 +3,8 @@
             exact_shifted/3             % +K, +Expr, -Shifted
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> Shared parts of the exact graded models (interval, probability)
 
 The generators qgolog_qbelief_graded_interval and

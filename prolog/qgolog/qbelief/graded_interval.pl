@@ -7,6 +7,8 @@
             interval_sensing_clauses/7  % +Id, +Scale, +A, +H, +E, +Body, -Clauses
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> The interval model of graded quantities: the counts still possible
 
 For a quantity H declared with `graded_model(interval)` (docs/GRADED.md)

@@ -6,6 +6,8 @@
             paper_goal_term/5           % +G, +Scale, +H, +Q, -Term
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> The paper's model of graded quantities: triangular degrees
 
 For a quantity H of the paper model (the default, docs/GRADED.md), on a

@@ -7,6 +7,8 @@
             probability_sensing_clauses/7 % +Id, +Scale, +A, +H, +E, +Body, -Clauses
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> The probability model of graded quantities: a distribution over counts
 
 For a quantity H declared with `graded_model(probability)`

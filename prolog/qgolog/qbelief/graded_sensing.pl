@@ -2,6 +2,8 @@
           [ graded_sensing_items/3      % +Quantities, +GradedItems, -Items
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> Sensing declarations of graded domains, and the world's facts
 
 A graded domain (docs/GRADED.md) may declare which actions sense which

@@ -7,6 +7,8 @@
             graded_online/4             % +File, +Proc, +Options, -Result
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> A simulated world for any graded domain
 
 A graded domain (docs/GRADED.md) declares hidden integer quantities, how

@@ -13,6 +13,8 @@
             quality_bounds/4            % +Scale, +Quality, -Low, -High
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> The interval belief model: the set of counts still possible
 
 A column's belief is the term `iv(Low, High, Main)`: the true count is one

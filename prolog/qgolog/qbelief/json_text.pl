@@ -4,6 +4,8 @@
             json_text_dict/3            % +Text, -Dict, -Why
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> The text of a UTF-8 data file, checked
 
 Opening a file with encoding(utf8) and reading it prints a warning for

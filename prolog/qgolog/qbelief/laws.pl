@@ -3,6 +3,8 @@
             paper_initially/5           % +Scale, +Columns, +Observed, +Goal, -Clauses
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> The paper's moving-blocks action theory, generated for any scale
 
 The paper writes the causal laws of `move(X,Y)` by hand for four qualities

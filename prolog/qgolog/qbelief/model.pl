@@ -11,6 +11,8 @@
             model_take_possible/3       % +Model, +Scale, +Belief
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> Belief models behind one interface
 
 A belief model says what a robot believes about one column, how the belief

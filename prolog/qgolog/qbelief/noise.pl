@@ -7,6 +7,8 @@
             noisy_observations/4        % +Scale, +E, +Counts, -Qualities
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> Observation noise near interval borders
 
 The robot sees a column of Count blocks as a quality of the scale.  With

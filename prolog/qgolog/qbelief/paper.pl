@@ -11,6 +11,8 @@
             position_degrees/3          % +Scale, +Position, -Pairs
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> The paper's triangular belief model, made exact
 
 A column the robot saw as quality `q_j` is believed to sit at the prototype

@@ -16,6 +16,8 @@
             distribution_mass_between/4 % +Dist, +Low, +High, -Mass
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> The probability belief model: a distribution over counts
 
 A column's belief is the term `pd(Dist, Main)`: Dist a list `Count-P`,

@@ -14,6 +14,8 @@
             dicts_as_json/2             % +Term0, -Term
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> Scales of qualities
 
 A scale orders qualities, each naming an interval of counts:
