@@ -359,9 +359,9 @@ memo_free(memo(Dead, Ok, Good, _, _, Strong, Folds, Tables, _)) :-
     trie_destroy(Folds),
     trie_destroy(Tables).
 
-%   strong_within(+Ctx, +M, +Key, +Ids, +R): the knapsack bound
-%   (strong_lower/3, computed once per key) is at most R.
-strong_within(Ctx, M, Key, Ids, R) :-
+%   strong_within(+Ctx, +M, +Key, +Ids, +Moved, +R): the knapsack bound
+%   (strong_lower/5, computed once per key) is at most R.
+strong_within(Ctx, M, Key, Ids, Moved, R) :-
     (   (   arg(10, Ctx, none)
         ;   arg(9, M, off)
         )
@@ -370,7 +370,7 @@ strong_within(Ctx, M, Key, Ids, R) :-
         (   trie_lookup(Strong, Key, H)
         ->  true
         ;   arg(7, M, Folds),
-            strong_lower(Ctx, Ids, Folds, H),
+            strong_lower(Ctx, Ids, Moved, Folds, H),
             trie_insert(Strong, Key, H)
         ),
         H \== inf,
@@ -503,7 +503,7 @@ descent(Ctx, M, Ids, Moved, R, Plan) :-
         ->  true
         ;   arg(8, M, Tables),
             within_budget(Ctx, Tables, Ids, Moved, R),
-            strong_within(Ctx, M, Key, Ids, R)
+            strong_within(Ctx, M, Key, Ids, Moved, R)
         ->  true
         ;   mark_dead(M, Key, R),
             fail

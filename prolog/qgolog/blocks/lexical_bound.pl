@@ -122,9 +122,10 @@ memo_ways(Ctx, Memo, Ids, Moved, R, Sums, Cs) :-
     ),
     code_lists(Sorted, CodeOptions, Which, Lists, Merged, 0, S),
     Key0 is F * 100000 + D + 1,
-    memo_suffixes(Sorted, Merged, F, D, Base, Memo, Key0, First, Sufs, _),
-    memberchk(F-D-_, First),
-    outcome_way(Lists, Sufs, F, D, R, S, 0, 0, 0, 0, Sums, Cs).
+    Sorted = [_|Later],
+    Merged = [_|MergedLater],
+    memo_suffixes(Later, MergedLater, F, D, Base, Memo, Key0, After, Sufs1, _),
+    outcome_way(Lists, [After|Sufs1], F, D, R, S, 0, 0, 0, 0, Sums, Cs).
 
 %   code_lists(+Codes, +CodeOptions, +Which, -Lists, -Merged, +S0, -S):
 %   per column its options (Which: 1 all, 2 those where the goal test
@@ -138,17 +139,7 @@ moved_order(none, Cs, Sorted) :-
 moved_order(X-Y, Cs, [CX, CY|Sorted]) :-
     nth1(X, Cs, CX),
     nth1(Y, Cs, CY),
-    rest_codes(Cs, 1, X, Y, Rest),
-    msort(Rest, Sorted).
-
-rest_codes([], _, _, _, []).
-rest_codes([C|Cs], I, X, Y, Rest) :-
-    I1 is I + 1,
-    (   ( I =:= X ; I =:= Y )
-    ->  rest_codes(Cs, I1, X, Y, Rest)
-    ;   Rest = [C|Rest1],
-        rest_codes(Cs, I1, X, Y, Rest1)
-    ).
+    unmoved_codes(X-Y, Cs, Sorted).
 
 code_lists([], _, _, [], [], S, S).
 code_lists([C|Cs], CodeOptions, Which, [List|Lists], [Merged|Mergeds], S0, S) :-

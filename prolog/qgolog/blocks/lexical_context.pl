@@ -9,6 +9,8 @@
             state_key/3,                % +PairContext, +Ids, -Key
             moved_ids/5,                % +PairContext, +Ids, +X, +Y, -Ids1
             strong_lower/4,             % +PairContext, +Ids, +Memo, -H
+            strong_lower/5,             % +PairContext, +Ids, +Moved, +Memo, -H
+            unmoved_codes/3,            % +Moved, +Codes, -Sorted
             strong_best/5,              % +PairContext, +Which, +Ids, +Memo, -Best
             without_knapsack/2          % +PairContext0, -PairContext
           ]).
@@ -493,23 +495,59 @@ least_figures(m(T1, P1, L1), m(T0, P0, L0), m(T, P, L)) :-
     L is min(L0, L1).
 
 %!  strong_lower(+PairContext, +Ids, +Memo, -H) is det.
+%!  strong_lower(+PairContext, +Ids, +Moved, +Memo, -H) is det.
 %
 %   H bounds the moves from Ids to the target by the knapsack bound of
 %   qgolog_blocks_plan_bound (qgolog_blocks_lexical_knapsack:
 %   knapsack_lower/7, its folds kept in the trie Memo): `inf` when that
 %   bound proves the target out of reach, 0 when it tells nothing or Ids
-%   is on the target.
+%   is on the target.  Moved = X-Y is the move that led to Ids (`none`:
+%   not known): the columns other than X and Y are folded first, in the
+%   standard order of their codes, then X's and Y's, so that situations
+%   one move from one situation share the folds of their other columns.
 
 strong_lower(Ctx, Ids, Memo, H) :-
+    strong_lower(Ctx, Ids, none, Memo, H).
+
+strong_lower(Ctx, Ids, Moved, Memo, H) :-
     Ctx = ctx(_, _, _, _, _, Codes-_, Top, Target, _, Strongs, _),
     (   (   Strongs == none
         ;   on_target(Ctx, Ids)
         )
     ->  H = 0
     ;   add_codes(Codes, Ids, Cs),
-        msort(Cs, Sorted),
+        fold_order(Moved, Cs, Ordered),
         Strongs = strong(_, Plain),
-        knapsack_lower(Plain, Top, Target, Sorted, Ids, Memo, H)
+        knapsack_lower(Plain, Top, Target, Ordered, Ids, Memo, H)
+    ).
+
+%   fold_order(+Moved, +Codes, -Ordered): the codes in standard order
+%   (Moved `none`), or the unmoved ones (unmoved_codes/3), then X's and
+%   Y's of Moved = X-Y.
+fold_order(none, Cs, Sorted) :-
+    msort(Cs, Sorted).
+fold_order(X-Y, Cs, Ordered) :-
+    unmoved_codes(X-Y, Cs, Sorted),
+    nth1(X, Cs, CX),
+    nth1(Y, Cs, CY),
+    append(Sorted, [CX, CY], Ordered).
+
+%!  unmoved_codes(+Moved, +Codes:list, -Sorted:list) is det.
+%
+%   Sorted are the codes of Codes but those of the columns X and Y of
+%   Moved = X-Y, in standard order.
+
+unmoved_codes(X-Y, Cs, Sorted) :-
+    other_codes(Cs, 1, X, Y, Rest),
+    msort(Rest, Sorted).
+
+other_codes([], _, _, _, []).
+other_codes([C|Cs], I, X, Y, Rest) :-
+    I1 is I + 1,
+    (   ( I =:= X ; I =:= Y )
+    ->  other_codes(Cs, I1, X, Y, Rest)
+    ;   Rest = [C|Rest1],
+        other_codes(Cs, I1, X, Y, Rest1)
     ).
 
 %!  strong_best(+PairContext, +Which, +Ids, +Memo, -Best) is det.

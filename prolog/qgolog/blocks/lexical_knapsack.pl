@@ -336,17 +336,25 @@ column_fold(FT, DT, Own, Cells0, Cells) :-
     Low is Low0 + DlLow,
     Size is 2 * (High0 + DlHigh - Low + 1),
     functor(Slots, s, Size),
-    forall(( member(c(S0, Flag0)-v(F0, D0, T0, X0, W0, A0), Cells0),
-             member(e(Dl, F1, D1, T1, X1, W1, A1, Flag1), Own),
-             F is F0 + F1,
-             D is D0 + D1,
-             no_worse(F, D, FT, DT) ),
-           ( I is 2 * (S0 + Dl - Low) + (Flag0 \/ Flag1) + 1,
-             T is T0 + T1, X is X0 + X1,
-             W is max(W0, W1), A is min(A0, A1),
-             slot_update(Slots, I, F, D, T, X, W, A) )),
+    fill_slots(Cells0, Own, FT, DT, Low, Slots),
     Slots =.. [_|Vs],
     slot_cells(Vs, 0, Low, Cells).
+
+%   Every cell with every end, in a loop driven by failure (the slots are
+%   updated destructively), so that its arithmetic is compiled.
+fill_slots(Cells0, Own, FT, DT, Low, Slots) :-
+    (   member(c(S0, Flag0)-v(F0, D0, T0, X0, W0, A0), Cells0),
+        member(e(Dl, F1, D1, T1, X1, W1, A1, Flag1), Own),
+        F is F0 + F1,
+        D is D0 + D1,
+        no_worse(F, D, FT, DT),
+        I is 2 * (S0 + Dl - Low) + (Flag0 \/ Flag1) + 1,
+        T is T0 + T1, X is X0 + X1,
+        W is max(W0, W1), A is min(A0, A1),
+        slot_update(Slots, I, F, D, T, X, W, A),
+        fail
+    ;   true
+    ).
 
 dl_range(e(Dl, _, _, _, _, _, _, _), L0-H0, L-H) :-
     L is min(L0, Dl),
