@@ -523,14 +523,23 @@ strong_lower(Ctx, Ids, Moved, Memo, H) :-
 
 %   fold_order(+Moved, +Codes, -Ordered): the codes in standard order
 %   (Moved `none`), or the unmoved ones (unmoved_codes/3), then X's and
-%   Y's of Moved = X-Y.
+%   Y's of Moved = X-Y; in both the greatest code last, since the
+%   knapsack's last column is taken per choice (its bound depends on
+%   which column is last: the same as in standard order).
 fold_order(none, Cs, Sorted) :-
     msort(Cs, Sorted).
 fold_order(X-Y, Cs, Ordered) :-
     unmoved_codes(X-Y, Cs, Sorted),
     nth1(X, Cs, CX),
     nth1(Y, Cs, CY),
-    append(Sorted, [CX, CY], Ordered).
+    (   append(Rest, [Max], Sorted),
+        Max @>= CX,
+        Max @>= CY
+    ->  append(Rest, [CX, CY, Max], Ordered)
+    ;   CX @> CY
+    ->  append(Sorted, [CY, CX], Ordered)
+    ;   append(Sorted, [CX, CY], Ordered)
+    ).
 
 %!  unmoved_codes(+Moved, +Codes:list, -Sorted:list) is det.
 %
