@@ -340,19 +340,38 @@ column_fold(FT, DT, Own, Cells0, Cells) :-
     Slots =.. [_|Vs],
     slot_cells(Vs, 0, Low, Cells).
 
-%   Every cell with every end, in a loop driven by failure (the slots are
-%   updated destructively), so that its arithmetic is compiled.
+%   Every cell with every end no worse than the target with it: the ends
+%   in order of closeness, so that each cell stops at the first end that
+%   makes it worse (all later ones do).
 fill_slots(Cells0, Own, FT, DT, Low, Slots) :-
-    (   member(c(S0, Flag0)-v(F0, D0, T0, X0, W0, A0), Cells0),
-        member(e(Dl, F1, D1, T1, X1, W1, A1, Flag1), Own),
+    map_list_to_pairs(end_closeness, Own, Keyed),
+    keysort(Keyed, Pairs),
+    pairs_values(Pairs, Ends),
+    fill_cells(Cells0, Ends, FT, DT, Low, Slots).
+
+end_closeness(e(_, F, D, _, _, _, _, _), F-D).
+
+fill_cells([], _, _, _, _, _).
+fill_cells([c(S0, Flag0)-V0|Cells], Ends, FT, DT, Low, Slots) :-
+    V0 = v(F0, D0, _, _, _, _),
+    FR is FT - F0,
+    DR is DT - D0,
+    Base is 2 * (S0 - Low) + 1,
+    cell_ends(Ends, FR, DR, Base, Flag0, V0, Slots),
+    fill_cells(Cells, Ends, FT, DT, Low, Slots).
+
+cell_ends([], _, _, _, _, _, _).
+cell_ends([e(Dl, F1, D1, T1, X1, W1, A1, Flag1)|Ends], FR, DR, Base, Flag0,
+          V0, Slots) :-
+    (   no_worse(F1, D1, FR, DR)
+    ->  V0 = v(F0, D0, T0, X0, W0, A0),
         F is F0 + F1,
         D is D0 + D1,
-        no_worse(F, D, FT, DT),
-        I is 2 * (S0 + Dl - Low) + (Flag0 \/ Flag1) + 1,
+        I is Base + 2 * Dl + (Flag0 \/ Flag1),
         T is T0 + T1, X is X0 + X1,
         W is max(W0, W1), A is min(A0, A1),
         slot_update(Slots, I, F, D, T, X, W, A),
-        fail
+        cell_ends(Ends, FR, DR, Base, Flag0, V0, Slots)
     ;   true
     ).
 
