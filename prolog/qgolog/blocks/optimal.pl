@@ -5,6 +5,8 @@
             scenario_columns_check/3    % +Scale, +Observed, +Goal
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> Optimal planner for the moving-blocks domain (paper model)
 
 The joint state is a vector of column beliefs pb(P, Main) (qgolog_qbelief_paper),

@@ -4,6 +4,8 @@
             destroy_lower_bound/4       % +Scale, +Observed, +Goal, -Key
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> Shortest plans that destroy blocks, over column types
 
 In the paper model blocks are destroyed only by puts on a column at the

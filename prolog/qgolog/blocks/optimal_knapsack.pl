@@ -4,6 +4,8 @@
             knapsack_window_lp/4        % +Groups, +Lo, +Hi, -Bound
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> A multiple-choice knapsack over column types, exactly
 
 Each column takes one option (an end of its column, qgolog_blocks_optimal_types)

@@ -2,6 +2,8 @@
           [ plan_replay_closeness/4     % +Tables, +N, +Plan, -Closeness
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> Replaying a long plan against the model, fast
 
 The type-level planners (qgolog_blocks_optimal_destroy) return plans of

@@ -2,6 +2,8 @@
           [ reduced_search/5            % +Scale, +Observed, +Goal, -Plan, -Reached
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> Exact breadth-first search of the joint beliefs, reduced by symmetry
 
 The last resort of qgolog_blocks_optimal for small scenarios: a

@@ -12,6 +12,8 @@
             key_cost/3                  % +Weights, +Key, -Cost
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> Closest situations and shortest plans over column types
 
 Columns with the same observed quality and the same goal quality are
