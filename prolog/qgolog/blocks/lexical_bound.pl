@@ -122,10 +122,13 @@ memo_ways(Ctx, Memo, Ids, Moved, R, Sums, Cs) :-
     ),
     code_lists(Sorted, CodeOptions, Which, Lists, Merged, 0, S),
     Key0 is F * 100000 + D + 1,
-    Sorted = [_|Later],
-    Merged = [_|MergedLater],
-    memo_suffixes(Later, MergedLater, F, D, Base, Memo, Key0, After, Sufs1, _),
-    outcome_way(Lists, [After|Sufs1], F, D, R, S, 0, 0, 0, 0, Sums, Cs).
+    (   Sorted = [_, _|Rest],
+        Merged = [_, _|MergedRest]
+    ->  memo_suffixes(Rest, MergedRest, F, D, Base, Memo, Key0, After, Sufs1, _),
+        Sufs = [free, After|Sufs1]
+    ;   Sufs = [[0-0-m(0, 0, 0)]]
+    ),
+    outcome_way(Lists, Sufs, F, D, R, S, 0, 0, 0, 0, Sums, Cs).
 
 %   code_lists(+Codes, +CodeOptions, +Which, -Lists, -Merged, +S0, -S):
 %   per column its options (Which: 1 all, 2 those where the goal test
@@ -134,12 +137,20 @@ memo_ways(Ctx, Memo, Ids, Moved, R, Sums, Cs) :-
 %   moved_order(+Moved, +Codes, -Ordered): the codes of the columns X and
 %   Y of Moved = X-Y first, then the others in standard order (all in
 %   standard order when Moved is `none`).
-moved_order(none, Cs, Sorted) :-
-    msort(Cs, Sorted).
-moved_order(X-Y, Cs, [CX, CY|Sorted]) :-
+moved_order(none, Cs, Cs).
+moved_order(X-Y, Cs, [CX, CY|Rest]) :-
     nth1(X, Cs, CX),
     nth1(Y, Cs, CY),
-    unmoved_codes(X-Y, Cs, Sorted).
+    other_codes(Cs, 1, X, Y, Rest).
+
+other_codes([], _, _, _, []).
+other_codes([C|Cs], I, X, Y, Rest) :-
+    I1 is I + 1,
+    (   ( I =:= X ; I =:= Y )
+    ->  other_codes(Cs, I1, X, Y, Rest)
+    ;   Rest = [C|Rest1],
+        other_codes(Cs, I1, X, Y, Rest1)
+    ).
 
 code_lists([], _, _, [], [], S, S).
 code_lists([C|Cs], CodeOptions, Which, [List|Lists], [Merged|Mergeds], S0, S) :-
@@ -389,7 +400,10 @@ figure_way([List|Lists], [s(AF0, AF1, AD0, AD1, AT0, AP0, AL0)|Sufs], F0, D0,
 %   soon as the columns after it cannot make exactly the closeness left,
 %   or its takes or puts with the least of those after it (for that
 %   closeness) exceed R, or its lowest end positions with the least
-%   after it exceed S.
+%   after it exceed S.  A table `free` (the first column's, in
+%   memo_ways/7: building it costs more than trying the first two
+%   columns' options against the third's table) prunes by the way so
+%   far alone.
 outcome_way([], [], 0, 0, _, S, NT, NP, SH, SL, f(NT, NP, S, SH, SL), []).
 outcome_way([List|Lists], [After|Sufs], F0, D0, R, S, NT0, NP0, SH0, SL0, Sums,
             [C|Cs]) :-
@@ -399,7 +413,10 @@ outcome_way([List|Lists], [After|Sufs], F0, D0, R, S, NT0, NP0, SH0, SL0, Sums,
     F >= 0,
     D is D0 - D1,
     D >= 0,
-    memberchk(F-D-m(AT0, AP0, AL0), After),
+    (   After == free
+    ->  AT0 = 0, AP0 = 0, AL0 = 0
+    ;   memberchk(F-D-m(AT0, AP0, AL0), After)
+    ),
     NT is NT0 + NT1,
     NT + AT0 =< R,
     NP is NP0 + NP1,
