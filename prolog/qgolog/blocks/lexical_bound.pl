@@ -54,7 +54,8 @@ within_budget(Ctx, Ids, R) :-
 column_ways(N, ColumnOptions, Ids, F-D, R, Sums, Cs) :-
     (   N >= 8
     ->  column_options(ColumnOptions, Ids, F-D, Lists, Sufs, S),
-        outcome_way(Lists, Sufs, F, D, R, S, 0, 0, 0, 0, Sums, Cs)
+        Stride is D + 1,
+        outcome_way(Lists, Sufs, Stride, F, D, R, S, 0, 0, 0, 0, Sums, Cs)
     ;   column_figures(ColumnOptions, Ids, F-D, Lists, Sufs, S),
         figure_way(Lists, Sufs, F, D, R, S, 0, 0, 0, 0, Sums, Cs)
     ).
@@ -126,9 +127,11 @@ memo_ways(Ctx, Memo, Ids, Moved, R, Sums, Cs) :-
         Merged = [_, _|MergedRest]
     ->  memo_suffixes(Rest, MergedRest, F, D, Base, Memo, Key0, After, Sufs1, _),
         Sufs = [free, After|Sufs1]
-    ;   Sufs = [[0-0-m(0, 0, 0)]]
+    ;   empty_table(F, D, Empty),
+        Sufs = [Empty]
     ),
-    outcome_way(Lists, Sufs, F, D, R, S, 0, 0, 0, 0, Sums, Cs).
+    Stride is D + 1,
+    outcome_way(Lists, Sufs, Stride, F, D, R, S, 0, 0, 0, 0, Sums, Cs).
 
 %   code_lists(+Codes, +CodeOptions, +Which, -Lists, -Merged, +S0, -S):
 %   per column its options (Which: 1 all, 2 those where the goal test
@@ -170,18 +173,15 @@ merged_entry(2, Entry, Merged) :-
 %   memo_suffixes(+Codes, +Lists, +F, +D, +Base, +Memo, +Key0, -Here,
 %                 -Sufs, -Key): suffix_tables/5, each table kept in Memo
 %   under Key0 and the codes of the columns it covers (Key).
-memo_suffixes([], [], _, _, _, _, Key0, [0-0-m(0, 0, 0)], [], Key0).
+memo_suffixes([], [], F, D, _, _, Key0, Empty, [], Key0) :-
+    empty_table(F, D, Empty).
 memo_suffixes([C|Cs], [List|Lists], F, D, Base, Memo, Key0, Here,
               [After|Sufs], Key) :-
     memo_suffixes(Cs, Lists, F, D, Base, Memo, Key0, After, Sufs, Key1),
     Key is Key1 * Base + C,
     (   trie_lookup(Memo, Key, Here0)
     ->  Here = Here0
-    ;   Size is (F + 1) * (D + 1),
-        functor(Cells, cells, Size),
-        combine_options(List, After, F, D, Cells),
-        Cells =.. [_|Cs1],
-        filled_cells(Cs1, 0, D, Here),
+    ;   combined_table(List, After, F, D, Here),
         trie_insert(Memo, Key, Here)
     ).
 
@@ -280,7 +280,9 @@ state_lower(Ctx, Ids, H) :-
 %   and per column a table of what the columns after it can make: for
 %   each closeness Fail-Dist (up to the target's) that some choice of
 %   their options has exactly, the least takes, puts and low end
-%   positions of such a choice, as Fail-Dist-m(Takes, Puts, Low).  Fails
+%   positions of such a choice, m(Takes, Puts, Low) in the table's cell
+%   Fail * (Dist0 + 1) + Dist + 1 for the target Fail0-Dist0 (0 when no
+%   choice makes it).  Fails
 %   when no choice makes the target's closeness.
 column_options(ColumnOptions, Ids, F-D, Lists, Sufs, S) :-
     (   F =:= 0
@@ -289,7 +291,8 @@ column_options(ColumnOptions, Ids, F-D, Lists, Sufs, S) :-
     ),
     column_entries(ColumnOptions, Ids, Which, Lists, 0, S),
     suffix_tables(Lists, F, D, First, Sufs),
-    memberchk(F-D-_, First).
+    functor(First, _, Size),
+    arg(Size, First, m(_, _, _)).
 
 column_entries([], [], _, [], S, S).
 column_entries([Os|Oss], [Id|Ids], Which, [List|Lists], S0, S) :-
@@ -300,49 +303,78 @@ column_entries([Os|Oss], [Id|Ids], Which, [List|Lists], S0, S) :-
     S1 is S0 + P,
     column_entries(Oss, Ids, Which, Lists, S1, S).
 
-suffix_tables([], _, _, [0-0-m(0, 0, 0)], []).
+suffix_tables([], F, D, Empty, []) :-
+    empty_table(F, D, Empty).
 suffix_tables([List|Lists], F, D, Here, [After|Sufs]) :-
     suffix_tables(Lists, F, D, After, Sufs),
+    combined_table(List, After, F, D, Here).
+
+%   empty_table(+F, +D, -Table): the table of no columns: closeness 0-0
+%   with no moves, for the target F-D.
+empty_table(F, D, Table) :-
     Size is (F + 1) * (D + 1),
-    functor(Cells, cells, Size),
-    combine_options(List, After, F, D, Cells),
-    Cells =.. [_|Cs],
-    filled_cells(Cs, 0, D, Here).
+    functor(Table, cells, Size),
+    nb_setarg(1, Table, m(0, 0, 0)),
+    term_variables(Table, Vs),
+    maplist(=(0), Vs).
 
-%   Cell f * (D+1) + d + 1 holds the least figures of closeness f-d.
-combine_options([], _, _, _, _).
-combine_options([f(F1, D1, NT, NP, _, _, L, _, _, _, _)|Os], After, F, D, Cells) :-
-    combine_entries(After, F1, D1, NT, NP, L, F, D, Cells),
-    combine_options(Os, After, F, D, Cells).
+%   combined_table(+Options, +After, +F, +D, -Table): the table of one
+%   more column with Options before the columns of table After.
+combined_table(Options, After, F, D, Table) :-
+    functor(After, _, Size),
+    functor(Table, cells, Size),
+    Stride is D + 1,
+    combine_options(Options, After, F, D, Stride, Table),
+    term_variables(Table, Vs),
+    maplist(=(0), Vs).
 
-combine_entries([], _, _, _, _, _, _, _, _).
-combine_entries([FA-DA-m(TA, PA, LA)|As], F1, D1, NT, NP, L, F, D, Cells) :-
-    F2 is F1 + FA,
-    D2 is D1 + DA,
-    (   F2 =< F,
-        D2 =< D
-    ->  I is F2 * (D + 1) + D2 + 1,
-        T2 is NT + TA, P2 is NP + PA, L2 is L + LA,
-        arg(I, Cells, Cell),
-        (   var(Cell)
-        ->  setarg(I, Cells, m(T2, P2, L2))
-        ;   Cell = m(T0, P0, L0),
-            T is min(T0, T2), P is min(P0, P2), L3 is min(L0, L2),
-            setarg(I, Cells, m(T, P, L3))
-        )
+combine_options([], _, _, _, _, _).
+combine_options([f(F1, D1, NT, NP, _, _, L, _, _, _, _)|Os], After, F, D,
+                Stride, Table) :-
+    FM is F - F1,
+    DM is D - D1,
+    (   FM >= 0,
+        DM >= 0
+    ->  Shift is F1 * Stride + D1,
+        combine_rows(0, FM, DM, Stride, Shift, After, m(NT, NP, L), Table)
     ;   true
     ),
-    combine_entries(As, F1, D1, NT, NP, L, F, D, Cells).
+    combine_options(Os, After, F, D, Stride, Table).
 
-filled_cells([], _, _, []).
-filled_cells([C|Cs], I, D, Here) :-
-    I1 is I + 1,
-    (   var(C)
-    ->  filled_cells(Cs, I1, D, Here)
-    ;   F is I // (D + 1),
-        DD is I mod (D + 1),
-        Here = [F-DD-C|Here1],
-        filled_cells(Cs, I1, D, Here1)
+%   Rows FA = 0..FM of After, cells DA = 0..DM of each: those whose sum
+%   with the option stays within the target.
+combine_rows(FA, FM, DM, Stride, Shift, After, M, Table) :-
+    (   FA > FM
+    ->  true
+    ;   J0 is FA * Stride + 1,
+        J1 is J0 + DM,
+        combine_cells(J0, J1, Shift, After, M, Table),
+        FA1 is FA + 1,
+        combine_rows(FA1, FM, DM, Stride, Shift, After, M, Table)
+    ).
+
+combine_cells(J, J1, Shift, After, M, Table) :-
+    (   J > J1
+    ->  true
+    ;   arg(J, After, Cell),
+        (   Cell = m(TA, PA, LA)
+        ->  M = m(NT, NP, L),
+            I is J + Shift,
+            T2 is NT + TA, P2 is NP + PA, L2 is L + LA,
+            arg(I, Table, Old),
+            (   var(Old)
+            ->  setarg(I, Table, m(T2, P2, L2))
+            ;   Old = m(T0, P0, L0),
+                (   T2 >= T0, P2 >= P0, L2 >= L0
+                ->  true
+                ;   T is min(T0, T2), P is min(P0, P2), L3 is min(L0, L2),
+                    setarg(I, Table, m(T, P, L3))
+                )
+            )
+        ;   true
+        ),
+        J2 is J + 1,
+        combine_cells(J2, J1, Shift, After, M, Table)
     ).
 
 %   column_figures(+ColumnOptions, +Ids, +F-D, -Lists, -Sufs, -S): as
@@ -404,9 +436,9 @@ figure_way([List|Lists], [s(AF0, AF1, AD0, AD1, AT0, AP0, AL0)|Sufs], F0, D0,
 %   memo_ways/7: building it costs more than trying the first two
 %   columns' options against the third's table) prunes by the way so
 %   far alone.
-outcome_way([], [], 0, 0, _, S, NT, NP, SH, SL, f(NT, NP, S, SH, SL), []).
-outcome_way([List|Lists], [After|Sufs], F0, D0, R, S, NT0, NP0, SH0, SL0, Sums,
-            [C|Cs]) :-
+outcome_way([], [], _, 0, 0, _, S, NT, NP, SH, SL, f(NT, NP, S, SH, SL), []).
+outcome_way([List|Lists], [After|Sufs], Stride, F0, D0, R, S, NT0, NP0, SH0,
+            SL0, Sums, [C|Cs]) :-
     member(C, List),
     C = f(F1, D1, NT1, NP1, _, H1, L1, _, _, _, _),
     F is F0 - F1,
@@ -415,7 +447,8 @@ outcome_way([List|Lists], [After|Sufs], F0, D0, R, S, NT0, NP0, SH0, SL0, Sums,
     D >= 0,
     (   After == free
     ->  AT0 = 0, AP0 = 0, AL0 = 0
-    ;   memberchk(F-D-m(AT0, AP0, AL0), After)
+    ;   I is F * Stride + D + 1,
+        arg(I, After, m(AT0, AP0, AL0))
     ),
     NT is NT0 + NT1,
     NT + AT0 =< R,
@@ -424,7 +457,7 @@ outcome_way([List|Lists], [After|Sufs], F0, D0, R, S, NT0, NP0, SH0, SL0, Sums,
     SL is SL0 + L1,
     SL + AL0 =< S,
     SH is SH0 + H1,
-    outcome_way(Lists, Sufs, F, D, R, S, NT, NP, SH, SL, Sums, Cs).
+    outcome_way(Lists, Sufs, Stride, F, D, R, S, NT, NP, SH, SL, Sums, Cs).
 
 %   put_last_lower(+Top, +Sums, +Options, -H): sums_lower/4, where the
 %   last move of a plan puts a block on some column: when no option
