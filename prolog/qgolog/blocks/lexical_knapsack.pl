@@ -309,21 +309,41 @@ split_last([C|Cs], C0, [C0|Prefix], Last) :-
 
 %   prefix_cells(+Codes, +CodeEnds, +Base, +FT, +DT, +Memo, +Key, -Cells):
 %   the knapsack's cells after the columns of Codes (a prefix of the
-%   sorted codes whose digits, after the target's, make Key).
+%   sorted codes whose digits, after the target's, make Key).  The
+%   longest prefix of Codes already in Memo is looked up first, and the
+%   columns after it are folded onto its cells.
 prefix_cells(Codes, CodeEnds, Base, FT, DT, Memo, Key0, Cells) :-
-    prefix_cells(Codes, CodeEnds, Base, FT, DT, Memo, Key0,
-                 [c(0, 0)-v(0, 0, 0, 0, 0, 1000000)], Cells).
+    prefix_keys(Codes, Base, Key0, [], Keyed),
+    cached_prefix(Keyed, Memo, Cells0, Todo),
+    fold_prefixes(Todo, CodeEnds, FT, DT, Memo, Cells0, Cells).
 
-prefix_cells([], _, _, _, _, _, _, Cells, Cells).
-prefix_cells([C|Cs], CodeEnds, Base, FT, DT, Memo, Key0, Cells0, Cells) :-
+%   prefix_keys(+Codes, +Base, +Key0, +Acc, -Keyed): Code-Key for each
+%   prefix (Key its digits), the longest first.
+prefix_keys([], _, _, Keyed, Keyed).
+prefix_keys([C|Cs], Base, Key0, Acc, Keyed) :-
     Key is Key0 * Base + C,
-    (   trie_lookup(Memo, Key, Cells1)
-    ->  true
-    ;   arg(C, CodeEnds, Own),
-        column_fold(FT, DT, Own, Cells0, Cells1),
-        trie_insert(Memo, Key, Cells1)
-    ),
-    prefix_cells(Cs, CodeEnds, Base, FT, DT, Memo, Key, Cells1, Cells).
+    prefix_keys(Cs, Base, Key, [C-Key|Acc], Keyed).
+
+%   cached_prefix(+Keyed, +Memo, -Cells, -Todo): Cells of the longest
+%   prefix in Memo (the empty prefix's when none is), and Todo the
+%   Code-Key of the columns after it, in order.
+cached_prefix(Keyed, Memo, Cells, Todo) :-
+    cached_prefix(Keyed, Memo, [], Cells, Todo).
+
+cached_prefix([], _, Todo, [c(0, 0)-v(0, 0, 0, 0, 0, 1000000)], Todo).
+cached_prefix([C-Key|Keyed], Memo, Todo0, Cells, Todo) :-
+    (   trie_lookup(Memo, Key, Cells0)
+    ->  Cells = Cells0,
+        Todo = Todo0
+    ;   cached_prefix(Keyed, Memo, [C-Key|Todo0], Cells, Todo)
+    ).
+
+fold_prefixes([], _, _, _, _, Cells, Cells).
+fold_prefixes([C-Key|Todo], CodeEnds, FT, DT, Memo, Cells0, Cells) :-
+    arg(C, CodeEnds, Own),
+    column_fold(FT, DT, Own, Cells0, Cells1),
+    trie_insert(Memo, Key, Cells1),
+    fold_prefixes(Todo, CodeEnds, FT, DT, Memo, Cells1, Cells).
 
 %   column_fold(+FT, +DT, +Own, +Cells0, -Cells): the cells after one more
 %   column with ends Own, built in a term with a slot per sum and flag
