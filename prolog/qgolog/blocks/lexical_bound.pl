@@ -281,8 +281,8 @@ state_lower(Ctx, Ids, H) :-
 %   each closeness Fail-Dist (up to the target's) that some choice of
 %   their options has exactly, the least takes, puts and low end
 %   positions of such a choice, m(Takes, Puts, Low) in the table's cell
-%   Fail * (Dist0 + 1) + Dist + 1 for the target Fail0-Dist0 (0 when no
-%   choice makes it).  Fails
+%   Fail * (Dist0 + 1) + Dist + 1 for the target Fail0-Dist0 (unbound
+%   when no choice makes it).  Fails
 %   when no choice makes the target's closeness.
 column_options(ColumnOptions, Ids, F-D, Lists, Sufs, S) :-
     (   F =:= 0
@@ -292,7 +292,8 @@ column_options(ColumnOptions, Ids, F-D, Lists, Sufs, S) :-
     column_entries(ColumnOptions, Ids, Which, Lists, 0, S),
     suffix_tables(Lists, F, D, First, Sufs),
     functor(First, _, Size),
-    arg(Size, First, m(_, _, _)).
+    arg(Size, First, Cell),
+    nonvar(Cell).
 
 column_entries([], [], _, [], S, S).
 column_entries([Os|Oss], [Id|Ids], Which, [List|Lists], S0, S) :-
@@ -310,13 +311,12 @@ suffix_tables([List|Lists], F, D, Here, [After|Sufs]) :-
     combined_table(List, After, F, D, Here).
 
 %   empty_table(+F, +D, -Table): the table of no columns: closeness 0-0
-%   with no moves, for the target F-D.
+%   with no moves, for the target F-D.  (A cell that no choice makes is
+%   left unbound: test it with nonvar/1 before reading it.)
 empty_table(F, D, Table) :-
     Size is (F + 1) * (D + 1),
     functor(Table, cells, Size),
-    nb_setarg(1, Table, m(0, 0, 0)),
-    term_variables(Table, Vs),
-    maplist(=(0), Vs).
+    nb_setarg(1, Table, m(0, 0, 0)).
 
 %   combined_table(+Options, +After, +F, +D, -Table): the table of one
 %   more column with Options before the columns of table After.
@@ -324,9 +324,7 @@ combined_table(Options, After, F, D, Table) :-
     functor(After, _, Size),
     functor(Table, cells, Size),
     Stride is D + 1,
-    combine_options(Options, After, F, D, Stride, Table),
-    term_variables(Table, Vs),
-    maplist(=(0), Vs).
+    combine_options(Options, After, F, D, Stride, Table).
 
 combine_options([], _, _, _, _, _).
 combine_options([f(F1, D1, NT, NP, _, _, L, _, _, _, _)|Os], After, F, D,
@@ -357,8 +355,9 @@ combine_cells(J, J1, Shift, After, M, Table) :-
     (   J > J1
     ->  true
     ;   arg(J, After, Cell),
-        (   Cell = m(TA, PA, LA)
-        ->  M = m(NT, NP, L),
+        (   nonvar(Cell)
+        ->  Cell = m(TA, PA, LA),
+            M = m(NT, NP, L),
             I is J + Shift,
             T2 is NT + TA, P2 is NP + PA, L2 is L + LA,
             arg(I, Table, Old),
@@ -448,7 +447,9 @@ outcome_way([List|Lists], [After|Sufs], Stride, F0, D0, R, S, NT0, NP0, SH0,
     (   After == free
     ->  AT0 = 0, AP0 = 0, AL0 = 0
     ;   I is F * Stride + D + 1,
-        arg(I, After, m(AT0, AP0, AL0))
+        arg(I, After, Cell),
+        nonvar(Cell),
+        Cell = m(AT0, AP0, AL0)
     ),
     NT is NT0 + NT1,
     NT + AT0 =< R,
