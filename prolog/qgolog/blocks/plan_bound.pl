@@ -191,35 +191,89 @@ relaxed_best(Metrics, Least, Key) :-
 knapsack_bound(Cells, Metrics, Least, k(F, D, L)) :-
     start_cell(Cells, C0),
     foldl(knapsack_column(Cells), Metrics, [C0-v(0, 0, 0, 0, 0, 1000000)], Sums),
-    findall(k(F1, D1, X),
-            ( member(C-v(F1, D1, T, P, W, A), Sums),
-              cell_sum(C, S),
-              ( S =:= 0 ; S < 0, S >= Least ),
-              (   S < 0
-              ->  X is max(max(T, P), max(W, A - S))
-              ;   X is max(max(T, P), W)
-              )
-            ),
-            Ks),
+    findall(K, valid_sum_key(Sums, Least, K), Ks),
     min_member(k(F, D, L), Ks).
 
+%   The goals of the findall/3 calls here are predicates of their own, so
+%   that their arithmetic is compiled (not called through is/2).
+valid_sum_key(Sums, Least, k(F, D, X)) :-
+    member(C-v(F, D, T, P, W, A), Sums),
+    cell_sum(C, S),
+    ( S =:= 0 ; S < 0, S >= Least ),
+    (   S < 0
+    ->  X is max(max(T, P), max(W, A - S))
+    ;   X is max(max(T, P), W)
+    ).
+
 knapsack_column(Cells, Ms, Sums0, Sums) :-
-    findall(C-v(F, D, T, X, W, Down),
-            ( member(m(F, D, Dl, T, P, W, Down), Ms),
-              own_cell(Cells, Dl, T, C),
-              X is P - Dl ),
-            Own0),
+    findall(E, own_entry(Cells, Ms, E), Own0),
     best_per_sum(Own0, Own),
-    findall(C-v(F, D, T, P, W, A),
-            ( member(C0-v(F0, D0, T0, P0, W0, A0), Sums0),
-              member(C1-v(F1, D1, T1, P1, W1, A1), Own),
-              add_cells(C0, C1, C),
-              F is F0 + F1, D is D0 + D1,
-              T is T0 + T1, P is P0 + P1,
-              W is max(W0, W1), A is min(A0, A1)
-            ),
-            Pairs),
-    best_per_sum(Pairs, Sums).
+    (   Cells == sums
+    ->  slot_sums(Sums0, Own, Sums)
+    ;   findall(E, sum_entry(Sums0, Own, E), Pairs),
+        best_per_sum(Pairs, Sums)
+    ).
+
+%   slot_sums(+Sums0, +Own, -Sums): as best_per_sum/2 of every sum_entry/3
+%   when the cells are the sums alone: each pair updates the slot of its
+%   sum in place (no list of all pairs, no sort).
+slot_sums(Sums0, Own, Sums) :-
+    Sums0 = [Low0-_|_],
+    last(Sums0, High0-_),
+    Own = [OwnLow-_|_],
+    last(Own, OwnHigh-_),
+    Low is Low0 + OwnLow,
+    Size is High0 + OwnHigh - Low + 1,
+    functor(Slots, s, Size),
+    (   member(S0-V0, Sums0),
+        member(S1-V1, Own),
+        I is S0 + S1 - Low + 1,
+        sum_update(Slots, I, V0, V1),
+        fail
+    ;   true
+    ),
+    Slots =.. [_|Vs],
+    filled_sums(Vs, Low, Sums).
+
+sum_update(Slots, I, v(F0, D0, T0, P0, W0, A0), v(F1, D1, T1, P1, W1, A1)) :-
+    F is F0 + F1, D is D0 + D1,
+    T is T0 + T1, P is P0 + P1,
+    W is max(W0, W1), A is min(A0, A1),
+    arg(I, Slots, Old),
+    (   var(Old)
+    ->  nb_setarg(I, Slots, v(F, D, T, P, W, A))
+    ;   Old = v(FO, DO, TO, PO, WO, AO),
+        (   F-D @< FO-DO
+        ->  nb_setarg(I, Slots, v(F, D, T, P, W, A))
+        ;   F-D == FO-DO
+        ->  T2 is min(TO, T), P2 is min(PO, P),
+            W2 is min(WO, W), A2 is min(AO, A),
+            nb_setarg(I, Slots, v(F, D, T2, P2, W2, A2))
+        ;   true
+        )
+    ).
+
+filled_sums([], _, []).
+filled_sums([V|Vs], S, Sums) :-
+    S1 is S + 1,
+    (   var(V)
+    ->  filled_sums(Vs, S1, Sums)
+    ;   Sums = [S-V|Sums1],
+        filled_sums(Vs, S1, Sums1)
+    ).
+
+own_entry(Cells, Ms, C-v(F, D, T, X, W, Down)) :-
+    member(m(F, D, Dl, T, P, W, Down), Ms),
+    own_cell(Cells, Dl, T, C),
+    X is P - Dl.
+
+sum_entry(Sums0, Own, C-v(F, D, T, P, W, A)) :-
+    member(C0-v(F0, D0, T0, P0, W0, A0), Sums0),
+    member(C1-v(F1, D1, T1, P1, W1, A1), Own),
+    add_cells(C0, C1, C),
+    F is F0 + F1, D is D0 + D1,
+    T is T0 + T1, P is P0 + P1,
+    W is max(W0, W1), A is min(A0, A1).
 
 start_cell(sums, 0).
 start_cell(sums_takes, 0-0).
