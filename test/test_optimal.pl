@@ -356,6 +356,25 @@ test(coupled_bound_proves, [Method-R-N-C == words-false-29-(1-2)]) :-
     plan_lower_bound(S, O, G, k(1, 2, 28)),
     optimal_plan(S, O, G, P, R, Method),
     plan_outcome(S, O, G, P, outcome(N, C)).
+%   Twelve columns (the lexical planner's closeness bound there): the
+%   knapsack per sum of changes gives the figures it gave as a list of
+%   all pairs sorted per sum; the lexical plans reach exactly them.
+test(plan_bound_twelve_columns) :-
+    paper_scale(S),
+    O1 = [zero,zero,medium,medium,zero,zero,small,small,zero,large,zero,zero],
+    G1 = [medium,large,small,zero,small,large,zero,large,large,zero,small,large],
+    plan_lower_bound(S, O1, G1, K1),
+    assertion(K1 == k(4, 9, 29)),
+    O2 = [large,large,zero,zero,large,zero,zero,small,zero,large,medium,large],
+    G2 = [large,large,large,large,large,large,medium,medium,medium,small,large,large],
+    plan_lower_bound(S, O2, G2, K2),
+    assertion(K2 == k(4, 10, 20)),
+    optimal_plan(S, O1, G1, P1, false, _),
+    plan_outcome(S, O1, G1, P1, outcome(N1, C1)),
+    assertion(N1-C1 == 29-(4-9)),
+    optimal_plan(S, O2, G2, P2, false, _),
+    plan_outcome(S, O2, G2, P2, outcome(N2, C2)),
+    assertion(N2-C2 == 20-(4-10)).
 %   Column 2 needs t^3 p^2 t^2 (two turns): the bound is not met by
 %   one-turn words, and exact search answers.
 test(two_turns_fall_back_to_search, [Method-N-C == search-15-(1-1)]) :-
