@@ -63,11 +63,10 @@ column_ways(N, ColumnOptions, Ids, F-D, R, Sums, Cs) :-
 %!  within_budget(+PairContext, +Memo, +Ids, +R) is semidet.
 %!  state_lower(+PairContext, +Memo, +Ids, -H) is det.
 %
-%   As within_budget/3 and state_lower/3, over the columns in the
-%   standard order of their codes, pruned by closeness tables
-%   (column_options/6) kept in the trie Memo under the target and the
-%   codes of the columns they cover: situations that share their last
-%   columns in that order share the tables.
+%   As within_budget/3 and state_lower/3, over the columns in their
+%   order, pruned by closeness tables (column_options/6) kept in the
+%   trie Memo under the target and the codes of the columns they cover:
+%   situations that share their last columns share the tables.
 
 within_budget(Ctx, Memo, Ids, R) :-
     within_budget(Ctx, Memo, Ids, none, R).
@@ -75,9 +74,9 @@ within_budget(Ctx, Memo, Ids, R) :-
 %!  within_budget(+PairContext, +Memo, +Ids, +Moved, +R) is semidet.
 %
 %   As within_budget/4 for the situation Ids after the move Moved = X-Y
-%   (`none`: not known): the tables then cover first the columns other
-%   than X and Y, in the standard order of their codes, so that the
-%   situations one move from one situation share them.
+%   (`none`: not known): the ways then take X and Y first (the first
+%   needs no table), then the other columns in their order, whose tables
+%   the situations one move from one situation share.
 
 within_budget(Ctx, Memo, Ids, Moved, R) :-
     Ctx = ctx(N, _, _, _, _, _, Top, F-_, _, _, _),
@@ -133,28 +132,19 @@ memo_ways(Ctx, Memo, Ids, Moved, R, Sums, Cs) :-
     Stride is D + 1,
     outcome_way(Lists, Sufs, Stride, F, D, R, S, 0, 0, 0, 0, Sums, Cs).
 
-%   code_lists(+Codes, +CodeOptions, +Which, -Lists, -Merged, +S0, -S):
-%   per column its options (Which: 1 all, 2 those where the goal test
-%   holds), and the same merged per closeness (merged_options/2), for
-%   the tables; S0 + the columns' positions is S.
 %   moved_order(+Moved, +Codes, -Ordered): the codes of the columns X and
-%   Y of Moved = X-Y first, then the others in standard order (all in
-%   standard order when Moved is `none`).
+%   Y of Moved = X-Y first, then the others in the columns' order (all
+%   in the columns' order when Moved is `none`).
 moved_order(none, Cs, Cs).
 moved_order(X-Y, Cs, [CX, CY|Rest]) :-
     nth1(X, Cs, CX),
     nth1(Y, Cs, CY),
-    other_codes(Cs, 1, X, Y, Rest).
+    unmoved_codes(X-Y, Cs, Rest).
 
-other_codes([], _, _, _, []).
-other_codes([C|Cs], I, X, Y, Rest) :-
-    I1 is I + 1,
-    (   ( I =:= X ; I =:= Y )
-    ->  other_codes(Cs, I1, X, Y, Rest)
-    ;   Rest = [C|Rest1],
-        other_codes(Cs, I1, X, Y, Rest1)
-    ).
-
+%   code_lists(+Codes, +CodeOptions, +Which, -Lists, -Merged, +S0, -S):
+%   per column its options (Which: 1 all, 2 those where the goal test
+%   holds), and the same merged per closeness (merged_options/2), for
+%   the tables; S0 + the columns' positions is S.
 code_lists([], _, _, [], [], S, S).
 code_lists([C|Cs], CodeOptions, Which, [List|Lists], [Merged|Mergeds], S0, S) :-
     arg(C, CodeOptions, Entry),

@@ -10,7 +10,7 @@
             moved_ids/5,                % +PairContext, +Ids, +X, +Y, -Ids1
             strong_lower/4,             % +PairContext, +Ids, +Memo, -H
             strong_lower/5,             % +PairContext, +Ids, +Moved, +Memo, -H
-            unmoved_codes/3,            % +Moved, +Codes, -Sorted
+            unmoved_codes/3,            % +Moved, +Codes, -Rest
             strong_best/5,              % +PairContext, +Which, +Ids, +Memo, -Best
             without_knapsack/2          % +PairContext0, -PairContext
           ]).
@@ -529,7 +529,8 @@ strong_lower(Ctx, Ids, Moved, Memo, H) :-
 fold_order(none, Cs, Sorted) :-
     msort(Cs, Sorted).
 fold_order(X-Y, Cs, Ordered) :-
-    unmoved_codes(X-Y, Cs, Sorted),
+    unmoved_codes(X-Y, Cs, Unmoved),
+    msort(Unmoved, Sorted),
     nth1(X, Cs, CX),
     nth1(Y, Cs, CY),
     (   append(Rest, [Max], Sorted),
@@ -541,14 +542,13 @@ fold_order(X-Y, Cs, Ordered) :-
     ;   append(Sorted, [CX, CY], Ordered)
     ).
 
-%!  unmoved_codes(+Moved, +Codes:list, -Sorted:list) is det.
+%!  unmoved_codes(+Moved, +Codes:list, -Rest:list) is det.
 %
-%   Sorted are the codes of Codes but those of the columns X and Y of
-%   Moved = X-Y, in standard order.
+%   Rest are the codes of Codes but those of the columns X and Y of
+%   Moved = X-Y, in the columns' order.
 
-unmoved_codes(X-Y, Cs, Sorted) :-
-    other_codes(Cs, 1, X, Y, Rest),
-    msort(Rest, Sorted).
+unmoved_codes(X-Y, Cs, Rest) :-
+    other_codes(Cs, 1, X, Y, Rest).
 
 other_codes([], _, _, _, []).
 other_codes([C|Cs], I, X, Y, Rest) :-

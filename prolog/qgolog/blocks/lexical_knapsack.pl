@@ -39,6 +39,7 @@ handles a situation already on its target.
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(pairs)).
+:- use_module(library(qgolog/blocks/plan_bound), [slot_best_update/8]).
 
 %!  knapsack_tables(+K:integer, +TakeT, +PutT, +PosT, +TakeW, +PutW,
 %!                  -Tables) is det.
@@ -390,7 +391,7 @@ cell_ends([e(Dl, F1, D1, T1, X1, W1, A1, Flag1)|Ends], FR, DR, Base, Flag0,
         I is Base + 2 * Dl + (Flag0 \/ Flag1),
         T is T0 + T1, X is X0 + X1,
         W is max(W0, W1), A is min(A0, A1),
-        slot_update(Slots, I, F, D, T, X, W, A),
+        slot_best_update(Slots, I, F, D, T, X, W, A),
         cell_ends(Ends, FR, DR, Base, Flag0, V0, Slots)
     ;   true
     ).
@@ -399,20 +400,6 @@ dl_range(e(Dl, _, _, _, _, _, _, _), L0-H0, L-H) :-
     L is min(L0, Dl),
     H is max(H0, Dl).
 
-slot_update(Slots, I, F, D, T, X, W, A) :-
-    arg(I, Slots, Old),
-    (   var(Old)
-    ->  nb_setarg(I, Slots, v(F, D, T, X, W, A))
-    ;   Old = v(F0, D0, T0, X0, W0, A0),
-        (   F-D @< F0-D0
-        ->  nb_setarg(I, Slots, v(F, D, T, X, W, A))
-        ;   F-D == F0-D0
-        ->  T2 is min(T0, T), X2 is min(X0, X), W2 is min(W0, W),
-            A2 is min(A0, A),
-            nb_setarg(I, Slots, v(F, D, T2, X2, W2, A2))
-        ;   true
-        )
-    ).
 
 %   The slots of one sum come in pairs, flag 0 then flag 1; a cell of
 %   flag 0 that the cell of flag 1 dominates is left out.

@@ -2,7 +2,8 @@
           [ plan_lower_bound/4,         % +Scale, +Observed, +Goal, -Key
             table_lower_bound/5,        % +Table, +Goal, +Beliefs0, -Key, -Relaxed
             coupled_bound/2,            % +Relaxed, -Key
-            belief_distances/5          % +Trans, +Belief0, +TakeCost, +PutCost, -Dist
+            belief_distances/5,         % +Trans, +Belief0, +TakeCost, +PutCost, -Dist
+            slot_best_update/8          % +Slots, +I, +F, +D, +T, +X, +W, +A
           ]).
 
 :- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
@@ -239,16 +240,26 @@ sum_update(Slots, I, v(F0, D0, T0, P0, W0, A0), v(F1, D1, T1, P1, W1, A1)) :-
     F is F0 + F1, D is D0 + D1,
     T is T0 + T1, P is P0 + P1,
     W is max(W0, W1), A is min(A0, A1),
+    slot_best_update(Slots, I, F, D, T, P, W, A).
+
+%!  slot_best_update(+Slots, +I:integer, +F, +D, +T, +X, +W, +A) is det.
+%
+%   A knapsack cell in argument I of Slots (unbound when empty) takes
+%   the choice v(F, D, T, X, W, A): its closeness F-D when better than
+%   the cell's, each measure's least value when the same, nothing when
+%   worse.  The cell is updated with nb_setarg/3.
+
+slot_best_update(Slots, I, F, D, T, X, W, A) :-
     arg(I, Slots, Old),
     (   var(Old)
-    ->  nb_setarg(I, Slots, v(F, D, T, P, W, A))
-    ;   Old = v(FO, DO, TO, PO, WO, AO),
-        (   F-D @< FO-DO
-        ->  nb_setarg(I, Slots, v(F, D, T, P, W, A))
-        ;   F-D == FO-DO
-        ->  T2 is min(TO, T), P2 is min(PO, P),
-            W2 is min(WO, W), A2 is min(AO, A),
-            nb_setarg(I, Slots, v(F, D, T2, P2, W2, A2))
+    ->  nb_setarg(I, Slots, v(F, D, T, X, W, A))
+    ;   Old = v(F0, D0, T0, X0, W0, A0),
+        (   F-D @< F0-D0
+        ->  nb_setarg(I, Slots, v(F, D, T, X, W, A))
+        ;   F-D == F0-D0
+        ->  T2 is min(T0, T), X2 is min(X0, X), W2 is min(W0, W),
+            A2 is min(A0, A),
+            nb_setarg(I, Slots, v(F, D, T2, X2, W2, A2))
         ;   true
         )
     ).
