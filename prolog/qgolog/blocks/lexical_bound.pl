@@ -240,8 +240,12 @@ child_excluded(Ctx, way(Cs, Sums0), X, Y, Ids1, R) :-
         sub_option(OldY, Sums1, Sums2),
         add_option(CX, Sums2, Sums3),
         add_option(CY, Sums3, Sums),
-        list_two_replaced(Cs, X, CX, Y, CY, Cs1),
-        \+ ( sums_lower(Top, Sums, Cs1, H), H =< R )
+        (   Sums = f(NT, _, _, _, _),
+            NT > R                      % sums_lower/4 is never below NT
+        ->  true
+        ;   list_two_replaced(Cs, X, CX, Y, CY, Cs1),
+            \+ ( sums_lower(Top, Sums, Cs1, H), H =< R )
+        )
     ).
 
 %!  state_lower(+PairContext, +Ids, -H) is det.
