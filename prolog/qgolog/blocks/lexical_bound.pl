@@ -139,7 +139,12 @@ moved_order(none, Cs, Cs).
 moved_order(X-Y, Cs, [CX, CY|Rest]) :-
     nth1(X, Cs, CX),
     nth1(Y, Cs, CY),
-    unmoved_codes(X-Y, Cs, Rest).
+    unmoved_codes(X-Y, Cs, Rest0),
+    length(Cs, N),
+    (   X + Y =< N + 1
+    ->  Rest = Rest0
+    ;   reverse(Rest0, Rest)
+    ).
 
 %   code_lists(+Codes, +CodeOptions, +Which, -Lists, -Merged, +S0, -S):
 %   per column its options (Which: 1 all, 2 those where the goal test
