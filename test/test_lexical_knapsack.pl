@@ -4,7 +4,8 @@
     qgolog_blocks_lexical_knapsack): the knapsack bound of a situation
     against qgolog_blocks_plan_bound on the observed starts and against
     exact distances from a breadth-first search on situations off the
-    starts; the memoised ways against the plain ones.
+    starts; the memoised ways against the plain ones; both bounds the
+    same in every order of the columns after a move, at up to 12 columns.
 */
 
 :- use_module(library(plunit)).
@@ -122,9 +123,27 @@ bounds_admissible(Scale, SC, N, Seed) :-
                  (   R >= Dist
                  ->  assertion(W4 == yes)
                  ;   true
-                 ) ))
+                 ),
+                 same_in_every_order(Ctx, Ids, R, W4) ))
     ;   true
     ).
+
+%   The order the bounds take the columns in after a move X-Y (the moved
+%   pair first for the ways, last for the knapsack's folds), with one
+%   memory shared by all the orders, changes neither bound.
+same_in_every_order(Ctx, Ids, R, W) :-
+    length(Ids, N),
+    strong(Ctx, Ids, HS),
+    setup_call_cleanup(
+        ( trie_new(MW), trie_new(MS) ),
+        forall(( between(1, N, X), between(1, N, Y), X =\= Y ),
+               ( (   within_budget(Ctx, MW, Ids, X-Y, R)
+                 ->  assertion(W == yes)
+                 ;   assertion(W == no)
+                 ),
+                 strong_lower(Ctx, Ids, X-Y, MS, HXY),
+                 assertion(HXY == HS) )),
+        ( trie_destroy(MW), trie_destroy(MS) )).
 
 :- begin_tests(lexical_knapsack).
 
@@ -182,5 +201,40 @@ test(admissible_other_scales) :-
              lexical_context(S, SC),
              forall(between(1, Count, Seed),
                     bounds_admissible(S, SC, 2, Seed)) )).
+
+%   At 5, 8 and 12 columns (too many for exact distances), on situations
+%   a random walk away from random starts, towards the closeness of the
+%   plan_bound knapsack: the ways' and the knapsack's bounds do not
+%   depend on the order they take the columns in after a move.
+test(order_free_many_columns) :-
+    paper_scale(S),
+    lexical_context(S, SC),
+    scale_quality_names(S, Names),
+    tier_cases(3, 30, Count),
+    forall(( member(N, [5, 8, 12]), between(1, Count, Seed) ),
+           ( set_random(seed(Seed)),
+             random_qualities(Names, N, O),
+             random_qualities(Names, N, G),
+             plan_lower_bound(S, O, G, k(F, D, _)),
+             context_ids(SC, O, Ids0),
+             pair_context(SC, G, 0-0, Ctx0),
+             random_between(0, 4, K),
+             random_walk(Ctx0, Ids0, K, Ids),
+             pair_context(SC, G, F-D, Ctx),
+             setup_call_cleanup(trie_new(M), state_lower(Ctx, M, Ids, H),
+                                trie_destroy(M)),
+             (   H == inf
+             ->  true
+             ;   forall(between(-1, 1, E),
+                        ( R is max(0, H + E),
+                          setup_call_cleanup(
+                              trie_new(M1),
+                              (   within_budget(Ctx, M1, Ids, R)
+                              ->  W = yes
+                              ;   W = no
+                              ),
+                              trie_destroy(M1)),
+                          same_in_every_order(Ctx, Ids, R, W) ))
+             ) )).
 
 :- end_tests(lexical_knapsack).
