@@ -133,8 +133,12 @@ memo_ways(Ctx, Memo, Ids, Moved, R, Sums, Cs) :-
     outcome_way(Lists, Sufs, Stride, F, D, R, S, 0, 0, 0, 0, Sums, Cs).
 
 %   moved_order(+Moved, +Codes, -Ordered): the codes of the columns X and
-%   Y of Moved = X-Y first, then the others in the columns' order (all
-%   in the columns' order when Moved is `none`).
+%   Y of Moved = X-Y first, then the others in the columns' order, or in
+%   its reverse when X and Y are nearer the last column than the first
+%   (all in the columns' order when Moved is `none`).  A suffix table
+%   beyond the moved pair is shared by every sibling whose pair lies
+%   before it, so the tables to build are those between the near end
+%   and the pair.
 moved_order(none, Cs, Cs).
 moved_order(X-Y, Cs, [CX, CY|Rest]) :-
     nth1(X, Cs, CX),
