@@ -537,7 +537,8 @@ numbered([Id|Ids], [T|Ts], I, [c(I, Id, T)|Cs]) :-
 %   the same kinds of columns as one in Tried are not searched again.
 first_move([c(X, IdX, TX)|Xs], Cols, TakeT, CW, M, Ids, R1, Tried0, Result) :-
     arg(IdX, TakeT, Next),
-    (   Next > 0
+    (   Next > 0,
+        \+ takes_refuted(CW, M, Cols, X, TX, IdX, Next, R1)
     ->  try_to(Cols, X, TX, CW, M, Ids, R1, Tried0, Result0)
     ;   Result0 = none(Tried0)
     ),
@@ -545,6 +546,30 @@ first_move([c(X, IdX, TX)|Xs], Cols, TakeT, CW, M, Ids, R1, Tried0, Result) :-
     ->  first_move(Xs, Cols, TakeT, CW, M, Ids, R1, Tried1, Result)
     ;   Result = Result0
     ).
+
+%   takes_refuted(+CW, +M, +Cols, +X, +TX, +IdX, +Next, +R1): from 8
+%   columns on, every move out of column X (whose belief Next after the
+%   take) is proven more than R1 moves from the target at once
+%   (takes_excluded/5), before its moves are tried one by one.
+takes_refuted(Ctx-_, M, Cols, X, TX, IdX, Next, R1) :-
+    arg(1, Ctx, N),
+    N >= 8,
+    arg(8, M, Tables),
+    TX1 is TX - IdX + Next,
+    other_column_codes(Cols, X, Others0),
+    (   2 * X =< N + 1
+    ->  Others = Others0
+    ;   reverse(Others0, Others)
+    ),
+    takes_excluded(Ctx, Tables, Others, TX1, R1).
+
+other_column_codes([], _, []).
+other_column_codes([c(I, _, T)|Cols], X, Others) :-
+    (   I =:= X
+    ->  Others = Others1
+    ;   Others = [T|Others1]
+    ),
+    other_column_codes(Cols, X, Others1).
 
 try_to([], _, _, _, _, _, _, Tried, none(Tried)).
 try_to([c(Y, _, TY)|Ys], X, TX, CW, M, Ids, R1, Tried0, Result) :-

@@ -5,7 +5,8 @@
             state_lower/3,              % +PairContext, +Ids, -H
             state_lower/4,              % +PairContext, +Memo, +Ids, -H
             single_way/3,               % +PairContext, +Ids, -Way
-            child_excluded/6            % +PairContext, +Way, +X, +Y, +Ids1, +R
+            child_excluded/6,           % +PairContext, +Way, +X, +Y, +Ids1, +R
+            takes_excluded/5            % +PairContext, +Memo, +Others, +CodeX1, +R
           ]).
 
 :- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
@@ -255,6 +256,47 @@ child_excluded(Ctx, way(Cs, Sums0), X, Y, Ids1, R) :-
         ;   list_two_replaced(Cs, X, CX, Y, CY, Cs1),
             \+ ( sums_lower(Top, Sums, Cs1, H), H =< R )
         )
+    ).
+
+%!  takes_excluded(+PairContext, +Memo, +Others:list, +CodeX1, +R) is semidet.
+%
+%   Every situation after a move out of a column X is proven more than R
+%   moves from the target, whatever column Y receives the block: Others
+%   are the codes of the columns but X (in their order), CodeX1 the code
+%   of X after the take.  A way of such a situation has one of X's
+%   options after the take, one of Y's after the put, and the others';
+%   every end Y reaches after a put it reaches now with no more takes
+%   and one put more, so the table of Others (Y as it is now) bounds the
+%   table of Y after the put and the rest from below, but for one put.
+%   The test fails when some option of X after the take passes the
+%   ways' pruning (takes and puts within R) against that table.
+
+takes_excluded(Ctx, Memo, Others, CodeX1, R) :-
+    Ctx = ctx(_, _, _, _, _, _-Base, _, F-D, _, _, CodeOptions),
+    (   F =:= 0
+    ->  Which = 2
+    ;   Which = 1
+    ),
+    arg(CodeX1, CodeOptions, EntryX),
+    merged_entry(Which, EntryX, OptionsX),
+    (   OptionsX == []
+    ->  true
+    ;   code_lists(Others, CodeOptions, Which, _, Merged, 0, _)
+    ->  Key0 is F * 100000 + D + 1,
+        memo_suffixes(Others, Merged, F, D, Base, Memo, Key0, Table, _, _),
+        Stride is D + 1,
+        \+ ( member(f(F1, D1, NT1, NP1, _, _, _, _, _, _, _), OptionsX),
+              FR is F - F1,
+              FR >= 0,
+              DR is D - D1,
+              DR >= 0,
+              I is FR * Stride + DR + 1,
+              arg(I, Table, Cell),
+              nonvar(Cell),
+              Cell = m(T, P, _),
+              NT1 + T =< R,
+              NP1 + P - 1 =< R )
+    ;   true
     ).
 
 %!  state_lower(+PairContext, +Ids, -H) is det.
