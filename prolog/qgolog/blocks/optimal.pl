@@ -206,19 +206,21 @@ prolog:message(error(qgolog(column_count_mismatch(NO, NG)), _)) -->
       [NG, NO] ].
 
 optimal_plan_(Scale, Observed, Goal, Plan, Reached, Method) :-
-    column_profiles(Scale, Observed, Goal, Codes, Cols, Counts),
+    column_profiles(Scale, Observed, Goal, Codes, Table, Used, Counts),
     aggregate_profiles(Counts, Sums),
     Sums = sums(SumLo, SumHi, AnySink, AllTyped),
+    length(Codes, N),
     (   AllTyped == true, SumLo =< 0, ( SumHi >= 0 ; AnySink == true )
-    ->  monotone_plan(Cols, Plan),
+    ->  monotone_plan(Codes, Table, Counts, Plan),
         Reached = true, Method = monotone
     ;   AllTyped == true, SumLo =< 0,
-        absorbing_plan(Cols, Counts, Plan)
+        absorbing_plan(Codes, Table, Counts, Plan)
     ->  Reached = true, Method = absorbing
-    ;   \+ ( member(c(_, _, B0, _), Cols), take_possible(Scale, B0) )
+    ;   \+ ( member(Code, Used),
+             arg(Code, Table, B0-_),
+             take_possible(Scale, B0) )
     ->  Plan = [], Reached = false, Method = stuck
-    ;   length(Cols, N),
-        per_column_first(N)
+    ;   per_column_first(N)
     ->  (   words_plan(Scale, Observed, Goal, Plan0, Key)
         ->  Plan = Plan0, Method = words,
             key_reached(Key, Reached)
@@ -233,15 +235,13 @@ optimal_plan_(Scale, Observed, Goal, Plan, Reached, Method) :-
         )
     ->  Plan = Plan0, Method = Method0,
         key_reached(Key, Reached)
-    ;   length(Cols, N),
-        words_column_limit(MaxWords),
+    ;   words_column_limit(MaxWords),
         N > MaxWords
     ->  throw(error(qgolog(optimal_limit(words, N, MaxWords)), _))
     ;   words_plan(Scale, Observed, Goal, Plan0, Key)
     ->  Plan = Plan0, Method = words,
         key_reached(Key, Reached)
-    ;   length(Cols, N),
-        search_column_limit(MaxSearch),
+    ;   search_column_limit(MaxSearch),
         throw(error(qgolog(optimal_limit(search, N, MaxSearch)), _))
     ).
 
@@ -278,25 +278,43 @@ prolog:message(error(qgolog(optimal_limit(search, N, Max)), _)) -->
 %   Column profiles, computed with the model once per type
 %   ---------------------------------------------------------------
 
-%   Cols: list of c(Index, Goal, Belief0, Profile); Counts: each
-%   distinct profile with its number of columns (columns of one type add
-%   the same totals), from the counts of the types.  A type is coded as
-%   an integer (column_codes/4 of qgolog_blocks_optimal_types), so that
-%   counting the types sorts integers.
-column_profiles(Scale, Observed, Goal, Codes, Cols, Counts) :-
+%   Codes: the type code of every column (column_codes/4 of
+%   qgolog_blocks_optimal_types); Table: a term whose argument Code is
+%   Belief0-Profile for every code in Used (the codes in use, in
+%   order); Counts: each distinct profile with its number of columns
+%   (columns of one type add the same totals).  The columns are counted
+%   in one pass over the codes, and no term per column is made: the
+%   plans below walk the codes and look their profile up in Table.
+column_profiles(Scale, Observed, Goal, Codes, Table, Used, Counts) :-
     scale_quality_names(Scale, Names),
     length(Names, NQ),
     column_codes(Scale, Observed, Goal, Codes),
-    msort(Codes, Sorted),
-    clumped(Sorted, CodeCounts),
     NT is NQ * NQ,
+    code_counts(Codes, NT, CodeCounts),
+    pairs_keys(CodeCounts, Used),
     functor(Table, types, NT),
     NameTerm =.. [names|Names],
     maplist(code_profile(Scale, NQ, NameTerm, Table), CodeCounts, ProfCounts0),
-    foldl(column_profile(Table), Codes, Goal, Cols, 1, _),
     msort(ProfCounts0, ProfCounts1),
     group_pairs_by_key(ProfCounts1, Grouped),
     maplist(sum_group, Grouped, Counts).
+
+%   code_counts(+Codes, +NT, -CodeCounts): Code-Count for every code of
+%   1..NT that occurs, in order; one pass with a local counter term.
+code_counts(Codes, NT, CodeCounts) :-
+    length(Zeros, NT),
+    maplist(=(0), Zeros),
+    Counter =.. [counts|Zeros],
+    count_codes(Codes, Counter),
+    findall(C-K, ( between(1, NT, C), arg(C, Counter, K), K > 0 ),
+            CodeCounts).
+
+count_codes([], _).
+count_codes([C|Cs], Counter) :-
+    arg(C, Counter, K0),
+    K is K0 + 1,
+    nb_setarg(C, Counter, K),
+    count_codes(Cs, Counter).
 
 code_profile(Scale, NQ, NameTerm, Table, Code-N, Prof-N) :-
     IQ is (Code - 1) // NQ + 1,
@@ -305,10 +323,6 @@ code_profile(Scale, NQ, NameTerm, Table, Code-N, Prof-N) :-
     arg(IG, NameTerm, G),
     type_profile(Scale, Q-G, B0-Prof),
     arg(Code, Table, B0-Prof).
-
-column_profile(Table, Code, G, c(I, G, B0, Prof), I, I1) :-
-    arg(Code, Table, B0-Prof),
-    I1 is I + 1.
 
 sum_group(Prof-Ns, Prof-N) :-
     sum_list(Ns, N).
@@ -383,86 +397,93 @@ add_profile_(prof(Lo, Hi, _, _, Sink, _, _), N, s(L0, H0, S0, T),
 %   1. Monotone plans
 %   ---------------------------------------------------------------
 
-monotone_plan(Cols, Plan) :-
-    maplist(initial_change, Cols, D0s),
-    sum_changes(D0s, FPlus, FMinus),
+%   Every column starts from its change closest to 0 (initial_change/2);
+%   the takes (or puts) still missing go to the first columns with room,
+%   in column order: more takes for the givers (FPlus >= FMinus), else
+%   more puts, none absorbed, then the rest on the first Sink.  One pass
+%   over the codes computes each column's change and writes its run of
+%   takes or puts; Left, the puts a Sink absorbs, is known from the
+%   counts beforehand.
+monotone_plan(Codes, Table, Counts, Plan) :-
+    foldl(add_initial, Counts, 0-0-0, FPlus-FMinus-Room),
     (   FPlus >= FMinus
     ->  Extra is FPlus - FMinus,
-        foldl(lower_change, Cols, D0s, Ds, Extra, 0)
+        lower_runs(Codes, 1, Table, Extra, Takes, Puts)
     ;   Extra is FMinus - FPlus,
-        foldl(raise_change(any), Cols, D0s, Ds1, Extra, Left),
-        foldl(absorb_change, Cols, Ds1, Ds, Left, 0)
+        Left is max(0, Extra - Room),
+        raise_runs(Codes, 1, Table, Extra, Left, Takes, Puts)
     ),
-    changes_lists(Cols, Ds, Takes, Puts),
     runs_moves(Takes, Puts, Plan, []).
 
-initial_change(c(_, _, _, prof(Lo, Hi, _, _, _, _, _)), D) :-
+%   FPlus, FMinus: the puts and takes of the initial changes; Room: the
+%   puts the columns with a change >= 0 can still take, none absorbed.
+add_initial(Prof-N, P0-M0-R0, P-M-R) :-
+    Prof = prof(_, Hi, _, _, _, _, _),
+    initial_change(Prof, D),
+    P is P0 + N * max(D, 0),
+    M is M0 + N * max(-D, 0),
+    (   D >= 0
+    ->  R is R0 + N * (Hi - D)
+    ;   R = R0
+    ).
+
+initial_change(prof(Lo, Hi, _, _, _, _, _), D) :-
     D is max(Lo, min(Hi, 0)).
 
-sum_changes(Ds, Plus, Minus) :-
-    foldl(add_change, Ds, 0-0, Plus-Minus).
-
-add_change(D, P0-M0, P-M) :-
-    P is P0 + max(D, 0),
-    M is M0 + max(-D, 0).
-
-%   Lower a change (more takes) by up to the amount still wanted.
-lower_change(c(_, _, _, prof(Lo, _, _, _, _, _, _)), D0, D, W0, W) :-
+lower_runs([], _, _, W, [], []) :-
+    W =:= 0.
+lower_runs([C|Cs], I, Table, W0, Takes, Puts) :-
+    arg(C, Table, _-Prof),
+    Prof = prof(Lo, _, _, _, _, _, _),
+    initial_change(Prof, D0),
     (   D0 =< 0
     ->  Step is min(W0, D0 - Lo)
     ;   Step = 0
     ),
     D is D0 - Step,
-    W is W0 - Step.
+    W is W0 - Step,
+    change_run(D, I, Takes, Takes1, Puts, Puts1),
+    I1 is I + 1,
+    lower_runs(Cs, I1, Table, W, Takes1, Puts1).
 
-%   Raise a change (more puts, none absorbed) by up to the amount wanted.
-%   Which = any, or nonneg (only columns that cannot give).
-raise_change(Which, c(_, _, _, prof(Lo, Hi, _, _, _, _, _)), D0, D, W0, W) :-
-    (   D0 >= 0, ( Which == any ; Lo >= 0 )
-    ->  Step is min(W0, Hi - D0)
+raise_runs([], _, _, _, W2, [], []) :-
+    W2 =:= 0.
+raise_runs([C|Cs], I, Table, W10, W20, Takes, Puts) :-
+    arg(C, Table, _-Prof),
+    Prof = prof(_, Hi, _, _, Sink, _, _),
+    initial_change(Prof, D0),
+    (   D0 >= 0
+    ->  Step is min(W10, Hi - D0)
     ;   Step = 0
     ),
-    D is D0 + Step,
-    W is W0 - Step.
+    D1 is D0 + Step,
+    W1 is W10 - Step,
+    (   Sink == true, D1 >= 0
+    ->  D is D1 + W20, W2 = 0
+    ;   D = D1, W2 = W20
+    ),
+    change_run(D, I, Takes, Takes1, Puts, Puts1),
+    I1 is I + 1,
+    raise_runs(Cs, I1, Table, W1, W2, Takes1, Puts1).
 
-%   A Sink takes all that is left: puts beyond Up are absorbed.
-absorb_change(c(_, _, _, prof(_, _, _, _, Sink, _, _)), D0, D, W0, W) :-
-    (   Sink == true, D0 >= 0
-    ->  D is D0 + W0, W = 0
-    ;   D = D0, W = W0
-    ).
-
-%   Takes and Puts: runs Column-Count of takes / puts, in column order.
-changes_lists(Cols, Ds, Takes, Puts) :-
-    foldl(change_letters, Cols, Ds, Takes-Puts, []-[]).
-
-change_letters(c(I, _, _, _), D, T0-P0, T-P) :-
+%   A change D < 0 is a run I-(-D) of takes, D > 0 a run I-D of puts.
+change_run(D, I, T0, T, P0, P) :-
     (   D < 0
-    ->  N is -D, repeat_index(N, I, T0, T), P0 = P
-    ;   repeat_index(D, I, P0, P), T0 = T
+    ->  N is -D, T0 = [I-N|T], P0 = P
+    ;   D > 0
+    ->  P0 = [I-D|P], T0 = T
+    ;   T0 = T, P0 = P
     ).
-
-repeat_index(N, I, L0, L) :-
-    (   N =:= 0
-    ->  L0 = L
-    ;   L0 = [I-N|L]
-    ).
-
-run_letters(Runs, N) :-
-    foldl(add_run, Runs, 0, N).
-
-add_run(_-K, N0, N) :-
-    N is N0 + K.
 
 %   ---------------------------------------------------------------
 %   3. One absorbing column
 %   ---------------------------------------------------------------
 
-absorbing_plan(Cols, Counts, Plan) :-
+absorbing_plan(Codes, Table, Counts, Plan) :-
     \+ memberchk(none-_, Counts),
-    type_totals(Cols, Counts, Types, Totals),
-    findall(L-cand(X, R, M),
-            ( member(Prof-X, Types),
+    foldl(add_totals, Counts, t(0,0,0,0,0), Totals),
+    findall(L-cand(Prof, R, M),
+            ( member(Prof-_, Counts),
               Prof = prof(_, _, _, R, _, MMin, MMax),
               MMin \== none,
               others_totals(Totals, Prof, Others),
@@ -471,22 +492,18 @@ absorbing_plan(Cols, Counts, Plan) :-
             ),
             Cands0),
     keysort(Cands0, Cands),
-    member(_-cand(X, R, M), Cands),
-    absorbing_construct(Cols, Counts, X, R, M, Plan),
+    member(_-cand(XProf, R, M), Cands),
+    first_index(Codes, 1, Table, XProf, X),
+    absorbing_construct(Codes, Table, Counts, X, XProf, R, M, Plan),
     !.
 
-%   Types: Prof-FirstIndex for every distinct profile; Totals the sums
-%   over all columns of t(F+, F-, Up room, Down room, Caps).
-type_totals(Cols, Counts, Types, Totals) :-
-    findall(Prof-I, ( member(Prof-_, Counts),
-                      first_index(Cols, Prof, I) ),
-            Types),
-    foldl(add_totals, Counts, t(0,0,0,0,0), Totals).
-
-first_index([c(I, _, _, P)|Cs], Prof, First) :-
+%   The first column whose profile is Prof.
+first_index([C|Cs], I, Table, Prof, X) :-
+    arg(C, Table, _-P),
     (   P == Prof
-    ->  First = I
-    ;   first_index(Cs, Prof, First)
+    ->  X = I
+    ;   I1 is I + 1,
+        first_index(Cs, I1, Table, Prof, X)
     ).
 
 %   The counts without one column of profile Prof.
@@ -498,6 +515,8 @@ counts_without(Counts0, Prof, Counts) :-
         Counts = [Prof-N1|Rest]
     ).
 
+%   Totals: the sums over all columns of t(F+, F-, Up room, Down room,
+%   Caps).
 add_totals(Prof-N, T0, T) :-
     profile_totals(Prof, t(A,B,C,D,E)),
     A1 is N*A, B1 is N*B, C1 is N*C, D1 is N*D, E1 is N*E,
@@ -524,26 +543,24 @@ absorbing_cost(t(FP, FM, U, V, C), R, M, L) :-
     G + E =< C,
     L is G + E + M.
 
-%   Build the plan for absorbing column X (raised by R, gives M).
-absorbing_construct(Cols, Counts, X, R, M, Plan) :-
-    exclude(column_index(X), Cols, Others),
-    maplist(initial_change, Others, D0s),
-    sum_changes(D0s, FP, FM),
-    nth1(X, Cols, c(X, _, _, XProf)),
+%   Build the plan for absorbing column X (raised by R, gives M).  The
+%   other columns' changes start from initial_change/2 and are adjusted
+%   in four steps, each giving what it still has to the first columns
+%   with room, in column order: (A) P - FP more puts on the columns that
+%   cannot give, (B) the rest of them on any column, (C) G - FM more
+%   takes, (D) E blocks lent.  One pass over the codes does the four
+%   steps on each column (each step's amount at the start of the pass is
+%   known from the counts) and writes its runs of takes and puts.
+absorbing_construct(Codes, Table, Counts, X, XProf, R, M, Plan) :-
     counts_without(Counts, XProf, OtherCounts),
-    foldl(profile_up_room, OtherCounts, 0, U),
+    foldl(add_others, OtherCounts, s(0, 0, 0, 0), s(FP, FM, U, RoomA)),
     P is max(FP, min(M, FP + U)),
     W1 is P - FP,
-    foldl(raise_change(nonneg), Others, D0s, D1s, W1, W2),
-    foldl(raise_change(any), Others, D1s, D2s, W2, 0),
+    W2 is W1 - min(W1, RoomA),
     G is max(FM, P - M + R),
     W3 is G - FM,
-    foldl(lower_change, Others, D2s, Ds, W3, 0),
     E is max(0, M - P),
-    foldl(lend, Others, Ds, Es, E, 0),
-    loan_lists(Others, Ds, Es, Takes, Puts),
-    run_letters(Takes, NT),
-    run_letters(Puts, NP),
+    loan_runs(Codes, 1, X, Table, w(W1, W2, W3, E), Takes, Puts, 0-0, NT-NP),
     O is NP - M,
     K is NT - O,
     O >= 0,
@@ -553,6 +570,65 @@ absorbing_construct(Cols, Counts, X, R, M, Plan) :-
     foldl(moves_to(X), ToX, Plan, Plan1),
     runs_moves(Paired, PairedPuts, Plan1, Plan2),
     foldl(moves_from(X), FromX, Plan2, []).
+
+%   The others' initial puts FP and takes FM, their up room U and the
+%   room RoomA of step (A).
+add_others(Prof-N, s(FP0, FM0, U0, A0), s(FP, FM, U, A)) :-
+    Prof = prof(Lo, Hi, _, _, _, _, _),
+    initial_change(Prof, D0),
+    profile_totals(Prof, t(_, _, U1, _, _)),
+    FP is FP0 + N * max(D0, 0),
+    FM is FM0 + N * max(-D0, 0),
+    U is U0 + N * U1,
+    (   D0 >= 0, Lo >= 0
+    ->  A is A0 + N * (Hi - D0)
+    ;   A = A0
+    ).
+
+loan_runs([], _, _, _, w(_, W2, W3, E), [], [], NTP, NTP) :-
+    W2 =:= 0,
+    W3 =:= 0,
+    E =:= 0.
+loan_runs([C|Cs], I, X, Table, W0, Takes, Puts, NT0-NP0, NTP) :-
+    I1 is I + 1,
+    (   I =:= X
+    ->  loan_runs(Cs, I1, X, Table, W0, Takes, Puts, NT0-NP0, NTP)
+    ;   arg(C, Table, _-Prof),
+        Prof = prof(Lo, Hi, Cap, _, _, _, _),
+        W0 = w(W10, W20, W30, E0),
+        initial_change(Prof, D0),
+        (   D0 >= 0, Lo >= 0
+        ->  S1 is min(W10, Hi - D0)
+        ;   S1 = 0
+        ),
+        D1 is D0 + S1,
+        (   D1 >= 0
+        ->  S2 is min(W20, Hi - D1)
+        ;   S2 = 0
+        ),
+        D2 is D1 + S2,
+        (   D2 =< 0
+        ->  S3 is min(W30, D2 - Lo)
+        ;   S3 = 0
+        ),
+        D is D2 - S3,
+        Lend is min(E0, Cap - max(0, -D)),
+        W11 is W10 - S1, W21 is W20 - S2, W31 is W30 - S3, E1 is E0 - Lend,
+        NTI is max(0, -D) + Lend,
+        NPI is max(0, D) + Lend,
+        repeat_index(NTI, I, Takes, Takes1),
+        repeat_index(NPI, I, Puts, Puts1),
+        NT1 is NT0 + NTI,
+        NP1 is NP0 + NPI,
+        loan_runs(Cs, I1, X, Table, w(W11, W21, W31, E1), Takes1, Puts1,
+                  NT1-NP1, NTP)
+    ).
+
+repeat_index(N, I, L0, L) :-
+    (   N =:= 0
+    ->  L0 = L
+    ;   L0 = [I-N|L]
+    ).
 
 %   The first K takes go to X (phase 1), the other takes pair with the
 %   first puts (there are O of each), and X gives the remaining puts
@@ -573,42 +649,10 @@ split_runs(K, Runs, Front, Back) :-
     ).
 
 moves_to(X, I-N, Moves0, Moves) :-
-    repeat_move(N, I, X, Moves0, Moves).
+    move_run(N, move(I, X), Moves0, Moves).
 
 moves_from(X, J-N, Moves0, Moves) :-
-    repeat_move(N, X, J, Moves0, Moves).
-
-repeat_move(N, X, Y, Moves0, Moves) :-
-    repeated_move(N, move(X, Y), Moves0, Moves).
-
-%   N times the same move term (one term for the run).
-repeated_move(N, Move, Moves0, Moves) :-
-    (   N =:= 0
-    ->  Moves0 = Moves
-    ;   Moves0 = [Move|Moves1],
-        N1 is N - 1,
-        repeated_move(N1, Move, Moves1, Moves)
-    ).
-
-column_index(X, c(I, _, _, _)) :-
-    I =:= X.
-
-profile_up_room(Prof-N, U0, U) :-
-    profile_totals(Prof, t(_, _, U1, _, _)),
-    U is U0 + N * U1.
-
-lend(c(_, _, _, prof(_, _, Cap, _, _, _, _)), D, L, W0, W) :-
-    L is min(W0, Cap - max(0, -D)),
-    W is W0 - L.
-
-loan_lists(Others, Ds, Es, Takes, Puts) :-
-    foldl(loan_letters, Others, Ds, Es, Takes-Puts, []-[]).
-
-loan_letters(c(I, _, _, _), D, E, T0-P0, T-P) :-
-    NT is max(0, -D) + E,
-    NP is max(0, D) + E,
-    repeat_index(NT, I, T0, T),
-    repeat_index(NP, I, P0, P).
+    move_run(N, move(X, J), Moves0, Moves).
 
 %!  closeness_lower_bound(+Scale, +Observed, +Goal, -Bound) is det.
 %

@@ -3,6 +3,7 @@
             types_plan_of_types/4,      % +Scale, +Types, -Plan, -Key
             types_lower_bound/4,        % +Scale, +Observed, +Goal, -Key
             runs_moves/4,               % +TakeRuns, +PutRuns, -Moves, ?Tail
+            move_run/4,                 % +N, +Move, -Moves, ?Tail
             column_types/4,             % +Scale, +Observed, +Goal, -Types
             column_codes/4,             % +Scale, +Observed, +Goal, -Codes
             column_types_of_codes/3,    % +Scale, +Codes, -Types
@@ -426,7 +427,7 @@ runs([w(I, _, T, P)|Ws], Kind, L0, L) :-
 runs_moves([], [], Moves, Moves).
 runs_moves([X-NX|Xs], [Y-NY|Ys], Moves0, Moves) :-
     N is min(NX, NY),
-    same_moves(N, X, Y, Moves0, Moves1),
+    move_run(N, move(X, Y), Moves0, Moves1),
     NX1 is NX - N,
     NY1 is NY - N,
     rest_run(NX1, X, Xs, Xs1),
@@ -436,16 +437,20 @@ runs_moves([X-NX|Xs], [Y-NY|Ys], Moves0, Moves) :-
 rest_run(0, _, Rs, Rs) :- !.
 rest_run(N, I, Rs, [I-N|Rs]).
 
-%   N times the same move term (one term for the run: a long plan
-%   takes a list cell per move, not a cell and a term).
-same_moves(N, X, Y, Moves0, Moves) :-
-    repeated(N, move(X, Y), Moves0, Moves).
+%!  move_run(+N:nonneg, +Move, -Moves:list, ?Tail:list) is det.
+%
+%   Moves is N times the term Move followed by Tail: one term for the
+%   run, so a long plan takes a list cell per move, not a cell and a
+%   term; eight cells a step, so that most of the work is the cells.
 
-repeated(N, Move, Moves0, Moves) :-
-    (   N =:= 0
+move_run(N, Move, Moves0, Moves) :-
+    (   N >= 8
+    ->  Moves0 = [Move, Move, Move, Move, Move, Move, Move, Move|Moves1],
+        N1 is N - 8,
+        move_run(N1, Move, Moves1, Moves)
+    ;   N =:= 0
     ->  Moves0 = Moves
     ;   Moves0 = [Move|Moves1],
         N1 is N - 1,
-        repeated(N1, Move, Moves1, Moves)
+        move_run(N1, Move, Moves1, Moves)
     ).
-
