@@ -593,6 +593,14 @@ loan_runs([C|Cs], I, X, Table, W0, Takes, Puts, NT0-NP0, NTP) :-
     I1 is I + 1,
     (   I =:= X
     ->  loan_runs(Cs, I1, X, Table, W0, Takes, Puts, NT0-NP0, NTP)
+    ;   W0 == w(0, 0, 0, 0)
+    ->  % nothing left to adjust: the initial change
+        arg(C, Table, _-Prof),
+        initial_change(Prof, D),
+        change_run(D, I, Takes, Takes1, Puts, Puts1),
+        NT1 is NT0 + max(0, -D),
+        NP1 is NP0 + max(0, D),
+        loan_runs(Cs, I1, X, Table, W0, Takes1, Puts1, NT1-NP1, NTP)
     ;   arg(C, Table, _-Prof),
         Prof = prof(Lo, Hi, Cap, _, _, _, _),
         W0 = w(W10, W20, W30, E0),

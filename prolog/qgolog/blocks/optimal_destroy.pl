@@ -83,7 +83,8 @@ caller falls back on its exact per-column methods.
 :- use_module(library(qgolog/blocks/plan_bound), [belief_distances/5]).
 :- use_module(library(qgolog/blocks/words), [take_chain/3, put_chain/3]).
 :- use_module(library(qgolog/blocks/optimal_types),
-              [column_types/4, words_interleave/2, words_moves/2, cost_key/3,
+              [column_types/4, words_interleave/2, words_runs/5, runs_moves/4,
+               cost_key/3,
                key_cost/3]).
 :- use_module(library(qgolog/blocks/optimal_knapsack)).
 :- use_module(library(qgolog/blocks/optimal_replay)).
@@ -424,13 +425,13 @@ class_plan(Data, X, Measure, XWords, Bound, Plan) :-
     Words = [XWord|Words2],
     L1 is L - B,
     words_interleave(Words, L1),
-    words_moves(Words, Plan0),
-    (   Trail == []
-    ->  Plan = Plan0
-    ;   foldl(moves_to(XI), Trail, Moves, []),
-        append(Plan0, Moves, Plan)
+    words_runs(Words, Takes, Trail, Puts, XPuts),
+    (   B > 0
+    ->  XPuts = [XI-B]
+    ;   XPuts = []
     ),
-    replay_key(Types, N, Plan, k(F, D, L)).
+    replay_key(Types, N, Takes, Puts, k(F, D, L)),
+    runs_moves(Takes, Puts, Plan, []).
 
 %   trailing_takes(+B, +Words0, -Words, -Trail): X's last B puts come
 %   from takes of pure givers (t) or of words that end with takes (pt),
@@ -466,11 +467,6 @@ shape_without_takes(pt, T, Shape) :-
     ->  Shape = p
     ;   Shape = pt
     ).
-
-moves_to(X, I-C, Moves0, Moves) :-
-    length(Front, C),
-    maplist(=(move(I, X)), Front),
-    append(Front, Moves, Moves0).
 
 %   class_sums(+Types, +X, +Counts, -Sums): for the knapsack's choice
 %   Counts (Type-End-Count, X's end as 0-End-1), Sums = sums(Takes,
@@ -566,14 +562,19 @@ lends(Shape, Trans, Down, T, P, A, EndB) :-
     nth1(P1, Up, B1),
     B1 == EndB.
 
-%   replay_key(+Types, +N, +Plan, +Key): Plan, replayed against the
-%   model on the N columns (qgolog_blocks_optimal_replay), ends with the
+%   replay_key(+Types, +N, +TakeRuns, +PutRuns, +Key): the plan that
+%   runs_moves/4 makes of the runs, replayed against the model on the N
+%   columns a run at a time (qgolog_blocks_optimal_replay), ends with the
 %   closeness and length of Key.
-replay_key(Types, N, Plan, k(F, D, L)) :-
+replay_key(Types, N, Takes, Puts, k(F, D, L)) :-
     maplist(type_table, Types, Tables),
-    length(Plan, L),
-    plan_replay_closeness(Tables, N, Plan, F1-D1),
+    foldl(add_run, Takes, 0, L1),
+    L1 =:= L,
+    runs_replay_closeness(Tables, N, Takes, Puts, F1-D1),
     F1-D1 == F-D.
+
+add_run(_-K, L0, L) :-
+    L is L0 + K.
 
 type_table(dt(_, _, _, Is, _, _, _, c(Trans, Close, G, B0, _)),
            tt(Trans, Close, G, B0, Is)).

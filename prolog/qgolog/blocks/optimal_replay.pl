@@ -1,5 +1,6 @@
 :- module(qgolog_blocks_optimal_replay,
-          [ plan_replay_closeness/4     % +Tables, +N, +Plan, -Closeness
+          [ plan_replay_closeness/4,    % +Tables, +N, +Plan, -Closeness
+            runs_replay_closeness/5     % +Tables, +N, +TakeRuns, +PutRuns, -Closeness
           ]).
 
 /** <module> Replaying a long plan against the model, fast
@@ -12,6 +13,11 @@ model by qgolog_blocks_belief_table) and kept in one term, and a run of
 equal moves move(X, Y) is applied at once: X's code after K takes in a
 row (the precondition is checked by the table of takes in a row), Y's
 after K puts (a put at the top keeps the belief).
+
+runs_replay_closeness/5 replays a plan given as the two run lists that
+qgolog_blocks_optimal_types:runs_moves/4 zips into its moves (the K-th
+take with the K-th put): the same moves, a run at a time, so that a
+plan of millions of moves is checked in time proportional to its runs.
 */
 
 :- use_module(library(lists)).
@@ -31,6 +37,24 @@ after K puts (a put at the top keeps the belief).
 %   end.
 
 plan_replay_closeness(Tables, N, Plan, F-D) :-
+    replay_tables(Tables, N, State, TakeRunT, PutRunT, CloseT),
+    replay_moves(Plan, State, TakeRunT, PutRunT),
+    state_closeness(State, CloseT, F-D).
+
+%!  runs_replay_closeness(+Tables:list, +N:nonneg, +TakeRuns:list,
+%!                        +PutRuns:list, -Closeness) is semidet.
+%
+%   As plan_replay_closeness/4 for the plan that pairs the K-th take of
+%   TakeRuns with the K-th put of PutRuns (lists of Column-Count, as
+%   qgolog_blocks_optimal_types:runs_moves/4 takes them); fails also
+%   when the two lists do not have the same number of letters.
+
+runs_replay_closeness(Tables, N, TakeRuns, PutRuns, F-D) :-
+    replay_tables(Tables, N, State, TakeRunT, PutRunT, CloseT),
+    replay_runs(TakeRuns, PutRuns, State, TakeRunT, PutRunT),
+    state_closeness(State, CloseT, F-D).
+
+replay_tables(Tables, N, State, TakeRunT, PutRunT, CloseT) :-
     foldl(type_codes, Tables, Rows, 1, _),
     append(Rows, AllRows),
     findall(TC, member(r(TC, _, _, _), AllRows), TCs),
@@ -46,10 +70,22 @@ plan_replay_closeness(Tables, N, Plan, F-D) :-
     TakeRunT =.. [t|TakeRuns],
     PutRunT =.. [p|PutRuns],
     functor(State, s, N),
-    foldl(start_codes(State), Tables, 1, _),
-    replay_moves(Plan, State, TakeRunT, PutRunT),
-    State =.. [_|Codes],
-    foldl(code_closeness(CloseT), Codes, 0-0, F-D).
+    foldl(start_codes(State), Tables, 1, _).
+
+state_closeness(State, CloseT, F-D) :-
+    functor(State, _, N),
+    state_closeness(1, N, State, CloseT, 0-0, F-D).
+
+state_closeness(I, N, State, CloseT, F0-D0, FD) :-
+    (   I > N
+    ->  FD = F0-D0
+    ;   arg(I, State, Code),
+        arg(Code, CloseT, F1-D1),
+        F is F0 + F1,
+        D is D0 + D1,
+        I1 is I + 1,
+        state_closeness(I1, N, State, CloseT, F-D, FD)
+    ).
 
 %   The rows of one type: for each of its beliefs (standard order), the
 %   code after a take (0: not possible) and a put, and the closeness.
@@ -117,8 +153,30 @@ put_codes(PutT, Code, Cs) :-
 replay_moves([], _, _, _).
 replay_moves([Move|Ms], State, TakeRunT, PutRunT) :-
     Move = move(X, Y),
-    X \== Y,
     run_length(Ms, Move, 1, K, Rest),
+    replay_run(X, Y, K, State, TakeRunT, PutRunT),
+    replay_moves(Rest, State, TakeRunT, PutRunT).
+
+%   The runs zipped as runs_moves/4 zips them, a run of equal moves at
+%   a time.
+replay_runs([], [], _, _, _).
+replay_runs([X-NX|Xs], [Y-NY|Ys], State, TakeRunT, PutRunT) :-
+    K is min(NX, NY),
+    replay_run(X, Y, K, State, TakeRunT, PutRunT),
+    NX1 is NX - K,
+    NY1 is NY - K,
+    rest_run(NX1, X, Xs, Xs1),
+    rest_run(NY1, Y, Ys, Ys1),
+    replay_runs(Xs1, Ys1, State, TakeRunT, PutRunT).
+
+rest_run(0, _, Rs, Rs) :- !.
+rest_run(N, I, Rs, [I-N|Rs]).
+
+%   K moves move(X, Y) in a row: X's code after K takes (the run table
+%   has no such argument when the precondition stops it first: the
+%   plan is not valid), Y's after K puts.
+replay_run(X, Y, K, State, TakeRunT, PutRunT) :-
+    X \== Y,
     K1 is K + 1,
     arg(X, State, CX0),
     arg(CX0, TakeRunT, TakeRun),
@@ -129,8 +187,7 @@ replay_moves([Move|Ms], State, TakeRunT, PutRunT) :-
     KY is min(K1, M1),
     arg(KY, PutRun, CY),
     nb_setarg(X, State, CX),
-    nb_setarg(Y, State, CY),
-    replay_moves(Rest, State, TakeRunT, PutRunT).
+    nb_setarg(Y, State, CY).
 
 run_length([M|Ms], Move, K0, K, Rest) :-
     M == Move,
@@ -138,8 +195,3 @@ run_length([M|Ms], Move, K0, K, Rest) :-
     K1 is K0 + 1,
     run_length(Ms, Move, K1, K, Rest).
 run_length(Rest, _, K, K, Rest).
-
-code_closeness(CloseT, Code, F0-D0, F-D) :-
-    arg(Code, CloseT, F1-D1),
-    F is F0 + F1,
-    D is D0 + D1.

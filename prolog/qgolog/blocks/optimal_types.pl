@@ -9,6 +9,7 @@
             column_types_of_codes/3,    % +Scale, +Codes, -Types
             words_interleave/2,         % +Words, +Moves
             words_moves/2,              % +Words, -Moves
+            words_runs/5,               % +Words, -TakeRuns, ?TakeTail, -PutRuns, ?PutTail
             cost_key/3,                 % +Weights, +Cost, -Key
             key_cost/3                  % +Weights, +Key, -Cost
           ]).
@@ -371,6 +372,16 @@ interleave_ok(Words, L) :-
 %   words_interleave/2 holds.
 
 words_moves(Words, Plan) :-
+    words_runs(Words, Takes, [], Puts, []),
+    runs_moves(Takes, Puts, Plan, []).
+
+%!  words_runs(+Words:list, -TakeRuns:list, ?TakeTail:list,
+%!             -PutRuns:list, ?PutTail:list) is det.
+%
+%   The take and put sequences of words_moves/2 as runs Column-Count
+%   (difference lists), before they are zipped into moves.
+
+words_runs(Words, Takes, TakesTail, Puts, PutsTail) :-
     partition(shape_is(tp), Words, TP0, Rest1),
     partition(shape_is(pt), Rest1, PT0, Rest2),
     partition(shape_is(t), Rest2, Ts, Ps),
@@ -378,11 +389,10 @@ words_moves(Words, Plan) :-
     johnson_words(PT0, put_first, PT),
     runs(TP, takes, Takes, Takes1),
     runs(Ts, takes, Takes1, Takes2),
-    runs(PT, takes, Takes2, []),
+    runs(PT, takes, Takes2, TakesTail),
     runs(PT, puts, Puts, Puts1),
     runs(Ps, puts, Puts1, Puts2),
-    runs(TP, puts, Puts2, []),
-    runs_moves(Takes, Puts, Plan, []).
+    runs(TP, puts, Puts2, PutsTail).
 
 shape_is(S, w(_, S, _, _)).
 
