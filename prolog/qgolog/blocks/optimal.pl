@@ -299,23 +299,6 @@ column_profiles(Scale, Observed, Goal, Codes, Table, Used, Counts) :-
     group_pairs_by_key(ProfCounts1, Grouped),
     maplist(sum_group, Grouped, Counts).
 
-%   code_counts(+Codes, +NT, -CodeCounts): Code-Count for every code of
-%   1..NT that occurs, in order; one pass with a local counter term.
-code_counts(Codes, NT, CodeCounts) :-
-    length(Zeros, NT),
-    maplist(=(0), Zeros),
-    Counter =.. [counts|Zeros],
-    count_codes(Codes, Counter),
-    findall(C-K, ( between(1, NT, C), arg(C, Counter, K), K > 0 ),
-            CodeCounts).
-
-count_codes([], _).
-count_codes([C|Cs], Counter) :-
-    arg(C, Counter, K0),
-    K is K0 + 1,
-    nb_setarg(C, Counter, K),
-    count_codes(Cs, Counter).
-
 code_profile(Scale, NQ, NameTerm, Table, Code-N, Prof-N) :-
     IQ is (Code - 1) // NQ + 1,
     IG is (Code - 1) mod NQ + 1,

@@ -414,8 +414,7 @@ class_plan(Data, X, Measure, XWords, Bound, Plan) :-
     R is Top - XS,
     E is max(0, A - PO),
     L =:= TO + E + A,
-    class_words(Types, X, Counts, Words0),
-    lend(Types, E, Words0, Words1),
+    class_words(Types, X, Counts, E, Words1),
     PX is R + K,
     (   A > 0
     ->  XWord = w(XI, pt, A, PX)
@@ -489,69 +488,59 @@ count_sums(Types, Id-E-Cnt, s(T0, P0, S0), s(T1, P1, S1)) :-
         S1 is S0 + Cnt * Dl
     ).
 
-%   class_words(+Types, +X, +Counts, -Words): the words of the columns
-%   other than X, x(Type, End, w(I, Shape, T, P)), for the choice Counts.
-class_words(Types, X, Counts, Words) :-
-    foldl(type_words(X, Counts), Types, Words, []).
+%   class_words(+Types, +X, +Counts, +E, -Words): the words of the
+%   columns other than X, w(I, Shape, T, P), for the choice Counts, in
+%   order of type, end and column; E blocks are lent by the first
+%   columns that can lend (each the most it can, up to what is still to
+%   lend): their word t^a p^b (or n, t, p) becomes t^(a+e) p^(b+e) with
+%   the same end.  Fails when the columns cannot lend E.
+class_words(Types, X, Counts, E, Words) :-
+    foldl(type_words(Types, X, Counts), Types, Words-E, []-0).
 
-type_words(X, Counts, dt(Id, _, _, Is0, Ends, _, _, _), W0, W) :-
+type_words(Types, X, Counts, dt(Id, _, _, Is0, Ends, _, _, _), W0-E0, W-E) :-
     (   Id == X
     ->  Is0 = [_|Is]
     ;   Is = Is0
     ),
-    findall(E-Cnt, member(Id-E-Cnt, Counts), ECs),
-    foldl(end_columns(Id, Ends), ECs, Is-W0, Rest-W),
+    findall(End-Cnt, member(Id-End-Cnt, Counts), ECs),
+    foldl(end_columns(Types, Id, Ends), ECs, Is-W0-E0, Rest-W-E),
     Rest == [].
 
-end_columns(Id, Ends, E-Cnt, Is0-W0, Is-W) :-
-    memberchk(e(E, _, _, _, _, w(Shape, T, P)), Ends),
-    length(Front, Cnt),
-    append(Front, Is, Is0),
-    foldl(column_word(Id, E, Shape, T, P), Front, W0, W).
+end_columns(Types, Id, Ends, End-Cnt, Is0-W0-E0, Is-W-E) :-
+    memberchk(e(End, _, _, _, _, w(Shape, T, P)), Ends),
+    (   E0 > 0
+    ->  lend_amounts(Types, Id, End, Shape, T, P, As)
+    ;   As = []
+    ),
+    group_words(Cnt, Is0, Is, Shape, T, P, As, W0, W, E0, E).
 
-column_word(Id, E, Shape, T, P, I, [x(Id, E, w(I, Shape, T, P))|W], W).
-
-%   lend(+Types, +E, +Words0, -Words): E blocks lent by columns whose
-%   word t^a p^b (or n, t, p) becomes t^(a+e) p^(b+e) with the same end;
-%   fails when the columns cannot lend E.
-lend(Types, E, Words0, Words) :-
-    lend_(Words0, Types, E, [], Words).
-
-lend_([], _, E, _, []) :-
-    E =:= 0.
-lend_([x(Id, End, w(I, Shape, T, P))|Ws], Types, E, Memo0, [Word|Words]) :-
-    (   E =:= 0
-    ->  Word = w(I, Shape, T, P),
-        E1 = 0,
-        Memo = Memo0
-    ;   lend_amounts(Types, Id, End, Shape, T, P, Memo0, Memo, As),
-        (   member(A, As),
-            A =< E
+group_words(Cnt, Is0, Is, Shape, T, P, As, W0, W, E0, E) :-
+    (   Cnt =:= 0
+    ->  Is = Is0, W = W0, E = E0
+    ;   Is0 = [I|Is1],
+        W0 = [Word|W1],
+        (   E0 > 0, member(A, As), A =< E0
         ->  T1 is T + A,
             P1 is P + A,
             Word = w(I, tp, T1, P1),
-            E1 is E - A
+            E1 is E0 - A
         ;   Word = w(I, Shape, T, P),
-            E1 = E
-        )
-    ),
-    lend_(Ws, Types, E1, Memo, Words).
-
-%   The amounts a column of type Id at end End can lend, largest first
-%   (computed once per type and end).
-lend_amounts(Types, Id, End, Shape, T, P, Memo0, Memo, As) :-
-    (   memberchk((Id-End)-As0, Memo0)
-    ->  As = As0, Memo = Memo0
-    ;   memberchk(dt(Id, _, _, _, _, _, _, c(Trans, _, _, B0, EndBs)), Types),
-        nth1(End, EndBs, EndB),
-        take_chain(Trans, B0, Down),
-        length(Down, Cap),
-        findall(A, ( between(1, Cap, A0),
-                     A is Cap + 1 - A0,
-                     lends(Shape, Trans, Down, T, P, A, EndB) ),
-                As),
-        Memo = [(Id-End)-As|Memo0]
+            E1 = E0
+        ),
+        Cnt1 is Cnt - 1,
+        group_words(Cnt1, Is1, Is, Shape, T, P, As, W1, W, E1, E)
     ).
+
+%   The amounts a column of type Id at end End can lend, largest first.
+lend_amounts(Types, Id, End, Shape, T, P, As) :-
+    memberchk(dt(Id, _, _, _, _, _, _, c(Trans, _, _, B0, EndBs)), Types),
+    nth1(End, EndBs, EndB),
+    take_chain(Trans, B0, Down),
+    length(Down, Cap),
+    findall(A, ( between(1, Cap, A0),
+                 A is Cap + 1 - A0,
+                 lends(Shape, Trans, Down, T, P, A, EndB) ),
+            As).
 
 lends(Shape, Trans, Down, T, P, A, EndB) :-
     memberchk(Shape, [n, t, p, tp]),

@@ -7,6 +7,7 @@
             column_types/4,             % +Scale, +Observed, +Goal, -Types
             column_codes/4,             % +Scale, +Observed, +Goal, -Codes
             column_types_of_codes/3,    % +Scale, +Codes, -Types
+            code_counts/3,              % +Codes, +NT, -CodeCounts
             words_interleave/2,         % +Words, +Moves
             words_moves/2,              % +Words, -Moves
             words_runs/5,               % +Words, -TakeRuns, ?TakeTail, -PutRuns, ?PutTail
@@ -183,11 +184,52 @@ column_types_of_codes(Scale, Codes, Types) :-
     scale_quality_names(Scale, Names),
     length(Names, NQ),
     NameTerm =.. [names|Names],
-    foldl(keyed_code, Codes, Keyed, 1, _),
-    keysort(Keyed, Sorted),
-    group_pairs_by_key(Sorted, Groups0),
+    NT is NQ * NQ,
+    code_counts(Codes, NT, CodeCounts),
+    length(CodeCounts, NUsed),
+    (   NUsed =< 12
+    ->  maplist(code_group(Codes), CodeCounts, Groups0)
+    ;   foldl(keyed_code, Codes, Keyed, 1, _),
+        keysort(Keyed, Sorted),
+        group_pairs_by_key(Sorted, Groups0)
+    ),
     maplist(code_type(NQ, NameTerm), Groups0, Groups),
     foldl(type_data(Scale), Groups, Types, 1, _).
+
+%!  code_counts(+Codes:list(integer), +NT:positive_integer,
+%!              -CodeCounts:list(pair)) is det.
+%
+%   CodeCounts has Code-Count for every code of 1..NT that occurs in
+%   Codes, in order of code: one pass with a local counter term.
+
+code_counts(Codes, NT, CodeCounts) :-
+    length(Zeros, NT),
+    maplist(=(0), Zeros),
+    Counter =.. [counts|Zeros],
+    count_codes(Codes, Counter),
+    findall(C-K, ( between(1, NT, C), arg(C, Counter, K), K > 0 ),
+            CodeCounts).
+
+count_codes([], _).
+count_codes([C|Cs], Counter) :-
+    arg(C, Counter, K0),
+    K is K0 + 1,
+    nb_setarg(C, Counter, K),
+    count_codes(Cs, Counter).
+
+%   The columns of one code, in order: one pass over the codes per code
+%   in use (a few passes cost less than sorting a million pairs).
+code_group(Codes, Code-_, Code-Is) :-
+    code_indices(Codes, 1, Code, Is).
+
+code_indices([], _, _, []).
+code_indices([C|Cs], I, Code, Is) :-
+    I1 is I + 1,
+    (   C =:= Code
+    ->  Is = [I|Is1],
+        code_indices(Cs, I1, Code, Is1)
+    ;   code_indices(Cs, I1, Code, Is)
+    ).
 
 keyed_code(Code, Code-I, I, I1) :-
     I1 is I + 1.
