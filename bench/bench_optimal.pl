@@ -2,6 +2,7 @@
 
     swipl -p library=prolog bench/bench_optimal.pl [--max 1000000]
                                                    [--cases destroy,allzero]
+    swipl -p library=prolog bench/bench_optimal.pl --refusals 300 [--seed 1]
 
     Each size runs in a process of its own (so that its peak memory is
     its own) and prints one row: the CPU seconds of optimal_plan/6 alone
@@ -26,6 +27,17 @@
       allzero      every column seen large, goal zero: all but one
                    column give 11 blocks each to one that absorbs them
 
+    --refusals N draws N seeded scenarios of 65-200 columns (beyond the
+    per-column methods' 64) per family and prints, per family, how many
+    the optimal planner refuses, the methods that answered and the
+    largest CPU seconds of one plan.  Families:
+
+      subsets      random subsets of the qualities seen and as goals
+      goal_zero    the qualities seen drawn with random weights (0-10
+                   per quality, so lopsided mixes too), every goal zero
+      goal_one     seen as goal_zero, every goal one random quality
+      mixed        seen and goals both drawn with random weights
+
     Figures, not assertions.
 */
 
@@ -38,6 +50,7 @@
 :- use_module(library(process)).
 :- use_module(library(readutil)).
 :- use_module(library(main)).
+:- use_module(library(pairs)).
 :- use_module(library(qgolog/qbelief/scale)).
 :- use_module(library(qgolog/blocks/optimal)).
 
@@ -45,12 +58,17 @@ opt_type(max,  max,  integer).
 opt_type(case, case, atom).
 opt_type(size, size, integer).
 opt_type(cases, cases, atom).
+opt_type(refusals, refusals, integer).
+opt_type(seed, seed, integer).
 
 main(Argv) :-
     argv_options(Argv, _, Options, []),
     (   option(size(N), Options)
     ->  option(case(Case), Options, permutation),
         one_row(Case, N)
+    ;   option(refusals(Count), Options)
+    ->  option(seed(Seed), Options, 1),
+        refusal_sweep(Count, Seed)
     ;   option(max(Max), Options, 1_000_000),
         format("~w~t~13|~w~t~23|~w~t~33|~w~t~45|~w~t~57|~w~t~71|~w~n",
                [case, columns, 'plan s', moves, method, 'peak MB', 'bytes/col']),
@@ -147,3 +165,93 @@ peak_rss(Bytes) :-
     exclude(==(""), Parts, [KB|_]),
     number_string(K, KB),
     Bytes is K * 1024.
+
+%   ---------------------------------------------------------------
+%   Refusals beyond 64 columns
+%   ---------------------------------------------------------------
+
+refusal_sweep(Count, Seed0) :-
+    paper_scale(Scale),
+    format("~w~t~12|~w~t~22|~w~t~32|~w~t~44|~w~n",
+           [family, scenarios, refused, 'max s', methods]),
+    forall(member(Family, [subsets, goal_zero, goal_one, mixed]),
+           family_row(Scale, Family, Count, Seed0)).
+
+family_row(Scale, Family, Count, Seed0) :-
+    findall(Method-Time,
+            ( between(1, Count, K),
+              Seed is Seed0 * 100000 + K,
+              refusal_case(Family, Scale, Seed, Observed, Goal),
+              timed_method(Scale, Observed, Goal, Method, Time) ),
+            Rows),
+    pairs_keys_values(Rows, Methods, Times),
+    include(==(refused), Methods, Refused),
+    length(Refused, NR),
+    max_list(Times, MaxT),
+    msort(Methods, Sorted),
+    clumped(Sorted, Hist),
+    format("~w~t~12|~D~t~22|~D~t~32|~3f~t~44|~w~n",
+           [Family, Count, NR, MaxT, Hist]).
+
+timed_method(Scale, Observed, Goal, Method, Time) :-
+    statistics(cputime, T0),
+    catch(optimal_plan(Scale, Observed, Goal, _, _, Method),
+          error(qgolog(optimal_limit(_, _, _)), _),
+          Method = refused),
+    statistics(cputime, T1),
+    Time is T1 - T0.
+
+refusal_case(Family, Scale, Seed, Observed, Goal) :-
+    set_random(seed(Seed)),
+    scale_quality_names(Scale, Names),
+    random_between(65, 200, N),
+    length(Observed, N),
+    length(Goal, N),
+    family_qualities(Family, Names, Observed, Goal).
+
+family_qualities(subsets, Names, Observed, Goal) :-
+    nonempty_subset(Names, Seen),
+    nonempty_subset(Names, Goals),
+    maplist({Seen}/[Q]>>random_member(Q, Seen), Observed),
+    maplist({Goals}/[Q]>>random_member(Q, Goals), Goal).
+family_qualities(goal_zero, Names, Observed, Goal) :-
+    weighted_qualities(Names, Observed),
+    Names = [Zero|_],
+    maplist(=(Zero), Goal).
+family_qualities(goal_one, Names, Observed, Goal) :-
+    weighted_qualities(Names, Observed),
+    random_member(G, Names),
+    maplist(=(G), Goal).
+family_qualities(mixed, Names, Observed, Goal) :-
+    weighted_qualities(Names, Observed),
+    weighted_qualities(Names, Goal).
+
+%   Qualities drawn with random weights 0-10 per quality (not all 0), so
+%   that lopsided mixes (few zero columns, say) are drawn too.
+weighted_qualities(Names, Qs) :-
+    length(Names, NQ),
+    length(Ws, NQ),
+    maplist([W]>>random_between(0, 10, W), Ws),
+    sum_list(Ws, Total),
+    (   Total =:= 0
+    ->  weighted_qualities(Names, Qs)
+    ;   maplist(weighted_quality(Names, Ws, Total), Qs)
+    ).
+
+weighted_quality(Names, Ws, Total, Q) :-
+    random_between(1, Total, R),
+    weighted_pick(Names, Ws, R, Q).
+
+weighted_pick([N|Ns], [W|Ws], R, Q) :-
+    (   R =< W
+    ->  Q = N
+    ;   R1 is R - W,
+        weighted_pick(Ns, Ws, R1, Q)
+    ).
+
+nonempty_subset(Names, Sub) :-
+    include([_]>>random_between(0, 1, 1), Names, Sub0),
+    (   Sub0 == []
+    ->  nonempty_subset(Names, Sub)
+    ;   Sub = Sub0
+    ).
