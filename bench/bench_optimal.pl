@@ -3,6 +3,7 @@
     swipl -p library=prolog bench/bench_optimal.pl [--max 1000000]
                                                    [--cases destroy,allzero]
     swipl -p library=prolog bench/bench_optimal.pl --refusals 300 [--seed 1]
+                                                   [--scale scales/fine.json]
 
     Each size runs in a process of its own (so that its peak memory is
     its own) and prints one row: the CPU seconds of optimal_plan/6 alone
@@ -30,7 +31,8 @@
     --refusals N draws N seeded scenarios of 65-200 columns (beyond the
     per-column methods' 64) per family and prints, per family, how many
     the optimal planner refuses, the methods that answered and the
-    largest CPU seconds of one plan.  Families:
+    largest CPU seconds of one plan (on the paper's scale, or the scale
+    of --scale FILE).  Families:
 
       subsets      random subsets of the qualities seen and as goals
       goal_zero    the qualities seen drawn with random weights (0-10
@@ -60,6 +62,7 @@ opt_type(size, size, integer).
 opt_type(cases, cases, atom).
 opt_type(refusals, refusals, integer).
 opt_type(seed, seed, integer).
+opt_type(scale, scale, file).
 
 main(Argv) :-
     argv_options(Argv, _, Options, []),
@@ -68,7 +71,11 @@ main(Argv) :-
         one_row(Case, N)
     ;   option(refusals(Count), Options)
     ->  option(seed(Seed), Options, 1),
-        refusal_sweep(Count, Seed)
+        (   option(scale(File), Options)
+        ->  scale_from_file(File, Scale)
+        ;   paper_scale(Scale)
+        ),
+        refusal_sweep(Scale, Count, Seed)
     ;   option(max(Max), Options, 1_000_000),
         format("~w~t~13|~w~t~23|~w~t~33|~w~t~45|~w~t~57|~w~t~71|~w~n",
                [case, columns, 'plan s', moves, method, 'peak MB', 'bytes/col']),
@@ -170,8 +177,7 @@ peak_rss(Bytes) :-
 %   Refusals beyond 64 columns
 %   ---------------------------------------------------------------
 
-refusal_sweep(Count, Seed0) :-
-    paper_scale(Scale),
+refusal_sweep(Scale, Count, Seed0) :-
     format("~w~t~12|~w~t~22|~w~t~32|~w~t~44|~w~n",
            [family, scenarios, refused, 'max s', methods]),
     forall(member(Family, [subsets, goal_zero, goal_one, mixed]),

@@ -268,12 +268,11 @@ test(destroying_random_many_columns,
     assertion(k(F, D, L) == Bound),
     assertion(F =:= 1).
 
-%   Still not covered by a linear proof: 24 columns seen large, 20
+%   Once not covered by a linear proof: 24 columns seen large, 20
 %   medium, 20 small, 6 zero, goal zero.  The destroying bound (1 column
 %   failing, distance 1, 461 moves) needs the last absorbing column to
-%   end on a tie from below, which no plan of its shape meets; beyond 64
-%   columns the per-column proof is refused up front with its limit and
-%   reason.
+%   end on a tie from below, which no plan of its shape meets; the relay
+%   method (qgolog_blocks_optimal_relay) proves 462 and meets it.
 uncovered_destroying_case(Observed, Goal) :-
     maplist([N-Q, Qs]>>( length(Qs, N), maplist(=(Q), Qs) ),
             [24-large, 20-medium, 20-small, 6-zero], Groups),
@@ -282,14 +281,23 @@ uncovered_destroying_case(Observed, Goal) :-
     length(Goal, 70),
     maplist(=(zero), Goal).
 
-test(destroying_uncovered_refused_beyond_limit) :-
+test(destroying_uncovered_relay_beyond_limit) :-
     paper_scale(Scale),
     uncovered_destroying_case(Observed, Goal),
     destroy_lower_bound(Scale, Observed, Goal, k(1, 1, 461)),
-    catch(optimal_plan(Scale, Observed, Goal, _, _), E, true),
-    assertion(E = error(qgolog(optimal_limit(words, 70, 64)), _)),
+    optimal_plan(Scale, Observed, Goal, Plan, Reached, Method),
+    assertion(Method-Reached == relay-false),
+    length(Plan, L),
+    assertion(L =:= 462).
+
+%   A goal that no linear method proves is refused beyond 64 columns
+%   with its limit and reason, in one sentence (no such goal turned up
+%   in the bench's refusal sweeps: the message is checked alone).
+test(words_limit_message) :-
+    E = error(qgolog(optimal_limit(words, 70, 64)), _),
     message_line(E, Text),
     assertion(sub_string(Text, _, _, _, "at most 64 columns")),
+    assertion(sub_string(Text, _, _, _, "has 70")),
     assertion(sub_string(Text, _, _, 0, ".")).
 
 test(closest_situation_within_limit) :-
@@ -413,13 +421,14 @@ test(solve_destroying_beyond_64_columns) :-
     assertion(Status =:= 0),
     assertion(sub_string(Out, _, _, _, "\"reached\":false")).
 
-test(solve_destroying_uncovered_refused_beyond_limit) :-
+test(solve_relay_beyond_64_columns) :-
     repeated_flag([24-12, 20-8, 20-4, 6-0], Initial),
     repeated_flag([70-'Z'], Goal),
-    cli_run([solve, '--initial', Initial, '--goal', Goal, '--planner', optimal],
-            Status, _, Err),
-    assertion(Status =:= 2),
-    assertion(sub_string(Err, _, _, _, "at most 64 columns")).
+    cli_run([solve, '--initial', Initial, '--goal', Goal, '--planner', optimal,
+             '--format', json],
+            Status, Out, _),
+    assertion(Status =:= 0),
+    assertion(sub_string(Out, _, _, _, "\"reached\":false")).
 
 :- end_tests(cli_limits).
 
