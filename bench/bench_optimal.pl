@@ -27,6 +27,9 @@
                    (qgolog_blocks_optimal_destroy)
       allzero      every column seen large, goal zero: all but one
                    column give 11 blocks each to one that absorbs them
+      relay        6 columns seen zero, the others large, medium or
+                   small (seeded), goal zero: one column fails on a tie
+                   from below (qgolog_blocks_optimal_relay)
 
     --refusals N draws N seeded scenarios of 65-200 columns (beyond the
     per-column methods' 64) per family and prints, per family, how many
@@ -81,7 +84,8 @@ main(Argv) :-
                [case, columns, 'plan s', moves, method, 'peak MB', 'bytes/col']),
         (   option(cases(CasesText), Options)
         ->  atomic_list_concat(Cases, ',', CasesText)
-        ;   Cases = [permutation, absorbing, closest, random, destroy, allzero]
+        ;   Cases = [permutation, absorbing, closest, random, destroy, allzero,
+                     relay]
         ),
         forall(( member(Case, Cases),
                  member(N, [100, 1000, 10000, 100000, 1000000]),
@@ -146,6 +150,16 @@ case_input(destroy, _, N, Observed, Goal) :-
 case_input(allzero, _, N, Observed, Goal) :-
     length(Observed, N),
     maplist(=(large), Observed),
+    length(Goal, N),
+    maplist(=(zero), Goal).
+case_input(relay, _, N, Observed, Goal) :-
+    set_random(seed(N)),
+    N1 is N - 6,
+    length(Others, N1),
+    maplist([Q]>>random_member(Q, [large, medium, small]), Others),
+    length(Zeros, 6),
+    maplist(=(zero), Zeros),
+    append(Others, Zeros, Observed),
     length(Goal, N),
     maplist(=(zero), Goal).
 case_input(closest, Scale, N, Observed, Goal) :-

@@ -100,7 +100,7 @@ relay_plan(Scale, Observed, Goal, Plan, Key) :-
     maplist(start_position(Scale), Names, Starts),
     pairs_keys_values(StartOf, Names, Starts),
     foldl(column_start(StartOf), Observed, Columns, 1, _),
-    relay_counts(Columns, s(0, 0, 0, 0, none), s(Z, NZ, T, SMax, _)),
+    relay_counts(Columns, s(Z, NZ, T, SMax)),
     memberchk(Z, [2, 6, 10]),
     NZ >= 2,
     T > 11 + Z,
@@ -128,14 +128,21 @@ column_start(StartOf, Q, c(I, Q, S), I, I1) :-
     memberchk(Q-S, StartOf),
     I1 is I + 1.
 
-%   s(Zeros, Nonzero, T, Largest start, _).
-relay_counts([], S, S).
-relay_counts([c(_, _, S)|Cs], s(Z0, N0, T0, M0, _), Sums) :-
+%   s(Zeros, Nonzero, T, Largest start), the sums in separate arguments
+%   while the columns are walked.
+relay_counts(Columns, s(Z, N, T, M)) :-
+    relay_counts(Columns, 0, Z, 0, N, 0, T, 0, M).
+
+relay_counts([], Z, Z, N, N, T, T, M, M).
+relay_counts([c(_, _, S)|Cs], Z0, Z, N0, N, T0, T, M0, M) :-
     (   S =:= 0
-    ->  Z1 is Z0 + 1, N1 = N0, T1 = T0, M1 = M0
-    ;   Z1 = Z0, N1 is N0 + 1, T1 is T0 + S - 1, M1 is max(M0, S)
-    ),
-    relay_counts(Cs, s(Z1, N1, T1, M1, _), Sums).
+    ->  Z1 is Z0 + 1,
+        relay_counts(Cs, Z1, Z, N0, N, T0, T, M0, M)
+    ;   N1 is N0 + 1,
+        T1 is T0 + S - 1,
+        M1 is max(M0, S),
+        relay_counts(Cs, Z0, Z, N1, N, T1, T, M1, M)
+    ).
 
 %   X: the first column of start SMax; C: the first other nonzero
 %   column; Zeros: the zero columns in order.
