@@ -32,9 +32,10 @@ the failing column Y (if any).  From t on no block is destroyed, so the
 sum of end positions is the sum at t, at least 12 + (nonzero columns of
 W, at >= 1) + (Y's position at t).  If every column reached the goal
 (all ends <= 1) this gives z >= 11.  With one failing column Y, the
-same count gives Y's end e >= 12 - z, whether Y = X or not, with
-equality only when at t every nonzero column of W is at 1, every zero
-column of W at 0, and in the end all of them at 1.  So for z =< 10 the
+same count gives Y's end e >= 12 - z, whether Y = X or not (X seen
+zero gives e >= 13 - z), with equality only when X was seen nonzero, at
+t every other column is at its lowest (1, or 0 if seen zero), and in
+the end every column but Y is at 1.  So for z =< 10 the
 least closeness has one failing column, whose main belief is the best
 one at a position >= 12 - z.  When 12 - z is a tie (z = 2, 6, 10: 10,
 6, 2) that belief is the lower quality, reached only from below, at e =
