@@ -85,7 +85,8 @@ caller falls back on its exact per-column methods.
 :- use_module(library(qgolog/blocks/plan_bound), [belief_distances/5]).
 :- use_module(library(qgolog/blocks/words), [take_chain/3, put_chain/3]).
 :- use_module(library(qgolog/blocks/optimal_types),
-              [column_types/4, words_interleave/2, words_moves/2, cost_key/3,
+              [column_types/4, words_interleave/2, words_runs/5, runs_moves/4,
+               cost_key/3,
                key_cost/3]).
 :- use_module(library(qgolog/blocks/optimal_knapsack)).
 :- use_module(library(qgolog/blocks/optimal_replay)).
@@ -415,8 +416,7 @@ class_plan(Data, X, Measure, XWords, Bound, Plan) :-
     R is Top - XS,
     E is max(0, A - PO),
     L =:= TO + E + A,
-    class_words(Types, X, Counts, Words0),
-    lend(Types, E, Words0, Words1),
+    class_words(Types, X, Counts, E, Words1),
     PX is R + K,
     (   A > 0
     ->  XWord = w(XI, pt, A, PX)
@@ -426,13 +426,13 @@ class_plan(Data, X, Measure, XWords, Bound, Plan) :-
     Words = [XWord|Words2],
     L1 is L - B,
     words_interleave(Words, L1),
-    words_moves(Words, Plan0),
-    (   Trail == []
-    ->  Plan = Plan0
-    ;   foldl(moves_to(XI), Trail, Moves, []),
-        append(Plan0, Moves, Plan)
+    words_runs(Words, Takes, Trail, Puts, XPuts),
+    (   B > 0
+    ->  XPuts = [XI-B]
+    ;   XPuts = []
     ),
-    replay_key(Types, N, Plan, k(F, D, L)).
+    replay_key(Types, N, Takes, Puts, k(F, D, L)),
+    runs_moves(Takes, Puts, Plan, []).
 
 %   trailing_takes(+B, +Words0, -Words, -Trail): X's last B puts come
 %   from takes of pure givers (t) or of words that end with takes (pt),
@@ -469,11 +469,6 @@ shape_without_takes(pt, T, Shape) :-
     ;   Shape = pt
     ).
 
-moves_to(X, I-C, Moves0, Moves) :-
-    length(Front, C),
-    maplist(=(move(I, X)), Front),
-    append(Front, Moves, Moves0).
-
 %   class_sums(+Types, +X, +Counts, -Sums): for the knapsack's choice
 %   Counts (Type-End-Count, X's end as 0-End-1), Sums = sums(Takes,
 %   Puts, S, XColumn, XStart, XWord) of the columns other than X (their
@@ -495,69 +490,59 @@ count_sums(Types, Id-E-Cnt, s(T0, P0, S0), s(T1, P1, S1)) :-
         S1 is S0 + Cnt * Dl
     ).
 
-%   class_words(+Types, +X, +Counts, -Words): the words of the columns
-%   other than X, x(Type, End, w(I, Shape, T, P)), for the choice Counts.
-class_words(Types, X, Counts, Words) :-
-    foldl(type_words(X, Counts), Types, Words, []).
+%   class_words(+Types, +X, +Counts, +E, -Words): the words of the
+%   columns other than X, w(I, Shape, T, P), for the choice Counts, in
+%   order of type, end and column; E blocks are lent by the first
+%   columns that can lend (each the most it can, up to what is still to
+%   lend): their word t^a p^b (or n, t, p) becomes t^(a+e) p^(b+e) with
+%   the same end.  Fails when the columns cannot lend E.
+class_words(Types, X, Counts, E, Words) :-
+    foldl(type_words(Types, X, Counts), Types, Words-E, []-0).
 
-type_words(X, Counts, dt(Id, _, _, Is0, Ends, _, _, _), W0, W) :-
+type_words(Types, X, Counts, dt(Id, _, _, Is0, Ends, _, _, _), W0-E0, W-E) :-
     (   Id == X
     ->  Is0 = [_|Is]
     ;   Is = Is0
     ),
-    findall(E-Cnt, member(Id-E-Cnt, Counts), ECs),
-    foldl(end_columns(Id, Ends), ECs, Is-W0, Rest-W),
+    findall(End-Cnt, member(Id-End-Cnt, Counts), ECs),
+    foldl(end_columns(Types, Id, Ends), ECs, Is-W0-E0, Rest-W-E),
     Rest == [].
 
-end_columns(Id, Ends, E-Cnt, Is0-W0, Is-W) :-
-    memberchk(e(E, _, _, _, _, w(Shape, T, P)), Ends),
-    length(Front, Cnt),
-    append(Front, Is, Is0),
-    foldl(column_word(Id, E, Shape, T, P), Front, W0, W).
+end_columns(Types, Id, Ends, End-Cnt, Is0-W0-E0, Is-W-E) :-
+    memberchk(e(End, _, _, _, _, w(Shape, T, P)), Ends),
+    (   E0 > 0
+    ->  lend_amounts(Types, Id, End, Shape, T, P, As)
+    ;   As = []
+    ),
+    group_words(Cnt, Is0, Is, Shape, T, P, As, W0, W, E0, E).
 
-column_word(Id, E, Shape, T, P, I, [x(Id, E, w(I, Shape, T, P))|W], W).
-
-%   lend(+Types, +E, +Words0, -Words): E blocks lent by columns whose
-%   word t^a p^b (or n, t, p) becomes t^(a+e) p^(b+e) with the same end;
-%   fails when the columns cannot lend E.
-lend(Types, E, Words0, Words) :-
-    lend_(Words0, Types, E, [], Words).
-
-lend_([], _, E, _, []) :-
-    E =:= 0.
-lend_([x(Id, End, w(I, Shape, T, P))|Ws], Types, E, Memo0, [Word|Words]) :-
-    (   E =:= 0
-    ->  Word = w(I, Shape, T, P),
-        E1 = 0,
-        Memo = Memo0
-    ;   lend_amounts(Types, Id, End, Shape, T, P, Memo0, Memo, As),
-        (   member(A, As),
-            A =< E
+group_words(Cnt, Is0, Is, Shape, T, P, As, W0, W, E0, E) :-
+    (   Cnt =:= 0
+    ->  Is = Is0, W = W0, E = E0
+    ;   Is0 = [I|Is1],
+        W0 = [Word|W1],
+        (   E0 > 0, member(A, As), A =< E0
         ->  T1 is T + A,
             P1 is P + A,
             Word = w(I, tp, T1, P1),
-            E1 is E - A
+            E1 is E0 - A
         ;   Word = w(I, Shape, T, P),
-            E1 = E
-        )
-    ),
-    lend_(Ws, Types, E1, Memo, Words).
-
-%   The amounts a column of type Id at end End can lend, largest first
-%   (computed once per type and end).
-lend_amounts(Types, Id, End, Shape, T, P, Memo0, Memo, As) :-
-    (   memberchk((Id-End)-As0, Memo0)
-    ->  As = As0, Memo = Memo0
-    ;   memberchk(dt(Id, _, _, _, _, _, _, c(Trans, _, _, B0, EndBs)), Types),
-        nth1(End, EndBs, EndB),
-        take_chain(Trans, B0, Down),
-        length(Down, Cap),
-        findall(A, ( between(1, Cap, A0),
-                     A is Cap + 1 - A0,
-                     lends(Shape, Trans, Down, T, P, A, EndB) ),
-                As),
-        Memo = [(Id-End)-As|Memo0]
+            E1 = E0
+        ),
+        Cnt1 is Cnt - 1,
+        group_words(Cnt1, Is1, Is, Shape, T, P, As, W1, W, E1, E)
     ).
+
+%   The amounts a column of type Id at end End can lend, largest first.
+lend_amounts(Types, Id, End, Shape, T, P, As) :-
+    memberchk(dt(Id, _, _, _, _, _, _, c(Trans, _, _, B0, EndBs)), Types),
+    nth1(End, EndBs, EndB),
+    take_chain(Trans, B0, Down),
+    length(Down, Cap),
+    findall(A, ( between(1, Cap, A0),
+                 A is Cap + 1 - A0,
+                 lends(Shape, Trans, Down, T, P, A, EndB) ),
+            As).
 
 lends(Shape, Trans, Down, T, P, A, EndB) :-
     memberchk(Shape, [n, t, p, tp]),
@@ -568,14 +553,19 @@ lends(Shape, Trans, Down, T, P, A, EndB) :-
     nth1(P1, Up, B1),
     B1 == EndB.
 
-%   replay_key(+Types, +N, +Plan, +Key): Plan, replayed against the
-%   model on the N columns (qgolog_blocks_optimal_replay), ends with the
+%   replay_key(+Types, +N, +TakeRuns, +PutRuns, +Key): the plan that
+%   runs_moves/4 makes of the runs, replayed against the model on the N
+%   columns a run at a time (qgolog_blocks_optimal_replay), ends with the
 %   closeness and length of Key.
-replay_key(Types, N, Plan, k(F, D, L)) :-
+replay_key(Types, N, Takes, Puts, k(F, D, L)) :-
     maplist(type_table, Types, Tables),
-    length(Plan, L),
-    plan_replay_closeness(Tables, N, Plan, F1-D1),
+    foldl(add_run, Takes, 0, L1),
+    L1 =:= L,
+    runs_replay_closeness(Tables, N, Takes, Puts, F1-D1),
     F1-D1 == F-D.
+
+add_run(_-K, L0, L) :-
+    L is L0 + K.
 
 type_table(dt(_, _, _, Is, _, _, _, c(Trans, Close, G, B0, _)),
            tt(Trans, Close, G, B0, Is)).

@@ -3,11 +3,14 @@
             types_plan_of_types/4,      % +Scale, +Types, -Plan, -Key
             types_lower_bound/4,        % +Scale, +Observed, +Goal, -Key
             runs_moves/4,               % +TakeRuns, +PutRuns, -Moves, ?Tail
+            move_run/4,                 % +N, +Move, -Moves, ?Tail
             column_types/4,             % +Scale, +Observed, +Goal, -Types
             column_codes/4,             % +Scale, +Observed, +Goal, -Codes
             column_types_of_codes/3,    % +Scale, +Codes, -Types
+            code_counts/3,              % +Codes, +NT, -CodeCounts
             words_interleave/2,         % +Words, +Moves
             words_moves/2,              % +Words, -Moves
+            words_runs/5,               % +Words, -TakeRuns, ?TakeTail, -PutRuns, ?PutTail
             cost_key/3,                 % +Weights, +Cost, -Key
             key_cost/3                  % +Weights, +Key, -Cost
           ]).
@@ -183,11 +186,52 @@ column_types_of_codes(Scale, Codes, Types) :-
     scale_quality_names(Scale, Names),
     length(Names, NQ),
     NameTerm =.. [names|Names],
-    foldl(keyed_code, Codes, Keyed, 1, _),
-    keysort(Keyed, Sorted),
-    group_pairs_by_key(Sorted, Groups0),
+    NT is NQ * NQ,
+    code_counts(Codes, NT, CodeCounts),
+    length(CodeCounts, NUsed),
+    (   NUsed =< 12
+    ->  maplist(code_group(Codes), CodeCounts, Groups0)
+    ;   foldl(keyed_code, Codes, Keyed, 1, _),
+        keysort(Keyed, Sorted),
+        group_pairs_by_key(Sorted, Groups0)
+    ),
     maplist(code_type(NQ, NameTerm), Groups0, Groups),
     foldl(type_data(Scale), Groups, Types, 1, _).
+
+%!  code_counts(+Codes:list(integer), +NT:positive_integer,
+%!              -CodeCounts:list(pair)) is det.
+%
+%   CodeCounts has Code-Count for every code of 1..NT that occurs in
+%   Codes, in order of code: one pass with a local counter term.
+
+code_counts(Codes, NT, CodeCounts) :-
+    length(Zeros, NT),
+    maplist(=(0), Zeros),
+    Counter =.. [counts|Zeros],
+    count_codes(Codes, Counter),
+    findall(C-K, ( between(1, NT, C), arg(C, Counter, K), K > 0 ),
+            CodeCounts).
+
+count_codes([], _).
+count_codes([C|Cs], Counter) :-
+    arg(C, Counter, K0),
+    K is K0 + 1,
+    nb_setarg(C, Counter, K),
+    count_codes(Cs, Counter).
+
+%   The columns of one code, in order: one pass over the codes per code
+%   in use (a few passes cost less than sorting a million pairs).
+code_group(Codes, Code-_, Code-Is) :-
+    code_indices(Codes, 1, Code, Is).
+
+code_indices([], _, _, []).
+code_indices([C|Cs], I, Code, Is) :-
+    I1 is I + 1,
+    (   C =:= Code
+    ->  Is = [I|Is1],
+        code_indices(Cs, I1, Code, Is1)
+    ;   code_indices(Cs, I1, Code, Is)
+    ).
 
 keyed_code(Code, Code-I, I, I1) :-
     I1 is I + 1.
@@ -372,6 +416,16 @@ interleave_ok(Words, L) :-
 %   words_interleave/2 holds.
 
 words_moves(Words, Plan) :-
+    words_runs(Words, Takes, [], Puts, []),
+    runs_moves(Takes, Puts, Plan, []).
+
+%!  words_runs(+Words:list, -TakeRuns:list, ?TakeTail:list,
+%!             -PutRuns:list, ?PutTail:list) is det.
+%
+%   The take and put sequences of words_moves/2 as runs Column-Count
+%   (difference lists), before they are zipped into moves.
+
+words_runs(Words, Takes, TakesTail, Puts, PutsTail) :-
     partition(shape_is(tp), Words, TP0, Rest1),
     partition(shape_is(pt), Rest1, PT0, Rest2),
     partition(shape_is(t), Rest2, Ts, Ps),
@@ -379,11 +433,10 @@ words_moves(Words, Plan) :-
     johnson_words(PT0, put_first, PT),
     runs(TP, takes, Takes, Takes1),
     runs(Ts, takes, Takes1, Takes2),
-    runs(PT, takes, Takes2, []),
+    runs(PT, takes, Takes2, TakesTail),
     runs(PT, puts, Puts, Puts1),
     runs(Ps, puts, Puts1, Puts2),
-    runs(TP, puts, Puts2, []),
-    runs_moves(Takes, Puts, Plan, []).
+    runs(TP, puts, Puts2, PutsTail).
 
 shape_is(S, w(_, S, _, _)).
 
@@ -428,7 +481,7 @@ runs([w(I, _, T, P)|Ws], Kind, L0, L) :-
 runs_moves([], [], Moves, Moves).
 runs_moves([X-NX|Xs], [Y-NY|Ys], Moves0, Moves) :-
     N is min(NX, NY),
-    same_moves(N, X, Y, Moves0, Moves1),
+    move_run(N, move(X, Y), Moves0, Moves1),
     NX1 is NX - N,
     NY1 is NY - N,
     rest_run(NX1, X, Xs, Xs1),
@@ -438,16 +491,20 @@ runs_moves([X-NX|Xs], [Y-NY|Ys], Moves0, Moves) :-
 rest_run(0, _, Rs, Rs) :- !.
 rest_run(N, I, Rs, [I-N|Rs]).
 
-%   N times the same move term (one term for the run: a long plan
-%   takes a list cell per move, not a cell and a term).
-same_moves(N, X, Y, Moves0, Moves) :-
-    repeated(N, move(X, Y), Moves0, Moves).
+%!  move_run(+N:nonneg, +Move, -Moves:list, ?Tail:list) is det.
+%
+%   Moves is N times the term Move followed by Tail: one term for the
+%   run, so a long plan takes a list cell per move, not a cell and a
+%   term; eight cells a step, so that most of the work is the cells.
 
-repeated(N, Move, Moves0, Moves) :-
-    (   N =:= 0
+move_run(N, Move, Moves0, Moves) :-
+    (   N >= 8
+    ->  Moves0 = [Move, Move, Move, Move, Move, Move, Move, Move|Moves1],
+        N1 is N - 8,
+        move_run(N1, Move, Moves1, Moves)
+    ;   N =:= 0
     ->  Moves0 = Moves
     ;   Moves0 = [Move|Moves1],
         N1 is N - 1,
-        repeated(N1, Move, Moves1, Moves)
+        move_run(N1, Move, Moves1, Moves)
     ).
-
