@@ -2,6 +2,8 @@
           [ relay_plan/5                % +Scale, +Observed, +Goal, -Plan, -Key
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> Every goal zero, a last column ending on a tie from below
 
 A family that the destroying method (qgolog_blocks_optimal_destroy)

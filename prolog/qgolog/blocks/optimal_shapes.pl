@@ -5,6 +5,8 @@
             absorbing_plan/4            % +Codes, +Table, +Counts, -Plan
           ]).
 
+:- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
+
 /** <module> The optimal planner's first shapes: monotone plans, one absorbing column
 
 The column profiles of qgolog_blocks_optimal (per type: the interval of
