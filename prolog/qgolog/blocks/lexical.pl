@@ -81,6 +81,7 @@ first move between two kinds of columns known to lead one move closer
 :- use_module(library(qgolog/blocks/lexical_bound)).
 :- use_module(library(qgolog/blocks/optimal)).
 :- use_module(library(qgolog/blocks/plan_bound), [plan_lower_bound/4]).
+:- use_module(library(qgolog/blocks/optimal_relay), [relay_plan/5]).
 
 :- multifile prolog:message//1.
 
@@ -425,7 +426,15 @@ search_context(SC, Goal, Target, M, Ids0, Ctx, H0) :-
 %   of one move or more), or the closeness of Ids0 itself with 0 moves
 %   when that is no worse.  From 8 columns on, where that knapsack over
 %   every closeness is slow (its cells grow with the columns), the
-%   bound of qgolog_blocks_plan_bound.
+%   bound of qgolog_blocks_plan_bound.  Where the relay method of
+%   qgolog_blocks_optimal_relay applies (every goal zero, a last column
+%   on a tie from below), its proven closeness and minimum length, which
+%   the other bounds miss by one move.
+closeness_bound(SC, Observed, Goal, _, _, Key) :-
+    SC = sc(Scale, _, _, _, _, _, _),
+    relay_plan(Scale, Observed, Goal, _, Key0),
+    !,
+    Key = Key0.
 closeness_bound(SC, Observed, Goal, _, _, Key) :-
     length(Goal, N),
     N >= 8,
