@@ -18,6 +18,7 @@
 :- use_module(library(qgolog/blocks/optimal_search)).
 :- use_module(library(qgolog/blocks/optimal_destroy), [destroy_lower_bound/4]).
 :- use_module(tier).
+:- use_module(replay_support).
 
 %   family(+Counts, -Observed, -Goal): Counts = [L, M, S, Z] columns seen
 %   large, medium, small and zero, every goal zero.
@@ -32,29 +33,13 @@ family([L, M, S, Z], Observed, Goal) :-
 %   The end k(Failing, Distance, Moves) of Plan, replayed with the model
 %   move by move; `invalid` if a move is not possible.
 plan_key(Scale, Observed, Goal, Plan, Key) :-
-    maplist(observed_belief(Scale), Observed, Bs0),
-    (   foldl(replay_move(Scale), Plan, Bs0, Bs)
+    (   replay(Scale, Observed, Plan, Bs)
     ->  scale_quality_names(Scale, Names),
         foldl(column_close(Scale, Names), Bs, Goal, 0-0, F-D),
         length(Plan, L),
         Key = k(F, D, L)
     ;   Key = invalid
     ).
-
-replay_move(Scale, move(X, Y), Bs0, Bs) :-
-    X \== Y,
-    nth1(X, Bs0, BX),
-    take_possible(Scale, BX),
-    belief_after_take(Scale, BX, BX1),
-    replace_nth(X, Bs0, BX1, Bs1),
-    nth1(Y, Bs1, BY),
-    belief_after_put(Scale, BY, BY1),
-    replace_nth(Y, Bs1, BY1, Bs).
-
-replace_nth(1, [_|T], X, [X|T]) :- !.
-replace_nth(N, [H|T], X, [H|T1]) :-
-    N1 is N - 1,
-    replace_nth(N1, T, X, T1).
 
 column_close(Scale, Names, B, G, F0-D0, F-D) :-
     (   goal_holds(Scale, B, G)

@@ -9,8 +9,6 @@
 :- use_module(library(plunit)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
-:- use_module(library(assoc)).
-:- use_module(library(pairs)).
 :- use_module(library(random)).
 :- use_module(library(qgolog/qbelief/scale)).
 :- use_module(library(qgolog/qbelief/paper)).
@@ -24,28 +22,7 @@
 :- use_module(closeness_oracle).
 :- use_module(cli_capture).
 :- use_module(tier).
-
-%   replay(+Scale, +Observed, +Plan, -Beliefs): the beliefs after Plan,
-%   every take checked against the precondition (fails if one is not
-%   possible or a move names a column twice).
-replay(Scale, Observed, Plan, Beliefs) :-
-    maplist(observed_belief(Scale), Observed, Bs0),
-    length(Bs0, N),
-    numlist(1, N, Is),
-    pairs_keys_values(Pairs, Is, Bs0),
-    list_to_assoc(Pairs, A0),
-    foldl(replay_move(Scale), Plan, A0, A),
-    assoc_to_values(A, Beliefs).
-
-replay_move(Scale, move(X, Y), A0, A) :-
-    X =\= Y,
-    get_assoc(X, A0, BX),
-    take_possible(Scale, BX),
-    belief_after_take(Scale, BX, BX1),
-    put_assoc(X, A0, BX1, A1),
-    get_assoc(Y, A1, BY),
-    belief_after_put(Scale, BY, BY1),
-    put_assoc(Y, A1, BY1, A).
+:- use_module(replay_support).
 
 all_goals_hold(Scale, Beliefs, Goal) :-
     maplist(goal_holds(Scale), Beliefs, Goal).
