@@ -386,13 +386,22 @@ strong_within(Ctx, M, Key, Ids, Moved, R) :-
 %   situation) where the start's knapsack choice destroys blocks or where
 %   it is above the ways' bound at the start (it then prunes more);
 %   elsewhere the ways' bound is as strong and the knapsack would cost
-%   milliseconds per situation, so Ctx is without it.
+%   milliseconds per situation, so Ctx is without it.  From 8 columns on,
+%   towards a closeness other than the goal's (plan_bound's, whose length
+%   the first budget has already), the knapsack is left out altogether:
+%   at the start it costs about 5 ms at 12 columns and in 1,000 random
+%   12-column cases it changed no budget and no situation expanded.
 search_context(SC, Goal, Target, M, Ids0, Ctx, H0) :-
     pair_context(SC, Goal, Target, Ctx0),
     arg(7, M, Folds),
     arg(8, M, Tables),
     state_lower(Ctx0, Tables, Ids0, H1),
     (   on_target(Ctx0, Ids0)
+    ->  H2 = 0,
+        Destroying = false
+    ;   Target \== 0-0,
+        arg(1, Ctx0, N),
+        N >= 8
     ->  H2 = 0,
         Destroying = false
     ;   strong_best(Ctx0, last_put, Ids0, Folds, Best),
