@@ -381,33 +381,27 @@ test(solve_time_limit_not_hit) :-
     assertion(sub_string(Out, _, _, _, "\"reached\":true")).
 
 test(solve_closest_beyond_64_columns) :-
-    repeated_flag([70-1], Initial),
-    repeated_flag([70-'L'], Goal),
-    cli_run([solve, '--initial', Initial, '--goal', Goal, '--planner', optimal,
-             '--format', json],
-            Status, Out, _),
-    assertion(Status =:= 0),
-    assertion(sub_string(Out, _, _, _, "\"reached\":false")).
+    answered_unreached([70-1], [70-'L']).
 
 test(solve_destroying_beyond_64_columns) :-
-    repeated_flag([70-12], Initial),
-    repeated_flag([70-'Z'], Goal),
-    cli_run([solve, '--initial', Initial, '--goal', Goal, '--planner', optimal,
-             '--format', json],
-            Status, Out, _),
-    assertion(Status =:= 0),
-    assertion(sub_string(Out, _, _, _, "\"reached\":false")).
+    answered_unreached([70-12], [70-'Z']).
 
 test(solve_relay_beyond_64_columns) :-
-    repeated_flag([24-12, 20-8, 20-4, 6-0], Initial),
-    repeated_flag([70-'Z'], Goal),
+    answered_unreached([24-12, 20-8, 20-4, 6-0], [70-'Z']).
+
+:- end_tests(cli_limits).
+
+%   answered_unreached(+InitialRuns, +GoalRuns): `solve --planner optimal`
+%   of the scenario of those runs (repeated_flag/2) exits 0 with a plan
+%   that does not reach the goal.
+answered_unreached(InitialRuns, GoalRuns) :-
+    repeated_flag(InitialRuns, Initial),
+    repeated_flag(GoalRuns, Goal),
     cli_run([solve, '--initial', Initial, '--goal', Goal, '--planner', optimal,
              '--format', json],
             Status, Out, _),
     assertion(Status =:= 0),
     assertion(sub_string(Out, _, _, _, "\"reached\":false")).
-
-:- end_tests(cli_limits).
 
 %   repeated_flag(+Runs, -Flag): the comma-separated value of a flag made
 %   of Runs N-X (N times X).

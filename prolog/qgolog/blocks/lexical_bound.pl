@@ -458,18 +458,13 @@ figure_way([], [], 0, 0, _, S, NT, NP, SH, SL, f(NT, NP, S, SH, SL), []).
 figure_way([List|Lists], [s(AF0, AF1, AD0, AD1, AT0, AP0, AL0)|Sufs], F0, D0,
            R, S, NT0, NP0, SH0, SL0, Sums, [C|Cs]) :-
     member(C, List),
-    C = f(F1, D1, NT1, NP1, _, H1, L1, _, _, _, _),
+    C = f(F1, D1, _, _, _, _, _, _, _, _, _),
     F is F0 - F1,
     F >= AF0, F =< AF1,
     D is D0 - D1,
     D >= AD0, D =< AD1,
-    NT is NT0 + NT1,
-    NT + AT0 =< R,
-    NP is NP0 + NP1,
-    NP + AP0 =< R,
-    SL is SL0 + L1,
-    SL + AL0 =< S,
-    SH is SH0 + H1,
+    way_step(C, m(AT0, AP0, AL0), R, S, f(NT0, NP0, SH0, SL0),
+             f(NT, NP, SH, SL)),
     figure_way(Lists, Sufs, F, D, R, S, NT, NP, SH, SL, Sums, Cs).
 
 %   The ways, depth first over the columns: a partial way is dropped as
@@ -484,7 +479,7 @@ outcome_way([], [], _, 0, 0, _, S, NT, NP, SH, SL, f(NT, NP, S, SH, SL), []).
 outcome_way([List|Lists], [After|Sufs], Stride, F0, D0, R, S, NT0, NP0, SH0,
             SL0, Sums, [C|Cs]) :-
     member(C, List),
-    C = f(F1, D1, NT1, NP1, _, H1, L1, _, _, _, _),
+    C = f(F1, D1, _, _, _, _, _, _, _, _, _),
     F is F0 - F1,
     F >= 0,
     D is D0 - D1,
@@ -496,14 +491,23 @@ outcome_way([List|Lists], [After|Sufs], Stride, F0, D0, R, S, NT0, NP0, SH0,
         nonvar(Cell),
         Cell = m(AT0, AP0, AL0)
     ),
+    way_step(C, m(AT0, AP0, AL0), R, S, f(NT0, NP0, SH0, SL0),
+             f(NT, NP, SH, SL)),
+    outcome_way(Lists, Sufs, Stride, F, D, R, S, NT, NP, SH, SL, Sums, Cs).
+
+%   way_step(+Option, +Least, +R, +S, +Sums0, -Sums): the way's sums of
+%   takes, puts, high and low ends with one more column's Option; fails
+%   when its takes or puts with the Least m(Takes, Puts, Low) of the
+%   columns after it exceed R, or its low ends with theirs exceed S.
+way_step(f(_, _, NT1, NP1, _, H1, L1, _, _, _, _), m(AT0, AP0, AL0), R, S,
+         f(NT0, NP0, SH0, SL0), f(NT, NP, SH, SL)) :-
     NT is NT0 + NT1,
     NT + AT0 =< R,
     NP is NP0 + NP1,
     NP + AP0 =< R,
     SL is SL0 + L1,
     SL + AL0 =< S,
-    SH is SH0 + H1,
-    outcome_way(Lists, Sufs, Stride, F, D, R, S, NT, NP, SH, SL, Sums, Cs).
+    SH is SH0 + H1.
 
 %   put_last_lower(+Top, +Sums, +Options, -H): sums_lower/4, where the
 %   last move of a plan puts a block on some column: when no option
