@@ -128,6 +128,20 @@ bounds_admissible(Scale, SC, N, Seed) :-
     ;   true
     ).
 
+%   destroying_admissible(+SC, +O, +G): on the start O (goal G) and on
+%   a situation a random walk from it, the knapsack bound is at most the
+%   exact distance to the closest situation reachable from there.
+destroying_admissible(SC, O, G) :-
+    context_ids(SC, O, Ids0),
+    pair_context(SC, G, 0-0, Ctx0),
+    random_between(0, 3, K),
+    random_walk(Ctx0, Ids0, K, Ids),
+    exact_distances(Ctx0, Ids, Best, Dist),
+    pair_context(SC, G, Best, Ctx),
+    strong(Ctx, Ids, H),
+    assertion(H \== inf),
+    assertion(H =< Dist).
+
 %   The order the bounds take the columns in after a move X-Y (the moved
 %   pair first for the ways, last for the knapsack's folds), with one
 %   memory shared by all the orders, changes neither bound.
@@ -193,6 +207,43 @@ test(admissible_paper) :-
     forall(between(1, Count, Seed),
            ( N is 2 + Seed mod 2,
              bounds_admissible(S, SC, N, Seed) )).
+
+%   Starts where blocks must be destroyed (columns seen large or medium,
+%   goals zero or small), at 4 columns: the knapsack's coupling of the
+%   way through the top with the takes (module header) is then at work,
+%   and the bounds stay at most the exact distances.
+test(admissible_destroying_four_columns) :-
+    paper_scale(S),
+    lexical_context(S, SC),
+    tier_cases(1, 12, Count),
+    forall(between(1, Count, Seed),
+           ( set_random(seed(Seed)),
+             random_qualities([large, medium, zero], 4, O),
+             random_qualities([zero, small], 4, G),
+             destroying_admissible(SC, O, G) )).
+
+%   After move(1,4) from [large, medium, zero, medium, large] towards
+%   [zero, zero, small, small, zero] (closest: one column failing by 1),
+%   the knapsack's four measures give 29 moves, one short: the column
+%   through the top (4) and the takes (of 1, 2 and 5) are different
+%   columns' words.  Coupled, the bound is 30, the exact distance, and
+%   the search expands only the plan's 30 situations (90 before).
+test(via_top_takes) :-
+    paper_scale(S),
+    lexical_context(S, SC),
+    O = [large, medium, zero, medium, large],
+    G = [zero, zero, small, small, zero],
+    context_ids(SC, O, Ids0),
+    pair_context(SC, G, 1-1, Ctx),
+    moved_ids(Ctx, Ids0, 1, 4, Ids1),
+    strong(Ctx, Ids1, H1),
+    strong(Ctx, Ids0, H0),
+    lexical_plan(S, O, G, P, false, Stats),
+    length(P, L),
+    assertion(H0 == 30),
+    assertion(H1 == 30),
+    assertion(L == 30),
+    assertion(Stats.nodes == 30).
 
 test(admissible_other_scales) :-
     tier_cases(15, 150, Count),

@@ -528,40 +528,46 @@ put_last_lower(Top, Sums, Cs, H) :-
     sums_lower(Top, Sums, Cs, H).
 put_last_lower(_, f(NT, NP, S, _, SL), Cs, H) :-
     S >= SL,
-    foldl(last_put_column(NT, NP), Cs, inf, H).
+    last_put_columns(Cs, NT, NP, inf, H).
 
-last_put_column(NT, NP, C, H0, H) :-
+last_put_columns([], _, _, H, H).
+last_put_columns([C|Cs], NT, NP, H0, H) :-
     arg(10, C, NTp),
     (   NTp == inf
-    ->  H = H0
+    ->  H1 = H0
     ;   arg(3, C, NT1),
         arg(4, C, NP1),
         arg(11, C, NPp),
-        H1 is max(NT - NT1 + NTp, NP - NP1 + NPp),
+        H2 is max(NT - NT1 + NTp, NP - NP1 + NPp),
         (   H0 == inf
-        ->  H = H1
-        ;   H is min(H0, H1)
+        ->  H1 = H2
+        ;   H1 is min(H0, H2)
         )
-    ).
+    ),
+    last_put_columns(Cs, NT, NP, H1, H).
 
 sums_lower(Top, f(NT, NP, S, SH, SL), Cs, H) :-
     S >= SL,
     E is S - SH,
     (   E =< 0
     ->  H is max(NT, NP)
-    ;   foldl(absorber_lower(Top, NT, NP, S, SH, E), Cs, inf, H)
+    ;   absorbers_lower(Cs, Top, NT, NP, S, SH, E, inf, H)
     ).
 
-absorber_lower(Top, NT, NP, S, SH, E, f(_, _, NTX, NPX, PX, HX, _, Up, Down, _, _),
-               H0, H) :-
+%   The least over the candidate absorbers X of Options of the bound
+%   with X the column at the top at the last absorbed put.
+absorbers_lower([], _, _, _, _, _, _, H, H).
+absorbers_lower([f(_, _, NTX, NPX, PX, HX, _, Up, Down, _, _)|Cs], Top, NT, NP,
+                S, SH, E, H0, H) :-
     (   ( Up == inf ; Down == inf )
-    ->  H = H0
+    ->  H1 = H0
     ;   Others is max(NT - NTX, S - PX - (SH - HX) + Top - HX),
         Takes is Others + max(NTX, Down),
         Puts is NP - NPX + Up + E,
-        H1 is max(Takes, Puts),
+        H2 is max(Takes, Puts),
         (   H0 == inf
-        ->  H = H1
-        ;   H is min(H0, H1)
+        ->  H1 = H2
+        ;   H1 is min(H0, H2)
         )
-    ).
+    ),
+    absorbers_lower(Cs, Top, NT, NP, S, SH, E, H1, H).

@@ -120,10 +120,10 @@ plain_ends(CodeEnds, PlainEnds) :-
     PlainEnds =.. [F|Plains].
 
 plain_list(List, Plain) :-
-    findall(e(Dl, Fl, D, T, X, W, A, 1),
-            (   member(e(Dl, Fl, D, T, X, W, A, 0), List)
-            ;   member(e(Dl, Fl, D, T, X, W, A, 1), List),
-                \+ memberchk(e(Dl, _, _, _, _, _, _, 0), List)
+    findall(e(Dl, Fl, D, T, X, W, A, B, 1),
+            (   member(e(Dl, Fl, D, T, X, W, A, B, 0), List)
+            ;   member(e(Dl, Fl, D, T, X, W, A, B, 1), List),
+                \+ memberchk(e(Dl, _, _, _, _, _, _, _, 0), List)
             ),
             Plain0),
     msort(Plain0, Plain).

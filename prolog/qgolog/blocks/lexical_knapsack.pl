@@ -26,6 +26,20 @@ for it, each measure's least value).  A situation's bound is then one
 fold over its columns, keeping only partial closenesses no worse than
 the target's; in the last column the length is taken per choice.
 
+One measure more than plan_bound's couples the takes with the way
+through the top.  When K blocks are destroyed, the column c at the top
+at the last absorbed put has L >= K + A_c (A: the fewest non-absorbed
+letters of a word through the top), and it comes down from the top to
+its end position E_c, so it takes at least max(T_c, Top - E_c) blocks
+and the plan at least sum(T) + Z_c, Z_c = max(0, Top - E_c - T_c).  So
+2L >= K + sum(T) + B_c with B = A + Z per end, and with B the least
+over the columns (and over a cell's choices, like A), L >= ceil((K +
+sum(T) + B) / 2).  Where plan_bound takes A from one column and the
+takes from another's short word, this is often one move more: e.g.
+[large, medium, zero, medium, large] -> [zero, zero, small, small, zero]
+after move(1,4), 30 (exact) where the four measures give 29, and the
+search expands 30 situations instead of 90.
+
 Every plan's last move puts a block on some column, so each end comes
 twice: the best of all the column's words (flag 0) and the best of its
 words whose last letter is a put (flag 1), and a choice counts only
@@ -39,7 +53,6 @@ handles a situation already on its target.
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(pairs)).
-:- use_module(library(qgolog/blocks/plan_bound), [slot_best_update/8]).
 
 %!  knapsack_tables(+K:integer, +TakeT, +PutT, +PosT, +TakeW, +PutW,
 %!                  -Tables) is det.
@@ -115,10 +128,12 @@ lower_end(Row, PosT, E, L0, L) :-
 %   Entries is a term of arity K: per belief, the list of its ends for
 %   the goal of Close (a term of k(Fail, Dist) per belief), one per
 %   change of position Dl, as e(Dl, F, D, Takes, PutsMinusChange,
-%   Letters, ViaTop) with the best closeness F-D of the ends of that
-%   change and, for it, each measure's least value (ViaTop: the fewest
-%   non-absorbed letters of a word that visits the top and ends there,
-%   1000000 when none does).
+%   Letters, ViaTop, ViaTopTakes, Flag) with the best closeness F-D of
+%   the ends of that change and, for it, each measure's least value
+%   (ViaTop: the fewest non-absorbed letters of a word that visits the
+%   top and ends there, 1000000 when none does; ViaTopTakes: ViaTop plus
+%   the takes from the top down to the end beyond Takes, the B of the
+%   module header; Flag 1 for the words whose last letter is a put).
 
 goal_knapsack(Kt, TopId, Close, Entries) :-
     Kt = kt(K, PosT, _, _, LenW, _, PutT),
@@ -145,7 +160,7 @@ belief_ends(Kt, Top, TopId, TopRow, PredT, Close, B, Ends) :-
     arg(B, PutW, PRow),
     arg(B, LenW, LRow),
     numlist(1, K, All),
-    findall((Dl-Flag)-m(F, D, T, X, W, A),
+    findall((Dl-Flag)-m(F, D, T, X, W, A, V),
             ( member(E, All),
               arg(E, PosT, PE),
               Dl is PE - P0,
@@ -162,8 +177,10 @@ belief_ends(Kt, Top, TopId, TopRow, PredT, Close, B, Ends) :-
               ),
               X is P - Dl,
               (   Down0 == inf
-              ->  A = 1000000
-              ;   A is Top - P0 + Down0
+              ->  A = 1000000,
+                  V = 1000000
+              ;   A is Top - P0 + Down0,
+                  V is A + max(0, Top - PE - T)
               )
             ),
             Pairs0),
@@ -179,9 +196,9 @@ belief_ends(Kt, Top, TopId, TopRow, PredT, Close, B, Ends) :-
 undominated_ends([], []).
 undominated_ends([E0|Es0], Es) :-
     (   Es0 = [E1|_],
-        E0 = e(Dl, F0, D0, T0, X0, W0, A0, 0),
-        E1 = e(Dl, F1, D1, T1, X1, W1, A1, 1),
-        dominates(v(F1, D1, T1, X1, W1, A1), v(F0, D0, T0, X0, W0, A0))
+        E0 = e(Dl, F0, D0, T0, X0, W0, A0, B0, 0),
+        E1 = e(Dl, F1, D1, T1, X1, W1, A1, B1, 1),
+        dominates(v(F1, D1, T1, X1, W1, A1, B1), v(F0, D0, T0, X0, W0, A0, B0))
     ->  undominated_ends(Es0, Es)
     ;   Es = [E0|Es1],
         undominated_ends(Es0, Es1)
@@ -190,12 +207,13 @@ undominated_ends([E0|Es0], Es) :-
 %   dominates(+V1, +V0): V1 is no worse than V0 in closeness (standard
 %   order, which adding the same closeness keeps) and in each measure
 %   (less is better for all of them).
-dominates(v(F1, D1, T1, X1, W1, A1), v(F0, D0, T0, X0, W0, A0)) :-
+dominates(v(F1, D1, T1, X1, W1, A1, B1), v(F0, D0, T0, X0, W0, A0, B0)) :-
     F1-D1 @=< F0-D0,
     T1 =< T0,
     X1 =< X0,
     W1 =< W0,
-    A1 =< A0.
+    A1 =< A0,
+    B1 =< B0.
 
 end_measures(E, TRow, PRow, LRow, TopRow, T, P, W, Down) :-
     arg(E, TRow, T),
@@ -229,18 +247,20 @@ least_put_measures(m(T1, P1, W1, D1), m(T0, P0, W0, D0), m(T, P, W, D)) :-
     ;   D is min(D0, D1)
     ).
 
-best_end((Dl-Flag)-Ms, e(Dl, F, D, T, X, W, A, Flag)) :-
+best_end((Dl-Flag)-Ms, e(Dl, F, D, T, X, W, A, B, Flag)) :-
     maplist(closeness_of, Ms, Cs),
     min_member(F-D, Cs),
-    foldl(best_measures(F, D), Ms, 1000000-1000000-1000000-1000000, T-X-W-A).
+    foldl(best_measures(F, D), Ms, v(1000000, 1000000, 1000000, 1000000, 1000000),
+          v(T, X, W, A, B)).
 
-closeness_of(m(F, D, _, _, _, _), F-D).
+closeness_of(m(F, D, _, _, _, _, _), F-D).
 
-best_measures(F, D, m(F1, D1, T1, X1, W1, A1), T0-X0-W0-A0, T-X-W-A) :-
+best_measures(F, D, m(F1, D1, T1, X1, W1, A1, B1), v(T0, X0, W0, A0, B0),
+              v(T, X, W, A, B)) :-
     (   F1 == F, D1 == D
     ->  T is min(T0, T1), X is min(X0, X1),
-        W is min(W0, W1), A is min(A0, A1)
-    ;   T-X-W-A = T0-X0-W0-A0
+        W is min(W0, W1), A is min(A0, A1), B is min(B0, B1)
+    ;   v(T, X, W, A, B) = v(T0, X0, W0, A0, B0)
     ).
 
 %!  knapsack_lower(+Strong, +Top:integer, +Target, +Sorted:list, +Ids:list,
@@ -299,7 +319,12 @@ knapsack_best(s(CodeEnds, kt(_, PosT, _, _, _, LowT, _), Tag), Top, FT-DT0,
     floor_least(Top, PosT, LowT, Ids, Least),
     arg(Last, CodeEnds, Own),
     cells_by_sum(Cells, Low, BySum),
-    foldl(last_end(BySum, Low, FT, DT, Least), Own, none, Best).
+    last_ends(Own, BySum, Low, FT, DT, Least, none, Best).
+
+last_ends([], _, _, _, _, _, Best, Best).
+last_ends([End|Ends], BySum, Low, FT, DT, Least, Best0, Best) :-
+    last_end(BySum, Low, FT, DT, Least, End, Best0, Best1),
+    last_ends(Ends, BySum, Low, FT, DT, Least, Best1, Best).
 
 split_last([C|Cs], Prefix, Last) :-
     split_last(Cs, C, Prefix, Last).
@@ -331,7 +356,7 @@ prefix_keys([C|Cs], Base, Key0, Acc, Keyed) :-
 cached_prefix(Keyed, Memo, Cells, Todo) :-
     cached_prefix(Keyed, Memo, [], Cells, Todo).
 
-cached_prefix([], _, Todo, [c(0, 0)-v(0, 0, 0, 0, 0, 1000000)], Todo).
+cached_prefix([], _, Todo, [c(0, 0)-v(0, 0, 0, 0, 0, 1000000, 1000000)], Todo).
 cached_prefix([C-Key|Keyed], Memo, Todo0, Cells, Todo) :-
     (   trie_lookup(Memo, Key, Cells0)
     ->  Cells = Cells0,
@@ -370,11 +395,11 @@ fill_slots(Cells0, Own, FT, DT, Low, Slots) :-
     pairs_values(Pairs, Ends),
     fill_cells(Cells0, Ends, FT, DT, Low, Slots).
 
-end_closeness(e(_, F, D, _, _, _, _, _), F-D).
+end_closeness(e(_, F, D, _, _, _, _, _, _), F-D).
 
 fill_cells([], _, _, _, _, _).
 fill_cells([c(S0, Flag0)-V0|Cells], Ends, FT, DT, Low, Slots) :-
-    V0 = v(F0, D0, _, _, _, _),
+    V0 = v(F0, D0, _, _, _, _, _),
     FR is FT - F0,
     DR is DT - D0,
     Base is 2 * (S0 - Low) + 1,
@@ -382,24 +407,44 @@ fill_cells([c(S0, Flag0)-V0|Cells], Ends, FT, DT, Low, Slots) :-
     fill_cells(Cells, Ends, FT, DT, Low, Slots).
 
 cell_ends([], _, _, _, _, _, _).
-cell_ends([e(Dl, F1, D1, T1, X1, W1, A1, Flag1)|Ends], FR, DR, Base, Flag0,
+cell_ends([e(Dl, F1, D1, T1, X1, W1, A1, B1, Flag1)|Ends], FR, DR, Base, Flag0,
           V0, Slots) :-
     (   no_worse(F1, D1, FR, DR)
-    ->  V0 = v(F0, D0, T0, X0, W0, A0),
+    ->  V0 = v(F0, D0, T0, X0, W0, A0, B0),
         F is F0 + F1,
         D is D0 + D1,
         I is Base + 2 * Dl + (Flag0 \/ Flag1),
         T is T0 + T1, X is X0 + X1,
-        W is max(W0, W1), A is min(A0, A1),
-        slot_best_update(Slots, I, F, D, T, X, W, A),
+        W is max(W0, W1), A is min(A0, A1), B is min(B0, B1),
+        slot_best_update(Slots, I, v(F, D, T, X, W, A, B)),
         cell_ends(Ends, FR, DR, Base, Flag0, V0, Slots)
     ;   true
     ).
 
-dl_range(e(Dl, _, _, _, _, _, _, _), L0-H0, L-H) :-
+dl_range(e(Dl, _, _, _, _, _, _, _, _), L0-H0, L-H) :-
     L is min(L0, Dl),
     H is max(H0, Dl).
 
+
+%   slot_best_update(+Slots, +I, +Cell): the cell in argument I of Slots
+%   (unbound when empty) takes Cell = v(F, D, T, X, W, A, B): its
+%   closeness when better, each measure's least value when the same,
+%   nothing when worse (updated with nb_setarg/3).
+slot_best_update(Slots, I, Cell) :-
+    arg(I, Slots, Old),
+    (   var(Old)
+    ->  nb_setarg(I, Slots, Cell)
+    ;   Cell = v(F, D, T, X, W, A, B),
+        Old = v(F0, D0, T0, X0, W0, A0, B0),
+        (   F-D @< F0-D0
+        ->  nb_setarg(I, Slots, Cell)
+        ;   F-D == F0-D0
+        ->  T2 is min(T0, T), X2 is min(X0, X), W2 is min(W0, W),
+            A2 is min(A0, A), B2 is min(B0, B),
+            nb_setarg(I, Slots, v(F, D, T2, X2, W2, A2, B2))
+        ;   true
+        )
+    ).
 
 %   The slots of one sum come in pairs, flag 0 then flag 1; a cell of
 %   flag 0 that the cell of flag 1 dominates is left out.
@@ -457,7 +502,7 @@ unset_empty(A) :-
 %   best k(F, D, L) of the choices that add End of the last column to a
 %   cell whose sum S0 makes a valid sum: 0, or from Least to -1.
 last_end(BySum, Low, FT, DT, Least, End, Best0, Best) :-
-    End = e(Dl, _, _, _, _, _, _, _),
+    End = e(Dl, _, _, _, _, _, _, _, _),
     functor(BySum, _, Size),
     From is max(1, min(Least, 0) - Dl - Low + 1),
     To is min(Size, -Dl - Low + 1),
@@ -467,16 +512,21 @@ last_sums(I, To, BySum, Low, End, FT, DT, Least, Best0, Best) :-
     (   I > To
     ->  Best = Best0
     ;   arg(I, BySum, Cells),
-        foldl(last_choice(End, FT, DT, Least), Cells, Best0, Best1),
+        last_choices(Cells, End, FT, DT, Least, Best0, Best1),
         I1 is I + 1,
         last_sums(I1, To, BySum, Low, End, FT, DT, Least, Best1, Best)
     ).
 
+last_choices([], _, _, _, _, Best, Best).
+last_choices([Cell|Cells], End, FT, DT, Least, Best0, Best) :-
+    last_choice(End, FT, DT, Least, Cell, Best0, Best1),
+    last_choices(Cells, End, FT, DT, Least, Best1, Best).
+
 %   A choice counts only when some column's word ends with a put: the
 %   last move of a plan puts a block on some column.  (A situation on
 %   the target is never bounded: its plan is empty.)
-last_choice(e(Dl, F1, D1, T1, X1, W1, A1, Flag1), FT, DT, Least,
-            c(S0, Flag0)-v(F0, D0, T0, X0, W0, A0), Best0, Best) :-
+last_choice(e(Dl, F1, D1, T1, X1, W1, A1, B1, Flag1), FT, DT, Least,
+            c(S0, Flag0)-v(F0, D0, T0, X0, W0, A0, B0), Best0, Best) :-
     F is F0 + F1,
     D is D0 + D1,
     S is S0 + Dl,
@@ -487,7 +537,10 @@ last_choice(e(Dl, F1, D1, T1, X1, W1, A1, Flag1), FT, DT, Least,
             Destroying = false
         ;   S < 0,
             S >= Least,
-            L is max(max(T0 + T1, X0 + X1), max(max(W0, W1), min(A0, A1) - S)),
+            T is T0 + T1,
+            L is max(max(T, X0 + X1),
+                     max(max(W0, W1),
+                         max(min(A0, A1) - S, (min(B0, B1) - S + T + 1) // 2))),
             Destroying = true
         )
     ->  better(k(F, D, L)-Destroying, Best0, Best)
