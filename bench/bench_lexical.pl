@@ -28,7 +28,9 @@
     arrangements for timing), or every K-th of them.  Both print the mean
     and maximum CPU time of lexical_plan/6 (target included), how many
     took more than 50 ms, and the 10 slowest cases (`--slow`: every case
-    above 50 ms).
+    above 50 ms); then the cases above 25 ms (at least the 10 slowest)
+    timed again, the best of 5 runs each, with their maximum and how
+    many are still above 50 ms.
 */
 
 :- initialization(main, main).
@@ -202,7 +204,30 @@ worst_cases(Scale, Opts) :-
     format("slowest:~n"),
     forall(member(T-c(O, G, L, R, St), Worst),
            format("  ~4f s  ~w -> ~w  ~w moves, reached ~w, ~w~n",
-                  [T, O, G, L, R, St])).
+                  [T, O, G, L, R, St])),
+    retimed_slowest(Scale, Desc).
+
+%   retimed_slowest(+Scale, +Desc): the cases that took more than 25 ms
+%   once (at least the 10 slowest) timed again, the best of 5 runs each:
+%   a single run also counts the machine's hiccups (another process, a
+%   garbage collection of the bench's own rows).
+retimed_slowest(Scale, Desc) :-
+    include([T-_]>>(T > 0.025), Desc, Over25),
+    length(Top10, 10),
+    (   append(Top10, _, Desc) -> true ; Top10 = Desc ),
+    (   length(Over25, N25), N25 > 10 -> Again = Over25 ; Again = Top10 ),
+    findall(B-(O-G), ( member(_-c(O, G, _, _, _), Again),
+                       best_of(5, lexical_plan(Scale, O, G, _, _), B) ), Bs),
+    msort(Bs, Sorted),
+    reverse(Sorted, [BMax-(OM-GM)|_]),
+    aggregate_all(count, ( member(B-_, Bs), B > 0.05 ), Over),
+    length(Bs, NB),
+    format("the ~D slowest timed again, best of 5: max ~4f s (~w -> ~w); ~D above 50 ms~n",
+           [NB, BMax, OM, GM, Over]).
+
+best_of(K, Goal, Best) :-
+    findall(T, ( between(1, K, _), garbage_collect, cpu(Goal, T) ), Ts),
+    min_list(Ts, Best).
 
 %   ratio_case(+Scale, +Names, +N, +Seed, -Ratio): one seeded case of N
 %   uniform qualities, the lexical planner's CPU time over the optimal
