@@ -245,6 +245,65 @@ test(via_top_takes) :-
     assertion(L == 30),
     assertion(Stats.nodes == 30).
 
+%   Along the lexical plans of random 8- and 12-column cases (each
+%   situation on a plan is exactly as far from the target as the rest
+%   of the plan is long), with the budget of its successors: whenever
+%   takes_excluded/5 refutes every move out of a column at once, each
+%   of those moves is refuted one by one too (within_budget/5 fails on
+%   its successor), and the plan's own next move is never among them.
+%   The refutations do happen (many columns per case).
+test(group_refutation_sound) :-
+    paper_scale(S),
+    lexical_context(S, SC),
+    scale_quality_names(S, Names),
+    tier_cases(2, 12, Count),
+    findall(Excluded,
+            ( member(N, [8, 12]),
+              between(1, Count, Seed),
+              set_random(seed(Seed)),
+              random_qualities(Names, N, O),
+              random_qualities(Names, N, G),
+              lexical_plan(S, O, G, Plan, _, Stats),
+              Stats.closeness = Target,
+              context_ids(SC, O, Ids0),
+              pair_context(SC, G, Target, Ctx),
+              plan_group_checks(Ctx, Plan, Ids0, 0, Excluded) ),
+            Counts),
+    sum_list(Counts, Total),
+    assertion(Total > 0).
+
+plan_group_checks(_, [], _, E, E).
+plan_group_checks(Ctx, [move(XP, YP)|Moves], Ids, E0, E) :-
+    length(Moves, R1),
+    column_types(Ctx, Ids, Types),
+    length(Ids, N),
+    findall(X, ( between(1, N, X), group_excluded(Ctx, Ids, Types, X, R1) ), Xs),
+    assertion(\+ memberchk(XP, Xs)),
+    forall(( member(X, Xs), between(1, N, Y), Y =\= X,
+             moved_ids(Ctx, Ids, X, Y, Ids1) ),
+           assertion(\+ setup_call_cleanup(
+                             trie_new(M),
+                             within_budget(Ctx, M, Ids1, X-Y, R1),
+                             trie_destroy(M)))),
+    length(Xs, NX),
+    E1 is E0 + NX,
+    moved_ids(Ctx, Ids, XP, YP, Ids2),
+    plan_group_checks(Ctx, Moves, Ids2, E1, E).
+
+%   Column X can give, and takes_excluded/5 refutes all its moves with
+%   budget R1 (the other columns' codes in their order).
+group_excluded(Ctx, Ids, Types, X, R1) :-
+    arg(3, Ctx, TakeT),
+    nth1(X, Ids, IdX),
+    arg(IdX, TakeT, Next),
+    Next > 0,
+    nth1(X, Types, TX),
+    TX1 is TX - IdX + Next,
+    findall(T, ( nth1(I, Types, T), I =\= X ), Others),
+    setup_call_cleanup(trie_new(M),
+                       takes_excluded(Ctx, M, Others, TX1, R1),
+                       trie_destroy(M)).
+
 test(admissible_other_scales) :-
     tier_cases(15, 150, Count),
     forall(member(Name, [width3, fine]),

@@ -80,7 +80,6 @@ first move between two kinds of columns known to lead one move closer
 :- use_module(library(qgolog/blocks/lexical_context)).
 :- use_module(library(qgolog/blocks/lexical_bound)).
 :- use_module(library(qgolog/blocks/optimal)).
-:- use_module(library(qgolog/blocks/plan_bound), [plan_lower_bound/4]).
 :- use_module(library(qgolog/blocks/optimal_relay), [relay_plan/5]).
 
 :- multifile prolog:message//1.
@@ -387,8 +386,9 @@ strong_within(Ctx, M, Key, Ids, Moved, R) :-
 %   it is above the ways' bound at the start (it then prunes more);
 %   elsewhere the ways' bound is as strong and the knapsack would cost
 %   milliseconds per situation, so Ctx is without it.  From 8 columns on,
-%   towards a closeness other than the goal's (plan_bound's, whose length
-%   the first budget has already), the knapsack is left out altogether:
+%   towards a closeness other than the goal's (closeness_bound/6's,
+%   whose length the first budget has already), the knapsack is left
+%   out altogether:
 %   at the start it costs about 5 ms at 12 columns and in 1,000 random
 %   12-column cases it changed no budget and no situation expanded.
 search_context(SC, Goal, Target, M, Ids0, Ctx, H0) :-
@@ -434,8 +434,11 @@ search_context(SC, Goal, Target, M, Ids0, Ctx, H0) :-
 %   knapsack that counts the last move's put (so it holds for the plans
 %   of one move or more), or the closeness of Ids0 itself with 0 moves
 %   when that is no worse.  From 8 columns on, where that knapsack over
-%   every closeness is slow (its cells grow with the columns), the
-%   bound of qgolog_blocks_plan_bound.  Where the relay method of
+%   every closeness is slow (its cells grow with the columns), the same
+%   knapsack without the last put (every end counted as ending with a
+%   put; the start is one of its choices): as strong as
+%   qgolog_blocks_plan_bound's bound or more, from the tables of the
+%   context (about 10 ms at 12 columns, plan_bound 15).  Where the relay method of
 %   qgolog_blocks_optimal_relay applies (every goal zero, a last column
 %   on a tie from below), its proven closeness and minimum length, which
 %   the other bounds miss by one move.
@@ -444,12 +447,14 @@ closeness_bound(SC, Observed, Goal, _, _, Key) :-
     relay_plan(Scale, Observed, Goal, _, Key0),
     !,
     Key = Key0.
-closeness_bound(SC, Observed, Goal, _, _, Key) :-
+closeness_bound(SC, _, Goal, M, Ids0, Key) :-
     length(Goal, N),
     N >= 8,
     !,
-    SC = sc(Scale, _, _, _, _, _, _),
-    plan_lower_bound(Scale, Observed, Goal, Key).
+    pair_context(SC, Goal, N-inf, Ctx),
+    arg(7, M, Folds),
+    strong_best(Ctx, plain, Ids0, Folds, k(F, D, L)-_),
+    Key = k(F, D, L).
 closeness_bound(SC, _, Goal, M, Ids0, Key) :-
     length(Goal, N),
     pair_context(SC, Goal, N-inf, Ctx),

@@ -268,8 +268,15 @@ child_excluded(Ctx, way(Cs, Sums0), X, Y, Ids1, R) :-
 %   every end Y reaches after a put it reaches now with no more takes
 %   and one put more, so the table of Others (Y as it is now) bounds the
 %   table of Y after the put and the rest from below, but for one put.
-%   The test fails when some option of X after the take passes the
-%   ways' pruning (takes and puts within R) against that table.
+%   The same holds per column for the columns' merged options (per
+%   closeness the least takes, puts and low end of its options, from
+%   which the tables are built): each way of a situation after such a
+%   move is met, column by column, by merged options of the columns as
+%   they are now with at most its takes, one put more in all, and no
+%   higher low ends, whose positions sum to at most theirs now plus
+%   one.  The test fails when some such choice of merged options, X's
+%   after the take first, passes the ways' pruning all the way (takes
+%   within R, puts within R + 1, low ends within the positions).
 
 takes_excluded(Ctx, Memo, Others, CodeX1, R) :-
     Ctx = ctx(_, _, _, _, _, _-Base, _, F-D, _, _, CodeOptions),
@@ -281,21 +288,14 @@ takes_excluded(Ctx, Memo, Others, CodeX1, R) :-
     merged_entry(Which, EntryX, OptionsX),
     (   OptionsX == []
     ->  true
-    ;   code_lists(Others, CodeOptions, Which, _, Merged, 0, _)
+    ;   code_lists(Others, CodeOptions, Which, _, Merged, 0, S0)
     ->  Key0 is F * 100000 + D + 1,
-        memo_suffixes(Others, Merged, F, D, Base, Memo, Key0, Table, _, _),
+        memo_suffixes(Others, Merged, F, D, Base, Memo, Key0, Table, Sufs, _),
         Stride is D + 1,
-        \+ ( member(f(F1, D1, NT1, NP1, _, _, _, _, _, _, _), OptionsX),
-              FR is F - F1,
-              FR >= 0,
-              DR is D - D1,
-              DR >= 0,
-              I is FR * Stride + DR + 1,
-              arg(I, Table, Cell),
-              nonvar(Cell),
-              Cell = m(T, P, _),
-              NT1 + T =< R,
-              NP1 + P - 1 =< R )
+        arg(3, EntryX, PX),
+        S is S0 + PX + 1,
+        \+ outcome_way([OptionsX|Merged], [Table|Sufs], Stride, F, D, R, S,
+                        0, -1, 0, 0, _, _)
     ;   true
     ).
 
