@@ -14,6 +14,7 @@
 :- use_module(library(random)).
 :- use_module(library(qgolog/qbelief/scale)).
 :- use_module(library(qgolog/blocks/lexical)).
+:- use_module(library(qgolog/blocks/optimal), [optimal_plan/5]).
 :- use_module(library(qgolog/blocks/brute)).
 :- use_module(library(qgolog/blocks/search_planner)).
 :- use_module(library(qgolog/blocks/solve)).
@@ -112,7 +113,28 @@ test(twelve_columns_unreachable, L-R-C == 77-false-(1-2)) :-
     append(G0, [small], G),
     plan_length(S, O, G, L, R, C).
 
+%   9 columns whose closest plans destroy blocks at the top of two
+%   columns in turn: the bounds say 46 moves, the search needs more than
+%   its 20,000 situations to prove 46 short, and the optimal planner
+%   refuses 9 columns here (its exact search takes 8); the search then
+%   goes on without a limit on situations and finds the 47 moves (about
+%   18 s, so the full tier only).  The optimal planner's refusal is
+%   checked in both tiers.
+test(nine_columns_two_absorbers, [condition(tier(full)), L-R-C == 47-false-(1-1)]) :-
+    paper_scale(S),
+    two_absorbers(O, G),
+    plan_length(S, O, G, L, R, C).
+
+test(nine_columns_two_absorbers_optimal_refuses,
+     [error(qgolog(optimal_limit(search, 9, 8)))]) :-
+    paper_scale(S),
+    two_absorbers(O, G),
+    optimal_plan(S, O, G, _, _).
+
 :- end_tests(lexical_issue11).
+
+two_absorbers([small,medium,large,small,large,large,zero,medium,zero],
+              [zero,zero,small,zero,zero,zero,zero,zero,zero]).
 
 %   The 26-move plan, as the brute-force planner found it (65 s, so it is
 %   pinned here rather than recomputed).

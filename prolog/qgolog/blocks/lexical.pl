@@ -101,6 +101,10 @@ first move between two kinds of columns known to lead one move closer
 %          columns.
 %   @error qgolog(lexical_scale_too_large(Top, Max)) for a scale whose
 %          top count is above 100.
+%   @error qgolog(lexical_beyond_bound(N, Fail-Dist, Slack)) when no plan
+%          reaches the closeness bound within Slack moves more than its
+%          length bound and the optimal planner refuses the N columns
+%          (more than 8, no method of its own proving a plan).
 
 lexical_plan(Scale, Observed, Goal, Plan, Reached) :-
     lexical_plan(Scale, Observed, Goal, Plan, Reached, _).
@@ -255,9 +259,14 @@ class_first(SC, Observed, Goal, M, Plan, Reached, F-D, Knapsack, Stats) :-
     ->  Target = F0-D0,
         Used = Ctx0,
         How = bound
-    ;   optimal_target_plan(SC, Observed, Goal, Ids0, M, Plan0, Target,
-                            Used, Budgets),
-        How = optimal
+    ;   catch(optimal_target_plan(SC, Observed, Goal, Ids0, M, Plan0,
+                                  Target, Used, Budgets),
+              error(qgolog(optimal_limit(_, _, _)), _),
+              fail)
+    ->  How = optimal
+    ;   unlimited_bound_plan(SC, Observed, Goal, M, Ids0, Plan0, Target,
+                             Used, Budgets),
+        How = bound
     ),
     (   arg(10, Used, none)
     ->  Knapsack = none
@@ -288,11 +297,37 @@ optimal_target_plan(SC, Observed, Goal, Ids0, M, Plan, Target, Ctx, Budgets) :-
     first_budget(Method, Ctx, Ids0, Length, R1),
     budgets(R1, Length, Ctx, M, Ids0, inf, Plan, 1, Budgets).
 
+%   unlimited_bound_plan(+SC, +Observed, +Goal, +M, +Ids0, -Plan,
+%                        -Target, -Ctx, -Budgets): where the optimal
+%   planner refuses the scenario (more than 8 columns and no method of
+%   its own proves a plan: e.g. blocks destroyed at the top of two
+%   columns in turn), the search goes on towards the closeness bound
+%   with no limit on the situations it expands, up to unlimited_slack/1
+%   budgets above the bounds.  Still exact; it may take long (the CLI's
+%   --time-limit stops it with one sentence).
+unlimited_bound_plan(SC, Observed, Goal, M, Ids0, Plan, F0-D0, Ctx0,
+                     Budgets) :-
+    closeness_bound(SC, Observed, Goal, M, Ids0, k(F0, D0, L0)),
+    search_context(SC, Goal, F0-D0, M, Ids0, Ctx0, H0),
+    unlimited_slack(Slack),
+    length(Goal, N),
+    (   H0 \== inf,
+        R0 is max(L0, H0),
+        Max is R0 + Slack,
+        budgets(R0, Max, Ctx0, M, Ids0, 1.0e18, Plan0, 1, Budgets0)
+    ->  Plan = Plan0,
+        Budgets = Budgets0
+    ;   throw(error(qgolog(lexical_beyond_bound(N, F0-D0, Slack)), _))
+    ).
+
 %   How many budgets above the lower bounds the search tries towards the
 %   closeness bound, and how many situations it expands, before it asks
-%   the optimal planner (the bound's closeness may be out of reach).
+%   the optimal planner (the bound's closeness may be out of reach); and
+%   how many budgets it tries with no limit on the situations when the
+%   optimal planner cannot answer.
 slack(3).
 node_budget(20000).
+unlimited_slack(6).
 
 %   The goal is tried first with one budget, the bound's, and few
 %   situations: most reachable goals are planned so without the
@@ -670,5 +705,7 @@ prolog:message(error(qgolog(lexical_too_many_columns(N, Max)), _)) -->
     [ 'The search planner (lexical-first) plans at most ~w columns, not ~w: it tries every move between two columns at each step; use --planner optimal for more.'-[Max, N] ].
 prolog:message(error(qgolog(lexical_scale_too_large(Top, Max)), _)) -->
     [ 'The search planner (lexical-first) plans on scales up to a top count of ~w, not ~w: its tables grow with the cube of the belief positions; use --planner optimal for this scale.'-[Max, Top] ].
+prolog:message(error(qgolog(lexical_beyond_bound(N, F-D, Slack)), _)) -->
+    [ 'The search planner (lexical-first) found no plan reaching its lower bound on the closest situation (~w failing columns, distance ~w) within ~w moves more than its bound on their length, and the optimal planner cannot give the closest situation of ~w columns here (its exact search takes at most 8); such goals (blocks destroyed at the top of two columns in turn) are beyond both planners at this size.'-[F, D, Slack, N] ].
 prolog:message(error(qgolog(lexical_no_plan(Max)), _)) -->
     [ 'Internal error: the lexical planner found no plan of ~w moves, the optimal planner\'s length.'-[Max] ].
