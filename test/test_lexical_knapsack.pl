@@ -56,6 +56,26 @@ visit(D, Ids, Next0-Seen0, Next-Seen) :-
         Next = [Ids|Next0]
     ).
 
+%   paper_case(+O, +G, +Target, -Scale, -Ids, -Ctx): the paper scale,
+%   the start's belief ids and the pair context towards Target.
+paper_case(O, G, Target, S, Ids, Ctx) :-
+    paper_scale(S),
+    lexical_context(S, SC),
+    context_ids(SC, O, Ids),
+    pair_context(SC, G, Target, Ctx).
+
+%   walked_situation(+SC, +O, +G, +MaxWalk, -Ids, -Ctx, -Dist): the
+%   situation Ids after 0..MaxWalk random moves from the start O, the
+%   pair context Ctx towards the best closeness reachable from it, and
+%   Dist the exact fewest moves to that closeness.
+walked_situation(SC, O, G, MaxWalk, Ids, Ctx, Dist) :-
+    context_ids(SC, O, Ids0),
+    pair_context(SC, G, 0-0, Ctx0),
+    random_between(0, MaxWalk, K),
+    random_walk(Ctx0, Ids0, K, Ids),
+    exact_distances(Ctx0, Ids, Best, Dist),
+    pair_context(SC, G, Best, Ctx).
+
 %   A seeded random situation: K random possible moves from the observed
 %   start.
 random_walk(_, Ids, 0, Ids) :-
@@ -88,12 +108,7 @@ bounds_admissible(Scale, SC, N, Seed) :-
     scale_quality_names(Scale, Names),
     random_qualities(Names, N, O),
     random_qualities(Names, N, G),
-    context_ids(SC, O, Ids0),
-    pair_context(SC, G, 0-0, Ctx0),
-    random_between(0, 6, K),
-    random_walk(Ctx0, Ids0, K, Ids),
-    exact_distances(Ctx0, Ids, Best, Dist),
-    pair_context(SC, G, Best, Ctx),
+    walked_situation(SC, O, G, 6, Ids, Ctx, Dist),
     strong(Ctx, Ids, HS),
     state_lower(Ctx, Ids, HC),
     setup_call_cleanup(trie_new(M), state_lower(Ctx, M, Ids, HM),
@@ -132,12 +147,7 @@ bounds_admissible(Scale, SC, N, Seed) :-
 %   a situation a random walk from it, the knapsack bound is at most the
 %   exact distance to the closest situation reachable from there.
 destroying_admissible(SC, O, G) :-
-    context_ids(SC, O, Ids0),
-    pair_context(SC, G, 0-0, Ctx0),
-    random_between(0, 3, K),
-    random_walk(Ctx0, Ids0, K, Ids),
-    exact_distances(Ctx0, Ids, Best, Dist),
-    pair_context(SC, G, Best, Ctx),
+    walked_situation(SC, O, G, 3, Ids, Ctx, Dist),
     strong(Ctx, Ids, H),
     assertion(H \== inf),
     assertion(H =< Dist).
@@ -165,12 +175,9 @@ same_in_every_order(Ctx, Ids, R, W) :-
 %   be destroyed at the top of column 1), the knapsack bound is the
 %   exact length of the lexical plan, 42, as plan_bound's.
 test(destroying_bound_exact) :-
-    paper_scale(S),
-    lexical_context(S, SC),
     O = [large,large,large,large,medium],
     G = [small,zero,zero,zero,small],
-    context_ids(SC, O, Ids),
-    pair_context(SC, G, 1-1, Ctx),
+    paper_case(O, G, 1-1, S, Ids, Ctx),
     strong(Ctx, Ids, HS),
     state_lower(Ctx, Ids, HC),
     plan_lower_bound(S, O, G, Key),
@@ -229,12 +236,9 @@ test(admissible_destroying_four_columns) :-
 %   columns' words.  Coupled, the bound is 30, the exact distance, and
 %   the search expands only the plan's 30 situations (90 before).
 test(via_top_takes) :-
-    paper_scale(S),
-    lexical_context(S, SC),
     O = [large, medium, zero, medium, large],
     G = [zero, zero, small, small, zero],
-    context_ids(SC, O, Ids0),
-    pair_context(SC, G, 1-1, Ctx),
+    paper_case(O, G, 1-1, S, Ids0, Ctx),
     moved_ids(Ctx, Ids0, 1, 4, Ids1),
     strong(Ctx, Ids1, H1),
     strong(Ctx, Ids0, H0),
