@@ -2,8 +2,7 @@
           [ plan_lower_bound/4,         % +Scale, +Observed, +Goal, -Key
             table_lower_bound/5,        % +Table, +Goal, +Beliefs0, -Key, -Relaxed
             coupled_bound/2,            % +Relaxed, -Key
-            belief_distances/5,         % +Trans, +Belief0, +TakeCost, +PutCost, -Dist
-            slot_best_update/8          % +Slots, +I, +F, +D, +T, +X, +W, +A
+            belief_distances/5          % +Trans, +Belief0, +TakeCost, +PutCost, -Dist
           ]).
 
 :- set_prolog_flag(optimise, true).     % compiled arithmetic, this file only
@@ -242,9 +241,8 @@ sum_update(Slots, I, v(F0, D0, T0, P0, W0, A0), v(F1, D1, T1, P1, W1, A1)) :-
     W is max(W0, W1), A is min(A0, A1),
     slot_best_update(Slots, I, F, D, T, P, W, A).
 
-%!  slot_best_update(+Slots, +I:integer, +F, +D, +T, +X, +W, +A) is det.
-%
-%   A knapsack cell in argument I of Slots (unbound when empty) takes
+%   slot_best_update(+Slots, +I:integer, +F, +D, +T, +X, +W, +A): a
+%   knapsack cell in argument I of Slots (unbound when empty) takes
 %   the choice v(F, D, T, X, W, A): its closeness F-D when better than
 %   the cell's, each measure's least value when the same, nothing when
 %   worse.  The cell is updated with nb_setarg/3.
