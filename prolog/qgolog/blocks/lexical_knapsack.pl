@@ -29,9 +29,11 @@ the target's; in the last column the length is taken per choice.
 One measure more than plan_bound's couples the takes with the way
 through the top.  When K blocks are destroyed, the column c at the top
 at the last absorbed put has L >= K + A_c (A: the fewest non-absorbed
-letters of a word through the top), and it comes down from the top to
-its end position E_c, so it takes at least max(T_c, Top - E_c) blocks
-and the plan at least sum(T) + Z_c, Z_c = max(0, Top - E_c - T_c).  So
+letters of a word through the top), and it comes down from the top
+belief to its end E_c, so it takes at least max(T_c, TD_c) blocks (TD:
+the fewest takes of a walk from the top belief to E_c, at least Top
+minus E_c's position, more where a tie is entered from the wrong side)
+and the plan at least sum(T) + Z_c, Z_c = max(0, TD_c - T_c).  So
 2L >= K + sum(T) + B_c with B = A + Z per end, and with B the least
 over the columns (and over a cell's choices, like A), L >= ceil((K +
 sum(T) + B) / 2).  Where plan_bound takes A from one column and the
@@ -159,6 +161,7 @@ belief_ends(Kt, Top, TopId, TopRow, PredT, Close, B, Ends) :-
     arg(B, TakeW, TRow),
     arg(B, PutW, PRow),
     arg(B, LenW, LRow),
+    arg(TopId, TakeW, TopTakes),
     numlist(1, K, All),
     findall((Dl-Flag)-m(F, D, T, X, W, A, V),
             ( member(E, All),
@@ -180,7 +183,8 @@ belief_ends(Kt, Top, TopId, TopRow, PredT, Close, B, Ends) :-
               ->  A = 1000000,
                   V = 1000000
               ;   A is Top - P0 + Down0,
-                  V is A + max(0, Top - PE - T)
+                  arg(E, TopTakes, TD),
+                  V is A + max(0, TD - T)
               )
             ),
             Pairs0),
