@@ -422,10 +422,12 @@ strong_within(Ctx, M, Key, Ids, Moved, R) :-
 %   elsewhere the ways' bound is as strong and the knapsack would cost
 %   milliseconds per situation, so Ctx is without it.  From 8 columns on,
 %   towards a closeness other than the goal's (closeness_bound/6's,
-%   whose length the first budget has already), the knapsack is left
-%   out altogether:
-%   at the start it costs about 5 ms at 12 columns and in 1,000 random
-%   12-column cases it changed no budget and no situation expanded.
+%   whose length the first budget has already), only the plain knapsack
+%   is asked at the start, whether its best choice destroys blocks: it
+%   then prunes the search (goals mostly zero from many large or medium
+%   columns: e.g. 12 columns, 67 moves, more than 13 s -> 0.2 s), and
+%   elsewhere it is left out (in 1,000 uniform random 12-column cases
+%   it changed no budget and no situation expanded).
 search_context(SC, Goal, Target, M, Ids0, Ctx, H0) :-
     pair_context(SC, Goal, Target, Ctx0),
     arg(7, M, Folds),
@@ -437,8 +439,12 @@ search_context(SC, Goal, Target, M, Ids0, Ctx, H0) :-
     ;   Target \== 0-0,
         arg(1, Ctx0, N),
         N >= 8
-    ->  H2 = 0,
-        Destroying = false
+    ->  strong_best(Ctx0, plain, Ids0, Folds, Best),
+        (   Best = _-true
+        ->  Destroying = true
+        ;   Destroying = false
+        ),
+        H2 = 0
     ;   strong_best(Ctx0, last_put, Ids0, Folds, Best),
         (   Best == none
         ->  H2 = inf,
