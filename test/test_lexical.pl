@@ -14,6 +14,7 @@
 :- use_module(library(random)).
 :- use_module(library(qgolog/qbelief/scale)).
 :- use_module(library(qgolog/blocks/lexical)).
+:- use_module(library(qgolog/blocks/lexical_context), [context_ids/3]).
 :- use_module(library(qgolog/blocks/optimal), [optimal_plan/5]).
 :- use_module(library(qgolog/blocks/brute)).
 :- use_module(library(qgolog/blocks/search_planner)).
@@ -114,16 +115,31 @@ test(twelve_columns_unreachable, L-R-C == 77-false-(1-2)) :-
     plan_length(S, O, G, L, R, C).
 
 %   9 columns whose closest plans destroy blocks at the top of two
-%   columns in turn: the bounds say 46 moves, the search needs more than
-%   its 20,000 situations to prove 46 short, and the optimal planner
-%   refuses 9 columns here (its exact search takes 8); the search then
-%   goes on without a limit on situations and finds the 47 moves (about
-%   18 s, so the full tier only).  The optimal planner's refusal is
-%   checked in both tiers.
+%   columns in turn: the bounds say 46 moves, the plan has 47, and the
+%   optimal planner refuses 9 columns here (its exact search takes 8),
+%   so the search must prove 46 short on its own (about 9,600
+%   situations, 8 s: the full tier only).  The optimal planner's refusal
+%   is checked in both tiers.
 test(nine_columns_two_absorbers, [condition(tier(full)), L-R-C == 47-false-(1-1)]) :-
     paper_scale(S),
     two_absorbers(O, G),
     plan_length(S, O, G, L, R, C).
+
+%   The search that goes on without a limit on situations where the
+%   optimal planner refuses (past 20,000 situations towards the bound)
+%   gives the same plan as the search with the limit.
+test(unlimited_bound_plan_same) :-
+    paper_scale(S),
+    lexical_context(S, SC),
+    O = [large, medium, zero, medium, large],
+    G = [zero, zero, small, small, zero],
+    lexical_plan(S, O, G, P0, false),
+    lexical_memory_new(M),
+    context_ids(SC, O, Ids0),
+    qgolog_blocks_lexical:unlimited_bound_plan(SC, O, G, M, Ids0, P, T, _, _),
+    lexical_memory_free(M),
+    assertion(P == P0),
+    assertion(T == 1-1).
 
 test(nine_columns_two_absorbers_optimal_refuses,
      [error(qgolog(optimal_limit(search, 9, 8)))]) :-
