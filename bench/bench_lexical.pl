@@ -16,6 +16,11 @@
         swipl -p library=prolog bench/bench_lexical.pl --sample=2000 --seed=1
         swipl -p library=prolog bench/bench_lexical.pl --multisets [--every=K]
 
+    `--all [--parts=2 --part=0|1]` plans every one of the 1,048,576
+    (observed, goal) pairs of 5 columns once (about 40 minutes of CPU;
+    two parts run in two processes), and times the ones above 30 ms
+    again, the best of 5 runs.
+
     `--ratio [--columns=12] [--sample=40]` times the lexical and the
     optimal planner on seeded random cases (seed K: K's random pair)
     and prints each ratio and the worst.
@@ -150,6 +155,12 @@ cpu(Goal, T) :-
 %   ---------------------------------------------------------------
 
 worst_cases(Scale, Opts) :-
+    option(all(true), Opts),
+    !,
+    option(part(Part), Opts, 0),
+    option(parts(Parts), Opts, 1),
+    every_pair(Scale, Part, Parts).
+worst_cases(Scale, Opts) :-
     option(ratio(true), Opts),
     !,
     scale_quality_names(Scale, Names),
@@ -228,6 +239,70 @@ retimed_slowest(Scale, Desc) :-
 best_of(K, Goal, Best) :-
     findall(T, ( between(1, K, _), garbage_collect, cpu(Goal, T) ), Ts),
     min_list(Ts, Best).
+
+%   every_pair(+Scale, +Part, +Parts): every (observed, goal) pair of 5
+%   columns on the paper's scale (4^10 = 1,048,576, the I-th with I mod
+%   Parts = Part), each planned once: the mean and maximum CPU time, how
+%   many took more than 30 and 50 ms, and those above 30 ms timed again,
+%   the best of 5 runs each.  The whole sweep takes about 40 minutes of
+%   CPU; `--parts=2` and `--part=0`, `--part=1` in two processes split
+%   it over two cores.
+every_pair(Scale, Part, Parts) :-
+    scale_quality_names(Scale, Names),
+    lexical_context(Scale, _),
+    lexical_plan(Scale, [zero], [zero], _, _),
+    State = acc(0, 0.0, 0.0, []),
+    forall(( between(0, 1048575, I), I mod Parts =:= Part ),
+           ( pair_of_index(I, Names, O, G),
+             cpu(lexical_plan(Scale, O, G, _, _), T),
+             count_pair(State, T, O-G) )),
+    State = acc(N, Sum, Max, Slow),
+    Mean is Sum / max(N, 1),
+    length(Slow, NS),
+    aggregate_all(count, ( member(T-_, Slow), T > 0.05 ), Over),
+    format("every pair, part ~w of ~w: ~D pairs, mean ~5f s, max ~4f s (one run each); ~D above 30 ms, ~D above 50 ms~n",
+           [Part, Parts, N, Mean, Max, NS, Over]),
+    findall(B-(O-G), ( member(_-(O-G), Slow),
+                       best_of(5, lexical_plan(Scale, O, G, _, _), B) ), Bs),
+    (   Bs == []
+    ->  true
+    ;   msort(Bs, Sorted),
+        reverse(Sorted, [BMax-(OM-GM)|_]),
+        aggregate_all(count, ( member(B-_, Bs), B > 0.05 ), Over5),
+        format("those above 30 ms again, best of 5: max ~4f s (~w -> ~w); ~D above 50 ms~n",
+               [BMax, OM, GM, Over5])
+    ).
+
+count_pair(State, T, Pair) :-
+    State = acc(N0, Sum0, Max0, Slow0),
+    N is N0 + 1,
+    Sum is Sum0 + T,
+    Max is max(Max0, T),
+    (   T > 0.03
+    ->  Slow = [T-Pair|Slow0]
+    ;   Slow = Slow0
+    ),
+    nb_setarg(1, State, N),
+    nb_setarg(2, State, Sum),
+    nb_setarg(3, State, Max),
+    nb_setarg(4, State, Slow).
+
+%   The I-th pair: I's ten digits in base 4 (least significant first)
+%   are the observed qualities, then the goal's.
+pair_of_index(I, Names, O, G) :-
+    length(Ds, 10),
+    foldl(base4_digit, Ds, I, _),
+    length(OD, 5),
+    append(OD, GD, Ds),
+    maplist(quality_of_digit(Names), OD, O),
+    maplist(quality_of_digit(Names), GD, G).
+
+base4_digit(D, I0, I) :-
+    D is I0 mod 4,
+    I is I0 // 4.
+
+quality_of_digit(Names, D, Q) :-
+    nth0(D, Names, Q).
 
 %   ratio_case(+Scale, +Names, +N, +Seed, -Ratio): one seeded case of N
 %   uniform qualities, the lexical planner's CPU time over the optimal
