@@ -16,6 +16,11 @@
         swipl -p library=prolog bench/bench_lexical.pl --sample=2000 --seed=1
         swipl -p library=prolog bench/bench_lexical.pl --multisets [--every=K]
 
+    `--mostly-zero [--sample=120] [--limit=5]`: seeded cases of 6-12
+    columns whose goals are mostly zero (the planner's hardest family:
+    blocks destroyed on several columns in turn), each stopped after
+    the limit in seconds; the slow ones with the optimal planner's time.
+
     `--all [--parts=2 --part=0|1]` plans every one of the 1,048,576
     (observed, goal) pairs of 5 columns once (about 40 minutes of CPU;
     two parts run in two processes), and times the ones above 30 ms
@@ -46,6 +51,7 @@
 :- use_module(library(option)).
 :- use_module(library(pairs)).
 :- use_module(library(aggregate)).
+:- use_module(library(time)).
 :- use_module(library(qgolog/qbelief/scale)).
 :- use_module(library(qgolog/blocks/lexical)).
 :- use_module(library(qgolog/blocks/optimal)).
@@ -155,6 +161,12 @@ cpu(Goal, T) :-
 %   ---------------------------------------------------------------
 
 worst_cases(Scale, Opts) :-
+    option(mostly_zero(true), Opts),
+    !,
+    option(sample(Count), Opts, 120),
+    option(limit(Limit), Opts, 5),
+    mostly_zero_cases(Scale, Count, Limit).
+worst_cases(Scale, Opts) :-
     option(all(true), Opts),
     !,
     option(part(Part), Opts, 0),
@@ -239,6 +251,49 @@ retimed_slowest(Scale, Desc) :-
 best_of(K, Goal, Best) :-
     findall(T, ( between(1, K, _), garbage_collect, cpu(Goal, T) ), Ts),
     min_list(Ts, Best).
+
+%   mostly_zero_cases(+Scale, +Count, +Limit): Count seeded cases of 6-12
+%   columns seen zero, small, medium or large (uniform) with goals zero
+%   (3 in 4) or small: where the closest plans destroy blocks at the top
+%   of several columns.  Each is planned with a limit of Limit seconds
+%   (wall); prints the cases above 0.1 s with the optimal planner's time
+%   (or its refusal), and how many were above 0.1 s and stopped.
+mostly_zero_cases(Scale, Count, Limit) :-
+    lexical_context(Scale, _),
+    format("goals mostly zero, 6-12 columns, ~w seeded cases, ~w s each at most:~n",
+           [Count, Limit]),
+    findall(T-Stopped,
+            ( between(1, Count, Seed),
+              mostly_zero_case(Seed, N, O, G),
+              cpu(catch(call_with_time_limit(Limit,
+                                             lexical_plan(Scale, O, G, P, _)),
+                        time_limit_exceeded, true), T),
+              (   var(P) -> Stopped = true, Note = ' (stopped)'
+              ;   Stopped = false, Note = ''
+              ),
+              (   T > 0.1
+              ->  cpu(catch(optimal_plan(Scale, O, G, _, _, M),
+                            error(qgolog(optimal_limit(_, _, _)), _),
+                            M = refused), TO),
+                  format("  seed ~w (~w columns): lexical ~3f s~w, optimal ~4f s (~w)~n",
+                         [Seed, N, T, Note, TO, M])
+              ;   true
+              ) ),
+            Rows),
+    aggregate_all(count, ( member(T-_, Rows), T > 0.1 ), Over),
+    aggregate_all(count, member(_-true, Rows), Stops),
+    format("~w above 0.1 s, ~w stopped at ~w s~n", [Over, Stops, Limit]).
+
+mostly_zero_case(Seed, N, O, G) :-
+    set_random(seed(Seed)),
+    random_between(6, 12, N),
+    length(O, N),
+    length(G, N),
+    maplist(random_member_of([large, medium, small, zero]), O),
+    maplist(random_member_of([zero, zero, zero, small]), G).
+
+random_member_of(List, X) :-
+    random_member(X, List).
 
 %   every_pair(+Scale, +Part, +Parts): every (observed, goal) pair of 5
 %   columns on the paper's scale (4^10 = 1,048,576, the I-th with I mod
