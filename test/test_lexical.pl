@@ -333,6 +333,20 @@ test(engine_planner_same_plan) :-
     assertion(RE.planner == engine),
     assertion(RE.plan == RS.plan).
 
+%   11 columns where the optimal planner refuses (no method of its own
+%   proves a plan, and its exact search takes 8 columns): `--planner
+%   optimal` answers with the lexical planner's plan, a shortest plan to
+%   the closest situation (68 moves), and says so.
+test(optimal_refusal_answered_by_search) :-
+    Req = _{initial:[2,11,0,11,11,2,11,11,2,0,6],
+            goal:[zero,zero,zero,zero,zero,zero,zero,zero,small,zero,zero]},
+    solve(Req.put(planner, optimal), RO),
+    solve(Req, RS),
+    assertion(RO.planner == optimal),
+    assertion(RO.proved_by == search),
+    assertion(RO.moves == 68),
+    assertion(RO.plan == RS.plan).
+
 test(mismatch, error(qgolog(column_count_mismatch(2, 1)), _)) :-
     paper_scale(S),
     lexical_plan(S, [small, zero], [small], _, _).

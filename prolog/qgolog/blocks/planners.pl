@@ -21,7 +21,11 @@ same planner run as the engine's generic breadth-first search over the
 generated action theory (qgolog_blocks_search_planner): the same plans,
 much slower, bounded by `max_nodes` and `closest_nodes`; it adds `nodes`,
 and `exhaustive: false` when its node bound cut the search for the
-closest situation short.  For the robust
+closest situation short.  `optimal` (qgolog_blocks_optimal) answers
+with a shortest plan in any order; where it refuses the scenario's size
+(more than 8 columns and none of its own methods proves a plan), the
+lexical planner's plan, also a shortest plan to the closest situation,
+stands in for it up to 12 columns, with `proved_by: search`.  For the robust
 planner `reached` is true when
 the plan succeeds with a positive probability; `p_success` (a float),
 `p_success_exact` (e.g. `1r4`), `p_column`, `changes` and `guaranteed`
@@ -70,9 +74,14 @@ planner_run(engine, Request, Observed, Planned) :-
     ->  Planned = Planned0.put(exhaustive, false)
     ;   Planned = Planned0
     ).
-planner_run(optimal, Request, Observed, _{plan:Plan, reached:Reached}) :-
-    qgolog_blocks_optimal:optimal_plan(Request.scale, Observed, Request.goal,
-                                Plan, Reached).
+planner_run(optimal, Request, Observed, Planned) :-
+    catch(( qgolog_blocks_optimal:optimal_plan(Request.scale, Observed,
+                                               Request.goal, Plan, Reached),
+            Planned = _{plan:Plan, reached:Reached} ),
+          error(qgolog(optimal_limit(Stage, N, Max)), Context),
+          optimal_by_search(Request, Observed,
+                            error(qgolog(optimal_limit(Stage, N, Max)), Context),
+                            Planned)).
 planner_run(robust, Request, Observed, Planned) :-
     (   get_dict(prior, Request, Priors)
     ->  Options = [priors(Priors)]
@@ -87,6 +96,25 @@ planner_run(robust, Request, Observed, Planned) :-
                 p_success_exact:Exact, p_column:PColumn,
                 changes:R.changes, guaranteed:R.guaranteed},
     PF is float(P).
+
+%   optimal_by_search(+Request, +Observed, +Refusal, -Planned): where the
+%   optimal planner refuses the scenario's size, the lexical planner's
+%   plan, itself a shortest plan to the closest situation (its budgets
+%   grow from a lower bound), with `proved_by: search`; the refusal
+%   stands when the lexical planner does not take the scenario on (more
+%   than 12 columns, or a scale too large for it).
+optimal_by_search(Request, Observed, Refusal, Planned) :-
+    use_module(library(qgolog/blocks/lexical)),
+    catch(qgolog_blocks_lexical:lexical_plan(Request.scale, Observed,
+                                             Request.goal, Plan, Reached, _),
+          error(qgolog(Why), Context),
+          (   (   Why = lexical_too_many_columns(_, _)
+              ;   Why = lexical_scale_too_large(_, _)
+              )
+          ->  throw(Refusal)
+          ;   throw(error(qgolog(Why), Context))
+          )),
+    Planned = _{plan:Plan, reached:Reached, proved_by:search}.
 
 search_option(Request, max_nodes(N)) :-
     get_dict(max_nodes, Request, N).
