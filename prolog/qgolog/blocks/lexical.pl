@@ -314,7 +314,7 @@ unlimited_bound_plan(SC, Observed, Goal, M, Ids0, Plan, F0-D0, Ctx0,
     (   H0 \== inf,
         R0 is max(L0, H0),
         Max is R0 + Slack,
-        budgets(R0, Max, Ctx0, M, Ids0, 1.0e18, Plan0, 1, Budgets0)
+        budgets(R0, Max, Ctx0, M, Ids0, 1.0e18, Plan0, 1, Budgets0) % no node limit, fails past Max
     ->  Plan = Plan0,
         Budgets = Budgets0
     ;   throw(error(qgolog(lexical_beyond_bound(N, F0-D0, Slack)), _))
@@ -423,7 +423,9 @@ strong_within(Ctx, M, Key, Ids, Moved, R) :-
 %   milliseconds per situation, so Ctx is without it.  From 8 columns on,
 %   towards a closeness other than the goal's (closeness_bound/6's,
 %   whose length the first budget has already), only the plain knapsack
-%   is asked at the start, whether its best choice destroys blocks: it
+%   over every closeness (closeness_bound/6's, its folds already in the
+%   memory) is asked at the start, whether its best choice destroys
+%   blocks: it
 %   then prunes the search (goals mostly zero from many large or medium
 %   columns: e.g. 12 columns, 67 moves, more than 13 s -> 0.2 s), and
 %   elsewhere it is left out (in 1,000 uniform random 12-column cases
@@ -439,7 +441,8 @@ search_context(SC, Goal, Target, M, Ids0, Ctx, H0) :-
     ;   Target \== 0-0,
         arg(1, Ctx0, N),
         N >= 8
-    ->  strong_best(Ctx0, plain, Ids0, Folds, Best),
+    ->  pair_context(SC, Goal, N-inf, CtxAll),  % closeness_bound/6's folds
+        strong_best(CtxAll, plain, Ids0, Folds, Best),
         (   Best = _-true
         ->  Destroying = true
         ;   Destroying = false
